@@ -1,0 +1,191 @@
+"""The ``pano4d`` command line: a thin layer over the stages.
+
+Bad input ends with one line ``pano4d: error: FILE: problem`` on stderr and exit status 2,
+never a traceback.
+"""
+
+from __future__ import annotations
+
+import sys
+import warnings
+from enum import Enum
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from pano4d.errors import InputError, Pano4dError
+
+app = typer.Typer(add_completion=False, no_args_is_help=True,
+                  help="pano4d: temporally coherent 4D humans from uncorrelated mesh sequences.")
+synth_app = typer.Typer(no_args_is_help=True, help="Synthetic 4D humans with exact ground truth (anny).")
+app.add_typer(synth_app, name="synth")
+
+
+class Method(str, Enum):
+    mc = "mc"
+    acvd = "acvd"
+    fast = "fast"
+
+
+def _fail(msg: str, code: int = 2) -> None:
+    typer.echo(f"pano4d: error: {msg}", err=True)
+    raise typer.Exit(code)
+
+
+def _scan_options(method: Method, vmin: int, vmax: int, noise_mm: float, holes: int, merge: bool):
+    from pano4d.synth.scan import ScanOptions
+
+    try:
+        return ScanOptions(method=method.value, vertices=(vmin, vmax), noise_mm=noise_mm, holes=holes, merge=merge)
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
+
+
+ScanMethod = Annotated[Method, typer.Option("--method", help="Re-meshing: mc (faithful, merges contacts), acvd (faithful, keeps topology), fast (training volume).")]
+VMin = Annotated[int, typer.Option("--min-vertices", help="Fewest vertices per scan.")]
+VMax = Annotated[int, typer.Option("--max-vertices", help="Most vertices per scan.")]
+Noise = Annotated[float, typer.Option("--noise-mm", help="Normal noise std, millimetres.")]
+Holes = Annotated[int, typer.Option("--holes", help="Small holes per scan.")]
+Merge = Annotated[bool, typer.Option("--merge/--no-merge", help="Let touching limbs merge (mc).")]
+Seed = Annotated[int, typer.Option("--seed", help="Random seed (results are deterministic given it).")]
+
+
+@synth_app.command("motion")
+def synth_motion(
+    name: Annotated[str, typer.Argument(help="Motion: jumping_jacks, march, squat, boxing, yoga, dance, kick, wave, bend, run.")],
+    out: Annotated[Path, typer.Option("--out", help="Output folder.")],
+    frames: Annotated[int, typer.Option("--frames", min=1, help="Number of frames.")] = 20,
+    fps: Annotated[float, typer.Option("--fps", min=1.0, help="Frames per second.")] = 30.0,
+    method: ScanMethod = Method.mc,
+    min_vertices: VMin = 10_000,
+    max_vertices: VMax = 30_000,
+    noise_mm: Noise = 0.0,
+    holes: Holes = 0,
+    merge: Merge = True,
+    seed: Seed = 0,
+) -> None:
+    """An uncorrelated scan sequence of a named motion, plus its ground truth."""
+    from pano4d.synth import MOTIONS, make_motion
+
+    if name not in MOTIONS:
+        raise InputError(f"unknown motion {name!r}; known: {', '.join(MOTIONS)}")
+    gt = make_motion(out, name, frames, fps, options=_scan_options(method, min_vertices, max_vertices, noise_mm, holes, merge),
+                     seed=seed)
+    m = gt.meta
+    typer.echo(f"wrote {frames} frames to {out} ({m['vertices']['min']:.0f}-{m['vertices']['max']:.0f} vertices, "
+               f"{m['seconds_per_scan']['mean']:.2f} s/scan, scan-to-body max {m['scan_to_body_mm']['max']:.1f} mm)")
+
+
+@synth_app.command("faust")
+def synth_faust(
+    out: Annotated[Path, typer.Option("--out", help="Output folder.")],
+    subjects: Annotated[int, typer.Option("--subjects", min=1, help="Evaluation subjects.")] = 10,
+    poses: Annotated[int, typer.Option("--poses", min=1, max=10, help="Evaluation poses per subject.")] = 10,
+    method: ScanMethod = Method.mc,
+    min_vertices: VMin = 10_000,
+    max_vertices: VMax = 30_000,
+    noise_mm: Noise = 0.0,
+    holes: Holes = 0,
+    merge: Merge = True,
+    seed: Seed = 0,
+) -> None:
+    """A FAUST-like set: subjects x poses scans with ground-truth correspondences."""
+    from pano4d.synth import make_faust
+
+    gt = make_faust(out, subjects, poses, _scan_options(method, min_vertices, max_vertices, noise_mm, holes, merge), seed)
+    typer.echo(f"wrote {len(gt)} scans to {out}")
+
+
+@synth_app.command("train")
+def synth_train(
+    out: Annotated[Path, typer.Option("--out", help="Output folder (re-running resumes).")],
+    subjects: Annotated[int, typer.Option("--subjects", min=1, help="Training subjects.")] = 200,
+    poses: Annotated[int, typer.Option("--poses", min=1, help="Random poses per subject.")] = 10,
+    method: ScanMethod = Method.fast,
+    min_vertices: VMin = 10_000,
+    max_vertices: VMax = 30_000,
+    noise_mm: Noise = 0.0,
+    holes: Holes = 0,
+    seed: Annotated[int, typer.Option("--seed", help="Random seed.")] = 1,
+) -> None:
+    """A training set for the descriptor network (resumable)."""
+    from pano4d.synth import make_training_set
+
+    paths = make_training_set(out, subjects, poses, _scan_options(method, min_vertices, max_vertices, noise_mm, holes, True), seed)
+    typer.echo(f"{len(paths)} samples in {out}")
+
+
+@synth_app.command("list")
+def synth_list() -> None:
+    """List the named motions and poses."""
+    from pano4d.synth import MOTIONS, POSE_LIBRARY
+
+    typer.echo("motions:")
+    for m in MOTIONS.values():
+        typer.echo(f"  {m.name:14s} {m.description}")
+    typer.echo("poses:")
+    for p in POSE_LIBRARY:
+        typer.echo(f"  {p.name:18s} ({p.split})")
+
+
+@app.command("demo")
+def demo(
+    out: Annotated[Path, typer.Option("--out", help="Output folder.")] = Path("demo_out"),
+    motion: Annotated[str, typer.Option("--motion", help="Motion to synthesise.")] = "jumping_jacks",
+    frames: Annotated[int, typer.Option("--frames", min=2, help="Frames.")] = 8,
+    seed: Seed = 0,
+) -> None:
+    """Built-in default: synthesise a short uncorrelated sequence and draw it."""
+    import numpy as np
+
+    from pano4d.io import load_mesh
+    from pano4d.synth import make_motion
+    from pano4d.synth.scan import ScanOptions
+    from pano4d.viz import image_grid, render_mesh, save_png
+
+    seq = out / "sequence"
+    gt = make_motion(seq, motion, frames, fps=10.0, options=ScanOptions(method="mc", vertices=(10_000, 20_000)),
+                     seed=seed)
+    scans = [load_mesh(seq / n) for n in gt.names]
+    allv = np.concatenate([s.vertices for s in scans])
+    bounds = (allv.min(0), allv.max(0))
+    ims = [render_mesh(s.vertices, s.faces, 200, 300, azimuth_deg=20, bounds=bounds) for s in scans]
+    labels = [f"{s.name}: {s.n_vertices} v" for s in scans]
+    save_png(out / "sequence.png", image_grid(ims, labels, columns=min(8, frames),
+                                              title=f"pano4d demo: uncorrelated '{motion}' scans"))
+    typer.echo(f"wrote {seq}/ ({frames} scans + groundtruth.npz) and {out / 'sequence.png'}")
+
+
+def main() -> None:
+    """Console entry point: run the app, turning expected errors into one-line messages."""
+    warnings.filterwarnings("ignore", category=UserWarning, module="warp")
+    try:
+        app(standalone_mode=False)
+    except typer.Exit as e:
+        sys.exit(e.exit_code)
+    except (InputError, Pano4dError) as exc:
+        typer.echo(f"pano4d: error: {exc}", err=True)
+        sys.exit(2)
+    except KeyError as exc:
+        typer.echo(f"pano4d: error: {exc.args[0] if exc.args else exc}", err=True)
+        sys.exit(2)
+    except FileNotFoundError as exc:
+        typer.echo(f"pano4d: error: {exc.filename}: no such file or folder", err=True)
+        sys.exit(2)
+    except KeyboardInterrupt:
+        typer.echo("pano4d: interrupted", err=True)
+        sys.exit(130)
+    except Exception as exc:  # click usage errors come through here in non-standalone mode
+        import click
+
+        if isinstance(exc, click.exceptions.ClickException):
+            exc.show()
+            sys.exit(exc.exit_code)
+        if isinstance(exc, click.exceptions.Abort):
+            sys.exit(1)
+        raise
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,30 @@
+"""Error types shared by every stage.
+
+The CLI turns an :class:`InputError` into a one-line message naming the file and the
+problem, with a non-zero exit status and no traceback.
+"""
+
+from __future__ import annotations
+
+from os import PathLike
+
+
+class Pano4dError(Exception):
+    """Base class of the errors pano4d raises on purpose."""
+
+
+class InputError(Pano4dError, ValueError):
+    """Bad user input: an unreadable file, a degenerate mesh, an invalid parameter.
+
+    Parameters
+    ----------
+    message
+        What is wrong, in a few words.
+    path
+        The offending file or folder, if any; it leads the message.
+    """
+
+    def __init__(self, message: str, path: str | PathLike[str] | None = None) -> None:
+        self.path = None if path is None else str(path)
+        self.message = message
+        super().__init__(f"{self.path}: {message}" if self.path else message)

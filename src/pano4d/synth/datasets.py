@@ -1,0 +1,191 @@
+"""Data sets on disk: uncorrelated motion sequences, a FAUST-like set, a training set.
+
+Layouts
+-------
+Motion (``make_motion``)::
+
+    DIR/frame_0000.ply ...      uncorrelated scans, one per frame
+    DIR/groundtruth.npz         GroundTruth: faces (F,3), vertices (N,V,3) = the consistent
+                                animation, and per-scan-vertex (template face, bary)
+    DIR/meta.json               subject, motion, fps, seeds, scan options, timings
+
+FAUST-like (``make_faust``): ``tr_scan_000.ply`` ... (scan ``10*s + p`` is subject ``s``
+in evaluation pose ``p``) plus ``groundtruth.npz`` and ``meta.json``.
+
+Training (``make_training_set``): ``sample_00000.npz`` ... each with the scan
+(``vertices``, ``faces``), its ground truth (``gt_face``, ``gt_bary``), the posed template
+(``template``) and the pose; files are written atomically and existing ones are
+skipped, so an interrupted run resumes where it stopped.
+
+Evaluation bodies use the ``"eval"`` subject namespace and the library's ``eval`` poses;
+training uses the ``"train"`` namespace and random poses built from ``train`` poses only,
+so the two never share a subject or a pose.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from pano4d._atomic import save_npz, write_text
+from pano4d.io.mesh import save_mesh
+from pano4d.synth.body import get_body_model
+from pano4d.synth.groundtruth import GroundTruth, scan_ground_truth
+from pano4d.synth.humans import Subject, pose_bodies, sample_subjects, subject_rng
+from pano4d.synth.motions import get_motion, motion_poses
+from pano4d.synth.poses import DOFS, poses_in_split, random_poses
+from pano4d.synth.scan import ScanOptions, simulate_scan
+
+
+def _stats(values: list[float]) -> dict:
+    a = np.asarray(values, np.float64)
+    return {"min": float(a.min()), "mean": float(a.mean()), "max": float(a.max())}
+
+
+def _scan_all(posed: np.ndarray, faces: np.ndarray, options: ScanOptions, seed: int, names: list[str],
+              folder: Path, desc: str, progress: bool) -> tuple[list[np.ndarray], dict]:
+    scans_v, counts, secs, hd = [], [], [], []
+    it = range(len(posed))
+    if progress:
+        it = tqdm(it, desc=desc, unit="scan")
+    for n in it:
+        rng = np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=(7, n)))
+        scan = simulate_scan(posed[n], faces, options, rng)
+        save_mesh(folder / names[n], scan.vertices, scan.faces)
+        scans_v.append(scan.vertices)
+        counts.append(len(scan.vertices))
+        secs.append(scan.seconds)
+    return scans_v, {"vertices": _stats(counts), "seconds_per_scan": _stats(secs)}
+
+
+def make_motion(out: str | os.PathLike[str], motion: str = "jumping_jacks", frames: int = 20, fps: float = 30.0,
+                subject: Subject | None = None, options: ScanOptions | None = None, seed: int = 0,
+                progress: bool = True) -> GroundTruth:
+    """Write an uncorrelated scan sequence of one subject doing a named motion.
+
+    Parameters
+    ----------
+    out
+        Output folder (created).
+    motion
+        Motion name (:data:`pano4d.synth.motions.MOTIONS`).
+    frames, fps
+        Length and rate of the clip.
+    subject
+        Who moves; by default subject ``seed`` of the ``"motion"`` namespace.
+    options
+        Scan simulation (faithful ``"mc"`` by default).
+    seed
+        Seeds the subject (when not given) and every scan.
+
+    Returns
+    -------
+    GroundTruth
+        Also written to ``out/groundtruth.npz``.
+    """
+    get_motion(motion)
+    options = options or ScanOptions()
+    folder = Path(out)
+    folder.mkdir(parents=True, exist_ok=True)
+    model = get_body_model()
+    subject = subject or sample_subjects(1, seed=seed, namespace="motion", model=model)[0]
+    poses, heights = motion_poses(motion, frames, fps)
+    trans = np.zeros((frames, 3))
+    trans[:, 2] = heights
+    posed = pose_bodies(subject, poses, translation=trans, ground=True, model=model)
+    names = [f"frame_{k:04d}.ply" for k in range(frames)]
+    scans_v, stats = _scan_all(posed, model.faces, options, seed, names, folder, f"scanning {motion}", progress)
+    meta = {"kind": "motion", "motion": motion, "frames": frames, "fps": fps, "seed": seed,
+            "subject": subject.to_json(), "scan_options": asdict(options), "poses": poses.tolist(),
+            "dofs": list(DOFS), "root_height_m": heights.tolist()}
+    gt, dists = GroundTruth.from_scans(model.faces, list(posed), scans_v, names, meta)
+    meta["scan_to_body_mm"] = {"max": float(max(d.max() for d in dists) * 1e3),
+                               "mean": float(np.mean([d.mean() for d in dists]) * 1e3)}
+    meta.update(stats)
+    gt.meta = meta
+    gt.save(folder / "groundtruth.npz")
+    write_text(folder / "meta.json", json.dumps({k: v for k, v in meta.items() if k != "poses"}, indent=2))
+    return gt
+
+
+def make_faust(out: str | os.PathLike[str], subjects: int = 10, poses: int = 10, options: ScanOptions | None = None,
+               seed: int = 0, progress: bool = True) -> GroundTruth:
+    """Write a FAUST-like set: ``subjects`` evaluation subjects x ``poses`` evaluation poses.
+
+    Scan ``10*s + p`` (file ``tr_scan_{n:03d}.ply``) is subject ``s`` in pose ``p``.
+    """
+    options = options or ScanOptions()
+    eval_poses = poses_in_split("eval")
+    if poses > len(eval_poses):
+        raise ValueError(f"only {len(eval_poses)} evaluation poses exist, asked for {poses}")
+    folder = Path(out)
+    folder.mkdir(parents=True, exist_ok=True)
+    model = get_body_model()
+    subs = sample_subjects(subjects, seed=seed, namespace="eval", model=model)
+    P = np.stack([p.vector for p in eval_poses[:poses]])
+    posed, who, which = [], [], []
+    for s in subs:
+        posed.append(pose_bodies(s, P, ground=True, model=model))
+        who += [s.name] * poses
+        which += [p.name for p in eval_poses[:poses]]
+    posed_a = np.concatenate(posed)
+    names = [f"tr_scan_{n:03d}.ply" for n in range(len(posed_a))]
+    scans_v, stats = _scan_all(posed_a, model.faces, options, seed, names, folder, "scanning FAUST-like set",
+                               progress)
+    meta = {"kind": "faust", "seed": seed, "subjects": [s.to_json() for s in subs],
+            "scan_subject": who, "scan_pose": which, "scan_options": asdict(options)}
+    gt, dists = GroundTruth.from_scans(model.faces, list(posed_a), scans_v, names, meta)
+    meta["scan_to_body_mm"] = {"max": float(max(d.max() for d in dists) * 1e3),
+                               "mean": float(np.mean([d.mean() for d in dists]) * 1e3)}
+    meta.update(stats)
+    gt.meta = meta
+    gt.save(folder / "groundtruth.npz")
+    write_text(folder / "meta.json", json.dumps(meta, indent=2))
+    return gt
+
+
+def make_training_set(out: str | os.PathLike[str], subjects: int = 200, poses_per_subject: int = 10,
+                      options: ScanOptions | None = None, seed: int = 1, progress: bool = True) -> list[Path]:
+    """Write (or resume) a training set: many ``"train"`` subjects in random training poses.
+
+    Each sample ``k = s * poses_per_subject + j`` depends only on ``(seed, s, j)``, so a
+    resumed or extended run produces the same files. Returns the sample paths.
+    """
+    options = options or ScanOptions(method="fast")
+    folder = Path(out)
+    folder.mkdir(parents=True, exist_ok=True)
+    model = get_body_model()
+    paths = [folder / f"sample_{k:05d}.npz" for k in range(subjects * poses_per_subject)]
+    todo_subjects = sorted({k // poses_per_subject for k, p in enumerate(paths) if not p.exists()})
+    bar = tqdm(total=len(paths), initial=len(paths) - sum(not p.exists() for p in paths), desc="training set",
+               unit="sample", disable=not progress)
+    if todo_subjects:
+        all_subs = sample_subjects(max(todo_subjects) + 1, seed=seed, namespace="train", model=model)
+    for s in todo_subjects:
+        sub = all_subs[s]
+        prng = subject_rng(seed, "train-poses", s)
+        P = random_poses(poses_per_subject, prng, split="train")
+        posed = pose_bodies(sub, P, ground=True, model=model)
+        for j in range(poses_per_subject):
+            k = s * poses_per_subject + j
+            if paths[k].exists():
+                continue
+            rng = np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=(11, s, j)))
+            scan = simulate_scan(posed[j], model.faces, options, rng)
+            f, b, d = scan_ground_truth(scan.vertices, posed[j], model.faces)
+            save_npz(paths[k], vertices=scan.vertices.astype(np.float32), faces=scan.faces.astype(np.int32),
+                     gt_face=f.astype(np.int32), gt_bary=b.astype(np.float32),
+                     template=posed[j].astype(np.float32), pose=P[j].astype(np.float32),
+                     subject=np.array(json.dumps(sub.to_json())))
+            bar.update(1)
+    bar.close()
+    write_text(folder / "meta.json", json.dumps({"kind": "train", "seed": seed, "subjects": subjects,
+                                                 "poses_per_subject": poses_per_subject,
+                                                 "scan_options": asdict(options), "template_faces": "see pano4d.synth.get_body_model().faces"},
+                                                indent=2))
+    return paths

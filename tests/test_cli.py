@@ -1,0 +1,29 @@
+from __future__ import annotations
+
+import subprocess
+import sys
+
+
+def run(*args: str):
+    return subprocess.run([sys.executable, "-m", "pano4d.cli", *args], capture_output=True, text=True)
+
+
+def test_help_lists_commands():
+    r = run("--help")
+    assert r.returncode == 0
+    for c in ("demo", "synth"):
+        assert c in r.stdout
+
+
+def test_bad_input_is_one_line(tmp_path):
+    r = run("synth", "motion", "moonwalk", "--out", str(tmp_path / "x"))
+    assert r.returncode == 2
+    assert r.stderr.strip().count("\n") == 0 and "unknown motion 'moonwalk'" in r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_demo_writes_picture(tmp_path):
+    r = run("demo", "--out", str(tmp_path), "--frames", "2")
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "sequence.png").stat().st_size > 1000
+    assert (tmp_path / "sequence" / "groundtruth.npz").exists()
