@@ -129,6 +129,69 @@ def synth_list() -> None:
         typer.echo(f"  {p.name:18s} ({p.split})")
 
 
+class Backend(str, Enum):
+    raycast = "raycast"
+    raster = "raster"
+    composing = "composing"
+
+
+class Up(str, Enum):
+    z = "z"
+    y = "y"
+
+
+def _floats(text: str | None, name: str, n: int | None = None) -> list[float] | None:
+    if text is None:
+        return None
+    try:
+        vals = [float(x) for x in text.split(",") if x.strip()]
+    except ValueError:
+        raise InputError(f"--{name} expects comma-separated numbers, got {text!r}") from None
+    if n is not None and len(vals) != n:
+        raise InputError(f"--{name} expects {n} comma-separated numbers, got {text!r}")
+    return vals
+
+
+@app.command("pdm")
+def pdm_cmd(
+    mesh: Annotated[Path, typer.Argument(help="Mesh file (.ply, .obj, .off, .glb).")],
+    out: Annotated[Path, typer.Option("--out", help="Output .npz.")],
+    width: Annotated[int, typer.Option("--width", help="Columns (azimuths).")] = 512,
+    height: Annotated[int, typer.Option("--height", help="Rows.")] = 512,
+    latitudes: Annotated[str, typer.Option("--latitudes", help="Degrees, comma-separated.")] = "10,20,30,40,50,60",
+    radius: Annotated[Optional[float], typer.Option("--radius", help="Camera circle radius (default 2 r_b).")] = None,
+    fov: Annotated[Optional[float], typer.Option("--fov", help="Vertical field of view, degrees (default 2 asin(r_b/R)).")] = None,
+    center: Annotated[Optional[str], typer.Option("--center", help="x,y,z (default: bounding-box centre).")] = None,
+    up: Annotated[Up, typer.Option("--up", help="Up axis.")] = Up.z,
+    backend: Annotated[Backend, typer.Option("--backend", help="raycast (exact), raster (CM rasteriser), composing (slow reference).")] = Backend.raycast,
+    png: Annotated[Optional[Path], typer.Option("--png", help="Also draw the PDMs into this PNG.")] = None,
+) -> None:
+    """Render the panoramic depth maps of a mesh."""
+    import numpy as np
+
+    from pano4d._atomic import save_npz
+    from pano4d.io import load_mesh
+    from pano4d.pdm import render_pdms
+
+    m = load_mesh(mesh)
+    try:
+        st = render_pdms(m.vertices, m.faces, latitudes=_floats(latitudes, "latitudes"), width=width, height=height,
+                         radius=radius, fov=fov, center=_floats(center, "center", 3), up=up.value, backend=backend.value)
+    except InputError as exc:
+        raise InputError(exc.message, mesh) from None
+    cam = st.camera
+    save_npz(out, depth=st.depth, face=st.face, vertex=st.vertex, bary=st.bary, points=st.points,
+             latitudes=np.asarray(cam.latitudes_deg, np.float32), radius=np.float64(cam.radius),
+             fov=np.float64(cam.fov_deg), center=np.asarray(cam.center), up=np.array(cam.up))
+    if png is not None:
+        from pano4d.viz.pdm import save_pdm_figure
+
+        save_pdm_figure(png, st, title=f"{mesh.name}: {cam.n_views} PDMs {cam.width}x{cam.height}")
+    cov = float((st.face >= 0).mean())
+    typer.echo(f"wrote {out}: {cam.n_views} PDMs of {cam.height}x{cam.width} ({backend.value}), "
+               f"R = {cam.radius:.3f} m, fov = {cam.fov_deg:.1f} deg, {cov:.0%} of pixels hit")
+
+
 @app.command("demo")
 def demo(
     out: Annotated[Path, typer.Option("--out", help="Output folder.")] = Path("demo_out"),
