@@ -62,10 +62,11 @@ class RayCaster:
         for s in range(0, n, chunk):
             e = min(n, s + chunk)
             res = self._scene.run(o[s:e], d[s:e], output=1)
-            prim = np.asarray(res["primID"], dtype=np.int32)
-            hit = np.asarray(res["geomID"]) != -1
-            face[s:e] = np.where(hit, prim, -1)
-            t[s:e] = np.where(hit, np.asarray(res["tfar"], np.float32), np.inf)
-            uv[s:e, 0] = np.asarray(res["u"], np.float32)
-            uv[s:e, 1] = np.asarray(res["v"], np.float32)
+            miss = np.asarray(res["geomID"]) == -1
+            face[s:e] = res["primID"]
+            face[s:e][miss] = -1
+            t[s:e] = res["tfar"]
+            t[s:e][miss] = np.inf
+            uv[s:e, 0] = res["u"]
+            uv[s:e, 1] = res["v"]
         return face, t, uv

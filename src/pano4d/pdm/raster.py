@@ -256,6 +256,11 @@ def finish_kernel(faces, fbuf, tbuf, ubuf, vbuf, oc, fc, vc, tj, nj, depth, bary
             for k in range(W):
                 fi = fbuf[p, j, k]
                 if fi < 0:
+                    depth[p, j, k] = 0.0
+                    vert[p, j, k] = -1
+                    for i in range(3):
+                        bary[p, j, k, i] = 0.0
+                        points[p, j, k, i] = 0.0
                     continue
                 t = tbuf[p, j, k]
                 u = ubuf[p, j, k]

@@ -63,12 +63,17 @@ def _ray_grid(cam: PDMCamera, dtype=np.float32) -> tuple[np.ndarray, np.ndarray]
     """
     t = cam.row_slopes()
     n = np.sqrt(1.0 + t * t)
-    os_, ds = [], []
-    for p in range(cam.n_views):
+    tn = (t / n).astype(dtype)[:, None, None]
+    inv_n = (1.0 / n).astype(dtype)[:, None, None]
+    P, H, W = cam.n_views, cam.height, cam.width
+    o_all = np.empty((P, 1, W, 3), dtype)
+    d_all = np.empty((P, H, W, 3), dtype)
+    for p in range(P):
         o, f, v = cam.column_frames(p)
-        os_.append(o[None].astype(dtype))
-        ds.append(((f[None] + t[:, None, None] * v[None]) / n[:, None, None]).astype(dtype))
-    return np.stack(os_), np.stack(ds)
+        o_all[p, 0] = o
+        np.multiply(inv_n, f.astype(dtype)[None], out=d_all[p])
+        d_all[p] += tn * v.astype(dtype)[None]
+    return o_all, d_all
 
 
 def _finish(faces: np.ndarray, cam: PDMCamera, face: np.ndarray, t: np.ndarray, u: np.ndarray, v: np.ndarray
@@ -82,10 +87,10 @@ def _finish(faces: np.ndarray, cam: PDMCamera, face: np.ndarray, t: np.ndarray, 
     vc = np.stack([fr[2] for fr in frames])
     tj = cam.row_slopes()
     nj = np.sqrt(1.0 + tj * tj)
-    depth = np.zeros((P, H, W), np.float32)
-    bary = np.zeros((P, H, W, 3), np.float32)
-    vert = np.full((P, H, W), -1, np.int32)
-    points = np.zeros((P, H, W, 3), np.float32)
+    depth = np.empty((P, H, W), np.float32)  # every pixel is written by the kernel
+    bary = np.empty((P, H, W, 3), np.float32)
+    vert = np.empty((P, H, W), np.int32)
+    points = np.empty((P, H, W, 3), np.float32)
     face = np.ascontiguousarray(face, np.int32)
     finish_kernel(np.ascontiguousarray(faces, np.int64), face, np.ascontiguousarray(t, np.float64),
                   np.ascontiguousarray(u, np.float64), np.ascontiguousarray(v, np.float64), oc, fc, vc, tj, nj,
@@ -117,12 +122,20 @@ def _composing(vertices: np.ndarray, faces: np.ndarray, cam: PDMCamera, image_wi
     v = np.empty(shp)
     for p in range(cam.n_views):
         oc, fc, vc = cam.column_frames(p)
+        # Unit pinhole directions (f + t v + x r) / sqrt(1 + t^2 + x^2), in the float32
+        # arithmetic of the raycast backend (its middle column is bit-identical).
+        n = np.sqrt(1.0 + t_rows[:, None] ** 2 + xs[None, :] ** 2)
+        inv_n = (1.0 / n).astype(np.float32)[..., None]
+        tn = (t_rows[:, None] / n).astype(np.float32)[..., None]
+        xn = (xs[None, :] / n).astype(np.float32)[..., None]
         for k in range(cam.width):
-            f, dn = fc[k], vc[k]
-            r = np.cross(f, -dn)  # image right
-            d = f[None, None] + t_rows[:, None, None] * dn[None, None] + xs[None, :, None] * r[None, None]
-            d /= np.linalg.norm(d, axis=-1, keepdims=True)
-            fi, ti, uv = rc.first_hit(np.broadcast_to(oc[k], d.shape).reshape(-1, 3), d.reshape(-1, 3))
+            f, dn = fc[k].astype(np.float32), vc[k].astype(np.float32)
+            r = np.cross(fc[k], -vc[k]).astype(np.float32)  # image right
+            d = inv_n * f
+            d += tn * dn
+            d += xn * r
+            fi, ti, uv = rc.first_hit(np.broadcast_to(oc[k].astype(np.float32), d.shape).reshape(-1, 3),
+                                      d.reshape(-1, 3))
             fi = fi.reshape(cam.height, image_width)[:, mid]
             face[p, :, k] = fi
             t[p, :, k] = ti.reshape(cam.height, image_width)[:, mid]

@@ -129,12 +129,20 @@ def _winding_along_rays(rc: RayCaster, faces_normals: np.ndarray, origins: np.nd
     return w
 
 
-def _keep_big_components(v: np.ndarray, f: np.ndarray, min_fraction: float = 0.002
+def _keep_big_components(v: np.ndarray, f: np.ndarray, min_fraction: float = 0.002, drop_inner: bool = False
                          ) -> tuple[np.ndarray, np.ndarray]:
+    """Drop tiny components; with ``drop_inner``, also inward-facing shells (enclosed air
+    pockets such as the mouth cavity, whose signed volume is negative): a scanner never
+    sees them."""
     tm = trimesh.Trimesh(v, f, process=False)
     labels = trimesh.graph.connected_component_labels(tm.face_adjacency, node_count=len(f))
     counts = np.bincount(labels)
     keep = counts[labels] >= max(20, min_fraction * len(f))
+    if drop_inner:
+        tri = v[f]
+        vol6 = np.einsum("ij,ij->i", tri[:, 0], np.cross(tri[:, 1], tri[:, 2]))
+        comp_vol = np.bincount(labels, weights=vol6)
+        keep &= comp_vol[labels] > 0
     return _compact(v, f[keep])
 
 
@@ -205,12 +213,23 @@ def _remesh_mc(v: np.ndarray, f: np.ndarray, n_target: int, rng: np.random.Gener
         border = np.unique(np.concatenate([lab[0].ravel(), lab[-1].ravel(), lab[:, 0].ravel(),
                                            lab[:, -1].ravel(), lab[:, :, 0].ravel(), lab[:, :, -1].ravel()]))
         outside = np.isin(lab, border[border > 0])
+        # Regions cut off from the border by the band are inside the body or an enclosed
+        # air pocket (mouth cavity): decide each by the winding number of one of its voxels.
+        flat = lab.ravel()
+        ids, first = np.unique(flat, return_index=True)
+        inner = (ids > 0) & ~np.isin(ids, border)
+        if inner.any():
+            probe = lo + np.stack(np.unravel_index(first[inner], shape), axis=1) * h
+            w_in = _winding_along_rays(rc, fn, probe, np.array([0.0, 0.0, 1.0]))
+            air = ids[inner][w_in <= 0]
+            if air.size:
+                outside |= np.isin(lab, air)
         grid = np.where(outside, 3 * h, -3 * h).astype(np.float32)
         grid[bidx[:, 0], bidx[:, 1], bidx[:, 2]] = sdf_band.astype(np.float32)
         mv, mf, _, _ = marching_cubes(grid, level=0.0, spacing=(h, h, h), allow_degenerate=False)
         mv = mv.astype(np.float64) + lo
         mf = mf.astype(np.int64)
-        mv, mf = _keep_big_components(mv, mf)
+        mv, mf = _keep_big_components(mv, mf, drop_inner=True)
         info = {"grid_spacing_m": h, "grid_shape": [int(s) for s in shape], "samples": n_samples,
                 "attempts": attempt + 1}
         ratio = len(mv) / n_target

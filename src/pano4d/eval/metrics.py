@@ -1,0 +1,68 @@
+"""Quality and size metrics of mesh animations, shared by tests, benchmarks and reports."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from pano4d.ops.closest import ClosestPoint
+
+
+def kg_error(original: np.ndarray, decoded: np.ndarray) -> float:
+    """KG error (Karni & Gotsman 2004), exactly as the paper defines it.
+
+    ``D_KG = 100 * ||B - B_hat|| / ||B - E(B)||`` with ``B`` the ``3V x N`` matrix of the
+    sequence (one column per frame) and ``E(B)`` its per-vertex temporal mean
+    (every column replaced by the mean column). Frobenius norms.
+
+    Parameters
+    ----------
+    original, decoded
+        ``(N, V, 3)`` vertex positions of the same animation (same vertex order), metres.
+
+    Returns
+    -------
+    float
+        Percent; 0 is lossless.
+    """
+    b = np.asarray(original, np.float64)
+    bh = np.asarray(decoded, np.float64)
+    if b.shape != bh.shape or b.ndim != 3 or b.shape[-1] != 3:
+        raise ValueError(f"expected two (N, V, 3) arrays of equal shape, got {b.shape} and {bh.shape}")
+    mean = b.mean(axis=0, keepdims=True)
+    denom = np.linalg.norm(b - mean)
+    if denom == 0:
+        return 0.0 if np.allclose(b, bh) else float("inf")
+    return float(100.0 * np.linalg.norm(b - bh) / denom)
+
+
+def max_vertex_error(original: np.ndarray, decoded: np.ndarray) -> float:
+    """Largest Euclidean error of any vertex in any frame, metres."""
+    d = np.linalg.norm(np.asarray(original, np.float64) - np.asarray(decoded, np.float64), axis=-1)
+    return float(d.max())
+
+
+def hausdorff(va: np.ndarray, fa: np.ndarray, vb: np.ndarray, fb: np.ndarray) -> float:
+    """Symmetric Hausdorff distance between two meshes (vertex-to-surface, both ways), metres."""
+    d_ab = ClosestPoint(vb, fb).query(va)[3].max()
+    d_ba = ClosestPoint(va, fa).query(vb)[3].max()
+    return float(max(d_ab, d_ba))
+
+
+def mean_hausdorff(frames_a: list[tuple[np.ndarray, np.ndarray]], frames_b: list[tuple[np.ndarray, np.ndarray]]
+                   ) -> float:
+    """Mean over frames of the symmetric Hausdorff distance (the paper's D_Hausdorff / N), metres.
+
+    Parameters
+    ----------
+    frames_a, frames_b
+        Equal-length lists of ``(vertices (V_n, 3), faces (F_n, 3))``; connectivity may differ
+        between the two lists (decoded animation vs uncorrelated originals).
+    """
+    if len(frames_a) != len(frames_b):
+        raise ValueError("both sequences need the same number of frames")
+    return float(np.mean([hausdorff(va, fa, vb, fb) for (va, fa), (vb, fb) in zip(frames_a, frames_b)]))
+
+
+def bpvf(n_bytes: int, n_vertices: int, n_frames: int) -> float:
+    """Bits per vertex per frame: ``8 * bytes / (V * N)``."""
+    return 8.0 * n_bytes / (n_vertices * n_frames)
