@@ -31,3 +31,12 @@ def test_raycast_sphere_depth(sphere):
     face, t, uv = rc.first_hit(o, d)
     assert face[0] >= 0 and face[1] == -1
     assert abs(t[0] - 1.5) < 2e-3 and np.isinf(t[1])
+
+
+def test_closest_point_handles_degenerate_triangles():
+    v = np.array([[0, 0, 0], [1, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 0.0]])
+    f = np.array([[0, 1, 2], [0, 1, 3], [4, 4, 4]])  # a sliver, a real triangle, a point
+    q = np.array([[0.5, -0.2, 0.1], [0.2, 0.2, 0.3], [1.0, 0.0, 0.0]])
+    face, bary, point, dist = ClosestPoint(v, f).query(q)
+    assert np.all(np.isfinite(bary)) and np.all(np.isfinite(dist))
+    assert np.isclose(dist[1], 0.3) and np.isclose(dist[2], 0.0)

@@ -192,6 +192,92 @@ def pdm_cmd(
                f"R = {cam.radius:.3f} m, fov = {cam.fov_deg:.1f} deg, {cov:.0%} of pixels hit")
 
 
+class Device(str, Enum):
+    auto = "auto"
+    cpu = "cpu"
+    cuda = "cuda"
+
+
+@app.command("compress")
+def compress_cmd(
+    anim: Annotated[Path, typer.Argument(help="Animation: .npz with faces (F,3) and vertices (N,V,3), or a folder of frames sharing one connectivity.")],
+    out: Annotated[Path, typer.Option("--out", help="Output .p4d.")],
+    bpvf: Annotated[Optional[float], typer.Option("--bpvf", help="Target bits per vertex per frame (rate control, within 10%).")] = None,
+    code_size: Annotated[Optional[int], typer.Option("--code-size", help="Code entries per vertex (no rate control).")] = None,
+    iterations: Annotated[int, typer.Option("--iterations", min=1, help="Training iterations.")] = 1500,
+    seed: Seed = 0,
+    device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
+) -> None:
+    """Compress a mesh animation with the trajectory autoencoder."""
+    from pano4d._atomic import atomic_path
+    from pano4d.codec import EncodeOptions, encode, load_animation
+
+    if bpvf is not None and code_size is not None:
+        raise InputError("give --bpvf or --code-size, not both")
+    a = load_animation(anim)
+    opts = EncodeOptions(code_size=code_size or 16, bpvf=bpvf, iterations=iterations, seed=seed,
+                         device=device.value, progress=True)
+    stream, rep = encode(a, opts)
+    with atomic_path(out) as tmp:
+        tmp.write_bytes(stream)
+    typer.echo(f"wrote {out}: {rep.n_bytes} bytes, {rep.bpvf:.3f} bpvf ({a.n_frames} frames x {a.n_vertices} vertices), "
+               f"code {rep.code_size}, q {rep.q_code}/{rep.q_weight} bits, {rep.seconds['total']:.1f} s")
+
+
+def _read_stream(path: Path) -> bytes:
+    if not path.is_file():
+        raise InputError("no such file", path)
+    return path.read_bytes()
+
+
+def _frame_range(text: str | None) -> tuple[int | None, int | None] | None:
+    if text is None:
+        return None
+    parts = text.split(":")
+    if len(parts) != 2:
+        raise InputError(f"--frames expects a:b, got {text!r}")
+    try:
+        return tuple(int(p) if p.strip() else None for p in parts)  # type: ignore[return-value]
+    except ValueError:
+        raise InputError(f"--frames expects integers a:b, got {text!r}") from None
+
+
+@app.command("decompress")
+def decompress_cmd(
+    stream: Annotated[Path, typer.Argument(help=".p4d file.")],
+    out: Annotated[Path, typer.Option("--out", help="Output .npz (faces, vertices) or a folder (one mesh per frame).")],
+    frames: Annotated[Optional[str], typer.Option("--frames", help="Only frames a:b (Python slice, end excluded).")] = None,
+) -> None:
+    """Decode a .p4d stream."""
+    from pano4d.codec import decode, save_animation
+
+    data = _read_stream(stream)
+    fr = _frame_range(frames)
+    try:
+        dec = decode(data, slice(*fr) if fr else None, source=str(stream))
+    except InputError as exc:
+        raise InputError(exc.message, stream) from None
+    save_animation(out, dec.animation, first_frame=dec.frames[0])
+    typer.echo(f"wrote {out}: frames {dec.frames[0]}:{dec.frames[1]} of {dec.header.frames}, {dec.header.vertices} vertices")
+
+
+@app.command("info")
+def info_cmd(stream: Annotated[Path, typer.Argument(help=".p4d file.")]) -> None:
+    """Print the header, the sections and the rate of a .p4d stream."""
+    from dataclasses import asdict
+
+    from pano4d.codec.container import read_container
+
+    data = _read_stream(stream)
+    hdr, secs = read_container(data, str(stream))
+    for k, v in asdict(hdr).items():
+        typer.echo(f"{k:12s} {v}")
+    for tag, payload in secs.items():
+        typer.echo(f"section {tag.decode():4s} {len(payload):10d} bytes")
+    typer.echo(f"{'size':12s} {len(data)} bytes")
+    typer.echo(f"{'bpvf':12s} {8 * len(data) / (hdr.vertices * hdr.frames):.4f}")
+
+
 @app.command("demo")
 def demo(
     out: Annotated[Path, typer.Option("--out", help="Output folder.")] = Path("demo_out"),
@@ -199,13 +285,18 @@ def demo(
     frames: Annotated[int, typer.Option("--frames", min=2, help="Frames.")] = 8,
     seed: Seed = 0,
 ) -> None:
-    """Built-in default: synthesise a short uncorrelated sequence and draw it."""
+    """Built-in default: synthesise an uncorrelated sequence, draw it, render its PDMs and
+    compress its ground-truth animation."""
     import numpy as np
 
+    from pano4d.codec import Animation, EncodeOptions, decode, encode
+    from pano4d.eval import kg_error
     from pano4d.io import load_mesh
+    from pano4d.pdm import render_pdms
     from pano4d.synth import make_motion
     from pano4d.synth.scan import ScanOptions
     from pano4d.viz import image_grid, render_mesh, save_png
+    from pano4d.viz.pdm import save_pdm_figure
 
     seq = out / "sequence"
     gt = make_motion(seq, motion, frames, fps=10.0, options=ScanOptions(method="mc", vertices=(10_000, 20_000)),
@@ -217,7 +308,17 @@ def demo(
     labels = [f"{s.name}: {s.n_vertices} v" for s in scans]
     save_png(out / "sequence.png", image_grid(ims, labels, columns=min(8, frames),
                                               title=f"pano4d demo: uncorrelated '{motion}' scans"))
-    typer.echo(f"wrote {seq}/ ({frames} scans + groundtruth.npz) and {out / 'sequence.png'}")
+    st = render_pdms(scans[0].vertices, scans[0].faces, backend="raster")
+    save_pdm_figure(out / "pdm_frame0.png", st, title=f"6 PDMs of {scans[0].name}")
+    anim = Animation(gt.faces, gt.vertices, 10.0)
+    stream, rep = encode(anim, EncodeOptions(bpvf=2.0, iterations=400, finetune_iterations=100, seed=seed))
+    from pano4d._atomic import atomic_path
+
+    with atomic_path(out / "groundtruth.p4d") as tmp:
+        tmp.write_bytes(stream)
+    kg = kg_error(anim.vertices, decode(stream).animation.vertices)
+    typer.echo(f"wrote {seq}/ ({frames} scans + groundtruth.npz), {out / 'sequence.png'}, {out / 'pdm_frame0.png'}, "
+               f"{out / 'groundtruth.p4d'} ({rep.bpvf:.2f} bpvf, KG {kg:.2f})")
 
 
 def main() -> None:

@@ -58,6 +58,13 @@ def closest_point_triangles(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.n
         inside = np.stack([1 - v - w, v, w], 1)
         inside[~np.isfinite(inside).all(1)] = 1.0 / 3.0  # degenerate triangle
         assign(np.ones(n, bool), inside)
+    # degenerate (zero-area) triangles can make an edge branch divide 0 by 0: fall back to
+    # the nearest corner, which is exact for a collapsed triangle
+    bad = ~np.isfinite(out).all(axis=1)
+    if bad.any():
+        corners = np.stack([a[bad], b[bad], c[bad]], axis=1)
+        k = np.argmin(np.linalg.norm(corners - p[bad, None, :], axis=2), axis=1)
+        out[bad] = np.eye(3)[k]
     return out
 
 

@@ -179,13 +179,13 @@ def _raster_kernel(F, alpha, pa, pb, zz, radius, phis, tan_half, W, H, zbuf, fbu
                 # the lone corner (sign differs from the other two) and its two edges
                 if p1 == p2:
                     la, lb, lc, da, db, dc = i0, i1, i2, d0, d1, d2
-                    ka, kb, kc = 0, 1, 2
+                    ka = 0
                 elif p0 == p2:
                     la, lb, lc, da, db, dc = i1, i2, i0, d1, d2, d0
-                    ka, kb, kc = 1, 2, 0
+                    ka = 1
                 else:
                     la, lb, lc, da, db, dc = i2, i0, i1, d2, d0, d1
-                    ka, kb, kc = 2, 0, 1
+                    ka = 2
                 sa = c_ * pa[la] + s_ * pb[la]
                 l0 = da / (da - db)
                 sb = c_ * pa[lb] + s_ * pb[lb]
@@ -195,25 +195,20 @@ def _raster_kernel(F, alpha, pa, pb, zz, radius, phis, tan_half, W, H, zbuf, fbu
                 sc = c_ * pa[lc] + s_ * pb[lc]
                 e_s1 = sa + l1 * (sc - sa)
                 e_z1 = zz[la] + l1 * (zz[lc] - zz[la])
-                # barycentrics (corners 0, 1, 2) of the two segment ends
-                b00 = 0.0
+                # barycentrics of corners 1 and 2 at the two segment ends (corner 0 is implied)
                 b01 = 0.0
                 b02 = 0.0
-                b10 = 0.0
                 b11 = 0.0
                 b12 = 0.0
                 if ka == 0:
-                    b00, b01 = 1.0 - l0, l0
-                    b10, b12 = 1.0 - l1, l1
+                    b01 = l0
+                    b12 = l1
                 elif ka == 1:
                     b01, b02 = 1.0 - l0, l0
-                    b11, b10 = 1.0 - l1, l1
+                    b11 = 1.0 - l1
                 else:
-                    b02, b00 = 1.0 - l0, l0
+                    b02 = 1.0 - l0
                     b12, b11 = 1.0 - l1, l1
-                n_hit = 2
-                if n_hit != 2:
-                    continue
                 ra = _row_of(e_s0, e_z0, cx, cz, fx, fz, vx, vz, tan_half, H)
                 rb = _row_of(e_s1, e_z1, cx, cz, fx, fz, vx, vz, tan_half, H)
                 j_lo = max(0, int(math.ceil(min(ra, rb) - 1e-7)))

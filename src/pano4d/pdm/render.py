@@ -295,7 +295,6 @@ def visible_area_fraction(stack: PDMStack, vertices: np.ndarray, faces: np.ndarr
     cam = stack.camera
     u, a, b = cam.axes
     rel = pts - cam.center
-    z = rel @ u
     alpha = np.arctan2(rel @ b, rel @ a)
     rc = RayCaster(vertices, faces)
     seen = np.zeros(len(pts), bool)

@@ -49,7 +49,7 @@ def _stats(values: list[float]) -> dict:
 
 def _scan_all(posed: np.ndarray, faces: np.ndarray, options: ScanOptions, seed: int, names: list[str],
               folder: Path, desc: str, progress: bool) -> tuple[list[np.ndarray], dict]:
-    scans_v, counts, secs, hd = [], [], [], []
+    scans_v, counts, secs = [], [], []
     it = range(len(posed))
     if progress:
         it = tqdm(it, desc=desc, unit="scan")
@@ -65,7 +65,7 @@ def _scan_all(posed: np.ndarray, faces: np.ndarray, options: ScanOptions, seed: 
 
 def make_motion(out: str | os.PathLike[str], motion: str = "jumping_jacks", frames: int = 20, fps: float = 30.0,
                 subject: Subject | None = None, options: ScanOptions | None = None, seed: int = 0,
-                progress: bool = True) -> GroundTruth:
+                progress: bool = True, variation: float = 1.0) -> GroundTruth:
     """Write an uncorrelated scan sequence of one subject doing a named motion.
 
     Parameters
@@ -81,7 +81,9 @@ def make_motion(out: str | os.PathLike[str], motion: str = "jumping_jacks", fram
     options
         Scan simulation (faithful ``"mc"`` by default).
     seed
-        Seeds the subject (when not given) and every scan.
+        Seeds the subject (when not given), the motion's natural variation and every scan.
+    variation
+        Cycle-to-cycle variation of the motion (0 = exactly periodic).
 
     Returns
     -------
@@ -94,13 +96,13 @@ def make_motion(out: str | os.PathLike[str], motion: str = "jumping_jacks", fram
     folder.mkdir(parents=True, exist_ok=True)
     model = get_body_model()
     subject = subject or sample_subjects(1, seed=seed, namespace="motion", model=model)[0]
-    poses, heights = motion_poses(motion, frames, fps)
+    poses, heights = motion_poses(motion, frames, fps, variation=variation, seed=seed)
     trans = np.zeros((frames, 3))
     trans[:, 2] = heights
     posed = pose_bodies(subject, poses, translation=trans, ground=True, model=model)
     names = [f"frame_{k:04d}.ply" for k in range(frames)]
     scans_v, stats = _scan_all(posed, model.faces, options, seed, names, folder, f"scanning {motion}", progress)
-    meta = {"kind": "motion", "motion": motion, "frames": frames, "fps": fps, "seed": seed,
+    meta = {"kind": "motion", "motion": motion, "frames": frames, "fps": fps, "seed": seed, "variation": variation,
             "subject": subject.to_json(), "scan_options": asdict(options), "poses": poses.tolist(),
             "dofs": list(DOFS), "root_height_m": heights.tolist()}
     gt, dists = GroundTruth.from_scans(model.faces, list(posed), scans_v, names, meta)

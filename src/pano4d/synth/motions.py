@@ -9,7 +9,7 @@ trajectory for jumps (ballistic parabolas). Frame count and frame rate are free;
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable  # noqa: UP035
 
 import numpy as np
 
@@ -179,9 +179,15 @@ def get_motion(name: str) -> Motion:
         raise KeyError(f"unknown motion {name!r}; known: {', '.join(MOTIONS)}") from None
 
 
-def motion_poses(name: str, frames: int, fps: float = 30.0, start: float = 0.0
-                 ) -> tuple[np.ndarray, np.ndarray]:
+def motion_poses(name: str, frames: int, fps: float = 30.0, start: float = 0.0, variation: float = 1.0,
+                 seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """Sample a motion.
+
+    People never repeat a movement exactly: with ``variation > 0`` every joint gets a
+    smooth random deviation (a few sinusoids of 0.15-1.2 Hz, amplitude 3 degrees plus 10 %
+    of that joint's range within the motion, times ``variation``), the cycle timing
+    wanders (a smooth time warp, speed within +-20 %), and the body slowly turns and
+    sways. ``variation=0`` gives the exact periodic cycle.
 
     Returns
     -------
@@ -192,6 +198,28 @@ def motion_poses(name: str, frames: int, fps: float = 30.0, start: float = 0.0
         raise ValueError("frames must be >= 1")
     if fps <= 0:
         raise ValueError("fps must be > 0")
+    if variation < 0:
+        raise ValueError("variation must be >= 0")
     mo = get_motion(name)
     t = start + np.arange(frames) / fps
-    return mo.poses(t), mo.heights(t)
+    if variation == 0:
+        return mo.poses(t), mo.heights(t)
+    rng = np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=(0x6D6F74, len(name))))
+    # smooth time warp: tau' = 1 + sum a_i cos(w_i t + phi_i), |tau' - 1| <= 0.2 variation
+    w = 2 * np.pi * rng.uniform(0.1, 0.4, 3)
+    ph = rng.uniform(0, 2 * np.pi, 3)
+    amp = rng.uniform(0.5, 1.0, 3)
+    amp *= 0.2 * min(variation, 1.0) / amp.sum()
+    tau = t + np.sum(amp[:, None] / w[:, None] * (np.sin(w[:, None] * t + ph[:, None]) - np.sin(ph[:, None])), axis=0)
+    base = mo.poses(tau)
+    ref = mo.poses(np.linspace(0, mo.period, 64, endpoint=False))
+    span = np.ptp(ref, axis=0)
+    d = base.shape[1]
+    freq = 2 * np.pi * rng.uniform(0.15, 1.2, (d, 3))
+    phase = rng.uniform(0, 2 * np.pi, (d, 3))
+    weight = rng.normal(0, 1, (d, 3)) / np.sqrt(3)
+    noise = np.einsum("dk,tdk->td", weight, np.sin(freq[None] * t[:, None, None] + phase[None]))
+    dev = noise * (3.0 + 0.1 * span)[None] * variation
+    yaw = DOF_INDEX["root.yaw"]
+    dev[:, yaw] = 10.0 * variation * np.sin(2 * np.pi * 0.05 * t + phase[yaw, 0])
+    return clip_to_limits(base + dev), mo.heights(tau)

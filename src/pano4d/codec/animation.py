@@ -1,0 +1,95 @@
+"""Mesh animations with one connectivity: the value the tracker produces and the codec eats."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from pano4d._atomic import load_npz, save_npz
+from pano4d.errors import InputError
+from pano4d.io.mesh import list_mesh_files, load_mesh, save_mesh, validate_mesh
+
+
+@dataclass
+class Animation:
+    """A temporally coherent mesh sequence.
+
+    Attributes
+    ----------
+    faces
+        ``(F, 3) int64`` triangles shared by all frames.
+    vertices
+        ``(N, V, 3) float32`` positions per frame, metres.
+    fps
+        Frames per second (metadata).
+    """
+
+    faces: np.ndarray
+    vertices: np.ndarray
+    fps: float = 30.0
+
+    @property
+    def n_frames(self) -> int:
+        return int(self.vertices.shape[0])
+
+    @property
+    def n_vertices(self) -> int:
+        return int(self.vertices.shape[1])
+
+
+def validate_animation(faces: np.ndarray, vertices: np.ndarray, source: str | os.PathLike[str] | None = None
+                       ) -> Animation:
+    """Check shapes, indices and finiteness; return an :class:`Animation`."""
+    v = np.asarray(vertices)
+    if v.ndim != 3 or v.shape[-1] != 3 or v.shape[0] < 1 or v.shape[1] < 3:
+        raise InputError(f"expected vertices of shape (N, V, 3), got {v.shape}", source)
+    if not np.all(np.isfinite(v)):
+        raise InputError("vertices contain NaN or infinite coordinates", source)
+    _, f = validate_mesh(v[0], faces, source, check_units=False)
+    return Animation(f, v.astype(np.float32))
+
+
+def load_animation(path: str | os.PathLike[str]) -> Animation:
+    """Read an animation: an ``.npz`` with ``faces (F,3)`` and ``vertices (N,V,3)`` (optional
+    ``fps``), or a folder of frames that all share one connectivity.
+
+    Raises
+    ------
+    InputError
+        Missing keys, bad shapes, frames with differing connectivity.
+    """
+    p = Path(path)
+    if p.is_dir():
+        files = list_mesh_files(p)
+        first = load_mesh(files[0])
+        frames = [first.vertices]
+        for q in files[1:]:
+            m = load_mesh(q)
+            if m.faces.shape != first.faces.shape or not np.array_equal(m.faces, first.faces):
+                raise InputError(f"connectivity differs from {files[0].name} (not an animation; track it first)", q)
+            frames.append(m.vertices)
+        return validate_animation(first.faces, np.stack(frames), p)
+    z = load_npz(p)
+    missing = [k for k in ("faces", "vertices") if k not in z]
+    if missing:
+        raise InputError(f"animation .npz needs keys faces and vertices (missing {', '.join(missing)})", p)
+    anim = validate_animation(z["faces"], z["vertices"], p)
+    if "fps" in z:
+        anim.fps = float(z["fps"])
+    return anim
+
+
+def save_animation(path: str | os.PathLike[str], anim: Animation, frame_pattern: str = "frame_{:04d}.ply",
+                   first_frame: int = 0) -> None:
+    """Write an ``.npz`` (``faces``, ``vertices``, ``fps``) or, for a folder path, one mesh per frame."""
+    p = Path(path)
+    if p.suffix.lower() == ".npz":
+        save_npz(p, faces=anim.faces.astype(np.int64), vertices=anim.vertices.astype(np.float32),
+                 fps=np.float64(anim.fps))
+        return
+    p.mkdir(parents=True, exist_ok=True)
+    for n in range(anim.n_frames):
+        save_mesh(p / frame_pattern.format(first_frame + n), anim.vertices[n], anim.faces)

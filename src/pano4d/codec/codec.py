@@ -1,0 +1,444 @@
+"""Encoding an animation into a ``.p4d`` bitstream and decoding it back.
+
+Stream contents (``docs/format.md``): normalisation (4 floats), connectivity (Draco's
+Edgebreaker, carrying the input vertex order), the quantised per-vertex
+codes (per-entry min/max, delta-coded along Draco's vertex order, LZMA range coding),
+and the quantised decoder weights (per-tensor scale, LZMA). The rate is
+``8 * len(stream) / (V * N)`` and counts every byte the decoder reads.
+"""
+
+from __future__ import annotations
+
+import struct
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from pano4d.codec.animation import Animation, validate_animation
+from pano4d.codec.container import (
+    Header,
+    lzma_pack,
+    lzma_unpack,
+    read_container,
+    write_container,
+)
+from pano4d.errors import InputError
+
+
+@dataclass
+class EncodeOptions:
+    """Encoder settings.
+
+    Attributes
+    ----------
+    code_size
+        Code entries per vertex ``k`` (ignored when ``bpvf`` is set).
+    bpvf
+        Target rate; picks ``k``, widths and quantisation to land within 10 %.
+    hidden
+        Decoder widths ``(h1, h2)``; chosen from the rate when ``None``.
+    q_code, q_weight, q_linear
+        Quantisation bits of codes, of the nonlinear decoder weights and of the linear
+        (PCA-initialised) decoder path (``q_code`` is searched under rate control).
+    iterations, finetune_iterations, batch, lr
+        Training schedule (the paper: batch 200, ~6,000 iterations).
+    seed, device
+        Determinism and ``"auto"`` / ``"cpu"`` / ``"cuda"``.
+    """
+
+    code_size: int = 16
+    bpvf: float | None = None
+    hidden: tuple[int, int] | None = None
+    q_code: int = 10
+    q_weight: int = 8
+    q_linear: int = 14
+    iterations: int = 1500
+    finetune_iterations: int = 300
+    batch: int = 512
+    lr: float = 2e-3
+    seed: int = 0
+    device: str = "auto"
+    progress: bool = False
+
+
+@dataclass
+class EncodeReport:
+    """What the encoder did: sizes per section, chosen parameters, timings."""
+
+    n_bytes: int
+    bpvf: float
+    sections: dict[str, int]
+    code_size: int
+    hidden: tuple[int, int]
+    q_code: int
+    q_weight: int
+    seconds: dict[str, float] = field(default_factory=dict)
+    train_mse: float = 0.0
+
+
+# ------------------------------------------------------------------------- helpers
+
+def _zigzag(a: np.ndarray) -> np.ndarray:
+    a = a.astype(np.int64)
+    return ((a << 1) ^ (a >> 63)).astype(np.uint64)
+
+
+def _unzigzag(u: np.ndarray) -> np.ndarray:
+    u = u.astype(np.uint64)
+    return ((u >> np.uint64(1)).astype(np.int64) ^ -(u & np.uint64(1)).astype(np.int64))
+
+
+def _int_dtype(bits: int) -> np.dtype:
+    return np.dtype(np.uint8) if bits <= 8 else np.dtype(np.uint16)
+
+
+def _encode_connectivity(anim: Animation) -> tuple[bytes, np.ndarray]:
+    """Connectivity with Draco's Edgebreaker, the input vertex order riding along.
+
+    Draco reorders vertices. Instead of positions it is given each vertex's *index*,
+    written in base 256 (8-bit exact quantisation, 3 digits: up to 16.7M vertices; base
+    4096 beyond), so the decoder reads the permutation back from the "positions".
+    Costs ~18 kB for a 13k-vertex body (connectivity alone would be ~2.4 kB, a separate
+    LZMA'd permutation ~17 kB).
+
+    Returns the section payload and ``order`` (Draco vertex -> input vertex).
+    """
+    import DracoPy
+
+    v = anim.n_vertices
+    base, bits = (256, 8) if v <= 256**3 else (4096, 12)
+    i = np.arange(v)
+    digits = np.stack([i % base, (i // base) % base, i // (base * base)], axis=1).astype(np.float64)
+    try:
+        blob = DracoPy.encode(digits, anim.faces, quantization_bits=bits, compression_level=10,
+                              quantization_range=float(base - 1), quantization_origin=[0.0, 0.0, 0.0])
+        m = DracoPy.decode(blob)
+        order = _digits_to_index(np.asarray(m.points), base)
+        faces_d = np.asarray(m.faces, np.int64)
+        ok = (len(order) == v and np.array_equal(np.sort(order), i)
+              and np.array_equal(np.sort(np.sort(order[faces_d], axis=1), axis=0),
+                                 np.sort(np.sort(anim.faces, axis=1), axis=0)))
+    except Exception:  # Draco refuses some inputs (e.g. unreferenced vertices)
+        ok = False
+    if ok:
+        return b"I" + struct.pack("<H", base) + blob, order
+    # Fallback: faces in input order, delta-coded, LZMA.
+    f = anim.faces.astype(np.int64).ravel()
+    return b"L" + lzma_pack(_zigzag(np.diff(f, prepend=0)).astype(np.uint32).tobytes()), i
+
+
+def _digits_to_index(points: np.ndarray, base: int) -> np.ndarray:
+    q = np.round(np.asarray(points, np.float64)).astype(np.int64)
+    return q[:, 0] + base * q[:, 1] + base * base * q[:, 2]
+
+
+def _decode_connectivity(blob: bytes, n_vertices: int, n_faces: int, source: str | None
+                         ) -> tuple[np.ndarray, np.ndarray]:
+    """Returns faces in input vertex indexing and ``order`` (stream vertex -> input vertex)."""
+    if not blob:
+        raise InputError("corrupt CONN section (empty)", source)
+    kind, body = blob[:1], blob[1:]
+    if kind == b"I":
+        import DracoPy
+
+        if len(body) < 2:
+            raise InputError("corrupt CONN section (too short)", source)
+        (base,) = struct.unpack_from("<H", body, 0)
+        if base not in (256, 4096):
+            raise InputError("corrupt CONN section (index base)", source)
+        try:
+            m = DracoPy.decode(body[2:])
+        except Exception as exc:  # Draco raises its own error types
+            raise InputError(f"corrupt CONN section (Draco: {exc})", source) from None
+        faces = np.asarray(m.faces, np.int64).reshape(-1, 3)
+        pts = np.asarray(m.points)
+        if len(pts) != n_vertices or len(faces) != n_faces:
+            raise InputError("corrupt CONN section (counts differ from the header)", source)
+        order = _digits_to_index(pts, base)
+        if not np.array_equal(np.sort(order), np.arange(n_vertices)):
+            raise InputError("corrupt CONN section (vertex order is not a permutation)", source)
+        return order[faces], order
+    if kind == b"L":
+        raw = lzma_unpack(body, n_faces * 3 * 4, "CONN", source)
+        f = np.cumsum(_unzigzag(np.frombuffer(raw, np.uint32))).reshape(-1, 3)
+        if f.min(initial=0) < 0 or f.max(initial=0) >= n_vertices:
+            raise InputError("corrupt CONN section (indices out of range)", source)
+        return f, np.arange(n_vertices)
+    raise InputError("corrupt CONN section (unknown kind)", source)
+
+
+def _pack_codes(q: np.ndarray, bits: int) -> bytes:
+    # delta along the (spatially coherent) Draco vertex order, per code entry
+    d = np.diff(q.astype(np.int64), axis=0, prepend=0)
+    z = _zigzag(d.T.ravel())
+    dt = np.uint8 if z.max(initial=0) < 256 else (np.uint16 if z.max() < 65536 else np.uint32)
+    return struct.pack("<B", np.dtype(dt).itemsize) + lzma_pack(z.astype(dt).tobytes())
+
+
+def _unpack_codes(blob: bytes, n: int, k: int, source: str | None) -> np.ndarray:
+    if len(blob) < 1:
+        raise InputError("corrupt CODE section", source)
+    width = blob[0]
+    if width not in (1, 2, 4):
+        raise InputError("corrupt CODE section (element width)", source)
+    raw = lzma_unpack(blob[1:], n * k * width, "CODE", source)
+    z = np.frombuffer(raw, {1: np.uint8, 2: np.uint16, 4: np.uint32}[width])
+    return np.cumsum(_unzigzag(z).reshape(k, n).T, axis=0)
+
+
+# ------------------------------------------------------------------------- encoder
+
+def _normalise(anim: Animation) -> tuple[np.ndarray, np.ndarray, float]:
+    x = anim.vertices.transpose(1, 2, 0).astype(np.float64)  # (V, 3, N)
+    offset = x.mean(axis=(0, 2))
+    scale = float((x - offset[None, :, None]).std()) or 1.0
+    return ((x - offset[None, :, None]) / scale).astype(np.float32), offset, scale
+
+
+def _entropy_bytes(q: np.ndarray) -> float:
+    """Zeroth-order entropy of the delta-coded code entries (per entry column), in bytes:
+    a fast stand-in for the LZMA size in rate planning (LZMA lands within ~10 % of it)."""
+    d = np.diff(q, axis=0, prepend=0)
+    total = 0.0
+    for col in d.T:
+        _, cnt = np.unique(col, return_counts=True)
+        p = cnt / cnt.sum()
+        total += float(-(cnt * np.log2(p)).sum())
+    return total / 8
+
+
+def _plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int
+               ) -> tuple[int, tuple[int, int], int]:
+    """Rate-distortion plan for a byte budget, using PCA codes as a proxy for the AE's.
+
+    For code sizes ``k`` on a grid and code quantisations ``q``, the stream size is
+    estimated from the quantised PCA coefficients (the autoencoder starts from them) and
+    the decoder weights; the distortion by the PCA tail energy
+    plus the quantisation noise ``step^2 / 12`` per entry (sizes from the entropy of the
+    delta-coded entries, :func:`_entropy_bytes`). Returns ``(k, hidden, q_code)``
+    of least distortion within the budget.
+    """
+    from pano4d.codec.autoencoder import code_step
+
+    v, _, n = x.shape
+    flat = x.reshape(v, -1).astype(np.float64)
+    mu = flat.mean(0)
+    rng = np.random.default_rng(0)
+    sub = flat[rng.permutation(v)[: min(v, 20000)]] - mu
+    _, sv, vh = np.linalg.svd(sub, full_matrices=False)
+    energy = (sv**2) * (v / len(sub))
+    kmax = int(min(128, len(sv)))
+    proj = (flat - mu) @ vh[:kmax].T  # (V, kmax)
+    floor = 1e-5 * float(energy.sum())
+    best = None
+    for k in sorted({int(round(x_)) for x_ in np.geomspace(2, kmax, 14)}):
+        h = 16 if target_bytes < 60_000 else 32
+        wbytes = (3 * (k * h + h + h * h + h + h * n + n) * q_weight + 3 * (k * n) * q_linear + 3 * n * 32) / 8 * 0.9
+        tail = float(energy[k:].sum())
+        for q in range(6, 21):
+            step = code_step(proj[:, :k], q)
+            qi = np.round((proj[:, :k] - proj[:, :k].min(0)) / step).astype(np.int64)
+            size = fixed_bytes + wbytes + _entropy_bytes(qi) + 8 * k
+            if size > target_bytes:
+                break
+            # below ~KG 0.3 the autoencoder's own fit, not the budget, limits quality: treat
+            # such plans as equal and spend the budget (rate control must land on target)
+            dist = max(tail + v * k * step**2 / 12, floor)
+            # least distortion; where it is flat (saturated), spend the budget anyway
+            if best is None or dist < best[0] * 0.98 or (dist <= best[0] * 1.02 and size > best[4]):
+                best = (dist, k, (h, h), q, size)
+        if best is not None and best[1] < k and size > target_bytes and q == 6:
+            break
+    if best is None:
+        return 2, (16, 16), 6
+    return best[1], best[2], best[3]
+
+
+def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes, EncodeReport]:
+    """Compress an animation.
+
+    Parameters
+    ----------
+    anim
+        ``faces (F, 3)``, ``vertices (N, V, 3)`` metres.
+    options
+        :class:`EncodeOptions`; ``bpvf`` turns on rate control.
+
+    Returns
+    -------
+    stream : bytes
+        The ``.p4d`` file.
+    report : EncodeReport
+    """
+    import torch
+
+    from pano4d.codec.autoencoder import code_step, finetune_quantised, train_autoencoder
+
+    opt = options or EncodeOptions()
+    anim = validate_animation(anim.faces, anim.vertices) if not isinstance(anim, Animation) else anim
+    v, n = anim.n_vertices, anim.n_frames
+    times: dict[str, float] = {}
+    t0 = time.perf_counter()
+    conn, order = _encode_connectivity(anim)
+    times["connectivity"] = time.perf_counter() - t0
+    x, offset, scale = _normalise(anim)
+    x = x[order]  # work in Draco's vertex order
+    fixed = 8 * (len(conn) + 200)
+    q_code, q_weight = opt.q_code, opt.q_weight
+    if opt.bpvf is not None:
+        if opt.bpvf <= 0:
+            raise InputError("--bpvf must be > 0")
+        k, hidden, q_code = _plan_rate(x, opt.bpvf * v * n / 8, fixed / 8, q_weight, opt.q_linear)
+        if opt.hidden is not None:
+            hidden = opt.hidden
+    else:
+        k = int(opt.code_size)
+        hidden = opt.hidden or (64, 64)
+    if not 1 <= k <= 1024:
+        raise InputError(f"code size must be in [1, 1024], got {k}")
+    t0 = time.perf_counter()
+    model, log = train_autoencoder(x, k, hidden, opt.iterations, opt.batch, opt.lr, opt.seed, opt.device, opt.progress)
+    times["train"] = time.perf_counter() - t0
+
+    def build(codes: torch.Tensor, qc: int) -> tuple[bytes, dict[str, int]]:
+        c = codes.cpu().numpy().astype(np.float64)
+        lo = c.min(0)
+        step = np.full(k, code_step(c, qc))
+        qi = np.round((c - lo) / step).astype(np.int64)
+        code_sec = np.concatenate([lo, step]).astype(np.float32).tobytes() + _pack_codes(qi, qc)
+        wparts = []
+        for name, p in model.decoder_tensors():
+            a = p.detach().cpu().numpy().astype(np.float64)
+            if name.endswith("weight"):
+                qb = opt.q_linear if name.startswith("lin") else q_weight
+                qmax = 2 ** (qb - 1) - 1
+                s = max(float(np.abs(a).max()), 1e-12) / qmax
+                qi_w = np.round(a / s).astype(np.int64)
+                dt = np.int8 if qb <= 8 else np.int16
+                wparts.append(struct.pack("<f", s) + qi_w.astype(dt).tobytes())
+            else:
+                wparts.append(a.astype(np.float32).tobytes())
+        w_sec = lzma_pack(b"".join(wparts))
+        norm = np.array([*offset, scale], np.float32).tobytes()
+        secs = [(b"NORM", norm), (b"CONN", conn), (b"CODE", code_sec), (b"DECW", w_sec)]
+        hdr = Header(n, v, len(anim.faces), float(anim.fps), k, hidden[0], hidden[1], qc, q_weight, opt.q_linear, 0,
+                     len(secs))
+        return write_container(hdr, secs), {t.decode(): len(p) for t, p in secs}
+
+    t0 = time.perf_counter()
+    with torch.no_grad():
+        dev = next(model.parameters()).device
+        xt = torch.from_numpy(x).to(dev)
+        raw_codes = torch.cat([model.encode(xt[s : s + 8192]) for s in range(0, v, 8192)])
+    if opt.bpvf is not None:
+        # pick the code quantisation whose stream lands closest to the target
+        target = opt.bpvf * v * n / 8
+        sizes = {qc: len(build(raw_codes, qc)[0]) for qc in range(max(3, q_code - 2), min(20, q_code + 2) + 1)}
+        q_code = min(sizes, key=lambda qc: abs(sizes[qc] - target))
+    codes = finetune_quantised(model, x, q_code, q_weight, opt.finetune_iterations, seed=opt.seed,
+                               progress=opt.progress, q_linear=opt.q_linear)
+    stream, secs = build(codes, q_code)
+    if opt.bpvf is not None:
+        target = opt.bpvf * v * n / 8
+        for _ in range(4):  # final nudge within +-10 % without retraining
+            ratio = len(stream) / target
+            if abs(ratio - 1) <= 0.1:
+                break
+            nq = q_code - 1 if ratio > 1 else q_code + 1
+            if not 1 <= nq <= 20:
+                break
+            q_code = nq
+            stream, secs = build(codes, q_code)
+    times["quantise_finetune"] = time.perf_counter() - t0
+    times["total"] = sum(times.values())
+    report = EncodeReport(len(stream), 8 * len(stream) / (v * n), secs, k, hidden, q_code, q_weight, times,
+                          log.losses[-1] if log.losses else 0.0)
+    return stream, report
+
+
+# ------------------------------------------------------------------------- decoder
+
+@dataclass
+class Decoded:
+    """What :func:`decode` returns: the animation, the header and the frame range."""
+
+    animation: Animation
+    header: Header
+    frames: tuple[int, int]
+
+
+def _parse_frames(frames: slice | tuple[int, int] | None, n: int) -> tuple[int, int]:
+    if frames is None:
+        return 0, n
+    a, b = (frames.start, frames.stop) if isinstance(frames, slice) else frames
+    a = 0 if a is None else int(a)
+    b = n if b is None else int(b)
+    if a < 0:
+        a += n
+    if b < 0:
+        b += n
+    if not 0 <= a < b <= n:
+        raise InputError(f"frame range {a}:{b} outside the {n} frames of the stream")
+    return a, b
+
+
+def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: str | None = None) -> Decoded:
+    """Decode a ``.p4d`` stream (all frames, or ``frames = (a, b)`` at the cost of one
+    hidden-layer pass for every vertex plus the output layer for those frames only)."""
+    hdr, secs = read_container(data, source)
+    for tag in (b"NORM", b"CONN", b"CODE", b"DECW"):
+        if tag not in secs:
+            raise InputError(f"missing section {tag.decode()}", source)
+    v, n, k, (h1, h2) = hdr.vertices, hdr.frames, hdr.code_size, (hdr.hidden1, hdr.hidden2)
+    a, b = _parse_frames(frames, n)
+    if len(secs[b"NORM"]) != 16:
+        raise InputError("corrupt NORM section", source)
+    norm = np.frombuffer(secs[b"NORM"], np.float32).astype(np.float64)
+    offset, scale = norm[:3], norm[3]
+    faces, order = _decode_connectivity(secs[b"CONN"], v, hdr.faces, source)
+    code = secs[b"CODE"]
+    if len(code) < 8 * k:
+        raise InputError("corrupt CODE section (too short)", source)
+    lo = np.frombuffer(code[: 4 * k], np.float32).astype(np.float64)
+    step = np.frombuffer(code[4 * k : 8 * k], np.float32).astype(np.float64)
+    qi = _unpack_codes(code[8 * k :], v, k, source)
+    if qi.min(initial=0) < 0 or qi.max(initial=0) >= 2**hdr.q_code + 1:
+        raise InputError("corrupt CODE section (values out of range)", source)
+    c = qi * step + lo  # (V, k) in Draco order
+    # decoder weights
+    shapes = [("dec1.weight", (3, k, h2)), ("dec1.bias", (3, h2)), ("dec2.weight", (3, h2, h1)),
+              ("dec2.bias", (3, h1)), ("dec3.weight", (3, h1, n)), ("dec3.bias", (3, n)),
+              ("lin.weight", (3, k, n)), ("lin.bias", (3, n))]
+    def wsize(nm: str) -> int:
+        return 1 if (hdr.q_linear if nm.startswith("lin") else hdr.q_weight) <= 8 else 2
+
+    expected = sum((4 + int(np.prod(s)) * wsize(nm)) if nm.endswith("weight") else 4 * int(np.prod(s))
+                   for nm, s in shapes)
+    raw = lzma_unpack(secs[b"DECW"], expected, "DECW", source)
+    w: dict[str, np.ndarray] = {}
+    pos = 0
+    for nm, s in shapes:
+        cnt = int(np.prod(s))
+        if nm.endswith("weight"):
+            (sc,) = struct.unpack_from("<f", raw, pos)
+            pos += 4
+            ws = wsize(nm)
+            arr = np.frombuffer(raw, np.int8 if ws == 1 else np.int16, cnt, pos).astype(np.float32) * np.float32(sc)
+            pos += cnt * ws
+        else:
+            arr = np.frombuffer(raw, np.float32, cnt, pos).copy()
+            pos += 4 * cnt
+        w[nm] = arr.reshape(s)
+    # forward pass: one hidden-layer pass for every vertex, output layer for frames a:b
+    c32 = c.astype(np.float32)
+    out = np.empty((b - a, v, 3), np.float32)
+    for ch in range(3):
+        hid = np.maximum(c32 @ w["dec1.weight"][ch] + w["dec1.bias"][ch], 0)
+        hid = np.maximum(hid @ w["dec2.weight"][ch] + w["dec2.bias"][ch], 0)
+        y = (hid @ w["dec3.weight"][ch][:, a:b] + w["dec3.bias"][ch][a:b]
+             + c32 @ w["lin.weight"][ch][:, a:b] + w["lin.bias"][ch][a:b])  # (V, b-a)
+        out[:, :, ch] = (y * scale + offset[ch]).T
+    res = np.empty_like(out)
+    res[:, order] = out  # stream (Draco) order -> input order
+    return Decoded(Animation(faces, res, hdr.fps), hdr, (a, b))

@@ -1,0 +1,140 @@
+"""The ``.p4d`` container: magic, version, a fixed header, CRC-protected sections.
+
+Every length and count is checked against the file size and against sane limits before
+anything is allocated or decompressed; a truncated, corrupted or foreign file raises
+:class:`~pano4d.errors.InputError` with one line saying what is wrong. The layout is
+specified in ``docs/format.md``.
+"""
+
+from __future__ import annotations
+
+import lzma
+import struct
+import zlib
+from dataclasses import dataclass, fields
+
+from pano4d.errors import InputError
+
+MAGIC = b"P4D\x1a"
+VERSION = 1
+#: Fixed header: frames, vertices, faces (u32), fps (f32), code_size, hidden1, hidden2 (u16),
+#: q_code, q_weight, q_linear (u8), flags (u16), n_sections (u16).
+_HEADER = struct.Struct("<IIIfHHHBBBHH")
+_SECTION = struct.Struct("<4sII")  # tag, payload length, CRC32 of the payload
+
+LIMITS = {"frames": 1_000_000, "vertices": 50_000_000, "faces": 100_000_000, "code_size": 1024,
+          "hidden1": 8192, "hidden2": 8192, "n_sections": 64}
+#: The decoder never holds more than this many decoded values (guards against bombs).
+MAX_VALUES = 2_000_000_000
+
+
+
+@dataclass(frozen=True)
+class Header:
+    """Header fields (see ``docs/format.md``)."""
+
+    frames: int
+    vertices: int
+    faces: int
+    fps: float
+    code_size: int
+    hidden1: int
+    hidden2: int
+    q_code: int
+    q_weight: int
+    q_linear: int
+    flags: int
+    n_sections: int
+
+    def validate(self, source: str | None = None) -> None:
+        for name, lim in LIMITS.items():
+            val = getattr(self, name)
+            if not 1 <= val <= lim:
+                raise InputError(f"corrupt header: {name} = {val} outside [1, {lim}]", source)
+        if not (1 <= self.q_code <= 20 and 2 <= self.q_weight <= 16 and 2 <= self.q_linear <= 16):
+            raise InputError(f"corrupt header: quantisation bits ({self.q_code}, {self.q_weight}, {self.q_linear}) "
+                             "outside [1, 20] / [2, 16]", source)
+        if not (0 < self.fps < 10_000):
+            raise InputError(f"corrupt header: fps = {self.fps}", source)
+        if self.flags != 0:
+            raise InputError(f"unknown header flags 0x{self.flags:x} (newer pano4d?)", source)
+        if self.vertices * self.frames > MAX_VALUES // 3:
+            raise InputError("corrupt header: frames x vertices too large", source)
+
+
+def write_container(header: Header, sections: list[tuple[bytes, bytes]]) -> bytes:
+    """Serialise a header and ``(tag, payload)`` sections."""
+    if header.n_sections != len(sections):
+        raise ValueError("header.n_sections does not match the sections")
+    head = _HEADER.pack(*(getattr(header, f.name) for f in fields(Header)))
+    pre = MAGIC + struct.pack("<HH", VERSION, len(head)) + head
+    out = [pre, struct.pack("<I", zlib.crc32(pre))]
+    for tag, payload in sections:
+        if len(tag) != 4:
+            raise ValueError("section tags have 4 bytes")
+        out.append(_SECTION.pack(tag, len(payload), zlib.crc32(payload)))
+        out.append(payload)
+    return b"".join(out)
+
+
+def read_container(data: bytes, source: str | None = None) -> tuple[Header, dict[bytes, bytes]]:
+    """Parse and verify a container; returns the header and the sections by tag."""
+    n = len(data)
+    if n < 8 or data[:4] != MAGIC:
+        raise InputError("not a pano4d .p4d file (bad magic)", source)
+    version, hlen = struct.unpack_from("<HH", data, 4)
+    if version != VERSION:
+        raise InputError(f"unsupported .p4d version {version} (this pano4d reads {VERSION})", source)
+    if hlen != _HEADER.size:
+        raise InputError(f"corrupt header length {hlen}", source)
+    if n < 8 + hlen + 4:
+        raise InputError("truncated file (header)", source)
+    (crc,) = struct.unpack_from("<I", data, 8 + hlen)
+    if zlib.crc32(data[: 8 + hlen]) != crc:
+        raise InputError("corrupt header (CRC mismatch)", source)
+    header = Header(*_HEADER.unpack_from(data, 8))
+    header.validate(source)
+    pos = 8 + hlen + 4
+    sections: dict[bytes, bytes] = {}
+    for i in range(header.n_sections):
+        if pos + _SECTION.size > n:
+            raise InputError(f"truncated file (section {i} of {header.n_sections})", source)
+        tag, length, scrc = _SECTION.unpack_from(data, pos)
+        pos += _SECTION.size
+        if length > n - pos:
+            raise InputError(f"truncated file (section {tag!r} claims {length} bytes, {n - pos} left)", source)
+        payload = data[pos : pos + length]
+        pos += length
+        if zlib.crc32(payload) != scrc:
+            raise InputError(f"corrupt section {tag!r} (CRC mismatch)", source)
+        if tag in sections:
+            raise InputError(f"duplicate section {tag!r}", source)
+        sections[tag] = payload
+    if pos != n:
+        raise InputError(f"{n - pos} trailing bytes after the last section", source)
+    return header, sections
+
+
+def lzma_pack(raw: bytes) -> bytes:
+    """LZMA (range-coded) compression of a byte string, with the raw length in front."""
+    return struct.pack("<Q", len(raw)) + lzma.compress(raw, format=lzma.FORMAT_RAW, filters=_FILTERS)
+
+
+def lzma_unpack(blob: bytes, expected: int, what: str, source: str | None = None) -> bytes:
+    """Inverse of :func:`lzma_pack`; refuses anything but exactly ``expected`` bytes."""
+    if len(blob) < 8:
+        raise InputError(f"corrupt {what} section (too short)", source)
+    (size,) = struct.unpack_from("<Q", blob, 0)
+    if size != expected:
+        raise InputError(f"corrupt {what} section (holds {size} bytes, header implies {expected})", source)
+    dec = lzma.LZMADecompressor(format=lzma.FORMAT_RAW, filters=_FILTERS)
+    try:
+        raw = dec.decompress(blob[8:], max_length=expected + 1)
+    except lzma.LZMAError as exc:
+        raise InputError(f"corrupt {what} section ({exc})", source) from None
+    if len(raw) != expected:
+        raise InputError(f"corrupt {what} section (decompressed to {len(raw)} bytes, expected {expected})", source)
+    return raw
+
+
+_FILTERS = [{"id": lzma.FILTER_LZMA2, "preset": 9 | lzma.PRESET_EXTREME}]
