@@ -86,7 +86,14 @@ def main() -> None:
     ap.add_argument("--rates", default="0.5,1,2,4,8")
     ap.add_argument("--iterations", type=int, default=1500)
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--table-only", action="store_true", help="rewrite codec.md and the plot from codec.json")
     args = ap.parse_args()
+    if args.table_only:
+        res = json.loads((OUT / "codec.json").read_text())
+        plot(res)
+        write_text(OUT / "codec.md", table(res))
+        print(table(res))
+        return
     import torch
 
     res: dict = {"machine": platform.processor() or platform.machine(), "python": sys.version.split()[0],
@@ -138,6 +145,22 @@ def _interp_kg(points: list[dict], rate: float) -> float | None:
     return min(ok) if ok else None
 
 
+def _rate_at_hausdorff(points: list[dict], h: float) -> float | None:
+    """pano4d's rate reaching Hausdorff ``h``: log-log interpolation along its curve."""
+    pts = sorted({p["bpvf"]: p for p in points}.values(), key=lambda p: p["bpvf"])
+    best = []
+    for p in pts:  # lower envelope: Hausdorff non-increasing with rate
+        if not best or p["hausdorff_mm"] < best[-1]["hausdorff_mm"]:
+            best.append(p)
+    for a, b in zip(best, best[1:]):
+        if a["hausdorff_mm"] >= h >= b["hausdorff_mm"]:
+            t = (np.log(h) - np.log(a["hausdorff_mm"])) / (np.log(b["hausdorff_mm"]) - np.log(a["hausdorff_mm"]))
+            return float(np.exp(np.log(a["bpvf"]) + t * (np.log(b["bpvf"]) - np.log(a["bpvf"]))))
+    if best and best[0]["hausdorff_mm"] <= h:
+        return best[0]["bpvf"]
+    return None
+
+
 def table(res: dict) -> str:
     lines = ["# Codec: rate-distortion", "",
              f"Machine: {res['machine']}, {res['torch_threads']} torch threads, Python {res['python']}; "
@@ -155,9 +178,13 @@ def table(res: dict) -> str:
             fmt = lambda x: "–" if x is None else f"{x:.3f}"  # noqa: E731
             lines.append(f"| {p['target_bpvf']:g} | {p['bpvf']:.3f} | {p['kg']:.3f} | {p['hausdorff_mm']:.2f} | "
                          f"{p['max_error_mm']:.1f} | {fmt(tp)} | {fmt(fp)} | {p['encode_s']:.1f} | {p['decode_fps']:.0f} |")
-        lines += ["", "| Draco per frame | bpvf | Hausdorff (mm) | KG |", "|---|---|---|---|"]
+        lines += ["", "| Draco per frame | bpvf | Hausdorff (mm) | KG | pano4d bpvf at that Hausdorff | ratio |",
+                  "|---|---|---|---|---|---|"]
         for d in m["draco"]:
-            lines.append(f"| {d['bits']} bits | {d['bpvf']:.2f} | {d['hausdorff_mm']:.3f} | {d['kg']:.3f} |")
+            eq = _rate_at_hausdorff(m["pano4d"], d["hausdorff_mm"])
+            eq_s = "–" if eq is None else f"{eq:.2f}"
+            ratio = "–" if eq is None else f"{d['bpvf'] / eq:.1f}x"
+            lines.append(f"| {d['bits']} bits | {d['bpvf']:.2f} | {d['hausdorff_mm']:.3f} | {d['kg']:.3f} | {eq_s} | {ratio} |")
         lines += ["", f"Raw float32: {m['raw']['float32_bpvf']:.1f} bpvf; LZMA of it: {m['raw']['lzma_bpvf']:.1f} bpvf.", ""]
     if "speed_300x25k" in res:
         s = res["speed_300x25k"]

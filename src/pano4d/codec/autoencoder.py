@@ -130,13 +130,6 @@ def code_step(c: torch.Tensor | np.ndarray, bits: int) -> float:
     return max(float((a.max(0) - a.min(0)).max()) / (2**bits - 1), 1e-12)
 
 
-def fake_quant_codes(c: torch.Tensor, bits: int) -> torch.Tensor:
-    """Common-step quantisation of codes with a straight-through gradient."""
-    lo = c.detach().min(dim=0).values
-    step = code_step(c, bits)
-    return c + (torch.round((c - lo) / step) * step + lo - c).detach()
-
-
 @dataclass
 class TrainLog:
     losses: list[float]
@@ -170,8 +163,15 @@ def train_autoencoder(x: np.ndarray, code_size: int, hidden: tuple[int, int] = (
     model.init_from_pca(data)
     model = model.to(dev)
     data = data.to(dev)
-    opt = torch.optim.Adam(model.parameters(), lr=lr)
-    sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=lr, total_steps=iterations, pct_start=0.1)
+    # The linear (PCA) paths start at the optimum of their own kind: move them gently, and
+    # let the nonlinear layers learn the residual at the full rate.
+    linear = [p for n, p in model.named_parameters() if n.startswith(("skip", "lin"))]
+    others = [p for n, p in model.named_parameters() if not n.startswith(("skip", "lin"))]
+    opt = torch.optim.Adam([{"params": others, "lr": lr}, {"params": linear, "lr": lr * 0.02}])
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=[lr, lr * 0.02], total_steps=iterations, pct_start=0.1)
+    init_state = {k: t.detach().clone() for k, t in model.state_dict().items()}
+    with torch.no_grad():
+        init_mse = _full_mse(model, data)
     v = data.shape[0]
     b = min(batch, v)
     losses: list[float] = []
@@ -194,11 +194,24 @@ def train_autoencoder(x: np.ndarray, code_size: int, hidden: tuple[int, int] = (
         if step % 50 == 0 or step == iterations - 1:
             losses.append(float(loss.detach()))
             it.set_postfix(mse=f"{losses[-1]:.2e}")
+    with torch.no_grad():
+        final_mse = _full_mse(model, data)
+    if final_mse > init_mse:  # never end worse than the PCA start
+        model.load_state_dict(init_state)
+        losses.append(init_mse)
     return model, TrainLog(losses, time.perf_counter() - t0)
 
 
+def _full_mse(model: TrajectoryAE, data: torch.Tensor) -> float:
+    tot = 0.0
+    for s in range(0, data.shape[0], 8192):
+        xb = data[s : s + 8192]
+        tot += float(((model(xb) - xb) ** 2).sum())
+    return tot / data.numel()
+
+
 def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, q_weight: int, iterations: int = 600,
-                       lr: float = 1e-3, seed: int = 0, progress: bool = False, q_linear: int = 14) -> torch.Tensor:
+                       lr: float = 2e-4, seed: int = 0, progress: bool = False, q_linear: int = 14) -> torch.Tensor:
     """Quantisation-aware fine-tuning: decoder weights and the codes themselves.
 
     The codes become free parameters (the decoder never needs the encoder), optimised
@@ -217,15 +230,34 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, q_weight
         codes = torch.cat([model.encode(data[s : s + 8192]) for s in range(0, data.shape[0], 8192)])
     codes = nn.Parameter(codes)
     dec_params = [p for _, p in model.decoder_tensors()]
+
+    def quantised_mse() -> float:
+        with torch.no_grad():
+            lo = codes.amin(dim=0)
+            step = ((codes.amax(dim=0) - lo).max() / (2**q_code - 1)).clamp_min(1e-12)
+            cq = torch.round((codes - lo) / step) * step + lo
+            params = {n: fake_quant_sym(p, q_linear if n.startswith("lin") else q_weight) if n.endswith("weight")
+                      else p for n, p in model.decoder_tensors()}
+            tot = 0.0
+            for s in range(0, v, 8192):
+                tot += float(((_decode_with(params, cq[s : s + 8192]) - data[s : s + 8192]) ** 2).sum())
+            return tot / data.numel()
+
+    v = data.shape[0]
+    start_mse = quantised_mse()
+    start_state = ({k: t.detach().clone() for k, t in model.state_dict().items()}, codes.detach().clone())
     opt = torch.optim.Adam([{"params": dec_params, "lr": lr * 0.3}, {"params": [codes], "lr": lr}])
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=max(1, iterations))
     g = torch.Generator().manual_seed(seed + 1)
-    v = data.shape[0]
     b = min(2048, v)
     it = tqdm(range(iterations), desc="quantisation-aware fine-tuning", unit="it", disable=not progress, leave=False)
     for _ in it:
         idx = torch.randint(0, v, (b,), generator=g).to(dev)
-        cq = fake_quant_codes(codes, q_code)[idx]
+        with torch.no_grad():
+            lo = codes.amin(dim=0)
+            step = ((codes.amax(dim=0) - lo).max() / (2**q_code - 1)).clamp_min(1e-12)
+        cb = codes[idx]
+        cq = cb + (torch.round((cb - lo) / step) * step + lo - cb).detach()
         params = {n: fake_quant_sym(p, q_linear if n.startswith("lin") else q_weight) if n.endswith("weight") else p
                   for n, p in model.decoder_tensors()}
         y = _decode_with(params, cq)
@@ -234,6 +266,9 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, q_weight
         loss.backward()
         opt.step()
         sched.step()
+    if quantised_mse() > start_mse:  # fine-tuning must not make the quantised stream worse
+        model.load_state_dict(start_state[0])
+        return start_state[1]
     return codes.detach()
 
 

@@ -285,11 +285,14 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
     x, offset, scale = _normalise(anim)
     x = x[order]  # work in Draco's vertex order
     fixed = 8 * (len(conn) + 200)
-    q_code, q_weight = opt.q_code, opt.q_weight
+    q_code, q_weight, q_linear = opt.q_code, opt.q_weight, opt.q_linear
     if opt.bpvf is not None:
         if opt.bpvf <= 0:
             raise InputError("--bpvf must be > 0")
-        k, hidden, q_code = _plan_rate(x, opt.bpvf * v * n / 8, fixed / 8, q_weight, opt.q_linear)
+        # The linear path's weight precision sets a floor (~0.25 mm at 14 bits on a body):
+        # worth 16 bits once the budget is generous.
+        q_linear = 16 if opt.bpvf >= 1.5 else opt.q_linear
+        k, hidden, q_code = _plan_rate(x, opt.bpvf * v * n / 8, fixed / 8, q_weight, q_linear)
         if opt.hidden is not None:
             hidden = opt.hidden
     else:
@@ -311,7 +314,7 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
         for name, p in model.decoder_tensors():
             a = p.detach().cpu().numpy().astype(np.float64)
             if name.endswith("weight"):
-                qb = opt.q_linear if name.startswith("lin") else q_weight
+                qb = q_linear if name.startswith("lin") else q_weight
                 qmax = 2 ** (qb - 1) - 1
                 s = max(float(np.abs(a).max()), 1e-12) / qmax
                 qi_w = np.round(a / s).astype(np.int64)
@@ -322,7 +325,7 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
         w_sec = lzma_pack(b"".join(wparts))
         norm = np.array([*offset, scale], np.float32).tobytes()
         secs = [(b"NORM", norm), (b"CONN", conn), (b"CODE", code_sec), (b"DECW", w_sec)]
-        hdr = Header(n, v, len(anim.faces), float(anim.fps), k, hidden[0], hidden[1], qc, q_weight, opt.q_linear, 0,
+        hdr = Header(n, v, len(anim.faces), float(anim.fps), k, hidden[0], hidden[1], qc, q_weight, q_linear, 0,
                      len(secs))
         return write_container(hdr, secs), {t.decode(): len(p) for t, p in secs}
 
@@ -334,10 +337,17 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
     if opt.bpvf is not None:
         # pick the code quantisation whose stream lands closest to the target
         target = opt.bpvf * v * n / 8
-        sizes = {qc: len(build(raw_codes, qc)[0]) for qc in range(max(3, q_code - 2), min(20, q_code + 2) + 1)}
+        # estimate each candidate's size from the code entropy (LZMA only for the final stream)
+        c = raw_codes.cpu().numpy().astype(np.float64)
+        base = len(build(raw_codes, q_code)[0])
+        est_q = _entropy_bytes(np.round((c - c.min(0)) / code_step(c, q_code)).astype(np.int64))
+        sizes = {}
+        for qc in range(max(3, q_code - 3), min(20, q_code + 3) + 1):
+            e = _entropy_bytes(np.round((c - c.min(0)) / code_step(c, qc)).astype(np.int64))
+            sizes[qc] = base + (e - est_q)
         q_code = min(sizes, key=lambda qc: abs(sizes[qc] - target))
     codes = finetune_quantised(model, x, q_code, q_weight, opt.finetune_iterations, seed=opt.seed,
-                               progress=opt.progress, q_linear=opt.q_linear)
+                               progress=opt.progress, q_linear=q_linear)
     stream, secs = build(codes, q_code)
     if opt.bpvf is not None:
         target = opt.bpvf * v * n / 8

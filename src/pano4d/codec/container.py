@@ -137,4 +137,4 @@ def lzma_unpack(blob: bytes, expected: int, what: str, source: str | None = None
     return raw
 
 
-_FILTERS = [{"id": lzma.FILTER_LZMA2, "preset": 9 | lzma.PRESET_EXTREME}]
+_FILTERS = [{"id": lzma.FILTER_LZMA2, "preset": 9}]
