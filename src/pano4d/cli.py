@@ -311,7 +311,7 @@ def demo(
     st = render_pdms(scans[0].vertices, scans[0].faces, backend="raster")
     save_pdm_figure(out / "pdm_frame0.png", st, title=f"6 PDMs of {scans[0].name}")
     anim = Animation(gt.faces, gt.vertices, 10.0)
-    stream, rep = encode(anim, EncodeOptions(bpvf=2.0, iterations=400, finetune_iterations=100, seed=seed))
+    stream, rep = encode(anim, EncodeOptions(bpvf=8.0, seed=seed))  # few frames: bits per vertex are scarce
     from pano4d._atomic import atomic_path
 
     with atomic_path(out / "groundtruth.p4d") as tmp:
