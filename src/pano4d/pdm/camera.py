@@ -34,6 +34,13 @@ _FRAMES = {
 }
 
 
+def up_frame(up: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(u, a, b)`` for an up axis: up, azimuth-0 direction, azimuth-90 direction."""
+    if up not in _FRAMES:
+        raise InputError(f"up must be 'z' or 'y', got {up!r}")
+    return _FRAMES[up]
+
+
 @dataclass(frozen=True)
 class PDMCamera:
     """Camera parameters actually used for a PDM stack.
@@ -65,7 +72,7 @@ class PDMCamera:
     @property
     def axes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(u, a, b)``: up axis, azimuth-0 direction, azimuth-90 direction."""
-        return _FRAMES[self.up]
+        return up_frame(self.up)
 
     @property
     def n_views(self) -> int:

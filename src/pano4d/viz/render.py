@@ -66,10 +66,9 @@ def render_mesh(vertices: np.ndarray, faces: np.ndarray, width: int = 240, heigh
     lo, hi = (v.min(0), v.max(0)) if bounds is None else bounds
     c = (lo + hi) / 2
     radius = 0.5 * float(np.linalg.norm(hi - lo))
-    if up == "z":
-        upv, a, b = np.array([0.0, 0, 1]), np.array([0.0, -1, 0]), np.array([1.0, 0, 0])
-    else:
-        upv, a, b = np.array([0.0, 1, 0]), np.array([0.0, 0, 1]), np.array([1.0, 0, 0])
+    from pano4d.pdm.camera import up_frame
+
+    upv, a, b = up_frame(up)
     az, el = np.deg2rad(azimuth_deg), np.deg2rad(elevation_deg)
     fov = 30.0
     dist = radius / np.sin(np.deg2rad(fov) / 2) * 1.05
