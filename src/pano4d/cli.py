@@ -6,6 +6,7 @@ never a traceback.
 
 from __future__ import annotations
 
+import os
 import sys
 import warnings
 from enum import Enum
@@ -198,6 +199,115 @@ class Device(str, Enum):
     cuda = "cuda"
 
 
+@app.command("train")
+def train_cmd(
+    data: Annotated[Path, typer.Option("--data", help="Training set folder (pano4d synth train) or a rendered cache .npz.")],
+    out: Annotated[Path, typer.Option("--out", help="Run folder (checkpoints, metrics, curves, model).")],
+    config: Annotated[Optional[Path], typer.Option("--config", help="JSON file of TrainConfig fields (others keep defaults).")] = None,
+    resume: Annotated[bool, typer.Option("--resume", help="Continue the run in --out from its checkpoint.")] = False,
+    views: Annotated[Optional[str], typer.Option("--views", help="pdm or perspective (overrides the config).")] = None,
+    steps: Annotated[Optional[int], typer.Option("--steps", min=1, help="Optimiser steps (overrides the config).")] = None,
+    reg_weight: Annotated[Optional[float], typer.Option("--lambda", help="Weight of L_reg (overrides the config).")] = None,
+    threads: Annotated[Optional[int], typer.Option("--threads", min=1, help="CPU threads for torch.")] = None,
+    device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
+) -> None:
+    """Train the descriptor network (torchrun for several GPUs or nodes)."""
+    import json as _json
+
+    import torch
+
+    from pano4d.net.train import TrainConfig, cache_for, train
+
+    if threads:
+        torch.set_num_threads(threads)
+    cfg = TrainConfig()
+    if config is not None:
+        if not config.is_file():
+            raise InputError("no such config file", config)
+        try:
+            raw = _json.loads(config.read_text())
+        except ValueError as exc:
+            raise InputError(f"not valid JSON ({exc})", config) from None
+        cfg = TrainConfig.from_json(raw)
+    if views is not None:
+        if views not in ("pdm", "perspective"):
+            raise InputError(f"--views must be pdm or perspective, got {views!r}")
+        cfg.views = views
+    if steps is not None:
+        cfg.steps = steps
+    if reg_weight is not None:
+        cfg.reg_weight = reg_weight
+    if resume and (out / "config.json").exists():
+        cfg = TrainConfig.from_json(_json.loads((out / "config.json").read_text()))
+    cache = cache_for(data, cfg)
+    info = train(cache, out, cfg, device=device.value, resume=resume)
+    if int(os.environ.get("RANK", "0")) != 0:
+        return
+    val = info.get("validation", {})
+    typer.echo(f"{out}: {info['steps']} steps in {info['train_seconds'] / 60:.1f} min on {info['device']}, "
+               f"validation accuracy {100 * val.get('mean_accuracy', float('nan')):.1f} %")
+
+
+class MatchMethod(str, Enum):
+    voting = "voting"
+    vertex = "vertex"
+
+
+class Up(str, Enum):
+    z = "z"
+    y = "y"
+
+
+@app.command("match")
+def match_cmd(
+    src: Annotated[Path, typer.Argument(help="Source mesh.")],
+    tgt: Annotated[Path, typer.Argument(help="Target mesh.")],
+    out: Annotated[Path, typer.Option("--out", help="Output .npz: target_vertex (V_src,) int64, confidence (V_src,) float32, voted (V_src,) bool.")],
+    model: Annotated[Optional[str], typer.Option("--model", help="Model .safetensors or run folder; 'pdm' (default) or 'perspective' for the shipped ones.")] = None,
+    method: Annotated[MatchMethod, typer.Option("--method", help="voting (Algorithm 1) or vertex (averaged per-vertex features, the ablation).")] = MatchMethod.voting,
+    up: Annotated[Up, typer.Option("--up", help="The meshes' up axis.")] = Up.z,
+    refine: Annotated[bool, typer.Option("--refine/--no-refine", help="Geodesic-consistency refinement after voting (docs/match.md).")] = False,
+    png: Annotated[Optional[Path], typer.Option("--png", help="Also draw source and target side by side, the target coloured through the map.")] = None,
+    device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
+) -> None:
+    """Dense correspondence from SRC to TGT (any unit: the descriptors are scale-free)."""
+    import time as _time
+
+    import numpy as np
+
+    from pano4d._atomic import save_npz
+    from pano4d.io import load_mesh
+    from pano4d.match import Matcher
+
+    if out.suffix != ".npz":
+        raise InputError("output must end in .npz", out)
+    meshes = []
+    for p in (src, tgt):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # units do not matter here
+            meshes.append(load_mesh(p, check_units=False))
+    t = _time.perf_counter()
+    m = Matcher(model, device=device.value, up=up.value)
+    corr = m.match((meshes[0].vertices, meshes[0].faces), (meshes[1].vertices, meshes[1].faces), method=method.value,
+                   refine=refine)
+    sec = _time.perf_counter() - t
+    save_npz(out, target_vertex=corr.target_vertex.astype(np.int64), confidence=corr.confidence.astype(np.float32),
+             voted=corr.voted)
+    if png is not None:
+        from pano4d.match import map_colors
+        from pano4d.viz.render import image_grid, render_mesh, save_png
+
+        sc, tc = map_colors(meshes[0].vertices, meshes[1].vertices, meshes[1].faces, corr.target_vertex)
+        ims, labels = [], []
+        for az, side in ((0.0, "front"), (180.0, "back")):
+            for mesh, col, who in ((meshes[0], sc, "source"), (meshes[1], tc, "target via map")):
+                ims.append(render_mesh(mesh.vertices, mesh.faces, colors=col / 255.0, azimuth_deg=az, up=up.value))
+                labels.append(f"{who}, {side}")
+        save_png(png, image_grid(ims, labels, columns=4, title=f"{src.name} -> {tgt.name}"))
+    typer.echo(f"wrote {out}: {len(corr.target_vertex)} source vertices, {corr.n_unvoted} without votes "
+               f"(propagated), median confidence {float(np.median(corr.confidence)):.2f}, {sec:.1f} s")
+
+
 @app.command("compress")
 def compress_cmd(
     anim: Annotated[Path, typer.Argument(help="Animation: .npz with faces (F,3) and vertices (N,V,3), or a folder of frames sharing one connectivity.")],
@@ -341,7 +451,10 @@ def main() -> None:
         typer.echo("pano4d: interrupted", err=True)
         sys.exit(130)
     except Exception as exc:  # click usage errors come through here in non-standalone mode
-        import click
+        try:  # typer >= 0.20 vendors click as typer._click
+            from typer import _click as click
+        except ImportError:  # pragma: no cover - older typer
+            import click  # type: ignore[no-redef]
 
         if isinstance(exc, click.exceptions.ClickException):
             exc.show()

@@ -15,12 +15,7 @@ import numpy as np
 import torch
 from torch import nn
 
-
-def resolve_device(device: str = "auto") -> torch.device:
-    """``"auto"`` picks CUDA when present, else the CPU."""
-    if device == "auto":
-        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
-    return torch.device(device)
+from pano4d.ops.device import resolve_device
 
 
 class BranchLinear(nn.Module):

@@ -16,15 +16,14 @@ the transforms, not the bit packing.
 
 from __future__ import annotations
 
-import lzma
-
 import numpy as np
 
-_F = [{"id": lzma.FILTER_LZMA2, "preset": 9 | lzma.PRESET_EXTREME}]
+from pano4d.codec.container import lzma_pack
 
 
 def _lz(b: bytes) -> int:
-    return len(lzma.compress(b, format=lzma.FORMAT_RAW, filters=_F))
+    """Bytes of ``b`` packed exactly as the ``.p4d`` container packs its sections (same coder, same length field)."""
+    return len(lzma_pack(b))
 
 
 def _quant(a: np.ndarray, bits: int, common: bool = False) -> tuple[np.ndarray, int]:
@@ -40,8 +39,8 @@ def _quant(a: np.ndarray, bits: int, common: bool = False) -> tuple[np.ndarray, 
 
 def connectivity_bytes(faces: np.ndarray, n_vertices: int) -> int:
     """Draco (Edgebreaker) connectivity with the vertex order, as in pano4d's stream."""
-    from pano4d.codec.codec import _encode_connectivity
     from pano4d.codec.animation import Animation
+    from pano4d.codec.codec import _encode_connectivity
 
     blob, _ = _encode_connectivity(Animation(faces, np.zeros((1, n_vertices, 3), np.float32)))
     return len(blob)

@@ -1,0 +1,139 @@
+"""A matcher holding a loaded descriptor model: mesh pair -> dense correspondence."""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from pano4d.io.mesh import validate_mesh
+from pano4d.match.voting import (
+    Correspondence,
+    match_by_vertex_features,
+    match_by_voting,
+)
+from pano4d.net.model import Descriptor, load_descriptor
+
+METHODS: tuple[str, ...] = ("voting", "vertex")
+
+
+@dataclass
+class Described:
+    """A mesh with its rendered views and per-pixel descriptors.
+
+    Attributes
+    ----------
+    vertices
+        ``(V, 3) float64``, as given (any unit: the network input is scale-free).
+    faces
+        ``(F, 3) int64``.
+    stack
+        Its :class:`~pano4d.pdm.render.PDMStack` (PDMs or perspective views).
+    features
+        ``(P, H, W, d) float32`` unit descriptors.
+    """
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    stack: object
+    features: np.ndarray
+
+
+@dataclass
+class Matcher:
+    """Dense matching with a descriptor network.
+
+    Parameters
+    ----------
+    model
+        A :class:`~pano4d.net.model.Descriptor`, a model path, ``"pdm"`` / ``"perspective"``
+        (shipped models) or ``None`` (the shipped PDM model).
+    device
+        ``"auto"``, ``"cpu"`` or ``"cuda"``.
+    up
+        The meshes' up axis, ``"z"`` or ``"y"``.
+    """
+
+    model: Descriptor | str | os.PathLike[str] | None = None
+    device: str = "auto"
+    up: str = "z"
+    timings: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.model, Descriptor):
+            self.model = load_descriptor(self.model, self.device)
+
+    @property
+    def descriptor(self) -> Descriptor:
+        assert isinstance(self.model, Descriptor)
+        return self.model
+
+    def describe(self, vertices: np.ndarray, faces: np.ndarray) -> Described:
+        """Render the views the model expects and compute their descriptors."""
+        v, f = validate_mesh(vertices, faces, check_units=False)
+        t = time.perf_counter()
+        stack = self.descriptor.render(v, f, up=self.up)
+        t1 = time.perf_counter()
+        feats = self.descriptor(stack)
+        t2 = time.perf_counter()
+        self.timings["render"] = self.timings.get("render", 0.0) + t1 - t
+        self.timings["network"] = self.timings.get("network", 0.0) + t2 - t1
+        return Described(v, f, stack, feats)
+
+    def match(self, source: Described | tuple[np.ndarray, np.ndarray], target: Described | tuple[np.ndarray, np.ndarray],
+              method: str = "voting", keep_votes: bool = False, refine: bool = False) -> Correspondence:
+        """Correspondence from ``source`` to ``target`` (meshes as ``(V, F)`` or already described).
+
+        ``method``: ``"voting"`` (Algorithm 1) or ``"vertex"`` (the averaged-feature ablation).
+        ``refine``: follow with geodesic-consistency refinement (:mod:`pano4d.match.refine`).
+        """
+        if method not in METHODS:
+            raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+        s = source if isinstance(source, Described) else self.describe(*source)
+        g = target if isinstance(target, Described) else self.describe(*target)
+        t = time.perf_counter()
+        dev = self.descriptor.device
+        if method == "voting":
+            c = match_by_voting(s.stack, s.features, s.vertices, s.faces, g.stack, g.features, g.vertices,
+                                keep_votes=keep_votes, device=dev)
+        else:
+            c = match_by_vertex_features(s.stack, s.features, s.vertices, s.faces, g.stack, g.features, g.vertices,
+                                         g.faces, device=dev)
+        self.timings["match"] = self.timings.get("match", 0.0) + time.perf_counter() - t
+        if refine:
+            from pano4d.match.refine import geodesic_refine
+
+            t = time.perf_counter()
+            c, _ = geodesic_refine(s.vertices, s.faces, g.vertices, g.faces, c, device=dev)
+            self.timings["refine"] = self.timings.get("refine", 0.0) + time.perf_counter() - t
+        return c
+
+
+def map_colors(source_vertices: np.ndarray, target_vertices: np.ndarray, target_faces: np.ndarray,
+               target_vertex: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Colours for a side-by-side check of a map.
+
+    The source is coloured by position (x, y, z scaled to its bounding box -> R, G, B);
+    each target vertex takes the mean colour of the source vertices mapped to it, and
+    target vertices nothing maps to take their nearest coloured neighbour's.
+
+    Returns
+    -------
+    source_colors : ``(V_s, 3) uint8``; target_colors : ``(V_t, 3) uint8``.
+    """
+    from pano4d.match.voting import propagate
+
+    sv = np.asarray(source_vertices, np.float64)
+    lo, hi = sv.min(0), sv.max(0)
+    sc = (sv - lo) / np.maximum(hi - lo, 1e-12)
+    sc = 0.15 + 0.8 * sc
+    Vt = len(target_vertices)
+    acc = np.zeros((Vt, 3))
+    np.add.at(acc, target_vertex, sc)
+    cnt = np.bincount(target_vertex, minlength=Vt)
+    hit = cnt > 0
+    acc[hit] /= cnt[hit, None]
+    tc = propagate(acc, hit, np.asarray(target_vertices, np.float64), target_faces)
+    return (255 * sc).astype(np.uint8), (255 * np.clip(tc, 0, 1)).astype(np.uint8)

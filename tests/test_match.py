@@ -1,0 +1,244 @@
+"""Matching by voting: the algorithm's counting, self-maps, permutations, the CLI."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import trimesh
+
+from pano4d.match import (
+    Matcher,
+    match_by_vertex_features,
+    match_by_voting,
+    nearest_features,
+    propagate,
+    row_argmax,
+    vote_matrix,
+)
+from pano4d.pdm.render import PDMStack, render_pdms
+
+
+def _fake_stack(points: np.ndarray, mask: np.ndarray) -> PDMStack:
+    P, H, W = mask.shape
+    face = np.where(mask, 0, -1).astype(np.int32)
+    return PDMStack(np.where(mask, 1.0, 0.0).astype(np.float32), face, np.zeros((P, H, W, 3), np.float32),
+                    np.where(mask, 0, -1).astype(np.int32), points.astype(np.float32), None)
+
+
+def test_votes_are_counted_as_algorithm_1():
+    rng = np.random.default_rng(0)
+    Vs, Vt, P, H, W, d = 7, 9, 2, 3, 4, 5
+    vs, vt = rng.random((Vs, 3)), rng.random((Vt, 3))
+    ms, mt = rng.random((P, H, W)) < 0.7, rng.random((P, H, W)) < 0.7
+    ps, pt = rng.random((P, H, W, 3)), rng.random((P, H, W, 3))
+    fs, ft = rng.standard_normal((P, H, W, d)), rng.standard_normal((P, H, W, d))
+    votes = vote_matrix(_fake_stack(ps, ms), fs, vs, _fake_stack(pt, mt), ft, vt).toarray()
+    # Brute force, line by line of Algorithm 1.
+    ref = np.zeros((Vs, Vt), int)
+    for p in range(P):
+        for q in range(P):
+            src_pix = np.argwhere(ms[p])
+            tgt_pix = np.argwhere(mt[q])
+            for (i, j) in src_pix:
+                vote_s = np.argmin(np.linalg.norm(vs - ps[p, i, j], axis=1))
+                dists = [np.linalg.norm(ft[q, a, b] - fs[p, i, j]) for a, b in tgt_pix]
+                a, b = tgt_pix[int(np.argmin(dists))]
+                vote_t = np.argmin(np.linalg.norm(vt - pt[q, a, b], axis=1))
+                ref[vote_s, vote_t] += 1
+    np.testing.assert_array_equal(votes, ref)
+    assert votes.sum() == ms.sum() * P  # every source pixel votes once per target view
+    # Only some view pairs.
+    one = vote_matrix(_fake_stack(ps, ms), fs, vs, _fake_stack(pt, mt), ft, vt, pairs=[(1, 0)]).toarray()
+    assert one.sum() == ms[1].sum()
+
+
+def test_row_argmax_ties_and_shares():
+    import scipy.sparse as sp
+
+    m = sp.csr_matrix(np.array([[0, 3, 3, 1], [0, 0, 0, 0], [5, 0, 0, 2]]))
+    target, share, voted = row_argmax(m)
+    np.testing.assert_array_equal(target, [1, -1, 0])  # tie -> lowest column
+    np.testing.assert_allclose(share, [3 / 7, 0, 5 / 7], rtol=1e-6)
+    np.testing.assert_array_equal(voted, [True, False, True])
+
+
+def test_nearest_features_exact():
+    import torch
+
+    g = torch.Generator().manual_seed(0)
+    q, b = torch.randn(1000, 8, generator=g), torch.randn(300, 8, generator=g)
+    ref = torch.cdist(q, b).argmin(1)
+    assert torch.equal(nearest_features(q, b, chunk=97), ref)
+
+
+def test_propagate_along_edges():
+    # A strip of 5 vertices in a row: known values at both ends.
+    v = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0], [4, 0, 0], [0, 1, 0], [4, 1, 0]], float)
+    f = np.array([[0, 1, 5], [1, 2, 5], [2, 3, 6], [3, 4, 6]])
+    known = np.array([True, False, False, False, True, False, False])
+    out = propagate(np.array([10, 0, 0, 0, 40, 0, 0]), known, v, f)
+    assert out[0] == 10 and out[1] == 10 and out[4] == 40 and out[3] == 40
+
+
+def _positional_features(stack, scale: float = 1.0) -> np.ndarray:
+    """Stand-in descriptors: the pixel's 3D point itself (perfectly discriminative)."""
+    return stack.points * scale
+
+
+@pytest.fixture(scope="module")
+def blob():
+    m = trimesh.creation.icosphere(subdivisions=3, radius=0.4)
+    v = np.asarray(m.vertices) * np.array([1.0, 0.7, 2.0])  # an ellipsoid, 642 vertices
+    return v, np.asarray(m.faces)
+
+
+def test_identical_meshes_map_to_themselves(blob):
+    v, f = blob
+    st = render_pdms(v, f, width=64, height=64, backend="raster")
+    fe = _positional_features(st)
+    c = match_by_voting(st, fe, v, f, st, fe, v, keep_votes=True)
+    assert c.target_vertex.shape == (len(v),) and c.target_vertex.dtype == np.int64
+    same = c.target_vertex == np.arange(len(v))
+    # Votes from views that do not see a point go to its nearest visible point, so a few
+    # vertices seen by one view only lose to a neighbour; the rest map to themselves.
+    assert same[c.voted].mean() > 0.97 and same.mean() > 0.93
+    edge = np.linalg.norm(v[f[:, 0]] - v[f[:, 1]], axis=1).mean()
+    assert np.median(np.linalg.norm(v[c.target_vertex] - v, axis=1)) == 0.0
+    assert np.mean(np.linalg.norm(v[c.target_vertex] - v, axis=1) < 1.5 * edge) > 0.97
+    assert c.confidence.dtype == np.float32 and (c.confidence[c.voted] > 0).all()
+    assert (c.confidence <= 1).all() and c.n_unvoted == int((~c.voted).sum())
+    # The ablation too.
+    a = match_by_vertex_features(st, fe, v, f, st, fe, v, f)
+    assert np.mean(a.target_vertex == np.arange(len(v))) > 0.93
+
+
+def test_permuted_copy_maps_through_the_permutation(blob):
+    v, f = blob
+    rng = np.random.default_rng(1)
+    perm = rng.permutation(len(v))  # new vertex k is old vertex perm[k]
+    inv = np.argsort(perm)
+    v2, f2 = v[perm], inv[f]
+    s1 = render_pdms(v, f, width=64, height=64, backend="raster")
+    s2 = render_pdms(v2, f2, width=64, height=64, backend="raster")
+    c = match_by_voting(s1, _positional_features(s1), v, f, s2, _positional_features(s2), v2)
+    assert np.mean(c.target_vertex == inv) > 0.93  # old vertex i is new vertex inv[i]
+    self_map = match_by_voting(s1, _positional_features(s1), v, f, s1, _positional_features(s1), v)
+    assert np.mean(c.target_vertex == inv[self_map.target_vertex]) > 0.98  # the same map, relabelled (up to raster ties)
+
+
+def test_unseen_vertices_are_propagated():
+    # A cube inside a bigger shell has a hidden part: build a mesh with an inner sphere.
+    outer = trimesh.creation.icosphere(subdivisions=2, radius=0.5)
+    inner = trimesh.creation.icosphere(subdivisions=1, radius=0.1)
+    m = trimesh.util.concatenate([outer, inner])
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    st = render_pdms(v, f, width=32, height=32, backend="raster")
+    fe = _positional_features(st)
+    c = match_by_voting(st, fe, v, f, st, fe, v)
+    n_inner = len(inner.vertices)
+    assert not c.voted[-n_inner:].any()  # nothing sees the inner sphere
+    assert (c.target_vertex >= 0).all() and (c.target_vertex < len(v)).all()
+    assert (c.confidence[~c.voted] == 0).all()
+
+
+# ---------------------------------------------------------------- with a (tiny, untrained) network
+
+@pytest.fixture(scope="module")
+def tiny_model(tmp_path_factory):
+    import torch
+
+    from pano4d.net import DescriptorNet, NetConfig
+    from pano4d.net.train import TrainConfig, export_model
+
+    d = tmp_path_factory.mktemp("model")
+    cfg = TrainConfig(net=NetConfig(width=8, depth=2, descriptor_dim=8, n_labels=4, n_segmentations=1), size=32)
+    torch.manual_seed(0)
+    net = DescriptorNet(cfg.net).eval()
+    return export_model(d, net, cfg, "pdm", 32, {}, np.zeros((1, 10), np.int16))
+
+
+def test_matcher_with_a_model_file(tiny_model, blob):
+    v, f = blob
+    m = Matcher(tiny_model, device="cpu")
+    assert m.descriptor.segmentations.shape == (1, 10)
+    a, b = m.describe(v, f), m.describe(v * 1000.0, f)  # metres vs millimetres: descriptors are scale-free
+    np.testing.assert_allclose(a.features[a.stack.mask], b.features[a.stack.mask], atol=2e-3)
+    c = m.match(a, b)
+    assert c.target_vertex.shape == (len(v),) and 0 <= c.target_vertex.min() and c.target_vertex.max() < len(v)
+    np.testing.assert_array_equal(c.target_vertex, m.match((v, f), (v * 1000.0, f)).target_vertex)  # deterministic
+    assert set(m.timings) == {"render", "network", "match"}
+
+
+def test_cli_match(tmp_path, tiny_model, blob):
+    from typer.testing import CliRunner
+
+    from pano4d.cli import app
+
+    v, f = blob
+    trimesh.Trimesh(v, f, process=False).export(tmp_path / "a.ply")
+    trimesh.Trimesh(v[:, [0, 2, 1]] * [1, 1, 1], f[:, [0, 2, 1]], process=False).export(tmp_path / "b.ply")
+    r = CliRunner().invoke(app, ["match", str(tmp_path / "a.ply"), str(tmp_path / "a.ply"), "--out",
+                                 str(tmp_path / "c.npz"), "--model", str(tiny_model), "--png", str(tmp_path / "c.png"),
+                                 "--device", "cpu"])
+    assert r.exit_code == 0, r.output
+    with np.load(tmp_path / "c.npz") as z:
+        assert z["target_vertex"].shape == (len(v),) and z["target_vertex"].dtype == np.int64
+        assert z["confidence"].dtype == np.float32
+    assert (tmp_path / "c.png").stat().st_size > 1000
+    r = CliRunner().invoke(app, ["match", str(tmp_path / "b.ply"), str(tmp_path / "a.ply"), "--out",
+                                 str(tmp_path / "d.npz"), "--model", str(tiny_model), "--up", "y", "--refine", "--device", "cpu"])
+    assert r.exit_code == 0, r.output
+
+
+def test_cli_match_bad_inputs(tmp_path, tiny_model):
+    import subprocess
+    import sys
+
+    (tmp_path / "empty.ply").write_text("")
+    trimesh.creation.box().export(tmp_path / "box.ply")
+    cases = [
+        ([str(tmp_path / "nope.ply"), str(tmp_path / "box.ply")], "nope.ply"),
+        ([str(tmp_path / "empty.ply"), str(tmp_path / "box.ply")], "empty.ply"),
+        ([str(tmp_path / "box.ply"), str(tmp_path / "box.ply"), "--model", str(tmp_path / "m.safetensors")], "m.safetensors"),
+    ]
+    for args, needle in cases:
+        out = tmp_path / "x.npz"
+        p = subprocess.run([sys.executable, "-m", "pano4d.cli", "match", *args, "--out", str(out), "--device", "cpu"],
+                           capture_output=True, text=True)
+        assert p.returncode == 2, p.stderr
+        lines = [ln for ln in p.stderr.strip().splitlines() if ln.startswith("pano4d: error")]
+        assert len(lines) == 1 and needle in lines[0], p.stderr
+        assert "Traceback" not in p.stderr
+        assert not out.exists()
+    # A box is not a human: it still gets an answer.
+    p = subprocess.run([sys.executable, "-m", "pano4d.cli", "match", str(tmp_path / "box.ply"), str(tmp_path / "box.ply"),
+                        "--out", str(tmp_path / "box.npz"), "--model", str(tiny_model), "--device", "cpu"],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert json.dumps(int(np.load(tmp_path / "box.npz")["target_vertex"].max())) is not None
+
+
+@pytest.mark.slow
+def test_geodesic_refinement_removes_outliers(posed, body_model):
+    from pano4d.match import Correspondence
+    from pano4d.match.refine import geodesic_refine
+
+    src, tgt, f = posed[0], posed[1], body_model.faces  # one subject, a-pose -> squat: truth is the identity
+    V = len(src)
+    rng = np.random.default_rng(0)
+    target = np.arange(V)
+    bad = rng.random(V) < 0.25
+    target[bad] = rng.integers(0, V, bad.sum())  # a quarter of the map is wrong...
+    conf = np.where(bad, 0.9, rng.uniform(0.3, 1.0, V)).astype(np.float32)  # ...and often confidently so
+    c = Correspondence(target, conf, np.ones(V, bool))
+    err0 = np.linalg.norm(tgt[c.target_vertex] - tgt, axis=1)
+    r, rep = geodesic_refine(src, f, tgt, f, c)
+    err1 = np.linalg.norm(tgt[r.target_vertex] - tgt, axis=1)
+    assert len(rep.anchors) >= 12
+    anchor_err = np.linalg.norm(tgt[rep.targets] - tgt[rep.anchors], axis=1)
+    assert np.mean(anchor_err < 0.03) > 0.9  # wrong anchors rarely survive the consistency test
+    assert rep.scale == pytest.approx(1.0, abs=0.05)  # same subject: geodesics are preserved
+    assert err0.mean() > 0.1  # the corrupted map is off by 10+ cm on average
+    assert err1.mean() < 0.3 * err0.mean() and np.median(err1) < 0.025
