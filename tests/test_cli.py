@@ -27,3 +27,12 @@ def test_demo_writes_picture(tmp_path):
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "sequence.png").stat().st_size > 1000
     assert (tmp_path / "sequence" / "groundtruth.npz").exists()
+
+
+def test_usage_error_is_one_message_not_a_traceback():
+    import subprocess
+    import sys
+
+    p = subprocess.run([sys.executable, "-m", "pano4d.cli", "synth", "train"], capture_output=True, text=True)
+    assert p.returncode == 2
+    assert "Missing option '--out'" in p.stderr and "Traceback" not in p.stderr
