@@ -36,6 +36,7 @@ import torch
 
 from pano4d._atomic import write_text
 from pano4d.io import load_mesh
+from pano4d.match import nearest_features
 from pano4d.net.data import pixel_template_vertices, scan_template_vertices
 from pano4d.net.model import load_descriptor
 from pano4d.synth import load_ground_truth, make_faust
@@ -118,7 +119,7 @@ def run(data: Path, n_pairs: int, n_pixels: int, seed: int) -> dict:
             pick = rng.choice(len(fa), size=min(n_pixels, len(fa)), replace=False)
             q = torch.from_numpy(fa[pick]).to(model.device)
             base = torch.from_numpy(fb).to(model.device)
-            nn_idx = (q @ base.T).argmax(1).cpu().numpy()  # unit descriptors: max dot = min distance
+            nn_idx = nearest_features(q, base).cpu().numpy()  # the matcher's exact chunked NN
             errs.append(100 * np.linalg.norm(sb.points[sb.mask][nn_idx] - true[pick], axis=1))
         e = np.concatenate(errs)
         res["models"][name] = {
