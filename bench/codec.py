@@ -87,7 +87,21 @@ def main() -> None:
     ap.add_argument("--iterations", type=int, default=1500)
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--table-only", action="store_true", help="rewrite codec.md and the plot from codec.json")
+    ap.add_argument("--note", default="", help="a remark printed with the table (e.g. what else ran)")
+    ap.add_argument("--no-speed", dest="speed", action="store_false", help="skip the 300 x 25k speed test")
+    ap.add_argument("--speed-only", action="store_true",
+                    help="rerun only the speed test (on an otherwise idle machine) into codec.json")
     args = ap.parse_args()
+    if args.speed_only:
+        res = json.loads((OUT / "codec.json").read_text())
+        res["speed_300x25k"] = speed_test(res["iterations"])
+        res["speed_300x25k"]["measured_apart"] = True
+        if args.note:
+            res["note"] = args.note
+        print("speed", res["speed_300x25k"])
+        write_text(OUT / "codec.json", json.dumps(res, indent=2))
+        write_text(OUT / "codec.md", table(res))
+        return
     if args.table_only:
         res = json.loads((OUT / "codec.json").read_text())
         plot(res)
@@ -97,7 +111,7 @@ def main() -> None:
     import torch
 
     res: dict = {"machine": platform.processor() or platform.machine(), "python": sys.version.split()[0],
-                 "torch_threads": torch.get_num_threads(), "frames": args.frames, "iterations": args.iterations,
+                 "torch_threads": torch.get_num_threads(), "frames": args.frames, "iterations": args.iterations, "note": args.note,
                  "motions": {}}
     rates = [float(r) for r in args.rates.split(",")]
     for name in args.motions.split(","):
@@ -129,7 +143,7 @@ def main() -> None:
                     "lzma_bpvf": bpvf(raw_lzma(anim.vertices, anim.faces), anim.n_vertices, anim.n_frames)}
         res["motions"][name] = m
         print(name, "draco", m["draco"], "raw", m["raw"])
-    if not args.quick:
+    if not args.quick and args.speed:
         res["speed_300x25k"] = speed_test(args.iterations)
         print("speed", res["speed_300x25k"])
     OUT.mkdir(parents=True, exist_ok=True)
@@ -168,6 +182,8 @@ def table(res: dict) -> str:
              "the same run (`python bench/codec.py`). Baselines: best point of their sweep at or below pano4d's rate "
              "(lower envelope). Hausdorff: mean over 10 evenly spaced frames of the symmetric vertex-to-surface "
              "Hausdorff distance to the original frame.", ""]
+    if res.get("note"):
+        lines += [f"Note: {res['note']}", ""]
     for name, m in res["motions"].items():
         lines += [f"## {name} ({m['vertices']} vertices)", "",
                   "| target bpvf | pano4d bpvf | KG | Hausdorff (mm) | max err (mm) | best trajectory PCA KG at ≤ rate | best frame PCA KG at ≤ rate | encode (s) | decode (frames/s) |",
@@ -189,7 +205,10 @@ def table(res: dict) -> str:
     if "speed_300x25k" in res:
         s = res["speed_300x25k"]
         lines += ["## Speed", "", f"{s['frames']} frames x {s['vertices']} vertices at 1 bpvf: encode {s['encode_s']:.1f} s, "
-                  f"decode {s['decode_s']:.2f} s = {s['decode_fps']:.0f} frames/s (KG {s['kg']:.3f}, {s['bpvf']:.3f} bpvf).", ""]
+                  f"decode {s['decode_s']:.2f} s = {s['decode_fps']:.0f} frames/s (KG {s['kg']:.3f}, {s['bpvf']:.3f} bpvf)."
+                  + (" Encode stages: " + ", ".join(f"{k} {v:.1f} s" for k, v in s["seconds"].items()) + "."
+                     if s.get("seconds") else "")
+                  + (" Measured apart on the idle machine (`--speed-only`)." if s.get("measured_apart") else ""), ""]
     return "\n".join(lines) + "\n"
 
 

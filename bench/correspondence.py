@@ -14,6 +14,9 @@ Methods:
 1. ``pano4d``: shipped PDM model, Algorithm 1 voting over all 36 view pairs;
    ``pano4d-refine``: the same, then geodesic-consistency refinement
    (:mod:`pano4d.match.refine`);
+   ``pano4d-zoomout``: voting, then ZoomOut seeded by the voting map
+   (:mod:`pano4d.match.spectral`; Laplacian bases computed once per scan, their time
+   charged in full to every pair, like the descriptors');
    ``pano4d-avg``: the same descriptors averaged per vertex, then matched (ablation).
 2. ``perspective``: shipped perspective model on 144 perspective depth maps, voting
    over all 144 x 144 view pairs (Wei et al. 2016's input).
@@ -57,7 +60,7 @@ from pano4d.synth import (
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "benchmarks"
 IMG = ROOT / "docs" / "img"
-ALL = ("oracle", "pano4d", "pano4d-refine", "pano4d-avg", "perspective", "zoomout", "nricp")
+ALL = ("oracle", "pano4d", "pano4d-refine", "pano4d-zoomout", "pano4d-avg", "perspective", "zoomout", "nricp")
 SLOW = {"zoomout", "nricp"}
 MEDIUM = {"perspective"}  # 144 x 144 view pairs: run on --medium-pairs
 THRESH = np.linspace(0, 10, 101)
@@ -80,6 +83,7 @@ class Methods:
     def __init__(self) -> None:
         self._matchers: dict = {}
         self._described: dict = {}  # (views, scan index) -> (Described, seconds to describe)
+        self._basis_seconds: dict = {}  # scan index -> seconds of its Laplacian basis
 
     def _matcher(self, views: str):
         from pano4d.match import Matcher
@@ -96,14 +100,22 @@ class Methods:
             self._described[(views, key)] = (d, time.perf_counter() - t)
         return self._described[(views, key)]
 
-    def pano4d(self, s, t, a: int, b: int, method: str = "voting", views: str = "pdm", refine: bool = False
-               ) -> tuple[np.ndarray, float]:
+    def pano4d(self, s, t, a: int, b: int, method: str = "voting", views: str = "pdm", refine: bool = False,
+               zoomout: bool = False) -> tuple[np.ndarray, float]:
         """Map and the end-to-end seconds (describing both scans + matching)."""
         m = self._matcher(views)
         (ds, ts), (dt, tt) = self.describe(views, s, a), self.describe(views, t, b)
+        extra = 0.0
+        if zoomout:  # each scan's Laplacian basis is computed once but charged to every pair
+            for d, key in ((ds, a), (dt, b)):
+                if key not in self._basis_seconds:
+                    t0 = time.perf_counter()
+                    d.spectral_basis(m.zoomout_k)
+                    self._basis_seconds[key] = time.perf_counter() - t0
+                extra += self._basis_seconds[key]
         t0 = time.perf_counter()
-        c = m.match(ds, dt, method=method, refine=refine)
-        return c.target_vertex, ts + tt + time.perf_counter() - t0
+        c = m.match(ds, dt, method=method, refine=refine, zoomout=zoomout)
+        return c.target_vertex, ts + tt + extra + time.perf_counter() - t0
 
     @staticmethod
     def zoomout(s, t) -> np.ndarray:
@@ -168,12 +180,14 @@ def speed_pair(seed: int = 0) -> dict:
     load = time.perf_counter() - t
     m.match((scans[0].vertices, scans[0].faces), (scans[1].vertices, scans[1].faces))  # warm-up (numba, torch)
     out = {"vertices": [len(scans[0].vertices), len(scans[1].vertices)], "model_load_seconds": load}
-    for key, refine in (("voting", False), ("voting+refine", True)):
+    for key, refine, zoomout in (("voting", False, False), ("voting+refine", True, False),
+                                 ("voting+zoomout", False, True)):
         times = []
         for _ in range(3):
             m.timings.clear()
             t = time.perf_counter()
-            m.match((scans[0].vertices, scans[0].faces), (scans[1].vertices, scans[1].faces), refine=refine)
+            m.match((scans[0].vertices, scans[0].faces), (scans[1].vertices, scans[1].faces), refine=refine,
+                    zoomout=zoomout)
             times.append(time.perf_counter() - t)
         out[key] = {"seconds_median": float(np.median(times)), "seconds_all": times, "breakdown_last": dict(m.timings)}
     return out
@@ -194,6 +208,7 @@ def run(args) -> dict:
     fns = {"oracle": lambda s, t, a, b: ground_truth_map(gt, a, b, t.vertices),
            "pano4d": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm"),
            "pano4d-refine": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", refine=True),
+           "pano4d-zoomout": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=True),
            "pano4d-avg": lambda s, t, a, b: impl.pano4d(s, t, a, b, "vertex", "pdm"),
            "perspective": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "perspective"),
            "zoomout": lambda s, t, a, b: impl.zoomout(s, t),
@@ -241,17 +256,27 @@ def table(res: dict) -> str:
             r = m.get(kind)
             if not r:
                 continue
-            L.append(f"| {name} | {r['pairs']} | {r['mean_cm']:.2f} | {r['median_cm']:.2f} | {100 * r['under_2cm']:.1f} % | "
+            label = f"{name} (reused †)" if "reused_from" in m else name
+            L.append(f"| {label} | {r['pairs']} | {r['mean_cm']:.2f} | {r['median_cm']:.2f} | {100 * r['under_2cm']:.1f} % | "
                      f"{100 * r['under_5cm']:.1f} % | {100 * r['under_10cm']:.1f} % | {r['common']['mean_cm']:.2f} | "
                      f"{r['seconds_per_pair']:.1f} |")
         L.append("")
     L.append(f"Common subset: the first {res['data']['slow_pairs']} pairs of each sample, on which every method ran. "
              "Seconds per pair: pano4d methods end to end (rendering and descriptors of both scans + matching).")
+    reused = sorted({m["reused_from"] for m in res["methods"].values() if "reused_from" in m})
+    if reused:
+        L.append("† copied from an earlier run of this script on the same pairs (`--reuse`; method and model unchanged "
+                 "since): " + ", ".join(f"`{Path(r).name}`" for r in reused) + ".")
+    if res.get("note"):
+        L += ["", f"Note: {res['note']}"]
     if "speed_25k" in res:
         s = res["speed_25k"]
         L += ["", f"25k x 25k pair ({s['vertices'][0]} x {s['vertices'][1]} vertices), shipped PDM model, end to end "
-              f"(median of 3, model load {s['model_load_seconds']:.2f} s apart):", ""]
-        for key in ("voting", "voting+refine"):
+              f"(median of 3, model load {s['model_load_seconds']:.2f} s apart"
+              + (", copied from the earlier run †" if "reused_from" in s else "") + "):", ""]
+        for key in ("voting", "voting+refine", "voting+zoomout"):
+            if key not in s:
+                continue
             r = s[key]
             L.append(f"- {key}: **{r['seconds_median']:.2f} s** (" +
                      ", ".join(f"{k} {v:.2f} s" for k, v in r["breakdown_last"].items()) + ")")
@@ -292,10 +317,12 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--no-speed", dest="speed", action="store_false")
     ap.add_argument("--out", type=Path, default=OUT / "correspondence.json")
+    ap.add_argument("--note", default="", help="a remark printed with the table (e.g. what else ran)")
     ap.add_argument("--reuse", type=Path, default=None,
                     help="JSON of an earlier run on the same pairs: its methods not run now are copied (marked reused)")
     args = ap.parse_args()
     res = run(args)
+    res["note"] = args.note
     if args.reuse is not None:
         old = json.loads(args.reuse.read_text())
         if old["data"]["pairs"] != json.loads(json.dumps(res["data"]["pairs"])):
@@ -304,6 +331,8 @@ def main() -> None:
             if name not in res["methods"]:
                 res["methods"][name] = {**r, "reused_from": str(args.reuse), "reused_platform": old["platform"]}
         res["methods"] = {k: res["methods"][k] for k in ALL if k in res["methods"]}
+        if "speed_25k" not in res and "speed_25k" in old:
+            res["speed_25k"] = {**old["speed_25k"], "reused_from": str(args.reuse)}
     write_text(args.out, json.dumps(res, indent=1))
     if args.out == OUT / "correspondence.json":
         write_text(OUT / "correspondence.md", table(res))

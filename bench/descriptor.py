@@ -13,9 +13,11 @@ poses from the training pose split), for each model:
   pixel's true point (ground truth interpolated over the hit triangle), in cm:
   mean, median, fraction under 5 cm.
 
-Models: the shipped PDM model (lambda = 1), the same training with lambda = 0
-(``bench/models/descriptor_pdm_lambda0``) and the shipped perspective model (same
-network, data and budget on perspective depth maps). Writes
+Models: the shipped PDM model (lambda = 0: the ``descriptor_pdm_lambda0`` run continued
+for 2,000 more steps), the 1,000-step runs with lambda = 0 and lambda = 1
+(``bench/models/descriptor_pdm_lambda0``, ``descriptor_pdm_lambda1``) and the shipped
+perspective model (lambda = 1, the same network, data and 1,000-step budget as
+``descriptor_pdm_lambda1`` on perspective depth maps: the like-for-like comparison). Writes
 ``docs/benchmarks/descriptor.json`` and ``descriptor.md``.
 
 Usage::
@@ -44,8 +46,9 @@ from pano4d.synth import load_ground_truth, make_faust
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "benchmarks"
 MODELS = {
-    "pdm (lambda=1, shipped)": "pdm",
+    "pdm (lambda=0, continued, shipped)": "pdm",
     "pdm (lambda=0)": str(ROOT / "bench" / "models" / "descriptor_pdm_lambda0.safetensors"),
+    "pdm (lambda=1)": str(ROOT / "bench" / "models" / "descriptor_pdm_lambda1.safetensors"),
     "perspective (lambda=1, shipped)": "perspective",
 }
 
@@ -124,7 +127,8 @@ def run(data: Path, n_pairs: int, n_pixels: int, seed: int) -> dict:
         e = np.concatenate(errs)
         res["models"][name] = {
             "path": path, "views": model.views, "size": model.size, "n_views": int(stacks[used[0]].depth.shape[0]),
-            "train_seconds": model.meta.get("train_seconds"), "steps": model.meta.get("steps"),
+            "train_seconds": (model.meta.get("train_seconds") or 0) + model.meta.get("init_train_seconds", 0),
+            "steps": (model.meta.get("steps") or 0) + model.meta.get("init_steps", 0),
             "reg_weight": model.meta["train"]["reg_weight"], "validation": model.meta.get("validation"),
             "accuracy_per_segmentation": acc.tolist(), "accuracy_mean": float(acc.mean()),
             "pixel_nn_error_cm": {"mean": float(e.mean()), "median": float(np.median(e)),

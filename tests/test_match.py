@@ -242,3 +242,72 @@ def test_geodesic_refinement_removes_outliers(posed, body_model):
     assert rep.scale == pytest.approx(1.0, abs=0.05)  # same subject: geodesics are preserved
     assert err0.mean() > 0.1  # the corrupted map is off by 10+ cm on average
     assert err1.mean() < 0.3 * err0.mean() and np.median(err1) < 0.025
+
+
+def test_laplacian_basis_is_mass_orthonormal_and_scale_free(blob):
+    import robust_laplacian
+
+    from pano4d.match.spectral import laplacian_basis
+
+    v, f = blob
+    b = laplacian_basis(v, f, 12)
+    assert b.vectors.shape == (len(v), 12) and np.all(np.diff(b.values) >= -1e-9)
+    assert abs(b.values[0]) < 1e-6  # constants
+    tri = v[f]
+    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum()
+    _, M = robust_laplacian.mesh_laplacian((v - v.mean(0)) / np.sqrt(area), f)
+    np.testing.assert_allclose(b.vectors.T @ (M @ b.vectors), np.eye(12), atol=1e-6)
+    b_mm = laplacian_basis(v * 1000.0, f, 12)  # another unit, the same spectrum
+    np.testing.assert_allclose(b_mm.values, b.values, rtol=1e-5, atol=1e-8)
+
+
+@pytest.mark.slow
+def test_zoomout_repairs_local_errors(posed, body_model):
+    from pano4d.match import Correspondence
+    from pano4d.match.spectral import zoomout_refine
+
+    src, tgt, f = posed[0], posed[1], body_model.faces  # a-pose -> squat of one subject: truth is the identity
+    V = len(src)
+    rng = np.random.default_rng(1)
+    # Local errors, as descriptors make them: every vertex shifted to one of its 300 nearest (median ~3 cm off).
+    from scipy.spatial import cKDTree
+
+    nbrs = cKDTree(tgt).query(tgt, k=300)[1]
+    target = nbrs[np.arange(V), rng.integers(0, 300, V)]
+    c = Correspondence(target.astype(np.int64), rng.uniform(0.2, 1.0, V).astype(np.float32), np.ones(V, bool))
+    err0 = np.linalg.norm(tgt[c.target_vertex] - tgt, axis=1)
+    r = zoomout_refine(src, f, tgt, f, c)
+    err1 = np.linalg.norm(tgt[r.target_vertex] - tgt, axis=1)
+    assert r.target_vertex.shape == (V,) and r.target_vertex.dtype == np.int64
+    assert np.median(err0) > 0.02
+    assert np.median(err1) < 0.5 * np.median(err0) and err1.mean() < err0.mean()
+
+
+def test_zoomout_keeps_an_exact_map(blob):
+    from pano4d.match import Correspondence
+    from pano4d.match.spectral import zoomout_refine
+
+    v, f = blob
+    perm = np.random.default_rng(0).permutation(len(v))
+    inv = np.argsort(perm)
+    vt, ft = v[perm], inv[f]  # the same ellipsoid, vertices permuted: source i is target inv[i]
+    c = Correspondence(inv.astype(np.int64), np.ones(len(v), np.float32), np.ones(len(v), bool))
+    r = zoomout_refine(v, f, vt, ft, c, k=20)
+    assert np.mean(r.target_vertex == inv) > 0.95
+
+
+def test_cli_match_zoomout(tmp_path, tiny_model, blob):
+    from typer.testing import CliRunner
+
+    from pano4d.cli import app
+
+    v, f = blob
+    trimesh.Trimesh(v, f, process=False).export(tmp_path / "a.ply")
+    r = CliRunner().invoke(app, ["match", str(tmp_path / "a.ply"), str(tmp_path / "a.ply"), "--out", str(tmp_path / "z.npz"),
+                                 "--model", str(tiny_model), "--zoomout", "--device", "cpu"])
+    assert r.exit_code == 0, r.output
+    z = np.load(tmp_path / "z.npz")
+    assert z["target_vertex"].shape == (len(v),) and z["target_vertex"].max() < len(v)
+    r = CliRunner().invoke(app, ["match", str(tmp_path / "a.ply"), str(tmp_path / "a.ply"), "--out", str(tmp_path / "y.npz"),
+                                 "--model", str(tiny_model), "--zoomout", "--refine", "--device", "cpu"])
+    assert r.exit_code != 0 and "alternatives" in str(r.exception) and not (tmp_path / "y.npz").exists()

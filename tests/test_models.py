@@ -29,15 +29,21 @@ def test_shipped_model_matches_two_subjects(posed, body_model):
     # Left/right: vertices on the body's left (+X) land on the target's left.
     left = src[:, 0] > 0.12
     right = src[:, 0] < -0.12
-    assert np.mean(tgt[c.target_vertex[left], 0] > 0) > 0.75
-    assert np.mean(tgt[c.target_vertex[right], 0] < 0) > 0.75
+    assert np.mean(tgt[c.target_vertex[left], 0] > 0) > 0.85
+    assert np.mean(tgt[c.target_vertex[right], 0] < 0) > 0.85
     r = m.match((src, f), (tgt, f), refine=True)
     err_r = np.linalg.norm(tgt[r.target_vertex] - tgt, axis=1)
     assert np.median(err_r) < MEDIAN_REFINED_CM / 100
     assert np.mean(tgt[r.target_vertex[left], 0] > 0) > 0.95 and np.mean(tgt[r.target_vertex[right], 0] < 0) > 0.95
+    z = m.match((src, f), (tgt, f), zoomout=True)
+    err_z = np.linalg.norm(tgt[z.target_vertex] - tgt, axis=1)
+    assert np.median(err_z) < MEDIAN_ZOOMOUT_CM / 100
+    assert np.mean(tgt[z.target_vertex[left], 0] > 0) > 0.95 and np.mean(tgt[z.target_vertex[right], 0] < 0) > 0.95
 
 
-# Regression guards for the shipped model (measured when it shipped: median 4.4 cm,
-# left/right 81 % / 94 % right side; refined median 2.0 cm, 100 % / 100 %).
-MEDIAN_CM = 7.0
+# Regression guards for the shipped model (measured when it shipped, lambda = 0 after
+# 3,000 steps: median 2.85 cm, left/right 94.5 % / 98.1 % on the right side; refined
+# median 2.15 cm, 100 % / 100 %; ZoomOut median 1.42 cm, 100 % / 100 %).
+MEDIAN_CM = 5.0
 MEDIAN_REFINED_CM = 3.5
+MEDIAN_ZOOMOUT_CM = 2.5

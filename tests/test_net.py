@@ -209,6 +209,32 @@ def test_checkpoint_round_trip_and_resume(tmp_path, sphere):
     assert metrics == [6, 12]
 
 
+def test_init_continues_from_a_model(tmp_path, sphere):
+    from safetensors.torch import load_file
+
+    cache, segs = _tiny_cache(sphere)
+    cache.save(tmp_path / "cache.npz")
+    torch.set_num_threads(1)
+    train(tmp_path / "cache.npz", tmp_path / "first", _cfg(steps=40, val_every=20), device="cpu", progress=False,
+          segmentations=segs)
+    first = [json.loads(x) for x in (tmp_path / "first" / "metrics.jsonl").read_text().splitlines()]
+    # Zero steps of learning (lr 0) from the init: the weights and segmentations are the init's.
+    cfg = _cfg(steps=2, lr=0.0, init=str(tmp_path / "first"))
+    train(tmp_path / "cache.npz", tmp_path / "second", cfg, device="cpu", progress=False)
+    a, b = load_file(str(tmp_path / "first" / "model.safetensors")), load_file(str(tmp_path / "second" / "model.safetensors"))
+    for k in a:
+        if "running" in k or "num_batches" in k:  # batch-norm statistics still move in train mode
+            continue
+        torch.testing.assert_close(a[k], b[k], msg=k)
+    cont = [json.loads(x) for x in (tmp_path / "second" / "metrics.jsonl").read_text().splitlines()]
+    assert cont[0]["val"]["loss_data"] < first[0]["val"]["loss_data"]  # starts where the first run got to
+    assert json.loads((tmp_path / "second" / "config.json").read_text())["init"] == str(tmp_path / "first")
+    assert json.loads((tmp_path / "second" / "model.json").read_text())["init_steps"] == 40  # the whole budget
+    with pytest.raises(InputError, match="differs"):
+        train(tmp_path / "cache.npz", tmp_path / "third", _cfg(init=str(tmp_path / "first"),
+              net=NetConfig(**{**TINY.to_json(), "descriptor_dim": 6})), device="cpu", progress=False)
+
+
 def test_bad_model_files(tmp_path):
     from pano4d.net.model import load_descriptor
 

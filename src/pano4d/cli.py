@@ -209,6 +209,7 @@ def train_cmd(
     steps: Annotated[Optional[int], typer.Option("--steps", min=1, help="Optimiser steps (overrides the config).")] = None,
     reg_weight: Annotated[Optional[float], typer.Option("--lambda", help="Weight of L_reg (overrides the config).")] = None,
     threads: Annotated[Optional[int], typer.Option("--threads", min=1, help="CPU threads for torch.")] = None,
+    init: Annotated[Optional[Path], typer.Option("--init", help="Start from this model's weights (continued training).")] = None,
     device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
 ) -> None:
     """Train the descriptor network (torchrun for several GPUs or nodes)."""
@@ -237,6 +238,8 @@ def train_cmd(
         cfg.steps = steps
     if reg_weight is not None:
         cfg.reg_weight = reg_weight
+    if init is not None:
+        cfg.init = str(init.resolve())
     if resume and (out / "config.json").exists():
         cfg = TrainConfig.from_json(_json.loads((out / "config.json").read_text()))
     cache = cache_for(data, cfg)
@@ -267,6 +270,7 @@ def match_cmd(
     method: Annotated[MatchMethod, typer.Option("--method", help="voting (Algorithm 1) or vertex (averaged per-vertex features, the ablation).")] = MatchMethod.voting,
     up: Annotated[Up, typer.Option("--up", help="The meshes' up axis.")] = Up.z,
     refine: Annotated[bool, typer.Option("--refine/--no-refine", help="Geodesic-consistency refinement after voting (docs/match.md).")] = False,
+    zoomout: Annotated[bool, typer.Option("--zoomout/--no-zoomout", help="ZoomOut (spectral refinement) seeded by the voting map instead (docs/match.md).")] = False,
     png: Annotated[Optional[Path], typer.Option("--png", help="Also draw source and target side by side, the target coloured through the map.")] = None,
     device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
 ) -> None:
@@ -281,6 +285,8 @@ def match_cmd(
 
     if out.suffix != ".npz":
         raise InputError("output must end in .npz", out)
+    if refine and zoomout:
+        raise InputError("--refine and --zoomout are alternatives; choose one")
     meshes = []
     for p in (src, tgt):
         with warnings.catch_warnings():
@@ -289,7 +295,7 @@ def match_cmd(
     t = _time.perf_counter()
     m = Matcher(model, device=device.value, up=up.value)
     corr = m.match((meshes[0].vertices, meshes[0].faces), (meshes[1].vertices, meshes[1].faces), method=method.value,
-                   refine=refine)
+                   refine=refine, zoomout=zoomout)
     sec = _time.perf_counter() - t
     save_npz(out, target_vertex=corr.target_vertex.astype(np.int64), confidence=corr.confidence.astype(np.float32),
              voted=corr.voted)

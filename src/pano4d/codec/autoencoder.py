@@ -68,10 +68,8 @@ class TrajectoryAE(nn.Module):
         """Set the linear paths to the PCA of ``x (V, 3, N)``; zero the nonlinear outputs."""
         v = x.shape[0]
         flat = x.reshape(v, -1).double()
-        mu = flat.mean(0)
-        # principal directions of the trajectories (top k right singular vectors)
-        sample = flat[torch.randperm(v, generator=torch.Generator().manual_seed(0))[: min(v, 20000)]] - mu
-        _, _, vh = torch.linalg.svd(sample, full_matrices=False)
+        mu_np, _, vh_np = principal_directions(flat.numpy())
+        mu, vh = torch.from_numpy(mu_np), torch.from_numpy(vh_np)
         k = min(self.code_size, vh.shape[0])
         basis = torch.zeros(self.code_size, flat.shape[1], dtype=torch.float64)
         basis[:k] = vh[:k]
@@ -92,8 +90,7 @@ class TrajectoryAE(nn.Module):
 
     def decode(self, c: torch.Tensor) -> torch.Tensor:
         """``(B, k)`` codes -> ``(B, 3, N)`` trajectories."""
-        x = c[:, None, :].expand(-1, 3, -1)
-        return self.dec3(torch.relu(self.dec2(torch.relu(self.dec1(x))))) + self.lin(x)
+        return _decode_with(dict(self.decoder_tensors()), c)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return self.decode(self.encode(x))
@@ -101,6 +98,26 @@ class TrajectoryAE(nn.Module):
     def decoder_tensors(self) -> list[tuple[str, torch.Tensor]]:
         """The decoder's parameters in bitstream order."""
         return [(n, p) for n, p in self.named_parameters() if n.startswith(("dec", "lin"))]
+
+
+def principal_directions(flat: np.ndarray, max_rows: int = 20000, seed: int = 0
+                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Trajectory PCA of ``flat (V, D)``: mean ``(D,)``, energies ``(D,)`` (descending,
+    scaled to all ``V`` rows) and directions ``(D, D)`` (rows), from a random sample of
+    at most ``max_rows`` rows.
+
+    By the eigendecomposition of the ``D x D`` scatter matrix rather than an SVD of the
+    sample (measured 9.9 s -> 1.4 s for 20,000 x 900 on this CPU under load; float64, so the
+    squared condition number costs nothing at the precision the codec keeps).
+    """
+    v = flat.shape[0]
+    mu = flat.mean(0)
+    rows = np.random.default_rng(seed).permutation(v)[: min(v, max_rows)]
+    sub = flat[rows] - mu
+    w, vec = np.linalg.eigh(sub.T @ sub)
+    order = np.argsort(w)[::-1]
+    energy = np.clip(w[order], 0, None) * (v / len(rows))
+    return mu, energy, vec[:, order].T
 
 
 def n_decoder_params(n_frames: int, code_size: int, hidden: tuple[int, int]) -> int:
@@ -222,8 +239,13 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, q_weight
     dev = next(model.parameters()).device
     data = torch.from_numpy(np.ascontiguousarray(x, np.float32)).to(dev)
     with torch.no_grad():
-        codes = torch.cat([model.encode(data[s : s + 8192]) for s in range(0, data.shape[0], 8192)])
-    codes = nn.Parameter(codes)
+        codes0 = torch.cat([model.encode(data[s : s + 8192]) for s in range(0, data.shape[0], 8192)])
+    # The codes as a sparse embedding: each step touches only its batch's rows (lazy Adam),
+    # where a dense Adam would update all V x k entries (and keep moving untouched rows
+    # with stale momentum). Measured: 100 steps at 25k x 128 took 20.8 s against 22.2 s
+    # dense; the step is dominated by the decoder's matmuls, not the optimiser.
+    table = nn.Embedding.from_pretrained(codes0, freeze=False, sparse=True)
+    codes = table.weight
     dec_params = [p for _, p in model.decoder_tensors()]
 
     def quantised_mse() -> float:
@@ -241,26 +263,30 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, q_weight
     v = data.shape[0]
     start_mse = quantised_mse()
     start_state = ({k: t.detach().clone() for k, t in model.state_dict().items()}, codes.detach().clone())
-    opt = torch.optim.Adam([{"params": dec_params, "lr": lr * 0.3}, {"params": [codes], "lr": lr}])
-    sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=max(1, iterations))
+    opt = torch.optim.Adam(dec_params, lr=lr * 0.3)
+    opt_codes = torch.optim.SparseAdam([codes], lr=lr)
+    scheds = [torch.optim.lr_scheduler.CosineAnnealingLR(o, T_max=max(1, iterations)) for o in (opt, opt_codes)]
     g = torch.Generator().manual_seed(seed + 1)
-    b = min(2048, v)
+    b = min(1024, v)
     it = tqdm(range(iterations), desc="quantisation-aware fine-tuning", unit="it", disable=not progress, leave=False)
     for _ in it:
         idx = torch.randint(0, v, (b,), generator=g).to(dev)
         with torch.no_grad():
             lo = codes.amin(dim=0)
             step = ((codes.amax(dim=0) - lo).max() / (2**q_code - 1)).clamp_min(1e-12)
-        cb = codes[idx]
+        cb = table(idx)
         cq = cb + (torch.round((cb - lo) / step) * step + lo - cb).detach()
         params = {n: fake_quant_sym(p, q_linear if n.startswith("lin") else q_weight) if n.endswith("weight") else p
                   for n, p in model.decoder_tensors()}
         y = _decode_with(params, cq)
         loss = torch.mean((y - data[idx]) ** 2)
         opt.zero_grad(set_to_none=True)
+        opt_codes.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
-        sched.step()
+        opt_codes.step()
+        for sc in scheds:
+            sc.step()
     if quantised_mse() > start_mse:  # fine-tuning must not make the quantised stream worse
         model.load_state_dict(start_state[0])
         return start_state[1]
@@ -268,8 +294,18 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, q_weight
 
 
 def _decode_with(p: dict[str, torch.Tensor], c: torch.Tensor) -> torch.Tensor:
-    x = c[:, None, :].expand(-1, 3, -1)
-    h = torch.relu(torch.einsum("bci,cio->bco", x, p["dec1.weight"]) + p["dec1.bias"])
-    h = torch.relu(torch.einsum("bci,cio->bco", h, p["dec2.weight"]) + p["dec2.bias"])
-    return (torch.einsum("bci,cio->bco", h, p["dec3.weight"]) + p["dec3.bias"]
-            + torch.einsum("bci,cio->bco", x, p["lin.weight"]) + p["lin.bias"])
+    """The decoder on ``c (B, k)`` with parameters ``p`` (``dec1..3``, ``lin``) -> ``(B, 3, N)``.
+
+    The code is shared by the three branches, so the first layer and the linear path are
+    one ``(B, k) @ (k, 3 h)`` matmul each instead of a batched product over a broadcast
+    code (the same speed on this CPU, measured; one code path for training, fine-tuning
+    and their checks).
+    """
+    b, k = c.shape
+    w1, wl = p["dec1.weight"], p["lin.weight"]  # (3, k, h2), (3, k, N)
+    h = torch.relu(c @ w1.permute(1, 0, 2).reshape(k, -1) + p["dec1.bias"].reshape(-1))  # (B, 3 h2)
+    h = h.view(b, 3, -1).transpose(0, 1)  # (3, B, h2)
+    h = torch.relu(torch.baddbmm(p["dec2.bias"][:, None, :], h, p["dec2.weight"]))  # (3, B, h1)
+    y = torch.baddbmm(p["dec3.bias"][:, None, :], h, p["dec3.weight"])  # (3, B, N)
+    lin = (c @ wl.permute(1, 0, 2).reshape(k, -1) + p["lin.bias"].reshape(-1)).view(b, 3, -1)
+    return y.transpose(0, 1) + lin

@@ -33,12 +33,24 @@ class Described:
         Its :class:`~pano4d.pdm.render.PDMStack` (PDMs or perspective views).
     features
         ``(P, H, W, d) float32`` unit descriptors.
+    basis
+        Its Laplace–Beltrami basis (:class:`~pano4d.match.spectral.SpectralBasis`),
+        computed on first use by ZoomOut and kept (a mesh matched many times pays once).
     """
 
     vertices: np.ndarray
     faces: np.ndarray
     stack: object
     features: np.ndarray
+    basis: object = None
+
+    def spectral_basis(self, k: int):
+        """The first ``k`` Laplace–Beltrami eigenpairs (cached)."""
+        from pano4d.match.spectral import laplacian_basis
+
+        if self.basis is None or self.basis.vectors.shape[1] < k:
+            self.basis = laplacian_basis(self.vertices, self.faces, k)
+        return self.basis
 
 
 @dataclass
@@ -54,11 +66,14 @@ class Matcher:
         ``"auto"``, ``"cpu"`` or ``"cuda"``.
     up
         The meshes' up axis, ``"z"`` or ``"y"``.
+    zoomout_k
+        Laplace–Beltrami basis size of the ZoomOut refinement.
     """
 
     model: Descriptor | str | os.PathLike[str] | None = None
     device: str = "auto"
     up: str = "z"
+    zoomout_k: int = 80
     timings: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -83,14 +98,19 @@ class Matcher:
         return Described(v, f, stack, feats)
 
     def match(self, source: Described | tuple[np.ndarray, np.ndarray], target: Described | tuple[np.ndarray, np.ndarray],
-              method: str = "voting", keep_votes: bool = False, refine: bool = False) -> Correspondence:
+              method: str = "voting", keep_votes: bool = False, refine: bool = False, zoomout: bool = False
+              ) -> Correspondence:
         """Correspondence from ``source`` to ``target`` (meshes as ``(V, F)`` or already described).
 
         ``method``: ``"voting"`` (Algorithm 1) or ``"vertex"`` (the averaged-feature ablation).
         ``refine``: follow with geodesic-consistency refinement (:mod:`pano4d.match.refine`).
+        ``zoomout``: instead, ZoomOut seeded by that map (:mod:`pano4d.match.spectral`;
+        seeded by the geodesic refinement it collapsed, so the two are exclusive).
         """
         if method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+        if refine and zoomout:
+            raise ValueError("refine and zoomout are alternatives; choose one")
         s = source if isinstance(source, Described) else self.describe(*source)
         g = target if isinstance(target, Described) else self.describe(*target)
         t = time.perf_counter()
@@ -108,6 +128,14 @@ class Matcher:
             t = time.perf_counter()
             c, _ = geodesic_refine(s.vertices, s.faces, g.vertices, g.faces, c, device=dev)
             self.timings["refine"] = self.timings.get("refine", 0.0) + time.perf_counter() - t
+        if zoomout:
+            from pano4d.match.spectral import zoomout_refine
+
+            t = time.perf_counter()
+            k = self.zoomout_k
+            c = zoomout_refine(s.vertices, s.faces, g.vertices, g.faces, c, k=k, src_basis=s.spectral_basis(k),
+                               tgt_basis=g.spectral_basis(k), device=dev)
+            self.timings["zoomout"] = self.timings.get("zoomout", 0.0) + time.perf_counter() - t
         return c
 
 

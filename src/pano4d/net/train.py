@@ -73,6 +73,10 @@ class TrainConfig:
         Everything random.
     segmentation_seed
         Seed of the segmentations.
+    init
+        A model (``.safetensors`` or run folder) whose weights, classifiers and
+        segmentations start this run (continued training with a fresh schedule);
+        empty for a random start.
     """
 
     net: NetConfig = field(default_factory=NetConfig)
@@ -92,6 +96,7 @@ class TrainConfig:
     shift: bool = True
     seed: int = 0
     segmentation_seed: int = 0
+    init: str = ""
 
     def to_json(self) -> dict:
         d = asdict(self)
@@ -372,6 +377,37 @@ def plot_curves(run: Path) -> None:
 
 # ---------------------------------------------------------------- the loop
 
+def init_history(cfg: TrainConfig) -> dict:
+    """What a warm-started run continued: the init model's own steps and seconds (summed
+    over its history), so a model's JSON states its whole training budget."""
+    if not cfg.init:
+        return {}
+    p = Path(cfg.init)
+    js = (p / "model.json") if p.is_dir() else p.with_suffix(".json")
+    meta = json.loads(js.read_text())
+    return {"init_steps": int(meta.get("steps", 0)) + int(meta.get("init_steps", 0)),
+            "init_train_seconds": float(meta.get("train_seconds", 0.0)) + float(meta.get("init_train_seconds", 0.0))}
+
+
+def _init_weights(cfg: TrainConfig) -> dict[str, torch.Tensor]:
+    """The state dict of ``cfg.init`` (checked against ``cfg.net``)."""
+    from safetensors.torch import load_file
+
+    p = Path(cfg.init)
+    if p.is_dir():
+        p = p / "model.safetensors"
+    js = p.with_suffix(".json")
+    if not p.is_file() or not js.is_file():
+        raise InputError("init model needs a .safetensors file with its .json beside it", p)
+    meta = json.loads(js.read_text())
+    if meta.get("net") != cfg.net.to_json():
+        raise InputError(f"init model's network {meta.get('net')} differs from the config's {cfg.net.to_json()}", p)
+    if meta.get("views") != cfg.views or int(meta.get("size", -1)) != cfg.size:
+        raise InputError(f"init model is for {meta.get('views')} at {meta.get('size')} px, the config asks for "
+                         f"{cfg.views} at {cfg.size}", p)
+    return load_file(str(p), device="cpu")
+
+
 def template_segmentations(cfg: TrainConfig, progress: bool = True) -> np.ndarray:
     """``(M, V) int16`` segmentations of the synthetic template in its rest pose."""
     from pano4d.net.segmentation import make_segmentations
@@ -449,6 +485,9 @@ def train(cache_path: str | os.PathLike[str], run_dir: str | os.PathLike[str], c
     if cache.kind != cfg.views or cache.size != cfg.size:
         raise InputError(f"cache holds {cache.kind} views of {cache.size} px, the config asks for "
                          f"{cfg.views} at {cfg.size}", Path(cache_path))
+    init_sd = _init_weights(cfg) if cfg.init and not resume else None
+    if segmentations is None and init_sd is not None and "segmentations" in init_sd:
+        segmentations = init_sd["segmentations"].numpy()
     if segmentations is None:
         seg_file = run / "segmentations.npz"
         if seg_file.exists():
@@ -469,7 +508,10 @@ def train(cache_path: str | os.PathLike[str], run_dir: str | os.PathLike[str], c
             save_npz(run / "segmentations.npz", labels=segs.astype(np.int16))
     tr, va = split_samples(cache.subject, cfg.val_fraction)
     torch.manual_seed(cfg.seed)
-    net = DescriptorNet(cfg.net).to(dev)
+    net = DescriptorNet(cfg.net)
+    if init_sd is not None:
+        net.load_state_dict({k: v for k, v in init_sd.items() if k != "segmentations"})
+    net = net.to(dev)
     opt = torch.optim.AdamW(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start, elapsed = 0, 0.0
     if resume:
@@ -519,7 +561,7 @@ def train(cache_path: str | os.PathLike[str], run_dir: str | os.PathLike[str], c
     bar.close()
     seconds = elapsed + time.time() - t0
     info = {"steps": end, "train_seconds": seconds, "device": str(dev), "world_size": world,
-            "train_samples": len(tr), "val_samples": len(va), "validation": val}
+            "train_samples": len(tr), "val_samples": len(va), "validation": val, **init_history(cfg)}
     if rank == 0 and end == cfg.steps:
         export_model(run, net, cfg, cache.kind, cache.size, info, segs)
     if world > 1:
