@@ -149,7 +149,7 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
         cols = slice(None) if last else tgt_sample
         # The map back from C, as in ZoomOut: each source row Phi_s[i] against the
         # target rows pulled through the adjoint, Phi_t C^T (measured on an a-pose ->
-        # squat pair from the exact map, K = 80: median 0.7 cm this way, 5.4 cm with
+        # squat pair from the exact map, K = 80: median 0.6-0.7 cm this way, 5.4 cm with
         # Phi_s C against Phi_t, since the least-squares C is not orthogonal).
         q = torch.from_numpy(ps[rows, :k].astype(np.float32)).to(dev)
         base = torch.from_numpy((pt[cols, :k] @ C.T).astype(np.float32)).to(dev)
