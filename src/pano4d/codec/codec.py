@@ -220,65 +220,56 @@ def _entropy_bytes(q: np.ndarray) -> float:
 
 
 def _plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int
-               ) -> tuple[int, tuple[int, int], int, int]:
+               ) -> tuple[int, tuple[int, int], int]:
     """Rate-distortion plan for a byte budget, using PCA codes as a proxy for the AE's.
 
     For code sizes ``k`` on a grid and code quantisations ``q``, the stream size is
     estimated from the quantised PCA coefficients (the autoencoder starts from them) and
     the decoder weights; the distortion by the PCA tail energy
     plus the quantisation noise ``step^2 / 12`` per entry (sizes from the entropy of the
-    delta-coded entries, :func:`_entropy_bytes`). Returns ``(k, hidden, q_code, q_weight)``
+    delta-coded entries, :func:`_entropy_bytes`). Returns ``(k, hidden, q_code)``
     of least distortion within the budget.
 
-    The configuration list holds one entry (widths 16 or 32, ``k <= 128``) for the reason
-    given in the code; a larger budget than it can use leaves the stream smaller than
-    asked.
+    Widths 16 or 32 and ``k <= 128`` only: wider decoders for budgets above the
+    saturation point (widths 64-128, k up to 512, 12-16-bit weights) were tried and did
+    land on 4 and 8 bpvf, but with a *higher* KG than the 2-bpvf stream (jumping_jacks:
+    0.048 at 4.07 bpvf vs 0.031 at 1.97; not yet understood, the wide linear path's
+    per-tensor weight scale is a suspect). A larger budget than this can use leaves the
+    stream smaller than asked rather than selling more bits for less fidelity.
     """
     from pano4d.codec.autoencoder import principal_directions
 
     v, _, n = x.shape
     flat = x.reshape(v, -1).astype(np.float64)
     mu, energy, vh = principal_directions(flat)
+    kmax = int(min(128, len(energy), v))
+    proj = (flat - mu) @ vh[:kmax].T  # (V, kmax)
     floor = 1e-5 * float(energy.sum())
-    h0 = 16 if target_bytes < 60_000 else 32
-    # Wider configurations (widths 64-128, k up to 512, 12-16-bit weights) were tried for
-    # budgets above the saturation point: they landed on 4 and 8 bpvf but with a *higher*
-    # KG than the 2-bpvf stream (jumping_jacks: 0.048 at 4.07 bpvf vs 0.031 at 1.97; not yet
-    # understood, the wider linear path's per-tensor weight scale is a suspect), so rate control keeps the base
-    # configuration and saturates instead of selling more bits for less fidelity.
-    configs = [(h0, q_weight, 128)]
-    proj_all = None
+    h = 16 if target_bytes < 60_000 else 32
     best = None
-    for h, qw, kcap in configs:
-        kmax = int(min(kcap, len(energy), v))
-        if proj_all is None or proj_all.shape[1] < kmax:
-            proj_all = (flat - mu) @ vh[:kmax].T  # (V, kmax)
-        best = None
-        for k in sorted({int(round(x_)) for x_ in np.geomspace(2, kmax, 14 + 2 * (kcap > 128))}):
-            wbytes = (3 * (k * h + h + h * h + h + h * n + n) * qw + 3 * (k * n) * q_linear + 3 * n * 32) / 8 * 0.9
-            tail = float(energy[k:].sum())
-            pk = proj_all[:, :k]
-            lo_k = pk.min(0)
-            width = float((pk.max(0) - lo_k).max())
-            for q in range(6, 21):
-                step = max(width / (2**q - 1), 1e-12)  # = code_step(pk, q)
-                qi = np.round((pk - lo_k) / step).astype(np.int64)
-                size = fixed_bytes + wbytes + _entropy_bytes(qi) + 8 * k
-                if size > target_bytes:
-                    break
-                # below ~KG 0.3 the autoencoder's own fit, not the budget, limits quality: treat
-                # such plans as equal and spend the budget (rate control must land on target)
-                dist = max(tail + v * k * step**2 / 12, floor)
-                # least distortion; where it is flat (saturated), spend the budget anyway
-                if best is None or dist < best[0] * 0.98 or (dist <= best[0] * 1.02 and size > best[4]):
-                    best = (dist, k, (h, h), q, size, qw)
-            if best is not None and best[1] < k and size > target_bytes and q == 6:
+    for k in sorted({int(round(x_)) for x_ in np.geomspace(2, kmax, 14)}):
+        wbytes = (3 * (k * h + h + h * h + h + h * n + n) * q_weight + 3 * (k * n) * q_linear + 3 * n * 32) / 8 * 0.9
+        tail = float(energy[k:].sum())
+        pk = proj[:, :k]
+        lo_k = pk.min(0)
+        width = float((pk.max(0) - lo_k).max())
+        for q in range(6, 21):
+            step = max(width / (2**q - 1), 1e-12)  # = code_step(pk, q)
+            qi = np.round((pk - lo_k) / step).astype(np.int64)
+            size = fixed_bytes + wbytes + _entropy_bytes(qi) + 8 * k
+            if size > target_bytes:
                 break
-        if best is None or best[4] >= 0.9 * target_bytes:
+            # below ~KG 0.3 the autoencoder's own fit, not the budget, limits quality: treat
+            # such plans as equal and spend the budget (rate control must land on target)
+            dist = max(tail + v * k * step**2 / 12, floor)
+            # least distortion; where it is flat (saturated), spend the budget anyway
+            if best is None or dist < best[0] * 0.98 or (dist <= best[0] * 1.02 and size > best[4]):
+                best = (dist, k, (h, h), q, size)
+        if best is not None and best[1] < k and size > target_bytes and q == 6:
             break
     if best is None:
-        return 2, (16, 16), 6, q_weight
-    return best[1], best[2], best[3], best[5]
+        return 2, (16, 16), 6
+    return best[1], best[2], best[3]
 
 
 def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes, EncodeReport]:
@@ -318,7 +309,7 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
         # The linear path's weight precision sets a floor (~0.25 mm at 14 bits on a body):
         # worth 16 bits once the budget is generous.
         q_linear = 16 if opt.bpvf >= 1.5 else opt.q_linear
-        k, hidden, q_code, q_weight = _plan_rate(x, opt.bpvf * v * n / 8, fixed / 8, q_weight, q_linear)
+        k, hidden, q_code = _plan_rate(x, opt.bpvf * v * n / 8, fixed / 8, q_weight, q_linear)
         if opt.hidden is not None:
             hidden = opt.hidden
     else:

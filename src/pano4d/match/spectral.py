@@ -191,7 +191,7 @@ def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices
     weights = np.where(corr.voted, conf, 0.0)
     med = np.median(conf[corr.voted]) if corr.voted.any() else 0.0
     weights = np.where(weights >= med, weights, 0.0)
-    if not (weights > 0).sum() >= 2 * k0:
+    if (weights > 0).sum() < 2 * k0:
         weights = None
     T = zoomout(sb, tb, corr.target_vertex, src_vertices, k0=k0, step=step, samples=samples, init_weights=weights,
                 device=device)

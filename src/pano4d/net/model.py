@@ -89,6 +89,15 @@ class Descriptor:
         return render_views(vertices, faces, self.views, self.size, up=up)
 
 
+def model_files(path: str | os.PathLike[str]) -> tuple[Path, Path]:
+    """``(weights .safetensors, config .json)`` of a model file or of a run folder holding
+    ``model.safetensors`` (existence not checked)."""
+    p = Path(path)
+    if p.is_dir():
+        p = p / "model.safetensors"
+    return p, p.with_suffix(".json")
+
+
 def load_descriptor(path: str | os.PathLike[str] | None = None, device: str = "auto") -> Descriptor:
     """Load a model (``model.safetensors`` + ``model.json`` beside it); the shipped PDM model by default.
 
@@ -108,9 +117,7 @@ def load_descriptor(path: str | os.PathLike[str] | None = None, device: str = "a
         p = shipped_model_path(str(path) if path is not None else "pdm")
     else:
         p = Path(path)
-        if p.is_dir():
-            p = p / "model.safetensors"
-    js = p.with_suffix(".json")
+    p, js = model_files(p)
     if not p.is_file():
         raise InputError("no such model file", p)
     if not js.is_file():

@@ -382,9 +382,9 @@ def init_history(cfg: TrainConfig) -> dict:
     over its history), so a model's JSON states its whole training budget."""
     if not cfg.init:
         return {}
-    p = Path(cfg.init)
-    js = (p / "model.json") if p.is_dir() else p.with_suffix(".json")
-    meta = json.loads(js.read_text())
+    from pano4d.net.model import model_files
+
+    meta = json.loads(model_files(cfg.init)[1].read_text())
     return {"init_steps": int(meta.get("steps", 0)) + int(meta.get("init_steps", 0)),
             "init_train_seconds": float(meta.get("train_seconds", 0.0)) + float(meta.get("init_train_seconds", 0.0))}
 
@@ -393,10 +393,9 @@ def _init_weights(cfg: TrainConfig) -> dict[str, torch.Tensor]:
     """The state dict of ``cfg.init`` (checked against ``cfg.net``)."""
     from safetensors.torch import load_file
 
-    p = Path(cfg.init)
-    if p.is_dir():
-        p = p / "model.safetensors"
-    js = p.with_suffix(".json")
+    from pano4d.net.model import model_files
+
+    p, js = model_files(cfg.init)
     if not p.is_file() or not js.is_file():
         raise InputError("init model needs a .safetensors file with its .json beside it", p)
     meta = json.loads(js.read_text())
