@@ -71,12 +71,20 @@ def speed_test(iterations: int) -> dict:
     t0 = time.perf_counter()
     stream, rep = encode(anim, EncodeOptions(bpvf=1.0, iterations=iterations))
     t_enc = time.perf_counter() - t0
+    # first decode of the process (loads the numba-compiled code predictor from its cache),
+    # then the median of 3 more: a player decoding many streams pays the first cost once
     t0 = time.perf_counter()
     dec = decode(stream)
-    t_dec = time.perf_counter() - t0
+    t_cold = time.perf_counter() - t0
+    warm = []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        decode(stream)
+        warm.append(time.perf_counter() - t0)
+    t_dec = float(np.median(warm))
     return {"frames": anim.n_frames, "vertices": anim.n_vertices, "encode_s": t_enc, "decode_s": t_dec,
-            "decode_fps": anim.n_frames / t_dec, "bpvf": rep.bpvf, "kg": kg_error(anim.vertices, dec.animation.vertices),
-            "seconds": rep.seconds}
+            "decode_fps": anim.n_frames / t_dec, "decode_first_s": t_cold, "bpvf": rep.bpvf,
+            "kg": kg_error(anim.vertices, dec.animation.vertices), "seconds": rep.seconds}
 
 
 def main() -> None:
@@ -194,6 +202,12 @@ def table(res: dict) -> str:
             fmt = lambda x: "–" if x is None else f"{x:.3f}"  # noqa: E731
             lines.append(f"| {p['target_bpvf']:g} | {p['bpvf']:.3f} | {p['kg']:.3f} | {p['hausdorff_mm']:.2f} | "
                          f"{p['max_error_mm']:.1f} | {fmt(tp)} | {fmt(fp)} | {p['encode_s']:.1f} | {p['decode_fps']:.0f} |")
+        wins = [p["kg"] < min(x for x in (_interp_kg(m["trajectory_pca"], p["bpvf"]),
+                                          _interp_kg(m["frame_pca"], p["bpvf"]), float("inf")) if x is not None)
+                for p in m["pano4d"]]
+        landed = [abs(p["bpvf"] / p["target_bpvf"] - 1) <= 0.1 for p in m["pano4d"]]
+        lines += ["", f"pano4d below both PCA baselines at {sum(wins)} of {len(wins)} rates; "
+                  f"within 10 % of the target rate at {sum(landed)} of {len(landed)}."]
         lines += ["", "| Draco per frame | bpvf | Hausdorff (mm) | KG | pano4d bpvf at that Hausdorff | ratio |",
                   "|---|---|---|---|---|---|"]
         for d in m["draco"]:
@@ -206,6 +220,8 @@ def table(res: dict) -> str:
         s = res["speed_300x25k"]
         lines += ["## Speed", "", f"{s['frames']} frames x {s['vertices']} vertices at 1 bpvf: encode {s['encode_s']:.1f} s, "
                   f"decode {s['decode_s']:.2f} s = {s['decode_fps']:.0f} frames/s (KG {s['kg']:.3f}, {s['bpvf']:.3f} bpvf)."
+                  + (f" Decode times: median of 3 after the first decode of the process, which took "
+                     f"{s['decode_first_s']:.2f} s (it loads the compiled code predictor)." if "decode_first_s" in s else "")
                   + (" Encode stages: " + ", ".join(f"{k} {v:.1f} s" for k, v in s["seconds"].items()) + "."
                      if s.get("seconds") else "")
                   + (" Measured apart on the idle machine (`--speed-only`)." if s.get("measured_apart") else ""), ""]

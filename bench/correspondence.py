@@ -17,6 +17,8 @@ Methods:
    ``pano4d-zoomout``: voting, then ZoomOut seeded by the voting map
    (:mod:`pano4d.match.spectral`; Laplacian bases computed once per scan, their time
    charged in full to every pair, like the descriptors');
+   ``pano4d-zoomout-fast``: the same with bases from 4,000-vertex decimated copies of the
+   scans, interpolated, and a local final step (``Matcher.zoomout_resolution = 4000``);
    ``pano4d-avg``: the same descriptors averaged per vertex, then matched (ablation).
 2. ``perspective``: shipped perspective model on 144 perspective depth maps, voting
    over all 144 x 144 view pairs (Wei et al. 2016's input).
@@ -60,7 +62,7 @@ from pano4d.synth import (
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "benchmarks"
 IMG = ROOT / "docs" / "img"
-ALL = ("oracle", "pano4d", "pano4d-refine", "pano4d-zoomout", "pano4d-avg", "perspective", "zoomout", "nricp")
+ALL = ("oracle", "pano4d", "pano4d-refine", "pano4d-zoomout", "pano4d-zoomout-fast", "pano4d-avg", "perspective", "zoomout", "nricp")
 SLOW = {"zoomout", "nricp"}
 MEDIUM = {"perspective"}  # 144 x 144 view pairs: run on --medium-pairs
 THRESH = np.linspace(0, 10, 101)
@@ -101,18 +103,19 @@ class Methods:
         return self._described[(views, key)]
 
     def pano4d(self, s, t, a: int, b: int, method: str = "voting", views: str = "pdm", refine: bool = False,
-               zoomout: bool = False) -> tuple[np.ndarray, float]:
+               zoomout: bool = False, resolution: int | None = None) -> tuple[np.ndarray, float]:
         """Map and the end-to-end seconds (describing both scans + matching)."""
         m = self._matcher(views)
         (ds, ts), (dt, tt) = self.describe(views, s, a), self.describe(views, t, b)
+        m.zoomout_resolution = resolution  # after describing: the basis setting of this method
         extra = 0.0
         if zoomout:  # each scan's Laplacian basis is computed once but charged to every pair
             for d, key in ((ds, a), (dt, b)):
-                if key not in self._basis_seconds:
+                if (key, resolution) not in self._basis_seconds:
                     t0 = time.perf_counter()
-                    d.spectral_basis(m.zoomout_k)
-                    self._basis_seconds[key] = time.perf_counter() - t0
-                extra += self._basis_seconds[key]
+                    d.spectral_basis(m.zoomout_k, resolution)
+                    self._basis_seconds[(key, resolution)] = time.perf_counter() - t0
+                extra += self._basis_seconds[(key, resolution)]
         t0 = time.perf_counter()
         c = m.match(ds, dt, method=method, refine=refine, zoomout=zoomout)
         return c.target_vertex, ts + tt + extra + time.perf_counter() - t0
@@ -180,8 +183,9 @@ def speed_pair(seed: int = 0) -> dict:
     load = time.perf_counter() - t
     m.match((scans[0].vertices, scans[0].faces), (scans[1].vertices, scans[1].faces))  # warm-up (numba, torch)
     out = {"vertices": [len(scans[0].vertices), len(scans[1].vertices)], "model_load_seconds": load}
-    for key, refine, zoomout in (("voting", False, False), ("voting+refine", True, False),
-                                 ("voting+zoomout", False, True)):
+    for key, refine, zoomout, res in (("voting", False, False, None), ("voting+refine", True, False, None),
+                                      ("voting+zoomout", False, True, None), ("voting+zoomout-fast", False, True, 4000)):
+        m.zoomout_resolution = res
         times = []
         for _ in range(3):
             m.timings.clear()
@@ -209,6 +213,8 @@ def run(args) -> dict:
            "pano4d": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm"),
            "pano4d-refine": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", refine=True),
            "pano4d-zoomout": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=True),
+           "pano4d-zoomout-fast": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=True,
+                                                                 resolution=4000),
            "pano4d-avg": lambda s, t, a, b: impl.pano4d(s, t, a, b, "vertex", "pdm"),
            "perspective": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "perspective"),
            "zoomout": lambda s, t, a, b: impl.zoomout(s, t),
@@ -274,7 +280,7 @@ def table(res: dict) -> str:
         L += ["", f"25k x 25k pair ({s['vertices'][0]} x {s['vertices'][1]} vertices), shipped PDM model, end to end "
               f"(median of 3, model load {s['model_load_seconds']:.2f} s apart"
               + (", copied from the earlier run †" if "reused_from" in s else "") + "):", ""]
-        for key in ("voting", "voting+refine", "voting+zoomout"):
+        for key in ("voting", "voting+refine", "voting+zoomout", "voting+zoomout-fast"):
             if key not in s:
                 continue
             r = s[key]

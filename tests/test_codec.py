@@ -192,3 +192,72 @@ def test_cli_compress_decompress_info(tmp_path, small_anim):
     r = run("decompress", str(tmp_path / "junk.p4d"), "--out", str(tmp_path / "c.npz"))
     assert r.returncode == 2 and "junk.p4d: not a pano4d .p4d file" in r.stderr and "Traceback" not in r.stderr
     assert not (tmp_path / "c.npz").exists()
+
+
+# ---------------------------------------------------------------- code prediction
+
+def test_parallelogram_prediction_round_trip_and_linear_fields(small_anim):
+    """Residuals invert exactly (also with unreferenced vertices and a non-manifold fan),
+    and a field linear in position is predicted far better than by deltas along the order."""
+    from pano4d.codec.predict import Predictor
+
+    faces = np.asarray(small_anim.faces, np.int64)
+    verts = small_anim.vertices[0].astype(np.float64)
+    v = len(verts)
+    # extra: two unreferenced vertices and a third face on an existing edge (non-manifold)
+    faces_x = np.vstack([faces, [[faces[0, 0], faces[0, 1], v]]])
+    pred = Predictor.from_faces(faces_x, v + 2)
+    rng = np.random.default_rng(0)
+    q = rng.integers(0, 2**12, size=(v + 2, 5))
+    assert np.array_equal(pred.reconstruct(pred.residuals(q, 2**12), 2**12), q)
+    # smooth field: quantised linear function of position
+    lin = np.round((verts - verts.min(0)) @ np.array([[300.0, -120.0], [50.0, 400.0], [-80.0, 250.0]]) * 10).astype(np.int64)
+    lin -= lin.min(0)
+    pred = Predictor.from_faces(faces, v)
+    hi = int(lin.max())
+    r = pred.residuals(lin, hi)
+    assert np.array_equal(pred.reconstruct(r, hi), lin)
+    deltas = np.diff(lin, axis=0, prepend=0)
+    assert np.abs(r).mean() < 0.5 * np.abs(deltas).mean()
+    with pytest.raises(ValueError):
+        pred.residuals(lin[:-1], hi)
+
+
+def test_row_scales_isolate_a_spiky_row():
+    import torch
+
+    from pano4d.codec.autoencoder import fake_quant_sym, row_scales
+
+    w = np.full((2, 3, 50), 0.01)
+    w[0, 0, 7] = 5.0  # one spike
+    s = row_scales(w, 8)
+    assert s.shape == (2, 3)
+    assert np.isclose(s[0, 0], 5.0 / 127, rtol=1e-6) and np.isclose(s[1, 2], 0.01 / 127, rtol=1e-6)
+    fq = fake_quant_sym(torch.from_numpy(w).float(), 8).numpy()
+    assert np.allclose(fq[1], w[1], rtol=1e-2)  # other rows keep their precision
+
+
+def test_planner_code_sizes_match_the_exact_entropy(small_anim):
+    """The planner's per-column sizes equal the exact residual entropy (narrow columns) and
+    grow by one bit per entry and step halving in the high-rate regime."""
+    from pano4d.codec.codec import _CodeSizes, _column_bits, _entropy_bytes
+    from pano4d.codec.predict import Predictor
+
+    rng = np.random.default_rng(0)
+    r = rng.integers(-50, 50, size=(500, 4)) * np.array([1, 3, 100, 2000])
+    ref = [-(c * np.log2(c / 500)).sum() for c in (np.unique(col, return_counts=True)[1] for col in r.T)]
+    np.testing.assert_allclose(_column_bits(r), ref, rtol=1e-9)
+    v = small_anim.n_vertices
+    pred = Predictor.from_faces(small_anim.faces, v)
+    x = small_anim.vertices.transpose(1, 0, 2).reshape(v, -1).astype(np.float64)
+    proj = (x - x.mean(0)) @ np.linalg.svd(x - x.mean(0), full_matrices=False)[2][:6].T
+    lo = proj.min(0)
+    width = float((proj.max(0) - lo).max())
+    sizes = _CodeSizes(proj, lo, pred)
+    for q in (8, 12):
+        step = width / (2**q - 1)
+        exact = _entropy_bytes(np.round((proj[:, :6] - lo[:6]) / step).astype(np.int64), pred, 2**q)
+        assert sizes.bits(width, q, 6).sum() / 8 == pytest.approx(exact, rel=1e-9)
+    b20, b21 = sizes.bits(width, 20, 6), sizes.bits(width, 21, 6)
+    wide = sizes.wide[(width, 20)]
+    assert wide.any() and np.allclose(b21[wide] - b20[wide], v)

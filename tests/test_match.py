@@ -283,6 +283,29 @@ def test_zoomout_repairs_local_errors(posed, body_model):
     assert np.median(err1) < 0.5 * np.median(err0) and err1.mean() < err0.mean()
 
 
+def test_reduced_basis_matches_the_full_one(posed, body_model):
+    """Decimated eigenproblem, interpolated: the low spectrum and the functions agree."""
+    import robust_laplacian
+
+    from pano4d.match.spectral import laplacian_basis
+
+    v, f = posed[0], np.asarray(body_model.faces)
+    full = laplacian_basis(v, f, 20)
+    red = laplacian_basis(v, f, 20, resolution=3000)
+    assert full.sample is None and red.sample is not None
+    assert red.vectors.shape == (len(v), 20) and 2000 < len(red.sample) <= 3000
+    assert len(np.unique(red.sample)) == len(red.sample) and red.sample.max() < len(v)
+    np.testing.assert_allclose(red.values[1:], full.values[1:], rtol=0.1)
+    # each reduced function lies (almost) in the span of the full functions of similar frequency
+    tri = v[f]
+    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum()
+    _, M = robust_laplacian.mesh_laplacian((v - v.mean(0)) / np.sqrt(area), f)
+    proj = full.vectors.T @ (M @ red.vectors[:, :10])  # (20, 10) coefficients in the full basis
+    norms = np.sqrt(np.einsum("ij,ij->j", red.vectors[:, :10], M @ red.vectors[:, :10]))
+    assert np.all(np.linalg.norm(proj, axis=0) / norms > 0.97)
+    assert laplacian_basis(v, f, 20, resolution=len(v)).sample is None  # nothing to reduce: the full basis
+
+
 def test_zoomout_keeps_an_exact_map(blob):
     from pano4d.match import Correspondence
     from pano4d.match.spectral import zoomout_refine
@@ -294,6 +317,11 @@ def test_zoomout_keeps_an_exact_map(blob):
     c = Correspondence(inv.astype(np.int64), np.ones(len(v), np.float32), np.ones(len(v), bool))
     r = zoomout_refine(v, f, vt, ft, c, k=20)
     assert np.mean(r.target_vertex == inv) > 0.95
+    # the local final step (used for large meshes) keeps it too
+    from pano4d.match.spectral import laplacian_basis, zoomout
+
+    T = zoomout(laplacian_basis(v, f, 20), laplacian_basis(vt, ft, 20), inv, v, tgt_points=vt, exact_final_limit=0)
+    assert np.mean(T == inv) > 0.95
 
 
 def test_cli_match_zoomout(tmp_path, tiny_model, blob):

@@ -2,8 +2,9 @@
 
 Stream contents (``docs/format.md``): normalisation (4 floats), connectivity (Draco's
 Edgebreaker, carrying the input vertex order), the quantised per-vertex
-codes (per-entry min/max, delta-coded along Draco's vertex order, LZMA range coding),
-and the quantised decoder weights (per-tensor scale, LZMA). The rate is
+codes (per-entry minimum and a common step; parallelogram prediction along Draco's
+vertex order, :mod:`pano4d.codec.predict`; residual byte planes LZMA-coded),
+and the quantised decoder weights (one scale per row, LZMA). The rate is
 ``8 * len(stream) / (V * N)`` and counts every byte the decoder reads.
 """
 
@@ -16,7 +17,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pano4d.codec.animation import Animation, validate_animation
+from pano4d.codec.predict import Predictor
 from pano4d.codec.container import (
+    MAX_Q_CODE,
     Header,
     lzma_pack,
     lzma_unpack,
@@ -169,23 +172,39 @@ def _decode_connectivity(blob: bytes, n_vertices: int, n_faces: int, source: str
     raise InputError("corrupt CONN section (unknown kind)", source)
 
 
-def _pack_codes(q: np.ndarray, bits: int) -> bytes:
-    # delta along the (spatially coherent) Draco vertex order, per code entry
-    d = np.diff(q.astype(np.int64), axis=0, prepend=0)
-    z = _zigzag(d.T.ravel())
-    dt = np.uint8 if z.max(initial=0) < 256 else (np.uint16 if z.max() < 65536 else np.uint32)
-    return struct.pack("<B", np.dtype(dt).itemsize) + lzma_pack(z.astype(dt).tobytes())
+def _planes(z: np.ndarray) -> tuple[int, bytes]:
+    """Unsigned values -> (element width, bytes with the width's byte planes one after the other).
+
+    Splitting 16-bit residuals into a low-byte and a high-byte plane lets LZMA model the
+    (nearly constant) high bytes apart: measured 168 -> 160 kB for 13k x 40 codes at 15 bits.
+    """
+    width = 1 if z.max(initial=0) < 256 else (2 if z.max() < 65536 else 4)
+    a = z.astype({1: np.uint8, 2: np.uint16, 4: np.uint32}[width])
+    return width, np.ascontiguousarray(a.view(np.uint8).reshape(-1, width).T).tobytes()
 
 
-def _unpack_codes(blob: bytes, n: int, k: int, source: str | None) -> np.ndarray:
+def _unplanes(raw: bytes, width: int, count: int) -> np.ndarray:
+    b = np.frombuffer(raw, np.uint8).reshape(width, count)
+    return np.ascontiguousarray(b.T).view({1: np.uint8, 2: np.uint16, 4: np.uint32}[width]).ravel()
+
+
+def _pack_codes(q: np.ndarray, bits: int, pred: Predictor) -> bytes:
+    """Quantised codes ``(V, k)`` in stream order -> parallelogram residuals, zig-zag,
+    per code entry (column-major), byte planes, LZMA."""
+    r = pred.residuals(q, 2**bits)
+    width, raw = _planes(_zigzag(r.T.ravel()))
+    return struct.pack("<B", width) + lzma_pack(raw)
+
+
+def _unpack_codes(blob: bytes, n: int, k: int, bits: int, pred: Predictor, source: str | None) -> np.ndarray:
     if len(blob) < 1:
         raise InputError("corrupt CODE section", source)
     width = blob[0]
     if width not in (1, 2, 4):
         raise InputError("corrupt CODE section (element width)", source)
     raw = lzma_unpack(blob[1:], n * k * width, "CODE", source)
-    z = np.frombuffer(raw, {1: np.uint8, 2: np.uint16, 4: np.uint32}[width])
-    return np.cumsum(_unzigzag(z).reshape(k, n).T, axis=0)
+    r = _unzigzag(_unplanes(raw, width, n * k)).reshape(k, n).T
+    return pred.reconstruct(r, 2**bits)
 
 
 # ------------------------------------------------------------------------- encoder
@@ -197,70 +216,121 @@ def _normalise(anim: Animation) -> tuple[np.ndarray, np.ndarray, float]:
     return ((x - offset[None, :, None]) / scale).astype(np.float32), offset, scale
 
 
-def _entropy_bytes(q: np.ndarray) -> float:
-    """Zeroth-order entropy of the delta-coded code entries (per entry column), in bytes:
-    a fast stand-in for the LZMA size in rate planning (LZMA lands within ~10 % of it)."""
-    d = np.diff(np.asarray(q, np.int64).reshape(len(q), -1), axis=0, prepend=0)
-    if d.size == 0:
-        return 0.0
-    # One bincount over all columns (each column's values shifted into its own range):
-    # the same counts as a per-column np.unique, 2x faster (measured, 25k x 64 entries).
-    d = d - d.min(0)
-    span = int(d.max()) + 1
-    if span * d.shape[1] > 1 << 24:  # wide values: per column, without a huge count table
-        total = 0.0
-        for col in d.T:
-            _, cnt = np.unique(col, return_counts=True)
-            total += float(-(cnt * np.log2(cnt / len(col))).sum())
-        return total / 8
-    counts = np.bincount((d + span * np.arange(d.shape[1])).ravel(), minlength=span * d.shape[1])
-    counts = counts[counts > 0].astype(np.float64)
-    n = d.shape[0]
-    return float(-(counts * np.log2(counts / n)).sum()) / 8
+def _entropy_bytes(q: np.ndarray, pred: Predictor, hi: int) -> float:
+    """Zeroth-order entropy of the code entries' parallelogram residuals (per entry
+    column), in bytes: a fast stand-in for the packed size in rate planning (the byte-plane
+    LZMA lands within ~5 % of it, measured)."""
+    d = pred.residuals(np.asarray(q, np.int64).reshape(len(q), -1), hi)
+    return float(_column_bits(d).sum()) / 8 if d.size else 0.0
 
 
-def _plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int
-               ) -> tuple[int, tuple[int, int], int]:
+class _CodeSizes:
+    """Per-column entropy (bits) of the predicted, quantised PCA coefficients ``(V, K)``
+    for each step ``width / (2^q - 1)``, for the rate planner.
+
+    Computed once per ``(width, q)`` for all columns instead of once per code size
+    (the planner's grid then only sums columns). A column whose residuals span more than
+    4,096 steps is in the high-rate regime: halving the step adds one bit per entry
+    there, so its finer sizes are extrapolated instead of counted. Columns are computed
+    only as far as the grid asks (large code sizes stop at low ``q`` once over budget).
+    Measured, 300 x 25k clip at 1 bpvf, same plan: 23.2 s counting every plan, 6.5 s
+    this way (most of the rest is the trajectory PCA and the projection).
+    """
+
+    def __init__(self, proj: np.ndarray, lo: np.ndarray, pred: Predictor) -> None:
+        self.proj, self.lo, self.pred = proj, lo, pred
+        self.cache: dict[tuple[float, int], np.ndarray] = {}
+        self.wide: dict[tuple[float, int], np.ndarray] = {}
+
+    def bits(self, width: float, q: int, k: int) -> np.ndarray:
+        """Bits of the first ``k`` columns at step ``width / (2^q - 1)``, ``(k,)``."""
+        key = (width, q)
+        have = self.cache.get(key, np.zeros(0))
+        if len(have) >= k:
+            return have[:k]
+        v = self.proj.shape[0]
+        cols = np.arange(len(have), k)
+        bits = np.empty(len(cols))
+        wide = np.zeros(len(cols), bool)
+        if q > 6:
+            self.bits(width, q - 1, k)
+            prev = (width, q - 1)
+            wide_prev = self.wide[prev][cols]
+            bits[wide_prev] = self.cache[prev][cols][wide_prev] + v
+            wide[wide_prev] = True
+        todo = np.flatnonzero(~wide)
+        if todo.size:
+            step = max(width / (2**q - 1), 1e-12)
+            c = cols[todo]
+            qi = np.round((self.proj[:, c] - self.lo[c]) / step).astype(np.int64)
+            r = self.pred.residuals(qi, 2**q)
+            bits[todo] = _column_bits(r)
+            wide[todo] = (r.max(0) - r.min(0)) > 4096
+        self.cache[key] = np.concatenate([have, bits])
+        self.wide[key] = np.concatenate([self.wide.get(key, np.zeros(0, bool)), wide])
+        return self.cache[key][:k]
+
+
+def _column_bits(r: np.ndarray) -> np.ndarray:
+    """Zeroth-order entropy in bits of each column of ``r (V, m)`` int64, ``(m,)``."""
+    d = r - r.min(0)
+    span = d.max(0) + 1 if d.size else np.zeros(0, np.int64)
+    out = np.zeros(d.shape[1])
+    narrow = np.flatnonzero(span <= 65536)
+    if narrow.size:  # one bincount for all narrow columns, each shifted into its own range
+        offs = np.r_[0, np.cumsum(span[narrow])[:-1]]
+        counts = np.bincount((d[:, narrow] + offs).ravel(), minlength=int(span[narrow].sum())).astype(np.float64)
+        col = np.repeat(np.arange(narrow.size), span[narrow])
+        nz = counts > 0
+        out[narrow] = np.bincount(col[nz], -(counts[nz] * np.log2(counts[nz] / d.shape[0])), minlength=narrow.size)
+    for j in np.flatnonzero(span > 65536):
+        _, cnt = np.unique(d[:, j], return_counts=True)
+        out[j] = float(-(cnt * np.log2(cnt / d.shape[0])).sum())
+    return out
+
+
+def _plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int,
+               pred: Predictor) -> tuple[int, tuple[int, int], int]:
     """Rate-distortion plan for a byte budget, using PCA codes as a proxy for the AE's.
 
     For code sizes ``k`` on a grid and code quantisations ``q``, the stream size is
     estimated from the quantised PCA coefficients (the autoencoder starts from them) and
     the decoder weights; the distortion by the PCA tail energy
     plus the quantisation noise ``step^2 / 12`` per entry (sizes from the entropy of the
-    delta-coded entries, :func:`_entropy_bytes`). Returns ``(k, hidden, q_code)``
+    predicted entries' residuals, :func:`_entropy_bytes`). Returns ``(k, hidden, q_code)``
     of least distortion within the budget.
 
-    Widths 16 or 32 and ``k <= 128`` only: wider decoders for budgets above the
-    saturation point (widths 64-128, k up to 512, 12-16-bit weights) were tried and did
-    land on 4 and 8 bpvf, but with a *higher* KG than the 2-bpvf stream (jumping_jacks:
-    0.048 at 4.07 bpvf vs 0.031 at 1.97; not yet understood, the wide linear path's
-    per-tensor weight scale is a suspect). A larger budget than this can use leaves the
-    stream smaller than asked rather than selling more bits for less fidelity.
+    Widths 16 or 32, ``k`` up to 512. Plans whose estimated KG error is below 0.001
+    count as equal (the fit of the trained decoder, not the budget, limits them there),
+    and among those the largest is taken, so that rate control lands on a generous
+    target instead of leaving the stream smaller than asked.
+    (Before per-row weight scales, wide decoders for 4-8 bpvf lost fidelity: the
+    per-tensor scale of the linear path; that is why this range was once capped.)
     """
     from pano4d.codec.autoencoder import principal_directions
 
     v, _, n = x.shape
     flat = x.reshape(v, -1).astype(np.float64)
     mu, energy, vh = principal_directions(flat)
-    kmax = int(min(128, len(energy), v))
+    kmax = int(min(512, len(energy), v))
     proj = (flat - mu) @ vh[:kmax].T  # (V, kmax)
-    floor = 1e-5 * float(energy.sum())
+    motion = float(((x - x.mean(axis=2, keepdims=True)) ** 2).sum())  # KG's denominator, squared
+    floor = (0.001 / 100) ** 2 * motion
     h = 16 if target_bytes < 60_000 else 32
+    lo = proj.min(0)
+    ranges = proj.max(0) - lo
+    sizes = _CodeSizes(proj, lo, pred)
     best = None
-    for k in sorted({int(round(x_)) for x_ in np.geomspace(2, kmax, 14)}):
-        wbytes = (3 * (k * h + h + h * h + h + h * n + n) * q_weight + 3 * (k * n) * q_linear + 3 * n * 32) / 8 * 0.9
+    for k in sorted({int(round(x_)) for x_ in np.geomspace(2, kmax, 18)}):
+        wbytes = ((3 * (k * h + h + h * h + h + h * n + n) * q_weight + 3 * (k * n) * q_linear + 3 * n * 32) / 8 * 0.9
+                  + 4 * 3 * (2 * k + 2 * h))  # per-row weight scales
         tail = float(energy[k:].sum())
-        pk = proj[:, :k]
-        lo_k = pk.min(0)
-        width = float((pk.max(0) - lo_k).max())
-        for q in range(6, 21):
-            step = max(width / (2**q - 1), 1e-12)  # = code_step(pk, q)
-            qi = np.round((pk - lo_k) / step).astype(np.int64)
-            size = fixed_bytes + wbytes + _entropy_bytes(qi) + 8 * k
+        width = float(ranges[:k].max())
+        for q in range(6, MAX_Q_CODE + 1):
+            step = max(width / (2**q - 1), 1e-12)  # = code_step(proj[:, :k], q)
+            size = fixed_bytes + wbytes + sizes.bits(width, q, k).sum() / 8 + 8 * k
             if size > target_bytes:
                 break
-            # below ~KG 0.3 the autoencoder's own fit, not the budget, limits quality: treat
-            # such plans as equal and spend the budget (rate control must land on target)
             dist = max(tail + v * k * step**2 / 12, floor)
             # least distortion; where it is flat (saturated), spend the budget anyway
             if best is None or dist < best[0] * 0.98 or (dist <= best[0] * 1.02 and size > best[4]):
@@ -290,7 +360,7 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
     """
     import torch
 
-    from pano4d.codec.autoencoder import code_step, finetune_quantised, train_autoencoder
+    from pano4d.codec.autoencoder import code_step, finetune_quantised, row_scales, train_autoencoder
 
     opt = options or EncodeOptions()
     anim = validate_animation(anim.faces, anim.vertices) if not isinstance(anim, Animation) else anim
@@ -301,6 +371,9 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
     times["connectivity"] = time.perf_counter() - t0
     x, offset, scale = _normalise(anim)
     x = x[order]  # work in Draco's vertex order
+    inv = np.empty(v, np.int64)
+    inv[order] = np.arange(v)
+    pred = Predictor.from_faces(inv[anim.faces], v)
     fixed = 8 * (len(conn) + 200)
     q_code, q_weight, q_linear = opt.q_code, opt.q_weight, opt.q_linear
     if opt.bpvf is not None:
@@ -309,7 +382,7 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
         # The linear path's weight precision sets a floor (~0.25 mm at 14 bits on a body):
         # worth 16 bits once the budget is generous.
         q_linear = 16 if opt.bpvf >= 1.5 else opt.q_linear
-        k, hidden, q_code = _plan_rate(x, opt.bpvf * v * n / 8, fixed / 8, q_weight, q_linear)
+        k, hidden, q_code = _plan_rate(x, opt.bpvf * v * n / 8, fixed / 8, q_weight, q_linear, pred)
         if opt.hidden is not None:
             hidden = opt.hidden
     else:
@@ -326,17 +399,17 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
         lo = c.min(0)
         step = np.full(k, code_step(c, qc))
         qi = np.round((c - lo) / step).astype(np.int64)
-        code_sec = np.concatenate([lo, step]).astype(np.float32).tobytes() + _pack_codes(qi, qc)
+        code_sec = np.concatenate([lo, step]).astype(np.float32).tobytes() + _pack_codes(qi, qc, pred)
         wparts = []
         for name, p in model.decoder_tensors():
             a = p.detach().cpu().numpy().astype(np.float64)
             if name.endswith("weight"):
                 qb = q_linear if name.startswith("lin") else q_weight
+                s = row_scales(a, qb)  # one scale per row (all but the last axis)
                 qmax = 2 ** (qb - 1) - 1
-                s = max(float(np.abs(a).max()), 1e-12) / qmax
-                qi_w = np.round(a / s).astype(np.int64)
+                qi_w = np.clip(np.round(a / s[..., None]), -qmax, qmax).astype(np.int64)
                 dt = np.int8 if qb <= 8 else np.int16
-                wparts.append(struct.pack("<f", s) + qi_w.astype(dt).tobytes())
+                wparts.append(s.astype(np.float32).tobytes() + qi_w.astype(dt).tobytes())
             else:
                 wparts.append(a.astype(np.float32).tobytes())
         w_sec = lzma_pack(b"".join(wparts))
@@ -357,10 +430,10 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
         # estimate each candidate's size from the code entropy (LZMA only for the final stream)
         c = raw_codes.cpu().numpy().astype(np.float64)
         base = len(build(raw_codes, q_code)[0])
-        est_q = _entropy_bytes(np.round((c - c.min(0)) / code_step(c, q_code)).astype(np.int64))
+        est_q = _entropy_bytes(np.round((c - c.min(0)) / code_step(c, q_code)).astype(np.int64), pred, 2**q_code)
         sizes = {}
-        for qc in range(max(3, q_code - 3), min(20, q_code + 3) + 1):
-            e = _entropy_bytes(np.round((c - c.min(0)) / code_step(c, qc)).astype(np.int64))
+        for qc in range(max(3, q_code - 3), min(MAX_Q_CODE, q_code + 3) + 1):
+            e = _entropy_bytes(np.round((c - c.min(0)) / code_step(c, qc)).astype(np.int64), pred, 2**qc)
             sizes[qc] = base + (e - est_q)
         q_code = min(sizes, key=lambda qc: abs(sizes[qc] - target))
     codes = finetune_quantised(model, x, q_code, q_weight, opt.finetune_iterations, seed=opt.seed,
@@ -373,7 +446,7 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
             if abs(ratio - 1) <= 0.1:
                 break
             nq = q_code - 1 if ratio > 1 else q_code + 1
-            if not 1 <= nq <= 20:
+            if not 1 <= nq <= MAX_Q_CODE:
                 break
             q_code = nq
             stream, secs = build(codes, q_code)
@@ -424,12 +497,14 @@ def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: s
     norm = np.frombuffer(secs[b"NORM"], np.float32).astype(np.float64)
     offset, scale = norm[:3], norm[3]
     faces, order = _decode_connectivity(secs[b"CONN"], v, hdr.faces, source)
+    inv = np.empty(v, np.int64)
+    inv[order] = np.arange(v)
     code = secs[b"CODE"]
     if len(code) < 8 * k:
         raise InputError("corrupt CODE section (too short)", source)
     lo = np.frombuffer(code[: 4 * k], np.float32).astype(np.float64)
     step = np.frombuffer(code[4 * k : 8 * k], np.float32).astype(np.float64)
-    qi = _unpack_codes(code[8 * k :], v, k, source)
+    qi = _unpack_codes(code[8 * k :], v, k, hdr.q_code, Predictor.from_faces(inv[faces], v), source)
     if qi.min(initial=0) < 0 or qi.max(initial=0) >= 2**hdr.q_code + 1:
         raise InputError("corrupt CODE section (values out of range)", source)
     c = qi * step + lo  # (V, k) in Draco order
@@ -440,18 +515,20 @@ def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: s
     def wsize(nm: str) -> int:
         return 1 if (hdr.q_linear if nm.startswith("lin") else hdr.q_weight) <= 8 else 2
 
-    expected = sum((4 + int(np.prod(s)) * wsize(nm)) if nm.endswith("weight") else 4 * int(np.prod(s))
-                   for nm, s in shapes)
+    expected = sum((4 * int(np.prod(s[:-1])) + int(np.prod(s)) * wsize(nm)) if nm.endswith("weight")
+                   else 4 * int(np.prod(s)) for nm, s in shapes)
     raw = lzma_unpack(secs[b"DECW"], expected, "DECW", source)
     w: dict[str, np.ndarray] = {}
     pos = 0
     for nm, s in shapes:
         cnt = int(np.prod(s))
         if nm.endswith("weight"):
-            (sc,) = struct.unpack_from("<f", raw, pos)
-            pos += 4
+            n_rows = int(np.prod(s[:-1]))
+            sc = np.frombuffer(raw, np.float32, n_rows, pos)
+            pos += 4 * n_rows
             ws = wsize(nm)
-            arr = np.frombuffer(raw, np.int8 if ws == 1 else np.int16, cnt, pos).astype(np.float32) * np.float32(sc)
+            arr = (np.frombuffer(raw, np.int8 if ws == 1 else np.int16, cnt, pos).reshape(n_rows, -1)
+                   .astype(np.float32) * sc[:, None])
             pos += cnt * ws
         else:
             arr = np.frombuffer(raw, np.float32, cnt, pos).copy()

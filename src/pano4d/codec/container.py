@@ -16,7 +16,7 @@ from dataclasses import dataclass, fields
 from pano4d.errors import InputError
 
 MAGIC = b"P4D\x1a"
-VERSION = 1
+VERSION = 2  # 2: parallelogram-predicted codes, per-row weight scales
 #: Fixed header: frames, vertices, faces (u32), fps (f32), code_size, hidden1, hidden2 (u16),
 #: q_code, q_weight, q_linear (u8), flags (u16), n_sections (u16).
 _HEADER = struct.Struct("<IIIfHHHBBBHH")
@@ -24,6 +24,8 @@ _SECTION = struct.Struct("<4sII")  # tag, payload length, CRC32 of the payload
 
 LIMITS = {"frames": 1_000_000, "vertices": 50_000_000, "faces": 100_000_000, "code_size": 1024,
           "hidden1": 8192, "hidden2": 8192, "n_sections": 64}
+#: Code quantisation bits at most (codes are decoded to float32: 24-bit mantissa).
+MAX_Q_CODE = 24
 #: The decoder never holds more than this many decoded values (guards against bombs).
 MAX_VALUES = 2_000_000_000
 
@@ -51,9 +53,9 @@ class Header:
             val = getattr(self, name)
             if not 1 <= val <= lim:
                 raise InputError(f"corrupt header: {name} = {val} outside [1, {lim}]", source)
-        if not (1 <= self.q_code <= 20 and 2 <= self.q_weight <= 16 and 2 <= self.q_linear <= 16):
+        if not (1 <= self.q_code <= MAX_Q_CODE and 2 <= self.q_weight <= 16 and 2 <= self.q_linear <= 16):
             raise InputError(f"corrupt header: quantisation bits ({self.q_code}, {self.q_weight}, {self.q_linear}) "
-                             "outside [1, 20] / [2, 16]", source)
+                             f"outside [1, {MAX_Q_CODE}] / [2, 16]", source)
         if not (0 < self.fps < 10_000):
             raise InputError(f"corrupt header: fps = {self.fps}", source)
         if self.flags != 0:

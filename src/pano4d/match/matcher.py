@@ -35,7 +35,8 @@ class Described:
         ``(P, H, W, d) float32`` unit descriptors.
     basis
         Its Laplace–Beltrami basis (:class:`~pano4d.match.spectral.SpectralBasis`),
-        computed on first use by ZoomOut and kept (a mesh matched many times pays once).
+        computed on first use by ZoomOut and kept (a mesh matched many times pays once);
+        ``basis_resolution`` is the decimation it was computed with.
     """
 
     vertices: np.ndarray
@@ -43,13 +44,16 @@ class Described:
     stack: object
     features: np.ndarray
     basis: object = None
+    basis_resolution: int | None = None
 
-    def spectral_basis(self, k: int):
-        """The first ``k`` Laplace–Beltrami eigenpairs (cached)."""
+    def spectral_basis(self, k: int, resolution: int | None = None):
+        """The first ``k`` Laplace–Beltrami eigenpairs (cached; ``resolution``: see
+        :func:`~pano4d.match.spectral.laplacian_basis`)."""
         from pano4d.match.spectral import laplacian_basis
 
-        if self.basis is None or self.basis.vectors.shape[1] < k:
-            self.basis = laplacian_basis(self.vertices, self.faces, k)
+        if self.basis is None or self.basis.vectors.shape[1] < k or self.basis_resolution != resolution:
+            self.basis = laplacian_basis(self.vertices, self.faces, k, resolution=resolution)
+            self.basis_resolution = resolution
         return self.basis
 
 
@@ -68,12 +72,19 @@ class Matcher:
         The meshes' up axis, ``"z"`` or ``"y"``.
     zoomout_k
         Laplace–Beltrami basis size of the ZoomOut refinement.
+    zoomout_resolution
+        Meshes with more vertices get their basis from a decimated copy of about this
+        many vertices, and large pairs a local final ZoomOut step (``None``, the default:
+        the full mesh, as benchmarked for accuracy; 4000 is the faster setting measured
+        in ``bench/correspondence.py`` as ``pano4d-zoomout-fast``); see
+        :func:`~pano4d.match.spectral.laplacian_basis`.
     """
 
     model: Descriptor | str | os.PathLike[str] | None = None
     device: str = "auto"
     up: str = "z"
     zoomout_k: int = 80
+    zoomout_resolution: int | None = None
     timings: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -133,8 +144,9 @@ class Matcher:
 
             t = time.perf_counter()
             k = self.zoomout_k
-            c = zoomout_refine(s.vertices, s.faces, g.vertices, g.faces, c, k=k, src_basis=s.spectral_basis(k),
-                               tgt_basis=g.spectral_basis(k), device=dev)
+            res = self.zoomout_resolution
+            c = zoomout_refine(s.vertices, s.faces, g.vertices, g.faces, c, k=k, src_basis=s.spectral_basis(k, res),
+                               tgt_basis=g.spectral_basis(k, res), device=dev, exact_final=res is None)
             self.timings["zoomout"] = self.timings.get("zoomout", 0.0) + time.perf_counter() - t
         return c
 
