@@ -371,9 +371,7 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
     times["connectivity"] = time.perf_counter() - t0
     x, offset, scale = _normalise(anim)
     x = x[order]  # work in Draco's vertex order
-    inv = np.empty(v, np.int64)
-    inv[order] = np.arange(v)
-    pred = Predictor.from_faces(inv[anim.faces], v)
+    pred = Predictor.in_stream_order(anim.faces, order)
     fixed = 8 * (len(conn) + 200)
     q_code, q_weight, q_linear = opt.q_code, opt.q_weight, opt.q_linear
     if opt.bpvf is not None:
@@ -497,14 +495,12 @@ def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: s
     norm = np.frombuffer(secs[b"NORM"], np.float32).astype(np.float64)
     offset, scale = norm[:3], norm[3]
     faces, order = _decode_connectivity(secs[b"CONN"], v, hdr.faces, source)
-    inv = np.empty(v, np.int64)
-    inv[order] = np.arange(v)
     code = secs[b"CODE"]
     if len(code) < 8 * k:
         raise InputError("corrupt CODE section (too short)", source)
     lo = np.frombuffer(code[: 4 * k], np.float32).astype(np.float64)
     step = np.frombuffer(code[4 * k : 8 * k], np.float32).astype(np.float64)
-    qi = _unpack_codes(code[8 * k :], v, k, hdr.q_code, Predictor.from_faces(inv[faces], v), source)
+    qi = _unpack_codes(code[8 * k :], v, k, hdr.q_code, Predictor.in_stream_order(faces, order), source)
     if qi.min(initial=0) < 0 or qi.max(initial=0) >= 2**hdr.q_code + 1:
         raise InputError("corrupt CODE section (values out of range)", source)
     c = qi * step + lo  # (V, k) in Draco order

@@ -54,6 +54,15 @@ class Predictor:
     nbr: np.ndarray
 
     @classmethod
+    def in_stream_order(cls, faces: np.ndarray, order: np.ndarray) -> Predictor:
+        """Build from ``faces (F, 3)`` in input indexing and ``order (V,)`` (stream vertex ->
+        input vertex), as the codec's encoder and decoder both hold them."""
+        order = np.asarray(order, np.int64)
+        inv = np.empty(len(order), np.int64)
+        inv[order] = np.arange(len(order))
+        return cls.from_faces(inv[np.asarray(faces, np.int64)], len(order))
+
+    @classmethod
     def from_faces(cls, faces: np.ndarray, n_vertices: int) -> Predictor:
         """Build from ``faces (F, 3)`` indexing the vertices in stream order."""
         f = np.asarray(faces, np.int64).reshape(-1, 3)
@@ -99,14 +108,14 @@ class Predictor:
         q = np.ascontiguousarray(q, np.int64)
         if q.ndim != 2 or q.shape[0] != self.n_vertices:
             raise ValueError(f"q must be (V={self.n_vertices}, k), got {q.shape}")
-        return _residual_kernel(q, self.tri_ptr, self.tri, self.nbr_ptr, self.nbr, np.int64(hi))
+        return _kernel(q, self.tri_ptr, self.tri, self.nbr_ptr, self.nbr, np.int64(hi), False)
 
     def reconstruct(self, r: np.ndarray, hi: int) -> np.ndarray:
         """Decoder side: residuals ``(V, k)`` -> ``q (V, k)`` int64 (sequential, numba)."""
         r = np.ascontiguousarray(r, np.int64)
         if r.ndim != 2 or r.shape[0] != self.n_vertices:
             raise ValueError(f"residuals must be (V={self.n_vertices}, k), got {r.shape}")
-        return _reconstruct_kernel(r, self.tri_ptr, self.tri, self.nbr_ptr, self.nbr, np.int64(hi))
+        return _kernel(r, self.tri_ptr, self.tri, self.nbr_ptr, self.nbr, np.int64(hi), True)
 
 
 @nb.njit(cache=True)
@@ -150,24 +159,16 @@ def _predict_row(q, i, tri_ptr, tri, nbr_ptr, nbr, hi, out):  # pragma: no cover
 
 
 @nb.njit(cache=True)
-def _residual_kernel(q, tri_ptr, tri, nbr_ptr, nbr, hi):  # pragma: no cover - compiled
-    v, k = q.shape
-    r = np.empty((v, k), np.int64)
+def _kernel(x, tri_ptr, tri, nbr_ptr, nbr, hi, decode):  # pragma: no cover - compiled
+    """Encoder (``decode=False``): ``x = q``, returns ``q - P(q)``. Decoder: ``x = r``,
+    returns ``q`` with ``q[i] = r[i] + P(q)[i]``, each prediction reading only rows ``< i``
+    of the ``q`` being rebuilt."""
+    v, k = x.shape
+    out = np.empty((v, k), np.int64)
+    q = out if decode else x
     p = np.empty(k, np.int64)
     for i in range(v):
         _predict_row(q, i, tri_ptr, tri, nbr_ptr, nbr, hi, p)
         for c in range(k):
-            r[i, c] = q[i, c] - p[c]
-    return r
-
-
-@nb.njit(cache=True)
-def _reconstruct_kernel(r, tri_ptr, tri, nbr_ptr, nbr, hi):  # pragma: no cover - compiled
-    v, k = r.shape
-    q = np.empty((v, k), np.int64)
-    p = np.empty(k, np.int64)
-    for i in range(v):
-        _predict_row(q, i, tri_ptr, tri, nbr_ptr, nbr, hi, p)
-        for c in range(k):
-            q[i, c] = r[i, c] + p[c]
-    return q
+            out[i, c] = x[i, c] + p[c] if decode else x[i, c] - p[c]
+    return out
