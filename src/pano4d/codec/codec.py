@@ -233,8 +233,9 @@ class _CodeSizes:
     4,096 steps is in the high-rate regime: halving the step adds one bit per entry
     there, so its finer sizes are extrapolated instead of counted. Columns are computed
     only as far as the grid asks (large code sizes stop at low ``q`` once over budget).
-    Measured, 300 x 25k clip at 1 bpvf, same plan: 23.2 s counting every plan, 6.5 s
-    this way (most of the rest is the trajectory PCA and the projection).
+    Measured, 300 x 25k clip at 1 bpvf, same plan, each the first plan of a fresh
+    process: 23.2 s counting every plan, 8.7 s this way (that includes loading the
+    compiled predictor; most of the rest is the trajectory PCA and the projection).
     """
 
     def __init__(self, proj: np.ndarray, lo: np.ndarray, pred: Predictor) -> None:
