@@ -14,11 +14,13 @@ Methods:
 1. ``pano4d``: shipped PDM model, Algorithm 1 voting over all 36 view pairs;
    ``pano4d-refine``: the same, then geodesic-consistency refinement
    (:mod:`pano4d.match.refine`);
-   ``pano4d-zoomout``: voting, then ZoomOut seeded by the voting map
-   (:mod:`pano4d.match.spectral`; Laplacian bases computed once per scan, their time
-   charged in full to every pair, like the descriptors');
-   ``pano4d-zoomout-fast``: the same with bases from 4,000-vertex decimated copies of the
-   scans, interpolated, and a local final step (``Matcher.zoomout_resolution = 4000``);
+   ``pano4d-zoomout``: voting, then ZoomOut seeded by the voting map with the shipped
+   settings (:class:`pano4d.match.ZoomOutSettings`: 160 functions from 4,000-vertex
+   decimated copies of the scans, interpolated, local final step; Laplacian bases
+   computed once per scan, their time charged in full to every pair, like the
+   descriptors');
+   ``pano4d-zoomout-full``: the earlier setting, 80 functions of the full scans and an
+   exhaustive final step;
    ``pano4d-avg``: the same descriptors averaged per vertex, then matched (ablation).
 2. ``perspective``: shipped perspective model on 144 perspective depth maps, voting
    over all 144 x 144 view pairs (Wei et al. 2016's input).
@@ -52,6 +54,7 @@ import torch
 
 from pano4d._atomic import atomic_path, write_text
 from pano4d.io import load_mesh
+from pano4d.match import ZoomOutSettings
 from pano4d.synth import (
     correspondence_error,
     ground_truth_map,
@@ -62,7 +65,9 @@ from pano4d.synth import (
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "benchmarks"
 IMG = ROOT / "docs" / "img"
-ALL = ("oracle", "pano4d", "pano4d-refine", "pano4d-zoomout", "pano4d-zoomout-fast", "pano4d-avg", "perspective", "zoomout", "nricp")
+ALL = ("oracle", "pano4d", "pano4d-refine", "pano4d-zoomout", "pano4d-zoomout-full", "pano4d-avg", "perspective", "zoomout",
+       "nricp")
+FULL = ZoomOutSettings(k=80, resolution=None, fine_from=None)  # the session-3 setting
 SLOW = {"zoomout", "nricp"}
 MEDIUM = {"perspective"}  # 144 x 144 view pairs: run on --medium-pairs
 THRESH = np.linspace(0, 10, 101)
@@ -103,21 +108,20 @@ class Methods:
         return self._described[(views, key)]
 
     def pano4d(self, s, t, a: int, b: int, method: str = "voting", views: str = "pdm", refine: bool = False,
-               zoomout: bool = False, resolution: int | None = None) -> tuple[np.ndarray, float]:
+               zoomout: ZoomOutSettings | None = None) -> tuple[np.ndarray, float]:
         """Map and the end-to-end seconds (describing both scans + matching)."""
         m = self._matcher(views)
         (ds, ts), (dt, tt) = self.describe(views, s, a), self.describe(views, t, b)
-        m.zoomout_resolution = resolution  # after describing: the basis setting of this method
         extra = 0.0
-        if zoomout:  # each scan's Laplacian basis is computed once but charged to every pair
+        if zoomout is not None:  # each scan's Laplacian basis is computed once but charged to every pair
             for d, key in ((ds, a), (dt, b)):
-                if (key, resolution) not in self._basis_seconds:
+                if (key, zoomout.k, zoomout.resolution) not in self._basis_seconds:
                     t0 = time.perf_counter()
-                    d.spectral_basis(m.zoomout_k, resolution)
-                    self._basis_seconds[(key, resolution)] = time.perf_counter() - t0
-                extra += self._basis_seconds[(key, resolution)]
+                    d.spectral_basis(zoomout.k, zoomout.resolution)
+                    self._basis_seconds[(key, zoomout.k, zoomout.resolution)] = time.perf_counter() - t0
+                extra += self._basis_seconds[(key, zoomout.k, zoomout.resolution)]
         t0 = time.perf_counter()
-        c = m.match(ds, dt, method=method, refine=refine, zoomout=zoomout)
+        c = m.match(ds, dt, method=method, refine=refine, zoomout=zoomout if zoomout is not None else False)
         return c.target_vertex, ts + tt + extra + time.perf_counter() - t0
 
     @staticmethod
@@ -183,9 +187,8 @@ def speed_pair(seed: int = 0) -> dict:
     load = time.perf_counter() - t
     m.match((scans[0].vertices, scans[0].faces), (scans[1].vertices, scans[1].faces))  # warm-up (numba, torch)
     out = {"vertices": [len(scans[0].vertices), len(scans[1].vertices)], "model_load_seconds": load}
-    for key, refine, zoomout, res in (("voting", False, False, None), ("voting+refine", True, False, None),
-                                      ("voting+zoomout", False, True, None), ("voting+zoomout-fast", False, True, 4000)):
-        m.zoomout_resolution = res
+    for key, refine, zoomout in (("voting", False, False), ("voting+refine", True, False),
+                                 ("voting+zoomout", False, ZoomOutSettings()), ("voting+zoomout-full", False, FULL)):
         times = []
         for _ in range(3):
             m.timings.clear()
@@ -212,9 +215,8 @@ def run(args) -> dict:
     fns = {"oracle": lambda s, t, a, b: ground_truth_map(gt, a, b, t.vertices),
            "pano4d": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm"),
            "pano4d-refine": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", refine=True),
-           "pano4d-zoomout": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=True),
-           "pano4d-zoomout-fast": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=True,
-                                                                 resolution=4000),
+           "pano4d-zoomout": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=ZoomOutSettings()),
+           "pano4d-zoomout-full": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=FULL),
            "pano4d-avg": lambda s, t, a, b: impl.pano4d(s, t, a, b, "vertex", "pdm"),
            "perspective": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "perspective"),
            "zoomout": lambda s, t, a, b: impl.zoomout(s, t),
@@ -239,7 +241,8 @@ def run(args) -> dict:
                 secs.append(sec)
                 errs.append(correspondence_error(pred, gt.true_targets(a, b), t.vertices))
             out[kind] = {**summarise(errs), "seconds_per_pair": float(np.mean(secs)),
-                         "common": summarise(errs[:args.slow_pairs])}
+                         "common": summarise(errs[:args.slow_pairs]),
+                         "per_pair_mean_cm": [round(float(e.mean()), 3) for e in errs]}
             print(f"{name:12s} {kind}: mean {out[kind]['mean_cm']:.2f} cm over {n} pairs, "
                   f"{out[kind]['seconds_per_pair']:.1f} s/pair", flush=True)
         res["methods"][name] = out
@@ -251,9 +254,9 @@ def run(args) -> dict:
 
 def table(res: dict) -> str:
     L = ["# Correspondence benchmark (FAUST-like synthetic set)", "",
-         f"{res['data']['scans']} `mc` scans ({min(res['data']['vertices'])}-{max(res['data']['vertices'])} vertices) of "
-         "10 unseen subjects x 10 unseen poses. Error: distance on the target between predicted and true point (cm). "
-         "Produced by `python bench/correspondence.py`.", ""]
+         (f"{res['data']['scans']} `mc` scans ({min(res['data']['vertices'])}-{max(res['data']['vertices'])} vertices) of "
+          "10 unseen subjects x 10 unseen poses. Error: distance on the target between predicted and true point (cm). "
+          "Produced by `python bench/correspondence.py`."), ""]
     for kind in ("inter", "intra"):
         L += [f"## {kind}-subject pairs", "",
               "| method | pairs | mean (cm) | median | < 2 cm | < 5 cm | < 10 cm | common-subset mean (cm) | s / pair |",
@@ -280,7 +283,7 @@ def table(res: dict) -> str:
         L += ["", f"25k x 25k pair ({s['vertices'][0]} x {s['vertices'][1]} vertices), shipped PDM model, end to end "
               f"(median of 3, model load {s['model_load_seconds']:.2f} s apart"
               + (", copied from the earlier run †" if "reused_from" in s else "") + "):", ""]
-        for key in ("voting", "voting+refine", "voting+zoomout", "voting+zoomout-fast"):
+        for key in ("voting", "voting+refine", "voting+zoomout", "voting+zoomout-full"):
             if key not in s:
                 continue
             r = s[key]

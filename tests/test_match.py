@@ -306,8 +306,24 @@ def test_reduced_basis_matches_the_full_one(posed, body_model):
     assert laplacian_basis(v, f, 20, resolution=len(v)).sample is None  # nothing to reduce: the full basis
 
 
+def test_light_closest_point_query_near_the_surface(posed, body_model):
+    """The reduced basis' interpolation query (4 centroids, 1 vertex fan) on a decimated body."""
+    import fast_simplification
+
+    from pano4d.ops.closest import ClosestPoint
+
+    v, f = posed[0], np.asarray(body_model.faces)
+    dv, df = fast_simplification.simplify(v.astype(np.float32), f.astype(np.int32), target_reduction=0.7)
+    cp = ClosestPoint(np.asarray(dv, np.float64), np.asarray(df, np.int64))
+    full = cp.query(v)[3]
+    light = cp.query(v, k=4, rings=1)[3]
+    assert np.all(light >= full - 1e-12)  # never better than the wider search
+    excess = light - full  # metres; measured: 98.5 % exact, 99.9th percentile 3.8 mm, max 8.9 mm
+    assert np.mean(excess <= 1e-9) > 0.98 and np.percentile(excess, 99.9) < 0.005 and excess.max() < 0.015
+
+
 def test_zoomout_keeps_an_exact_map(blob):
-    from pano4d.match import Correspondence
+    from pano4d.match import Correspondence, ZoomOutSettings
     from pano4d.match.spectral import zoomout_refine
 
     v, f = blob
@@ -315,13 +331,29 @@ def test_zoomout_keeps_an_exact_map(blob):
     inv = np.argsort(perm)
     vt, ft = v[perm], inv[f]  # the same ellipsoid, vertices permuted: source i is target inv[i]
     c = Correspondence(inv.astype(np.int64), np.ones(len(v), np.float32), np.ones(len(v), bool))
-    r = zoomout_refine(v, f, vt, ft, c, k=20)
+    r = zoomout_refine(v, f, vt, ft, c, ZoomOutSettings(k=20))
     assert np.mean(r.target_vertex == inv) > 0.95
     # the local final step (used for large meshes) keeps it too
     from pano4d.match.spectral import laplacian_basis, zoomout
 
     T = zoomout(laplacian_basis(v, f, 20), laplacian_basis(vt, ft, 20), inv, v, tgt_points=vt, exact_final_limit=0)
     assert np.mean(T == inv) > 0.95
+
+
+def test_zoomout_schedule_and_settings():
+    from pano4d.match import ZoomOutSettings
+    from pano4d.match.spectral import zoomout_schedule
+
+    ks = zoomout_schedule(20, 160, 2, 80, 8)
+    assert ks[:3] == [20, 22, 24] and ks[29:32] == [78, 80, 88] and ks[-2:] == [152, 160] and len(ks) == 41
+    assert zoomout_schedule(20, 30, 4) == [20, 24, 28, 30]  # one step all the way, ends at K
+    assert zoomout_schedule(50, 30, 2) == [30]  # k0 above K: just K
+    with pytest.raises(ValueError):
+        zoomout_schedule(20, 80, 0)
+    with pytest.raises(ValueError):
+        ZoomOutSettings(fine_step=0)
+    with pytest.raises(ValueError):
+        ZoomOutSettings(resolution=10)
 
 
 def test_cli_match_zoomout(tmp_path, tiny_model, blob):

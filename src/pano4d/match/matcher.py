@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pano4d.io.mesh import validate_mesh
+from pano4d.match.spectral import ZoomOutSettings
 from pano4d.match.voting import (
     Correspondence,
     match_by_vertex_features,
@@ -51,6 +52,7 @@ class Described:
         :func:`~pano4d.match.spectral.laplacian_basis`)."""
         from pano4d.match.spectral import laplacian_basis
 
+        k = min(k, len(self.vertices) - 2)  # what the eigensolver can give
         if self.basis is None or self.basis.vectors.shape[1] < k or self.basis_resolution != resolution:
             self.basis = laplacian_basis(self.vertices, self.faces, k, resolution=resolution)
             self.basis_resolution = resolution
@@ -70,21 +72,15 @@ class Matcher:
         ``"auto"``, ``"cpu"`` or ``"cuda"``.
     up
         The meshes' up axis, ``"z"`` or ``"y"``.
-    zoomout_k
-        Laplace–Beltrami basis size of the ZoomOut refinement.
-    zoomout_resolution
-        Meshes with more vertices get their basis from a decimated copy of about this
-        many vertices, and large pairs a local final ZoomOut step (``None``, the default:
-        the full mesh, as benchmarked for accuracy; 4000 is the faster setting measured
-        in ``bench/correspondence.py`` as ``pano4d-zoomout-fast``); see
-        :func:`~pano4d.match.spectral.laplacian_basis`.
+    zoomout
+        :class:`~pano4d.match.spectral.ZoomOutSettings` of the ZoomOut refinement (the
+        defaults: 160 functions, bases from 4,000-vertex decimated copies).
     """
 
     model: Descriptor | str | os.PathLike[str] | None = None
     device: str = "auto"
     up: str = "z"
-    zoomout_k: int = 80
-    zoomout_resolution: int | None = None
+    zoomout: ZoomOutSettings = field(default_factory=ZoomOutSettings)
     timings: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -109,14 +105,16 @@ class Matcher:
         return Described(v, f, stack, feats)
 
     def match(self, source: Described | tuple[np.ndarray, np.ndarray], target: Described | tuple[np.ndarray, np.ndarray],
-              method: str = "voting", keep_votes: bool = False, refine: bool = False, zoomout: bool = False
-              ) -> Correspondence:
+              method: str = "voting", keep_votes: bool = False, refine: bool = False,
+              zoomout: bool | ZoomOutSettings = False) -> Correspondence:
         """Correspondence from ``source`` to ``target`` (meshes as ``(V, F)`` or already described).
 
         ``method``: ``"voting"`` (Algorithm 1) or ``"vertex"`` (the averaged-feature ablation).
         ``refine``: follow with geodesic-consistency refinement (:mod:`pano4d.match.refine`).
         ``zoomout``: instead, ZoomOut seeded by that map (:mod:`pano4d.match.spectral`;
-        seeded by the geodesic refinement it collapsed, so the two are exclusive).
+        seeded by the geodesic refinement it collapsed, so the two are exclusive); ``True``
+        uses the matcher's settings, a :class:`~pano4d.match.spectral.ZoomOutSettings`
+        these.
         """
         if method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")
@@ -142,11 +140,11 @@ class Matcher:
         if zoomout:
             from pano4d.match.spectral import zoomout_refine
 
+            st = zoomout if isinstance(zoomout, ZoomOutSettings) else self.zoomout
             t = time.perf_counter()
-            k = self.zoomout_k
-            res = self.zoomout_resolution
-            c = zoomout_refine(s.vertices, s.faces, g.vertices, g.faces, c, k=k, src_basis=s.spectral_basis(k, res),
-                               tgt_basis=g.spectral_basis(k, res), device=dev, exact_final=res is None)
+            c = zoomout_refine(s.vertices, s.faces, g.vertices, g.faces, c, st, device=dev,
+                               src_basis=s.spectral_basis(st.k, st.resolution),
+                               tgt_basis=g.spectral_basis(st.k, st.resolution))
             self.timings["zoomout"] = self.timings.get("zoomout", 0.0) + time.perf_counter() - t
         return c
 

@@ -7,14 +7,17 @@ the basis step by step:
 
 1. ``Phi_s (V_s, K)``, ``Phi_t (V_t, K)``: the first ``K`` eigenvectors of each
    mesh's cotangent Laplacian (``robust_laplacian``, so scans with non-manifold
-   edges, holes or several components work), both meshes scaled to unit area first.
+   edges, holes or several components work), both meshes scaled to unit area first;
+   by default (:class:`ZoomOutSettings`) ``K = 160``, solved on a 4,000-vertex
+   quadric-decimated copy and interpolated at the closest points.
 2. With ``k`` basis functions, the map ``T`` gives ``C = argmin ||Phi_s[:, :k] C -
    Phi_t[T, :k]||`` (least squares over a farthest-point sample of the source; ``C``
    is the functional map pulling target functions back to the source).
 3. The new map sends each source vertex to the target vertex whose ``Phi_t[:, :k] C^T``
    row is nearest to its ``Phi_s[:, :k]`` row (exact, chunked torch search; iterations
    on farthest-point samples of both meshes, the last one on all vertices).
-4. ``k += step`` until ``K``; the last step maps every source vertex.
+4. ``k += step`` (``fine_step`` from ``fine_from`` on) until ``K``; the last step maps
+   every source vertex.
 
 Because only the ``k0`` lowest frequencies of the seed matter at first, a seed whose
 errors are local (the usual failure of per-pixel descriptors) is pulled back to a
@@ -112,7 +115,11 @@ def _reduced_basis(v: np.ndarray, f: np.ndarray, k: int, resolution: int) -> Spe
         b = _full_basis(dv, df, k)
     except ValueError:
         return None
-    face, bary, _, _ = ClosestPoint(dv, df).query(v)
+    # Candidates: the 4 nearest centroids and the fan of the nearest vertex. The query points
+    # lie on the original surface, a fraction of an edge from the decimated one, so this is
+    # nearly exact (25k-vertex scan -> 4k: 10 of 25k vertices differ by more than 5 % of the
+    # largest entry from the 8-centroid, 4-fan query) at 0.3 s instead of 2 s.
+    face, bary, _, _ = ClosestPoint(dv, df).query(v, k=4, rings=1)
     vec = np.einsum("ij,ijk->ik", bary, b.vectors[df[face]])
     sample = np.unique(cKDTree(v).query(dv)[1]).astype(np.int64)
     return SpectralBasis(vec, b.values, sample)
@@ -133,7 +140,10 @@ def _full_basis(v: np.ndarray, f: np.ndarray, k: int) -> SpectralBasis:
     m = M.diagonal().copy()
     m[m <= 0] = 1e-12
     M = sp.diags(m)
-    vals, vecs = sla.eigsh(L.tocsc(), k=k, M=M.tocsc(), sigma=-1e-6, which="LM")
+    # A seeded start vector: ARPACK's own random start changes from call to call, and with
+    # it the eigenvectors' signs (harmless to ZoomOut, but not reproducible).
+    v0 = np.random.default_rng(0).standard_normal(v.shape[0])
+    vals, vecs = sla.eigsh(L.tocsc(), k=k, M=M.tocsc(), sigma=-1e-6, which="LM", v0=v0)
     order = np.argsort(vals)
     return SpectralBasis(vecs[:, order], vals[order])
 
@@ -143,14 +153,39 @@ def _fit(phi_s: np.ndarray, phi_t_mapped: np.ndarray, weights: np.ndarray | None
     if weights is not None:
         w = np.sqrt(weights)[:, None]
         phi_s, phi_t_mapped = phi_s * w, phi_t_mapped * w
-    c, *_ = np.linalg.lstsq(phi_s, phi_t_mapped, rcond=None)
-    return c
+    # Normal equations: the sampled eigenvectors are close to orthogonal, so A^T A is well
+    # conditioned, and this is about 3x faster than the SVD-based lstsq (the 41 fits of a
+    # 3,000-vertex sample, 20 to 160 functions: 0.28 vs 0.93 s); a tiny ridge keeps a
+    # degenerate sample solvable.
+    ata = phi_s.T @ phi_s
+    ata[np.diag_indices_from(ata)] += 1e-9 * max(float(np.trace(ata)) / len(ata), 1e-300)
+    try:
+        return np.linalg.solve(ata, phi_s.T @ phi_t_mapped)
+    except np.linalg.LinAlgError:
+        c, *_ = np.linalg.lstsq(phi_s, phi_t_mapped, rcond=None)
+        return c
+
+
+def zoomout_schedule(k0: int, K: int, step: int, fine_from: int | None = None, fine_step: int | None = None
+                     ) -> list[int]:
+    """Basis sizes of the ZoomOut iterations: ``k0, k0 + step, ...`` below ``fine_from``, then
+    ``fine_step`` apart, always ending at ``K``."""
+    if step < 1 or (fine_step is not None and fine_step < 1):
+        raise ValueError("ZoomOut steps must be positive")
+    k0 = max(1, min(k0, K))
+    fine_from = K if fine_from is None else fine_from
+    ks, k = [], k0
+    while k < K:
+        ks.append(k)
+        k += step if k < fine_from or fine_step is None else fine_step
+    return ks + [K]
 
 
 def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.ndarray, src_points: np.ndarray,
             k0: int = 20, step: int = 2, samples: int = 3000, init_weights: np.ndarray | None = None,
             device: str | torch.device = "cpu", tgt_points: np.ndarray | None = None,
-            exact_final_limit: float = 2e8) -> np.ndarray:
+            exact_final_limit: float = 2e8, fine_from: int | None = None, fine_step: int | None = None
+            ) -> np.ndarray:
     """ZoomOut from an initial point map; see the module docstring.
 
     Parameters
@@ -165,8 +200,13 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
         ``(V_s, 3)`` source positions (for the samples and the final local search).
     k0, step
         First basis size and its increment per iteration.
+    fine_from, fine_step
+        From ``fine_from`` functions on, grow by ``fine_step`` instead (``None``: ``step``
+        all the way). The low frequencies decide which body part goes where and want
+        small steps; the high ones mostly sharpen the map.
     samples
-        Source vertices used in the iterations (the final map covers all).
+        Source vertices used in the iterations (the final map covers all); a reduced
+        basis' sample larger than this is thinned by farthest-point sampling.
     init_weights
         ``(V_s,)`` non-negative weights of the seed in the first fit (``None``: uniform).
     tgt_points
@@ -175,7 +215,7 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
         The final step compares every source vertex with every target vertex while
         ``V_s * V_t`` stays below this (and when ``tgt_points`` is missing). Above it,
         each source vertex takes the target of its nearest sample vertex and then the
-        spectrally nearest of the 64 target vertices around that target (25k x 25k: the
+        spectrally nearest of the 32 target vertices around that target (25k x 25k: the
         exhaustive step costs 50 G multiply-adds, about 4 s on this CPU; the local one a
         fraction of a second).
 
@@ -189,22 +229,27 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
     k0 = max(1, min(k0, K))
     ps, pt = src_basis.vectors, tgt_basis.vectors
     src_points = np.asarray(src_points, np.float64)
-    if src_basis.sample is not None and len(src_basis.sample) <= 2 * samples:
+    if src_basis.sample is not None:
         sample = src_basis.sample
+        if len(sample) > samples:
+            sample = sample[_fps_indices(src_points[sample], samples)]
     else:
         sample = _fps_indices(src_points, samples)
     # Iterate on a target sample too (the final step searches all target vertices):
     # the target sample is the seed's image of the source sample plus a spread sample of
     # the target (its reduced basis' sample, or a farthest-point sample of its embedding's
     # first 3 non-constant functions), so that every region stays reachable.
-    spread = tgt_basis.sample if tgt_basis.sample is not None else _fps_indices(pt[:, 1:4], samples)
+    if tgt_basis.sample is not None:
+        spread = tgt_basis.sample
+        if len(spread) > samples:
+            spread = spread[_fps_indices(pt[spread, 1:4], samples)]
+    else:
+        spread = _fps_indices(pt[:, 1:4], samples)
     tgt_sample = np.unique(np.concatenate([np.asarray(init_map, np.int64)[sample], spread]))
     dev = torch.device(device)
     T = np.asarray(init_map, np.int64)[sample]
     w = None if init_weights is None else np.asarray(init_weights, np.float64)[sample]
-    ks = list(range(k0, K + 1, step))
-    if ks[-1] != K:
-        ks.append(K)
+    ks = zoomout_schedule(k0, K, step, fine_from, fine_step)
     exact = tgt_points is None or float(len(ps)) * float(len(pt)) <= exact_final_limit
     for i, k in enumerate(ks):
         C = _fit(ps[sample, :k], pt[T, :k], w if i == 0 else None)
@@ -234,7 +279,7 @@ def _nn(query: np.ndarray, base: np.ndarray, dev: torch.device, index: np.ndarra
 
 
 def _local_final(emb_s: np.ndarray, emb_t: np.ndarray, sample: np.ndarray, src_points: np.ndarray,
-                 tgt_points: np.ndarray, sample_map: np.ndarray, n_candidates: int = 64) -> np.ndarray:
+                 tgt_points: np.ndarray, sample_map: np.ndarray, n_candidates: int = 32) -> np.ndarray:
     """Final ZoomOut step restricted to a neighbourhood: source vertex -> the target of its
     nearest sample vertex -> the spectrally nearest of that target's ``n_candidates``
     nearest target vertices. ``emb_s (V_s, k)``, ``emb_t (V_t, k)`` (= ``Phi_t C^T``)."""
@@ -244,21 +289,62 @@ def _local_final(emb_s: np.ndarray, emb_t: np.ndarray, sample: np.ndarray, src_p
     anchor = sample_map[near]  # (V_s,) a target vertex near the answer
     n_c = min(n_candidates, len(tgt_points))
     _, cand = cKDTree(tgt_points).query(tgt_points[anchor], k=n_c)
-    cand = np.asarray(cand, np.int64).reshape(len(anchor), n_c)
-    es = emb_s.astype(np.float32)
-    et = emb_t.astype(np.float32)
-    best = np.empty(len(es), np.int64)
-    for s0 in range(0, len(es), 4096):
-        c = cand[s0 : s0 + 4096]
-        d = ((et[c] - es[s0 : s0 + 4096, None, :]) ** 2).sum(-1)
-        best[s0 : s0 + 4096] = c[np.arange(len(c)), d.argmin(1)]
-    return best
+    cand = torch.from_numpy(np.asarray(cand, np.int64).reshape(len(anchor), n_c))
+    es = torch.from_numpy(np.ascontiguousarray(emb_s, np.float32))
+    et = torch.from_numpy(np.ascontiguousarray(emb_t, np.float32))
+    half = (et * et).sum(1).mul_(-0.5)
+    best = torch.empty(len(es), dtype=torch.long)
+    for s0 in range(0, len(es), 2048):
+        c = cand[s0 : s0 + 2048]
+        score = torch.bmm(et[c], es[s0 : s0 + 2048, :, None])[..., 0] + half[c]  # argmax = nearest
+        best[s0 : s0 + 2048] = c.gather(1, score.argmax(1, keepdim=True))[:, 0]
+    return best.numpy()
+
+
+@dataclass(frozen=True)
+class ZoomOutSettings:
+    """Parameters of :func:`zoomout_refine` (the defaults are the benchmarked ones).
+
+    Attributes
+    ----------
+    k
+        Final number of Laplace–Beltrami functions (160: on the FAUST-like benchmark's
+        first 12 + 12 pairs, intra / inter mean error 3.17 / 2.71 cm with 80 functions,
+        2.74 / 2.50 cm with 160, 2.79 / 2.45 cm with 200 at 15 % more time).
+    resolution
+        Bases of meshes with more vertices come from a decimated copy of about this many
+        vertices (:func:`laplacian_basis`); ``None``: the full mesh (slow for large ``k``).
+    k0, step, fine_from, fine_step
+        The schedule (:func:`zoomout_schedule`): ``k0, k0 + step, ...`` up to
+        ``fine_from``, then ``fine_step`` apart up to ``k`` (41 iterations by default;
+        a step of 4 all the way from 20 to 120 was 0.2 cm worse than 2).
+    samples
+        Source vertices used in the iterations.
+    exact_final
+        Exhaustive final step (every source vertex against every target vertex) for
+        pairs above 2e8 vertex pairs too; ``None``: only with full-mesh bases.
+    """
+
+    k: int = 160
+    resolution: int | None = 4000
+    k0: int = 20
+    step: int = 2
+    fine_from: int | None = 80
+    fine_step: int | None = 8
+    samples: int = 3000
+    exact_final: bool | None = None
+
+    def __post_init__(self) -> None:
+        if self.k < 2 or self.k0 < 1 or self.step < 1 or (self.fine_step is not None and self.fine_step < 1):
+            raise ValueError(f"invalid ZoomOut settings {self}")
+        if self.resolution is not None and self.resolution < 100:
+            raise ValueError("ZoomOut resolution must be at least 100 vertices")
 
 
 def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices: np.ndarray, tgt_faces: np.ndarray,
-                   corr: Correspondence, k: int = 80, k0: int = 20, step: int = 2, samples: int = 3000,
+                   corr: Correspondence, settings: ZoomOutSettings | None = None,
                    src_basis: SpectralBasis | None = None, tgt_basis: SpectralBasis | None = None,
-                   device: str | torch.device = "cpu", exact_final: bool = True) -> Correspondence:
+                   device: str | torch.device = "cpu") -> Correspondence:
     """Refine a voting correspondence with ZoomOut.
 
     Parameters
@@ -267,12 +353,11 @@ def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices
         The two meshes, ``(V, 3)`` and ``(F, 3)``.
     corr
         The seed (``target_vertex``, ``confidence``, ``voted``).
-    k, k0, step, samples
-        Final and first basis size, increment, iteration sample (see :func:`zoomout`).
+    settings
+        :class:`ZoomOutSettings` (``None``: the defaults).
     src_basis, tgt_basis
-        Precomputed bases (e.g. one per frame of a sequence); computed when ``None``.
-    exact_final
-        ``False``: the local final step for pairs above 2e8 vertex pairs (see :func:`zoomout`).
+        Precomputed bases with at least ``settings.k`` functions (e.g. one per frame of a
+        sequence); computed with ``settings.resolution`` when ``None``.
 
     Returns
     -------
@@ -280,8 +365,10 @@ def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices
     kept the seed's target within 5 % of the target's bounding-box diagonal, else half
     of it (ZoomOut gives no score of its own).
     """
-    sb = src_basis if src_basis is not None else laplacian_basis(src_vertices, src_faces, k)
-    tb = tgt_basis if tgt_basis is not None else laplacian_basis(tgt_vertices, tgt_faces, k)
+    st = settings if settings is not None else ZoomOutSettings()
+    k, k0 = st.k, st.k0
+    sb = src_basis if src_basis is not None else laplacian_basis(src_vertices, src_faces, k, st.resolution)
+    tb = tgt_basis if tgt_basis is not None else laplacian_basis(tgt_vertices, tgt_faces, k, st.resolution)
     sb = SpectralBasis(sb.vectors[:, :k], sb.values[:k], sb.sample)
     tb = SpectralBasis(tb.vectors[:, :k], tb.values[:k], tb.sample)
     conf = np.asarray(corr.confidence, np.float64)
@@ -290,8 +377,10 @@ def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices
     weights = np.where(weights >= med, weights, 0.0)
     if (weights > 0).sum() < 2 * k0:
         weights = None
-    T = zoomout(sb, tb, corr.target_vertex, src_vertices, k0=k0, step=step, samples=samples, init_weights=weights,
-                device=device, tgt_points=None if exact_final else tgt_vertices)
+    exact = st.exact_final if st.exact_final is not None else (sb.sample is None and tb.sample is None)
+    T = zoomout(sb, tb, corr.target_vertex, src_vertices, k0=k0, step=st.step, samples=st.samples,
+                init_weights=weights, device=device, tgt_points=None if exact else tgt_vertices,
+                fine_from=st.fine_from, fine_step=st.fine_step)
     tv = np.asarray(tgt_vertices, np.float64)
     diag = float(np.linalg.norm(tv.max(0) - tv.min(0)))
     moved = np.linalg.norm(tv[T] - tv[corr.target_vertex], axis=1) > 0.05 * diag

@@ -56,20 +56,20 @@ def nearest_vertices(vertices: np.ndarray, points: np.ndarray, tree: cKDTree | N
     return tree.query(np.asarray(points, np.float64), k=1)[1].astype(np.int64)
 
 
-def nearest_features(query: torch.Tensor, base: torch.Tensor, chunk: int = 128) -> torch.Tensor:
+def nearest_features(query: torch.Tensor, base: torch.Tensor, chunk: int = 256) -> torch.Tensor:
     """*nnsearch(f_t, f_s)*: index into ``base (m, d)`` of the nearest (Euclidean) row for each of ``query (n, d)``.
 
-    Exact; ``||q - b||^2 = ||q||^2 - 2 q.b + ||b||^2`` in chunks of ``chunk`` queries
-    (small chunks keep the distance block in cache: measured 1.7x faster than 8192-row
-    chunks for 3,500 x 3,500 x 16 on this CPU; a KD-tree is 4x slower in 16-D).
+    Exact: ``argmin ||q - b||^2 = argmax (q.b - ||b||^2 / 2)``, one fused ``addmm`` per chunk
+    of ``chunk`` queries (small chunks keep the score block in cache; measured on this
+    CPU: 1.4-1.5x faster than a separate matmul and subtraction, at 3,500 x 3,500 x 16
+    (voting) and 4,000 x 7,000 x 80 (ZoomOut); a KD-tree is 4x slower in 16-D).
     Returns ``(n,) int64``.
     """
-    bb = (base * base).sum(1)
+    half = (base * base).sum(1).mul_(-0.5)
+    bt = base.T
     out = torch.empty(query.shape[0], dtype=torch.long, device=query.device)
     for s in range(0, query.shape[0], chunk):
-        q = query[s:s + chunk]
-        d = bb[None, :] - 2 * q @ base.T  # ||q||^2 is constant per row
-        out[s:s + chunk] = d.argmin(1)
+        out[s:s + chunk] = torch.addmm(half, query[s:s + chunk], bt).argmax(1)
     return out
 
 

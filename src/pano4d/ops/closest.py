@@ -98,7 +98,7 @@ class ClosestPoint:
         edge = np.linalg.norm(tri[:, 1] - tri[:, 0], axis=1)
         self._max_edge = float(edge.max()) if edge.size else 0.0
 
-    def query(self, points: np.ndarray, k: int = 8, chunk: int = 65536
+    def query(self, points: np.ndarray, k: int = 8, chunk: int = 65536, rings: int = 4
               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Closest surface point of every query point.
 
@@ -108,7 +108,10 @@ class ClosestPoint:
             ``(N, 3)`` query points.
         k
             Candidate triangles from the ``k`` nearest centroids, plus the triangles around
-            the 4 nearest vertices.
+            the ``rings`` nearest vertices.
+        rings
+            Number of nearest vertices whose incident triangles are candidates (fewer:
+            faster, still exact for points on or very near the surface).
 
         Returns
         -------
@@ -130,7 +133,7 @@ class ClosestPoint:
             qq = q[s:e]
             _, ic = self._ctree.query(qq, k=min(k, len(self._centroids)))
             ic = np.atleast_2d(ic.reshape(len(qq), -1))
-            _, iv = self._vtree.query(qq, k=min(4, len(self.vertices)))
+            _, iv = self._vtree.query(qq, k=min(max(rings, 1), len(self.vertices)))
             iv = np.atleast_2d(iv.reshape(len(qq), -1))
             cand = np.concatenate([ic, self._vf[iv].reshape(len(qq), -1)], axis=1)
             m = cand.shape[1]

@@ -1,0 +1,114 @@
+"""ZoomOut settings ablation: basis size, schedule and decimation, on voting seeds.
+
+The same FAUST-like pairs as ``bench/correspondence.py`` (its seeded samples; the first
+``--pairs`` of each kind), the shipped PDM model's voting maps as seeds (computed once),
+then ZoomOut with each setting. Reports the mean and median error (cm), the mean error of
+each pair, and the ZoomOut seconds per pair (bases apart, per scan). This is the evidence
+behind the defaults of :class:`pano4d.match.ZoomOutSettings`.
+
+Writes ``docs/benchmarks/zoomout_settings.json`` and ``.md``.
+
+Usage::
+
+    python bench/zoomout_settings.py [--data DIR] [--pairs 12]
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import platform
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from pano4d._atomic import write_text
+from pano4d.io import load_mesh
+from pano4d.match import Matcher, ZoomOutSettings, laplacian_basis, zoomout_refine
+from pano4d.synth import correspondence_error, load_ground_truth
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "docs" / "benchmarks"
+
+SETTINGS = {
+    "k80 (step 2)": ZoomOutSettings(k=80, fine_from=None),
+    "k120 (step 2)": ZoomOutSettings(k=120, fine_from=None),
+    "k120 (step 4)": ZoomOutSettings(k=120, step=4, fine_from=None),
+    "k160 (2 to 80, then 8) = default": ZoomOutSettings(),
+    "k200 (2 to 80, then 10)": ZoomOutSettings(k=200, fine_step=10),
+    "k160, 3,000-vertex bases": ZoomOutSettings(resolution=3000),
+}
+
+
+def main() -> None:
+    import sys
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from correspondence import sample_pairs
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--data", type=Path, default=ROOT / "bench" / "work" / "faust")
+    ap.add_argument("--pairs", type=int, default=12)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--only", default="", help="comma-separated setting names to run (default: all)")
+    args = ap.parse_args()
+    gt = load_ground_truth(args.data)
+    pairs = {k: sample_pairs(gt.meta, k, 30, args.seed)[:args.pairs] for k in ("intra", "inter")}
+    used = sorted({i for p in pairs.values() for ab in p for i in ab})
+    m = Matcher("pdm", device="auto")
+    described = {}
+    for i in tqdm(used, desc="describe"):
+        s = load_mesh(args.data / gt.names[i])
+        described[i] = m.describe(s.vertices, s.faces)
+    seeds = {ab: m.match(described[ab[0]], described[ab[1]]) for p in pairs.values() for ab in p}
+    names = [n for n in SETTINGS if not args.only or n in args.only.split(",")]
+    res: dict = {"data": {"folder": str(args.data), "pairs": pairs},
+                 "platform": {"python": platform.python_version(), "torch": torch.__version__,
+                              "threads": torch.get_num_threads()}, "settings": {}}
+    for name in names:
+        st = SETTINGS[name]
+        bases, basis_s = {}, []
+        for i in used:
+            d = described[i]
+            t = time.perf_counter()
+            bases[i] = laplacian_basis(d.vertices, d.faces, st.k, resolution=st.resolution)
+            basis_s.append(time.perf_counter() - t)
+        row: dict = {"settings": dataclasses.asdict(st), "basis_seconds_per_scan": float(np.mean(basis_s))}
+        for kind, prs in pairs.items():
+            errs, secs = [], []
+            for a, b in tqdm(prs, desc=f"{name} {kind}", leave=False):
+                da, db = described[a], described[b]
+                t = time.perf_counter()
+                c = zoomout_refine(da.vertices, da.faces, db.vertices, db.faces, seeds[(a, b)], st,
+                                   src_basis=bases[a], tgt_basis=bases[b])
+                secs.append(time.perf_counter() - t)
+                errs.append(correspondence_error(c.target_vertex, gt.true_targets(a, b), db.vertices))
+            e = np.concatenate(errs)
+            row[kind] = {"mean_cm": float(e.mean()), "median_cm": float(np.median(e)),
+                         "zoomout_seconds_per_pair": float(np.mean(secs)),
+                         "per_pair_mean_cm": [round(float(x.mean()), 3) for x in errs]}
+        res["settings"][name] = row
+        print(f"{name}: intra {row['intra']['mean_cm']:.2f} / {row['intra']['median_cm']:.2f}, inter "
+              f"{row['inter']['mean_cm']:.2f} / {row['inter']['median_cm']:.2f} cm, "
+              f"{row['intra']['zoomout_seconds_per_pair']:.1f} s/pair", flush=True)
+    write_text(OUT / "zoomout_settings.json", json.dumps(res, indent=1))
+    L = ["# ZoomOut settings (FAUST-like set, voting seeds of the shipped model)", "",
+         (f"First {args.pairs} intra- and {args.pairs} inter-subject pairs of `bench/correspondence.py`'s samples. "
+          "Produced by `python bench/zoomout_settings.py`."), "",
+         "| setting | intra mean / median (cm) | inter mean / median (cm) | ZoomOut s / pair | basis s / scan |",
+         "|---|---|---|---|---|"]
+    for name, r in res["settings"].items():
+        L.append(f"| {name} | {r['intra']['mean_cm']:.2f} / {r['intra']['median_cm']:.2f} | "
+                 f"{r['inter']['mean_cm']:.2f} / {r['inter']['median_cm']:.2f} | "
+                 f"{np.mean([r['intra']['zoomout_seconds_per_pair'], r['inter']['zoomout_seconds_per_pair']]):.1f} | "
+                 f"{r['basis_seconds_per_scan']:.2f} |")
+    write_text(OUT / "zoomout_settings.md", "\n".join(L) + "\n")
+    print("\n".join(L))
+
+
+if __name__ == "__main__":
+    main()
