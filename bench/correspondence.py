@@ -90,7 +90,7 @@ class Methods:
     def __init__(self) -> None:
         self._matchers: dict = {}
         self._described: dict = {}  # (views, scan index) -> (Described, seconds to describe)
-        self._basis_seconds: dict = {}  # scan index -> seconds of its Laplacian basis
+        self._basis_seconds: dict = {}  # (scan index, k, resolution) -> seconds of its Laplacian basis
 
     def _matcher(self, views: str):
         from pano4d.match import Matcher
@@ -114,12 +114,13 @@ class Methods:
         (ds, ts), (dt, tt) = self.describe(views, s, a), self.describe(views, t, b)
         extra = 0.0
         if zoomout is not None:  # each scan's Laplacian basis is computed once but charged to every pair
-            for d, key in ((ds, a), (dt, b)):
-                if (key, zoomout.k, zoomout.resolution) not in self._basis_seconds:
+            for d, scan in ((ds, a), (dt, b)):
+                key = (scan, zoomout.k, zoomout.resolution)
+                if key not in self._basis_seconds:
                     t0 = time.perf_counter()
                     d.spectral_basis(zoomout.k, zoomout.resolution)
-                    self._basis_seconds[(key, zoomout.k, zoomout.resolution)] = time.perf_counter() - t0
-                extra += self._basis_seconds[(key, zoomout.k, zoomout.resolution)]
+                    self._basis_seconds[key] = time.perf_counter() - t0
+                extra += self._basis_seconds[key]
         t0 = time.perf_counter()
         c = m.match(ds, dt, method=method, refine=refine, zoomout=zoomout if zoomout is not None else False)
         return c.target_vertex, ts + tt + extra + time.perf_counter() - t0

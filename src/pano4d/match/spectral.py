@@ -226,25 +226,14 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
     K = min(src_basis.vectors.shape[1], tgt_basis.vectors.shape[1])
     if K < 2:
         return np.asarray(init_map, np.int64)
-    k0 = max(1, min(k0, K))
     ps, pt = src_basis.vectors, tgt_basis.vectors
     src_points = np.asarray(src_points, np.float64)
-    if src_basis.sample is not None:
-        sample = src_basis.sample
-        if len(sample) > samples:
-            sample = sample[_fps_indices(src_points[sample], samples)]
-    else:
-        sample = _fps_indices(src_points, samples)
+    sample = _spread_sample(src_basis.sample, src_points, samples)
     # Iterate on a target sample too (the final step searches all target vertices):
     # the target sample is the seed's image of the source sample plus a spread sample of
     # the target (its reduced basis' sample, or a farthest-point sample of its embedding's
     # first 3 non-constant functions), so that every region stays reachable.
-    if tgt_basis.sample is not None:
-        spread = tgt_basis.sample
-        if len(spread) > samples:
-            spread = spread[_fps_indices(pt[spread, 1:4], samples)]
-    else:
-        spread = _fps_indices(pt[:, 1:4], samples)
+    spread = _spread_sample(tgt_basis.sample, pt[:, 1:4], samples)
     tgt_sample = np.unique(np.concatenate([np.asarray(init_map, np.int64)[sample], spread]))
     dev = torch.device(device)
     T = np.asarray(init_map, np.int64)[sample]
@@ -268,6 +257,14 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
             return T_new.astype(np.int64)
         T = tgt_sample[T_new]
     raise AssertionError("unreachable")
+
+
+def _spread_sample(reduced: np.ndarray | None, coords: np.ndarray, n: int) -> np.ndarray:
+    """At most ``n`` well-spread vertices: a reduced basis' sample (thinned by farthest-point
+    sampling of ``coords (V, c)`` if larger), else a farthest-point sample of all of them."""
+    if reduced is None:
+        return _fps_indices(coords, n)
+    return reduced[_fps_indices(coords[reduced], n)] if len(reduced) > n else reduced
 
 
 def _nn(query: np.ndarray, base: np.ndarray, dev: torch.device, index: np.ndarray | None = None) -> np.ndarray:
@@ -308,16 +305,17 @@ class ZoomOutSettings:
     Attributes
     ----------
     k
-        Final number of Laplace–Beltrami functions (160: on the FAUST-like benchmark's
-        first 12 + 12 pairs, intra / inter mean error 3.17 / 2.71 cm with 80 functions,
-        2.74 / 2.50 cm with 160, 2.79 / 2.45 cm with 200 at 15 % more time).
+        Final number of Laplace–Beltrami functions (160: in ``bench/zoomout_settings.py``,
+        the FAUST-like benchmark's first 12 + 12 pairs, intra / inter mean error
+        3.19 / 2.73 cm with 80 functions, 2.75 / 2.51 cm with 160, 2.81 / 2.46 cm with 200
+        at 10 % more ZoomOut time).
     resolution
         Bases of meshes with more vertices come from a decimated copy of about this many
         vertices (:func:`laplacian_basis`); ``None``: the full mesh (slow for large ``k``).
     k0, step, fine_from, fine_step
         The schedule (:func:`zoomout_schedule`): ``k0, k0 + step, ...`` up to
         ``fine_from``, then ``fine_step`` apart up to ``k`` (41 iterations by default;
-        a step of 4 all the way from 20 to 120 was 0.2 cm worse than 2).
+        with 120 functions, steps of 4 all the way were 0.19 / 0.13 cm worse than 2).
     samples
         Source vertices used in the iterations.
     exact_final
@@ -335,8 +333,9 @@ class ZoomOutSettings:
     exact_final: bool | None = None
 
     def __post_init__(self) -> None:
-        if self.k < 2 or self.k0 < 1 or self.step < 1 or (self.fine_step is not None and self.fine_step < 1):
+        if self.k < 2 or self.k0 < 1:
             raise ValueError(f"invalid ZoomOut settings {self}")
+        zoomout_schedule(self.k0, self.k, self.step, self.fine_from, self.fine_step)  # checks the steps
         if self.resolution is not None and self.resolution < 100:
             raise ValueError("ZoomOut resolution must be at least 100 vertices")
 
