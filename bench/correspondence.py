@@ -16,10 +16,12 @@ Methods:
    (:mod:`pano4d.match.refine`);
    ``pano4d-zoomout``: voting, then ZoomOut seeded by the voting map with the shipped
    settings (:class:`pano4d.match.ZoomOutSettings`: 160 functions from 4,000-vertex
-   decimated copies of the scans, interpolated, local final step; Laplacian bases
-   computed once per scan, their time charged in full to every pair, like the
-   descriptors');
-   ``pano4d-zoomout-full``: the earlier setting, 80 functions of the full scans and an
+   decimated copies of the scans, interpolated, local final step; voting only for
+   ZoomOut's sample; Laplacian bases computed once per scan, their time charged in full
+   to every pair, like the descriptors');
+   ``pano4d-zoomout-local``: the same with local searches from 40 functions on (faster,
+   less accurate);
+   ``pano4d-zoomout-full``: the session-3 setting, 80 functions of the full scans and an
    exhaustive final step;
    ``pano4d-avg``: the same descriptors averaged per vertex, then matched (ablation).
 2. ``perspective``: shipped perspective model on 144 perspective depth maps, voting
@@ -65,9 +67,10 @@ from pano4d.synth import (
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "benchmarks"
 IMG = ROOT / "docs" / "img"
-ALL = ("oracle", "pano4d", "pano4d-refine", "pano4d-zoomout", "pano4d-zoomout-full", "pano4d-avg", "perspective", "zoomout",
-       "nricp")
-FULL = ZoomOutSettings(k=80, resolution=None, fine_from=None)  # the session-3 setting
+ALL = ("oracle", "pano4d", "pano4d-refine", "pano4d-zoomout", "pano4d-zoomout-local", "pano4d-zoomout-full",
+       "pano4d-avg", "perspective", "zoomout", "nricp")
+FULL = ZoomOutSettings(k=80, resolution=None, fine_from=None, local_from=None)  # the session-3 setting
+LOCAL = ZoomOutSettings(local_from=40)  # local searches from 40 functions on
 SLOW = {"zoomout", "nricp"}
 MEDIUM = {"perspective"}  # 144 x 144 view pairs: run on --medium-pairs
 THRESH = np.linspace(0, 10, 101)
@@ -189,7 +192,8 @@ def speed_pair(seed: int = 0) -> dict:
     m.match((scans[0].vertices, scans[0].faces), (scans[1].vertices, scans[1].faces))  # warm-up (numba, torch)
     out = {"vertices": [len(scans[0].vertices), len(scans[1].vertices)], "model_load_seconds": load}
     for key, refine, zoomout in (("voting", False, False), ("voting+refine", True, False),
-                                 ("voting+zoomout", False, ZoomOutSettings()), ("voting+zoomout-full", False, FULL)):
+                                 ("voting+zoomout", False, ZoomOutSettings()), ("voting+zoomout-local", False, LOCAL),
+                                 ("voting+zoomout-full", False, FULL)):
         times = []
         for _ in range(3):
             m.timings.clear()
@@ -217,6 +221,7 @@ def run(args) -> dict:
            "pano4d": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm"),
            "pano4d-refine": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", refine=True),
            "pano4d-zoomout": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=ZoomOutSettings()),
+           "pano4d-zoomout-local": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=LOCAL),
            "pano4d-zoomout-full": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=FULL),
            "pano4d-avg": lambda s, t, a, b: impl.pano4d(s, t, a, b, "vertex", "pdm"),
            "perspective": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "perspective"),
@@ -284,7 +289,7 @@ def table(res: dict) -> str:
         L += ["", f"25k x 25k pair ({s['vertices'][0]} x {s['vertices'][1]} vertices), shipped PDM model, end to end "
               f"(median of 3, model load {s['model_load_seconds']:.2f} s apart"
               + (", copied from the earlier run †" if "reused_from" in s else "") + "):", ""]
-        for key in ("voting", "voting+refine", "voting+zoomout", "voting+zoomout-full"):
+        for key in ("voting", "voting+refine", "voting+zoomout", "voting+zoomout-local", "voting+zoomout-full"):
             if key not in s:
                 continue
             r = s[key]

@@ -1,8 +1,9 @@
 """ZoomOut settings ablation: basis size, schedule and decimation, on voting seeds.
 
-The same FAUST-like pairs as ``bench/correspondence.py`` (its seeded samples; the first
-``--pairs`` of each kind), the shipped PDM model's voting maps as seeds (computed once),
-then ZoomOut with each setting. Reports the mean and median error (cm), the mean error of
+FAUST-like pairs of the same kinds as ``bench/correspondence.py``'s but *disjoint from
+them* (``--pairs`` of each kind drawn with ``--seed``, skipping the 30 + 30 evaluation
+pairs), so that choosing settings here does not tune on the evaluation; the shipped PDM
+model's voting maps as seeds (computed once), then ZoomOut with each setting. Reports the mean and median error (cm), the mean error of
 each pair, and the ZoomOut seconds per pair (bases apart, per scan). This is the evidence
 behind the defaults of :class:`pano4d.match.ZoomOutSettings`.
 
@@ -34,13 +35,19 @@ from pano4d.synth import correspondence_error, load_ground_truth
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "benchmarks"
 
-SETTINGS = {
+SETTINGS = {  # full searches in every iteration unless local_from is set
     "k80 (step 2)": ZoomOutSettings(k=80, fine_from=None),
     "k120 (step 2)": ZoomOutSettings(k=120, fine_from=None),
     "k120 (step 4)": ZoomOutSettings(k=120, step=4, fine_from=None),
     "k160 (2 to 80, then 8) = default": ZoomOutSettings(),
     "k200 (2 to 80, then 10)": ZoomOutSettings(k=200, fine_step=10),
     "k160, 3,000-vertex bases": ZoomOutSettings(resolution=3000),
+    "k160, local searches from 80": ZoomOutSettings(local_from=80),
+    "k160, local searches from 60": ZoomOutSettings(local_from=60),
+    "k160, local searches from 40": ZoomOutSettings(local_from=40),
+    "k160, local searches from 30": ZoomOutSettings(local_from=30),
+    "k160, local from 40 + 500 jump candidates": ZoomOutSettings(local_from=40, jump_candidates=500),
+    "k160, local from 40 + 1,500 jump candidates": ZoomOutSettings(local_from=40, jump_candidates=1500),
 }
 
 
@@ -53,11 +60,14 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--data", type=Path, default=ROOT / "bench" / "work" / "faust")
     ap.add_argument("--pairs", type=int, default=12)
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--only", default="", help="comma-separated setting names to run (default: all)")
+    ap.add_argument("--seed", type=int, default=100, help="seed of the tuning sample")
+    ap.add_argument("--only", default="", help="setting names to run, separated by \";\" (default: all)")
     args = ap.parse_args()
     gt = load_ground_truth(args.data)
-    pairs = {k: sample_pairs(gt.meta, k, 30, args.seed)[:args.pairs] for k in ("intra", "inter")}
+    pairs = {}
+    for kind in ("intra", "inter"):
+        held_out = set(sample_pairs(gt.meta, kind, 30, 0))  # bench/correspondence.py's evaluation pairs
+        pairs[kind] = [p for p in sample_pairs(gt.meta, kind, 10**6, args.seed) if p not in held_out][:args.pairs]
     used = sorted({i for p in pairs.values() for ab in p for i in ab})
     m = Matcher("pdm", device="auto")
     described = {}
@@ -65,19 +75,23 @@ def main() -> None:
         s = load_mesh(args.data / gt.names[i])
         described[i] = m.describe(s.vertices, s.faces)
     seeds = {ab: m.match(described[ab[0]], described[ab[1]]) for p in pairs.values() for ab in p}
-    names = [n for n in SETTINGS if not args.only or n in args.only.split(",")]
+    names = [n for n in SETTINGS if not args.only or n in args.only.split(";")]
     res: dict = {"data": {"folder": str(args.data), "pairs": pairs},
                  "platform": {"python": platform.python_version(), "torch": torch.__version__,
                               "threads": torch.get_num_threads()}, "settings": {}}
+    basis_cache: dict = {}  # (k, resolution) -> (bases by scan, mean seconds per scan)
     for name in names:
         st = SETTINGS[name]
-        bases, basis_s = {}, []
-        for i in used:
-            d = described[i]
-            t = time.perf_counter()
-            bases[i] = laplacian_basis(d.vertices, d.faces, st.k, resolution=st.resolution)
-            basis_s.append(time.perf_counter() - t)
-        row: dict = {"settings": dataclasses.asdict(st), "basis_seconds_per_scan": float(np.mean(basis_s))}
+        if (st.k, st.resolution) not in basis_cache:
+            bases, basis_s = {}, []
+            for i in used:
+                d = described[i]
+                t = time.perf_counter()
+                bases[i] = laplacian_basis(d.vertices, d.faces, st.k, resolution=st.resolution)
+                basis_s.append(time.perf_counter() - t)
+            basis_cache[(st.k, st.resolution)] = (bases, float(np.mean(basis_s)))
+        bases, basis_mean = basis_cache[(st.k, st.resolution)]
+        row: dict = {"settings": dataclasses.asdict(st), "basis_seconds_per_scan": basis_mean}
         for kind, prs in pairs.items():
             errs, secs = [], []
             for a, b in tqdm(prs, desc=f"{name} {kind}", leave=False):
@@ -97,8 +111,8 @@ def main() -> None:
               f"{row['intra']['zoomout_seconds_per_pair']:.1f} s/pair", flush=True)
     write_text(OUT / "zoomout_settings.json", json.dumps(res, indent=1))
     L = ["# ZoomOut settings (FAUST-like set, voting seeds of the shipped model)", "",
-         (f"First {args.pairs} intra- and {args.pairs} inter-subject pairs of `bench/correspondence.py`'s samples. "
-          "Produced by `python bench/zoomout_settings.py`."), "",
+         (f"{args.pairs} intra- and {args.pairs} inter-subject pairs (seed {args.seed}) disjoint from "
+          "`bench/correspondence.py`'s evaluation pairs. Produced by `python bench/zoomout_settings.py`."), "",
          "| setting | intra mean / median (cm) | inter mean / median (cm) | ZoomOut s / pair | basis s / scan |",
          "|---|---|---|---|---|"]
     for name, r in res["settings"].items():

@@ -354,6 +354,10 @@ def test_zoomout_schedule_and_settings():
         ZoomOutSettings(fine_step=0)
     with pytest.raises(ValueError):
         ZoomOutSettings(resolution=10)
+    with pytest.raises(ValueError):
+        ZoomOutSettings(samples=0)
+    with pytest.raises(ValueError):
+        ZoomOutSettings(jump_candidates=-1)
 
 
 def test_cli_match_zoomout(tmp_path, tiny_model, blob):
@@ -371,3 +375,93 @@ def test_cli_match_zoomout(tmp_path, tiny_model, blob):
     r = CliRunner().invoke(app, ["match", str(tmp_path / "a.ply"), str(tmp_path / "a.ply"), "--out", str(tmp_path / "y.npz"),
                                  "--model", str(tiny_model), "--zoomout", "--refine", "--device", "cpu"])
     assert r.exit_code != 0 and "alternatives" in str(r.exception) and not (tmp_path / "y.npz").exists()
+
+
+def test_voting_on_some_rows_gives_exactly_those_rows():
+    rng = np.random.default_rng(2)
+    Vs, Vt, P, H, W, d = 12, 9, 3, 4, 5, 6
+    vs, vt = rng.random((Vs, 3)), rng.random((Vt, 3))
+    ms, mt = rng.random((P, H, W)) < 0.8, rng.random((P, H, W)) < 0.8
+    ps, pt = rng.random((P, H, W, 3)), rng.random((P, H, W, 3))
+    fs, ft = rng.standard_normal((P, H, W, d)), rng.standard_normal((P, H, W, d))
+    full = vote_matrix(_fake_stack(ps, ms), fs, vs, _fake_stack(pt, mt), ft, vt).toarray()
+    rows = np.array([1, 4, 5, 10])
+    part = vote_matrix(_fake_stack(ps, ms), fs, vs, _fake_stack(pt, mt), ft, vt, rows=rows).toarray()
+    np.testing.assert_array_equal(part[rows], full[rows])
+    others = np.setdiff1d(np.arange(Vs), rows)
+    assert full[others].sum() > 0 and part[others].sum() == 0
+
+
+def test_best_candidate_kernel_is_exact():
+    from pano4d.match.spectral import _best_candidate
+
+    rng = np.random.default_rng(0)
+    q, base = rng.standard_normal((500, 40)).astype(np.float32), rng.standard_normal((300, 40)).astype(np.float32)
+    cand = rng.integers(0, 300, (500, 16))
+    d = np.linalg.norm(q[:, None, :].astype(np.float64) - base[cand].astype(np.float64), axis=2)  # (500, 16)
+    ref = cand[np.arange(500), d.argmin(1)]
+    got = _best_candidate(q, base, (base * base).sum(1), cand)
+    # float32 scores: only near-ties may differ, and then by a negligible distance
+    gap = d[np.arange(500), (cand == got[:, None]).argmax(1)] - d.min(1)
+    assert np.mean(got == ref) > 0.99 and gap.max() < 1e-4
+
+
+def test_zoomout_local_phase_keeps_an_exact_map(blob):
+    from pano4d.match.spectral import laplacian_basis, zoomout
+
+    v, f = blob
+    perm = np.random.default_rng(0).permutation(len(v))
+    inv = np.argsort(perm)
+    vt, ft = v[perm], inv[f]
+    sb, tb = laplacian_basis(v, f, 30), laplacian_basis(vt, ft, 30)
+    T = zoomout(sb, tb, inv, v, k0=6, step=2, samples=400, tgt_points=vt, exact_final_limit=0, fine_from=16,
+                fine_step=4, local_from=12)
+    assert np.mean(T == inv) > 0.95
+    T = zoomout(sb, tb, inv, v, k0=6, step=2, samples=400, tgt_points=vt, exact_final_limit=0, fine_from=16,
+                fine_step=4, local_from=12, jump_candidates=50)
+    assert np.mean(T == inv) > 0.95
+
+
+def test_zoomout_reads_the_seed_on_its_rows_only(posed, body_model):
+    """A seed voted on zoomout_rows alone gives the very map a complete seed gives."""
+    from pano4d.match import Correspondence, ZoomOutSettings
+    from pano4d.match.spectral import laplacian_basis, zoomout_refine, zoomout_rows
+
+    src, tgt, f = posed[0], posed[1], np.asarray(body_model.faces)
+    st = ZoomOutSettings(k=40, resolution=2000, k0=10, fine_from=30, fine_step=5, samples=800,
+                         local_from=20)  # every phase: full searches, local searches, local final
+    sb, tb = laplacian_basis(src, f, 40, 2000), laplacian_basis(tgt, f, 40, 2000)
+    V = len(src)
+    rng = np.random.default_rng(3)
+    from scipy.spatial import cKDTree
+
+    nbrs = cKDTree(tgt).query(tgt, k=100)[1]
+    seed = Correspondence(nbrs[np.arange(V), rng.integers(0, 100, V)].astype(np.int64),
+                          rng.uniform(0.2, 1.0, V).astype(np.float32), rng.random(V) < 0.9)
+    rows = zoomout_rows(sb, src, st)
+    assert len(rows) == 800 and len(np.unique(rows)) == 800
+    keep = np.zeros(V, bool)
+    keep[rows] = True
+    junk = Correspondence(np.where(keep, seed.target_vertex, rng.integers(0, V, V)),
+                          np.where(keep, seed.confidence, 0.0).astype(np.float32), seed.voted & keep)
+    a = zoomout_refine(src, f, tgt, f, seed, st, sb, tb)
+    b = zoomout_refine(src, f, tgt, f, junk, st, sb, tb)
+    np.testing.assert_array_equal(a.target_vertex, b.target_vertex)
+    assert np.median(np.linalg.norm(tgt[a.target_vertex] - tgt, axis=1)) < 0.03  # and it is a good map
+    assert b.confidence.shape == (V,) and (b.confidence[~keep] > 0).mean() > 0.9  # propagated, not zero
+
+
+def test_matcher_votes_only_zoomouts_rows(tiny_model, blob):
+    from pano4d.match import ZoomOutSettings
+    from pano4d.match.spectral import zoomout_refine
+
+    v, f = blob
+    m = Matcher(tiny_model, device="cpu")
+    a, b = m.describe(v, f), m.describe(v[::-1].copy(), len(v) - 1 - f)
+    st = ZoomOutSettings(k=20, samples=200, fine_from=None)
+    z = m.match(a, b, zoomout=st)
+    assert z.voted.sum() <= 200  # only the sample voted
+    full = m.match(a, b)
+    assert full.voted.sum() > 400
+    ref = zoomout_refine(a.vertices, a.faces, b.vertices, b.faces, full, st, a.basis, b.basis)
+    np.testing.assert_array_equal(z.target_vertex, ref.target_vertex)

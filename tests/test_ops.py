@@ -4,7 +4,7 @@ import numpy as np
 import trimesh
 
 from pano4d.ops import RayCaster
-from pano4d.ops.closest import ClosestPoint, barycentric_to_points
+from pano4d.ops.closest import ClosestPoint, barycentric_to_points, closest_point_triangles
 
 
 def test_closest_point_matches_trimesh(sphere, posed, body_model):
@@ -40,3 +40,26 @@ def test_closest_point_handles_degenerate_triangles():
     face, bary, point, dist = ClosestPoint(v, f).query(q)
     assert np.all(np.isfinite(bary)) and np.all(np.isfinite(dist))
     assert np.isclose(dist[1], 0.3) and np.isclose(dist[2], 0.0)
+
+
+def test_closest_point_triangles_against_dense_sampling():
+    rng = np.random.default_rng(0)
+    n = 400
+    p, a, b, c = rng.standard_normal((4, n, 3))
+    c[:20] = a[:20]  # collapsed to a segment
+    b[20:40] = a[20:40]
+    c[20:40] = a[20:40]  # collapsed to a point
+    w = closest_point_triangles(p, a, b, c)
+    assert w.shape == (n, 3) and np.isfinite(w).all()
+    assert np.all(w >= -1e-12) and np.allclose(w.sum(1), 1.0)  # a point of the triangle
+    q = w[:, :1] * a + w[:, 1:2] * b + w[:, 2:] * c
+    d = np.linalg.norm(q - p, axis=1)
+    # dense barycentric samples of every triangle are never closer
+    s = np.linspace(0, 1, 41)
+    u, v = np.meshgrid(s, s)
+    keep = u + v <= 1
+    u, v = u[keep], v[keep]
+    pts = a[:, None] + u[None, :, None] * (b - a)[:, None] + v[None, :, None] * (c - a)[:, None]
+    dense = np.linalg.norm(pts - p[:, None], axis=2).min(1)
+    assert np.all(d <= dense + 1e-12)
+    assert np.allclose(closest_point_triangles(a, a, b, c)[40:, 0], 1.0)  # a corner is its own closest point

@@ -310,8 +310,10 @@ def match_cmd(
                 ims.append(render_mesh(mesh.vertices, mesh.faces, colors=col / 255.0, azimuth_deg=az, up=up.value))
                 labels.append(f"{who}, {side}")
         save_png(png, image_grid(ims, labels, columns=4, title=f"{src.name} -> {tgt.name}"))
-    typer.echo(f"wrote {out}: {len(corr.target_vertex)} source vertices, {corr.n_unvoted} without votes "
-               f"(propagated), median confidence {float(np.median(corr.confidence)):.2f}, {sec:.1f} s")
+    seed = (f"ZoomOut from votes on {int(corr.voted.sum())} sample vertices" if zoomout
+            else f"{corr.n_unvoted} without votes (propagated)")
+    typer.echo(f"wrote {out}: {len(corr.target_vertex)} source vertices, {seed}, "
+               f"median confidence {float(np.median(corr.confidence)):.2f}, {sec:.1f} s")
 
 
 @app.command("compress")

@@ -74,7 +74,8 @@ class Matcher:
         The meshes' up axis, ``"z"`` or ``"y"``.
     zoomout
         :class:`~pano4d.match.spectral.ZoomOutSettings` of the ZoomOut refinement (the
-        defaults: 160 functions, bases from 4,000-vertex decimated copies).
+        defaults: 160 functions, bases from 4,000-vertex decimated copies; faster and
+        less accurate: ``ZoomOutSettings(local_from=40)``).
     """
 
     model: Descriptor | str | os.PathLike[str] | None = None
@@ -114,7 +115,9 @@ class Matcher:
         ``zoomout``: instead, ZoomOut seeded by that map (:mod:`pano4d.match.spectral`;
         seeded by the geodesic refinement it collapsed, so the two are exclusive); ``True``
         uses the matcher's settings, a :class:`~pano4d.match.spectral.ZoomOutSettings`
-        these.
+        these. ZoomOut reads its seed on a sample of the source only, so voting then runs
+        for those rows alone (the same map, a fraction of the voting time; ``voted`` marks
+        only sample vertices) unless ``keep_votes``.
         """
         if method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")
@@ -122,11 +125,21 @@ class Matcher:
             raise ValueError("refine and zoomout are alternatives; choose one")
         s = source if isinstance(source, Described) else self.describe(*source)
         g = target if isinstance(target, Described) else self.describe(*target)
-        t = time.perf_counter()
         dev = self.descriptor.device
+        st = zoomout if isinstance(zoomout, ZoomOutSettings) else self.zoomout
+        rows = None
+        if zoomout and method == "voting" and not keep_votes:
+            # ZoomOut reads the seed on its sample only: vote for those rows alone (the same
+            # rows as full voting, about 8x fewer source pixels at 25k vertices).
+            from pano4d.match.spectral import zoomout_rows
+
+            t = time.perf_counter()
+            rows = zoomout_rows(s.spectral_basis(st.k, st.resolution), s.vertices, st)
+            self.timings["zoomout"] = self.timings.get("zoomout", 0.0) + time.perf_counter() - t
+        t = time.perf_counter()
         if method == "voting":
             c = match_by_voting(s.stack, s.features, s.vertices, s.faces, g.stack, g.features, g.vertices,
-                                keep_votes=keep_votes, device=dev)
+                                keep_votes=keep_votes, device=dev, rows=rows)
         else:
             c = match_by_vertex_features(s.stack, s.features, s.vertices, s.faces, g.stack, g.features, g.vertices,
                                          g.faces, device=dev)
@@ -140,7 +153,6 @@ class Matcher:
         if zoomout:
             from pano4d.match.spectral import zoomout_refine
 
-            st = zoomout if isinstance(zoomout, ZoomOutSettings) else self.zoomout
             t = time.perf_counter()
             c = zoomout_refine(s.vertices, s.faces, g.vertices, g.faces, c, st, device=dev,
                                src_basis=s.spectral_basis(st.k, st.resolution),

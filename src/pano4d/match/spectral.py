@@ -15,9 +15,12 @@ the basis step by step:
    is the functional map pulling target functions back to the source).
 3. The new map sends each source vertex to the target vertex whose ``Phi_t[:, :k] C^T``
    row is nearest to its ``Phi_s[:, :k]`` row (exact, chunked torch search; iterations
-   on farthest-point samples of both meshes, the last one on all vertices).
+   on farthest-point samples of both meshes). From ``local_from`` functions on, the
+   search is local: among the 32 target-sample vertices nearest in space to the current
+   target (the low frequencies have placed the limbs by then; the rest sharpens).
 4. ``k += step`` (``fine_step`` from ``fine_from`` on) until ``K``; the last step maps
-   every source vertex.
+   every source vertex (the target of its nearest sample vertex, then the spectrally
+   nearest of the 32 target vertices around it).
 
 Because only the ``k0`` lowest frequencies of the seed matter at first, a seed whose
 errors are local (the usual failure of per-pixel descriptors) is pulled back to a
@@ -31,13 +34,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba as nb
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 import torch
 
 from pano4d.match.refine import _fps as _fps_indices
-from pano4d.match.voting import Correspondence, nearest_features
+from pano4d.match.voting import Correspondence, nearest_features, propagate
 
 
 @dataclass(frozen=True)
@@ -56,7 +60,7 @@ class SpectralBasis:
     values: np.ndarray
     sample: np.ndarray | None = None
     """``(S,) int64`` well-spread vertices (a reduced basis: the vertex nearest to each
-    vertex of the decimated mesh), or ``None``."""
+    vertex of the decimated mesh), in farthest-point order, or ``None``."""
 
 
 def laplacian_basis(vertices: np.ndarray, faces: np.ndarray, k: int = 80, resolution: int | None = None
@@ -122,6 +126,7 @@ def _reduced_basis(v: np.ndarray, f: np.ndarray, k: int, resolution: int) -> Spe
     face, bary, _, _ = ClosestPoint(dv, df).query(v, k=4, rings=1)
     vec = np.einsum("ij,ijk->ik", bary, b.vectors[df[face]])
     sample = np.unique(cKDTree(v).query(dv)[1]).astype(np.int64)
+    sample = sample[_fps_indices(v[sample], len(sample))]  # farthest-point order: every prefix is spread
     return SpectralBasis(vec, b.values, sample)
 
 
@@ -184,8 +189,8 @@ def zoomout_schedule(k0: int, K: int, step: int, fine_from: int | None = None, f
 def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.ndarray, src_points: np.ndarray,
             k0: int = 20, step: int = 2, samples: int = 3000, init_weights: np.ndarray | None = None,
             device: str | torch.device = "cpu", tgt_points: np.ndarray | None = None,
-            exact_final_limit: float = 2e8, fine_from: int | None = None, fine_step: int | None = None
-            ) -> np.ndarray:
+            exact_final_limit: float = 2e8, fine_from: int | None = None, fine_step: int | None = None,
+            local_from: int | None = None, jump_candidates: int = 0) -> np.ndarray:
     """ZoomOut from an initial point map; see the module docstring.
 
     Parameters
@@ -205,8 +210,19 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
         all the way). The low frequencies decide which body part goes where and want
         small steps; the high ones mostly sharpen the map.
     samples
-        Source vertices used in the iterations (the final map covers all); a reduced
-        basis' sample larger than this is thinned by farthest-point sampling.
+        Source vertices used in the iterations (the final map covers all): the first
+        ``samples`` of a reduced basis' sample (farthest-point order).
+    local_from
+        From this many functions on, each sample vertex looks for its new target only
+        among the 32 target-sample vertices nearest in space to its current target (needs
+        ``tgt_points``; ``None``: full searches throughout). The low frequencies move
+        whole limbs; once they have, the higher ones only sharpen a map that is right in
+        the large, and a local search does that at a small fraction of the cost.
+    jump_candidates
+        In the local searches, also offer each sample vertex the nearest of the first
+        ``jump_candidates`` spread target-sample vertices in the first ``local_from``
+        coordinates of the embedding (a coarse global search), so that a region still on
+        the wrong limb can jump; 0: purely local.
     init_weights
         ``(V_s,)`` non-negative weights of the seed in the first fit (``None``: uniform).
     tgt_points
@@ -232,39 +248,72 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
     # Iterate on a target sample too (the final step searches all target vertices):
     # the target sample is the seed's image of the source sample plus a spread sample of
     # the target (its reduced basis' sample, or a farthest-point sample of its embedding's
-    # first 3 non-constant functions), so that every region stays reachable.
+    # first 3 non-constant functions: the target's positions may be missing), so that
+    # every region stays reachable.
     spread = _spread_sample(tgt_basis.sample, pt[:, 1:4], samples)
-    tgt_sample = np.unique(np.concatenate([np.asarray(init_map, np.int64)[sample], spread]))
+    seed = np.asarray(init_map, np.int64)
+    ts = np.unique(np.concatenate([seed[sample], spread]))
     dev = torch.device(device)
-    T = np.asarray(init_map, np.int64)[sample]
+    T = seed[sample]
     w = None if init_weights is None else np.asarray(init_weights, np.float64)[sample]
     ks = zoomout_schedule(k0, K, step, fine_from, fine_step)
     exact = tgt_points is None or float(len(ps)) * float(len(pt)) <= exact_final_limit
+    tgt_pos = None if tgt_points is None else np.asarray(tgt_points, np.float64)
+    near_ts = None  # (len(ts), 32) positions in ts of each target sample vertex's spatial neighbours
+    coarse = np.searchsorted(ts, spread[:jump_candidates])  # positions in ts of the jump candidates
+    # float32 torch copies of the sampled rows: the per-iteration products run in torch
+    ps_s, pt_ts = _tensor(ps[sample], dev), _tensor(pt[ts], dev)
     for i, k in enumerate(ks):
         C = _fit(ps[sample, :k], pt[T, :k], w if i == 0 else None)
         last = i == len(ks) - 1
-        if last and not exact:
-            return _local_final(ps[:, :k], pt[:, :k] @ C.T, sample, src_points, np.asarray(tgt_points, np.float64),
-                                sample_map=_nn(ps[sample, :k], pt[tgt_sample, :k] @ C.T, dev, tgt_sample))
-        rows = slice(None) if last else sample
-        cols = slice(None) if last else tgt_sample
-        # The map back from C, as in ZoomOut: each source row Phi_s[i] against the
-        # target rows pulled through the adjoint, Phi_t C^T (measured on an a-pose ->
-        # squat pair from the exact map, K = 80: median 0.6-0.7 cm this way, 5.4 cm with
-        # Phi_s C against Phi_t, since the least-squares C is not orthogonal).
-        T_new = _nn(ps[rows, :k], pt[cols, :k] @ C.T, dev)
-        if last:
-            return T_new.astype(np.int64)
-        T = tgt_sample[T_new]
+        if last and exact:
+            return _nn(ps[:, :k], pt[:, :k] @ C.T, dev).astype(np.int64)
+        # The map back from C, as in ZoomOut: each source row Phi_s[i] against the target
+        # rows pulled through the adjoint, Phi_t C^T (measured on an a-pose -> squat pair
+        # from the exact map, K = 80: median 0.6-0.7 cm this way, 5.4 cm with Phi_s C
+        # against Phi_t, since the least-squares C is not orthogonal).
+        q, emb_ts = ps_s[:, :k], pt_ts[:, :k] @ _tensor(C.T, dev)
+        if tgt_pos is not None and local_from is not None and k >= local_from:
+            if near_ts is None:
+                near_ts = _neighbours(tgt_pos[ts], tgt_pos[ts])
+            cand = near_ts[np.searchsorted(ts, T)]  # T is always in ts
+            if len(coarse):  # compared on the first local_from functions only (those the full searches used)
+                kj = min(k, local_from)
+                jump = nearest_features(q[:, :kj], emb_ts[torch.from_numpy(coarse).to(dev), :kj]).cpu().numpy()
+                cand = np.concatenate([cand, coarse[jump][:, None]], axis=1)
+            T = ts[_local_nn(q.cpu().numpy(), emb_ts.cpu().numpy(), cand)]
+        else:
+            T = ts[nearest_features(q, emb_ts).cpu().numpy()]
+        if last:  # every source vertex: the target of its nearest sample vertex, then a local search
+            assert tgt_pos is not None
+            from scipy.spatial import cKDTree
+
+            # all target rows, float32 torch (2x faster than float64 NumPy at 25k x 160 x 160)
+            emb_t = (_tensor(pt[:, :k], dev) @ _tensor(C.T, dev)).cpu().numpy()
+            cand = _neighbours(tgt_pos, tgt_pos[T])  # around each sample vertex's target
+            _, near = cKDTree(src_points[sample]).query(src_points, workers=-1)
+            return _local_nn(ps[:, :k], emb_t, cand[near])
     raise AssertionError("unreachable")
 
 
+def zoomout_rows(src_basis: SpectralBasis, src_points: np.ndarray, settings: ZoomOutSettings | None = None
+                 ) -> np.ndarray:
+    """``(S,) int64`` the source vertices whose seed :func:`zoomout_refine` reads (its iteration
+    sample; every other vertex's seed is ignored). ``src_points (V_s, 3)``."""
+    st = settings if settings is not None else ZoomOutSettings()
+    return _spread_sample(src_basis.sample, np.asarray(src_points, np.float64), st.samples)
+
+
 def _spread_sample(reduced: np.ndarray | None, coords: np.ndarray, n: int) -> np.ndarray:
-    """At most ``n`` well-spread vertices: a reduced basis' sample (thinned by farthest-point
-    sampling of ``coords (V, c)`` if larger), else a farthest-point sample of all of them."""
+    """At most ``n`` well-spread vertices in farthest-point order: the first ``n`` of a reduced
+    basis' sample (already in that order), else a farthest-point sample of ``coords (V, c)``."""
     if reduced is None:
         return _fps_indices(coords, n)
-    return reduced[_fps_indices(coords[reduced], n)] if len(reduced) > n else reduced
+    return reduced[:n]
+
+
+def _tensor(a: np.ndarray, dev: torch.device) -> torch.Tensor:
+    return torch.from_numpy(np.ascontiguousarray(a, np.float32)).to(dev)
 
 
 def _nn(query: np.ndarray, base: np.ndarray, dev: torch.device, index: np.ndarray | None = None) -> np.ndarray:
@@ -275,27 +324,43 @@ def _nn(query: np.ndarray, base: np.ndarray, dev: torch.device, index: np.ndarra
     return j if index is None else index[j]
 
 
-def _local_final(emb_s: np.ndarray, emb_t: np.ndarray, sample: np.ndarray, src_points: np.ndarray,
-                 tgt_points: np.ndarray, sample_map: np.ndarray, n_candidates: int = 32) -> np.ndarray:
-    """Final ZoomOut step restricted to a neighbourhood: source vertex -> the target of its
-    nearest sample vertex -> the spectrally nearest of that target's ``n_candidates``
-    nearest target vertices. ``emb_s (V_s, k)``, ``emb_t (V_t, k)`` (= ``Phi_t C^T``)."""
+def _neighbours(points: np.ndarray, anchors: np.ndarray, n: int = 32) -> np.ndarray:
+    """``(A, min(n, P))`` indices of the ``n`` points of ``points (P, 3)`` nearest to each of ``anchors (A, 3)``."""
     from scipy.spatial import cKDTree
 
-    _, near = cKDTree(src_points[sample]).query(src_points)
-    anchor = sample_map[near]  # (V_s,) a target vertex near the answer
-    n_c = min(n_candidates, len(tgt_points))
-    _, cand = cKDTree(tgt_points).query(tgt_points[anchor], k=n_c)
-    cand = torch.from_numpy(np.asarray(cand, np.int64).reshape(len(anchor), n_c))
-    es = torch.from_numpy(np.ascontiguousarray(emb_s, np.float32))
-    et = torch.from_numpy(np.ascontiguousarray(emb_t, np.float32))
-    half = (et * et).sum(1).mul_(-0.5)
-    best = torch.empty(len(es), dtype=torch.long)
-    for s0 in range(0, len(es), 2048):
-        c = cand[s0 : s0 + 2048]
-        score = torch.bmm(et[c], es[s0 : s0 + 2048, :, None])[..., 0] + half[c]  # argmax = nearest
-        best[s0 : s0 + 2048] = c.gather(1, score.argmax(1, keepdim=True))[:, 0]
-    return best.numpy()
+    n = min(n, len(points))
+    return np.asarray(cKDTree(points).query(anchors, k=n, workers=-1)[1], np.int64).reshape(len(anchors), n)
+
+
+def _local_nn(emb_q: np.ndarray, emb_t: np.ndarray, cand: np.ndarray) -> np.ndarray:
+    """For each row of ``emb_q (n, k)``: the entry of its candidate row ``cand (n, c)`` whose row
+    of ``emb_t (m, k)`` is nearest (the local ZoomOut search). ``(n,) int64`` indices into ``emb_t``."""
+    et = np.ascontiguousarray(emb_t, np.float32)
+    return _best_candidate(np.ascontiguousarray(emb_q, np.float32), et, (et * et).sum(1), np.ascontiguousarray(cand))
+
+
+@nb.njit(cache=True, fastmath=True)
+def _best_candidate(q: np.ndarray, base: np.ndarray, norm2: np.ndarray, cand: np.ndarray) -> np.ndarray:
+    """``cand[i, argmin_j ||q[i] - base[cand[i, j]]||]`` for every row (``q (n, k)``, ``base (m, k)``,
+    ``norm2 (m,)`` its squared row norms, ``cand (n, c)``). A kernel of our own: torch's
+    gather + batched product of the same thing took 0.12 s for 3,000 x 32 x 160 on this CPU
+    (no library scores per-row candidate sets without materialising the gather). One
+    thread: a parallel version was no faster between torch's calls on this 2-core machine."""
+    n, c = cand.shape
+    k = q.shape[1]
+    out = np.empty(n, np.int64)
+    for i in range(n):
+        best, arg = np.inf, cand[i, 0]
+        for j in range(c):
+            t = cand[i, j]
+            dot = 0.0
+            for d in range(k):
+                dot += q[i, d] * base[t, d]
+            score = norm2[t] - 2.0 * dot
+            if score < best:
+                best, arg = score, t
+        out[i] = arg
+    return out
 
 
 @dataclass(frozen=True)
@@ -306,18 +371,27 @@ class ZoomOutSettings:
     ----------
     k
         Final number of Laplace–Beltrami functions (160: in ``bench/zoomout_settings.py``,
-        the FAUST-like benchmark's first 12 + 12 pairs, intra / inter mean error
-        3.19 / 2.73 cm with 80 functions, 2.75 / 2.51 cm with 160, 2.81 / 2.46 cm with 200
-        at 10 % more ZoomOut time).
+        12 + 12 FAUST-like tuning pairs disjoint from the benchmark's, full searches,
+        intra / inter mean error 4.82 / 4.23 cm with 80 functions, 4.49 / 3.84 cm with 160,
+        4.39 / 3.84 cm with 200, whose bases take 40 % longer).
     resolution
         Bases of meshes with more vertices come from a decimated copy of about this many
         vertices (:func:`laplacian_basis`); ``None``: the full mesh (slow for large ``k``).
     k0, step, fine_from, fine_step
         The schedule (:func:`zoomout_schedule`): ``k0, k0 + step, ...`` up to
         ``fine_from``, then ``fine_step`` apart up to ``k`` (41 iterations by default;
-        with 120 functions, steps of 4 all the way were 0.19 / 0.13 cm worse than 2).
+        with 120 functions, steps of 4 all the way were 0.42 / 0.44 cm worse than 2).
     samples
         Source vertices used in the iterations.
+    local_from
+        From this many functions on, local searches (:func:`zoomout`; ``None``: full
+        searches throughout). Only where the final step is local too (reduced bases,
+        or ``exact_final=False``). From 40 on: 1.5 instead of 4.2 s of ZoomOut per pair,
+        but 4.79 / 4.08 cm instead of 4.49 / 3.84 on the tuning pairs (medians unchanged)
+        and 3.84 / 3.82 instead of 3.21 / 3.40 cm on the benchmark's 30 + 30 pairs, so
+        the default stays with full searches.
+    jump_candidates
+        Coarse global candidates in the local searches (:func:`zoomout`; 0: none).
     exact_final
         Exhaustive final step (every source vertex against every target vertex) for
         pairs above 2e8 vertex pairs too; ``None``: only with full-mesh bases.
@@ -330,12 +404,16 @@ class ZoomOutSettings:
     fine_from: int | None = 80
     fine_step: int | None = 8
     samples: int = 3000
+    local_from: int | None = None
+    jump_candidates: int = 0
     exact_final: bool | None = None
 
     def __post_init__(self) -> None:
         if self.k < 2 or self.k0 < 1:
             raise ValueError(f"invalid ZoomOut settings {self}")
         zoomout_schedule(self.k0, self.k, self.step, self.fine_from, self.fine_step)  # checks the steps
+        if self.samples < 1 or self.jump_candidates < 0:
+            raise ValueError("ZoomOut samples must be positive and jump candidates non-negative")
         if self.resolution is not None and self.resolution < 100:
             raise ValueError("ZoomOut resolution must be at least 100 vertices")
 
@@ -360,9 +438,11 @@ def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices
 
     Returns
     -------
-    The refined :class:`Correspondence`; ``confidence`` is the seed's where the map
-    kept the seed's target within 5 % of the target's bounding-box diagonal, else half
-    of it (ZoomOut gives no score of its own).
+    The refined :class:`Correspondence`; ``confidence`` is the seed's (an unvoted vertex:
+    that of its nearest voted vertex along the edges) where the map kept the seed's target
+    within 5 % of the target's bounding-box diagonal, else half of it (ZoomOut gives no
+    score of its own). ZoomOut reads the seed only on :func:`zoomout_rows`, so a seed
+    voted on those rows alone (``match_by_voting(..., rows=)``) gives the same result.
     """
     st = settings if settings is not None else ZoomOutSettings()
     k, k0 = st.k, st.k0
@@ -370,18 +450,26 @@ def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices
     tb = tgt_basis if tgt_basis is not None else laplacian_basis(tgt_vertices, tgt_faces, k, st.resolution)
     sb = SpectralBasis(sb.vectors[:, :k], sb.values[:k], sb.sample)
     tb = SpectralBasis(tb.vectors[:, :k], tb.values[:k], tb.sample)
-    conf = np.asarray(corr.confidence, np.float64)
-    weights = np.where(corr.voted, conf, 0.0)
-    med = np.median(conf[corr.voted]) if corr.voted.any() else 0.0
-    weights = np.where(weights >= med, weights, 0.0)
-    if (weights > 0).sum() < 2 * k0:
+    # First-fit weights: the winning vote share of the voted sample vertices at or above
+    # their median, 0 elsewhere (read on the sample only, like the seed itself).
+    rows = zoomout_rows(sb, src_vertices, st)
+    conf = np.asarray(corr.confidence, np.float64)[rows]
+    voted = np.asarray(corr.voted, bool)[rows]
+    med = np.median(conf[voted]) if voted.any() else 0.0
+    weights: np.ndarray | None = np.zeros(len(src_vertices))
+    weights[rows] = np.where(voted & (conf >= med), conf, 0.0)
+    if (weights[rows] > 0).sum() < 2 * k0:
         weights = None
     exact = st.exact_final if st.exact_final is not None else (sb.sample is None and tb.sample is None)
     T = zoomout(sb, tb, corr.target_vertex, src_vertices, k0=k0, step=st.step, samples=st.samples,
                 init_weights=weights, device=device, tgt_points=None if exact else tgt_vertices,
-                fine_from=st.fine_from, fine_step=st.fine_step)
+                fine_from=st.fine_from, fine_step=st.fine_step, local_from=st.local_from,
+                jump_candidates=st.jump_candidates)
     tv = np.asarray(tgt_vertices, np.float64)
     diag = float(np.linalg.norm(tv.max(0) - tv.min(0)))
     moved = np.linalg.norm(tv[T] - tv[corr.target_vertex], axis=1) > 0.05 * diag
-    new_conf = np.where(moved, 0.5 * corr.confidence, corr.confidence).astype(np.float32)
+    seed_conf = np.asarray(corr.confidence, np.float32)
+    if corr.voted.any() and not corr.voted.all():
+        seed_conf = propagate(seed_conf, corr.voted, np.asarray(src_vertices, np.float64), src_faces)
+    new_conf = np.where(moved, 0.5 * seed_conf, seed_conf).astype(np.float32)
     return Correspondence(T, new_conf, corr.voted, corr.votes)

@@ -84,8 +84,8 @@ def _views(stack, features: np.ndarray, vertices: np.ndarray) -> list[tuple[np.n
 
 
 def vote_matrix(src_stack, src_features: np.ndarray, src_vertices: np.ndarray, tgt_stack, tgt_features: np.ndarray,
-                tgt_vertices: np.ndarray, pairs: list[tuple[int, int]] | None = None, device: str | torch.device = "cpu"
-                ) -> sp.csr_matrix:
+                tgt_vertices: np.ndarray, pairs: list[tuple[int, int]] | None = None, device: str | torch.device = "cpu",
+                rows: np.ndarray | None = None) -> sp.csr_matrix:
     """The vote matrix of Algorithm 1.
 
     Parameters
@@ -98,12 +98,21 @@ def vote_matrix(src_stack, src_features: np.ndarray, src_vertices: np.ndarray, t
         ``(V_s, 3)`` and ``(V_t, 3)`` the meshes' vertices, metres.
     pairs
         ``(p, q)`` view pairs; every pair by default.
+    rows
+        ``(R,)`` source vertex indices: only the rows of these vertices are computed (only
+        the pixels whose nearest vertex is one of them search the target; the other rows
+        stay empty). A vertex's row depends only on its own pixels, so these rows are
+        exactly those of the full matrix, at a fraction of the cost. ``None``: all.
 
     Returns
     -------
     ``(V_s, V_t)`` CSR matrix of vote counts (``int32``).
     """
     sv = _views(src_stack, src_features, src_vertices)
+    if rows is not None:
+        keep = np.zeros(len(src_vertices), bool)
+        keep[np.asarray(rows, np.int64)] = True
+        sv = [(idx[keep[idx]], f[keep[idx]]) for idx, f in sv]
     tv = _views(tgt_stack, tgt_features, tgt_vertices)
     if pairs is None:
         pairs = [(p, q) for p in range(len(sv)) for q in range(len(tv))]
@@ -162,10 +171,12 @@ def edge_graph(vertices: np.ndarray, faces: np.ndarray) -> sp.csr_matrix:
     """Symmetric ``(V, V)`` CSR graph of the mesh edges weighted by their length (metres)."""
     f = np.asarray(faces, np.int64)
     e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
-    e = np.unique(np.sort(e, axis=1), axis=0)
+    e = np.sort(e, axis=1)
+    V = len(vertices)
+    key = np.unique(e[:, 0] * V + e[:, 1])  # one int64 per edge: 7x faster than unique(axis=0) at 25k vertices
+    e = np.stack([key // V, key % V], axis=1)
     w = np.linalg.norm(vertices[e[:, 0]] - vertices[e[:, 1]], axis=1)
     w = np.maximum(w, 1e-12)  # csgraph treats explicit zeros as missing edges
-    V = len(vertices)
     g = sp.coo_matrix((np.concatenate([w, w]), (np.concatenate([e[:, 0], e[:, 1]]), np.concatenate([e[:, 1], e[:, 0]]))),
                       shape=(V, V))
     return g.tocsr()
@@ -206,9 +217,14 @@ def propagate(values: np.ndarray, known: np.ndarray, vertices: np.ndarray, faces
 def match_by_voting(src_stack, src_features: np.ndarray, src_vertices: np.ndarray, src_faces: np.ndarray,
                     tgt_stack, tgt_features: np.ndarray, tgt_vertices: np.ndarray,
                     pairs: list[tuple[int, int]] | None = None, keep_votes: bool = False,
-                    device: str | torch.device = "cpu") -> Correspondence:
-    """Algorithm 1 plus the rule for unvoted vertices; see the module docstring."""
-    votes = vote_matrix(src_stack, src_features, src_vertices, tgt_stack, tgt_features, tgt_vertices, pairs, device)
+                    device: str | torch.device = "cpu", rows: np.ndarray | None = None) -> Correspondence:
+    """Algorithm 1 plus the rule for unvoted vertices; see the module docstring.
+
+    ``rows``: vote only for these source vertices (:func:`vote_matrix`; e.g. the sample a
+    refinement reads its seed on); the others count as unvoted and are propagated.
+    """
+    votes = vote_matrix(src_stack, src_features, src_vertices, tgt_stack, tgt_features, tgt_vertices, pairs, device,
+                        rows)
     target, share, voted = row_argmax(votes)
     if not voted.any():
         raise ValueError("no votes: the source or target has no foreground pixel")

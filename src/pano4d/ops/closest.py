@@ -3,7 +3,8 @@
 trimesh's ``closest_point`` answers the same query through an R-tree with per-query
 Python work; on a 13k-vertex body and 20k query points it takes seconds
 (``bench/synth.py`` measures both). This kernel gathers candidate triangles from a
-KD-tree on vertices and centroids and solves point-triangle distances vectorised.
+KD-tree on vertices and centroids and solves point-triangle distances in a compiled
+loop (numba).
 Candidates are local (nearest centroids and the fans of the nearest vertices), so the
 answer is exact for query points near a mesh of fairly uniform triangles (scans, bodies:
 what ground truth needs); far from a mesh with very large triangles it may pick a
@@ -12,60 +13,117 @@ near-optimal face. Exactness on bodies is checked against trimesh in the tests.
 
 from __future__ import annotations
 
+import numba as nb
 import numpy as np
 from scipy.spatial import cKDTree
+
+
+@nb.njit(cache=True, inline="always")
+def _bary(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz):
+    """Barycentric coordinates of the closest point of triangle abc to p (Ericson,
+    *Real-Time Collision Detection*, 5.1.5: vertex, edge, then face regions)."""
+    abx, aby, abz = bx - ax, by - ay, bz - az
+    acx, acy, acz = cx - ax, cy - ay, cz - az
+    apx, apy, apz = px - ax, py - ay, pz - az
+    d1 = abx * apx + aby * apy + abz * apz
+    d2 = acx * apx + acy * apy + acz * apz
+    if d1 <= 0.0 and d2 <= 0.0:
+        return 1.0, 0.0, 0.0
+    bpx, bpy, bpz = px - bx, py - by, pz - bz
+    d3 = abx * bpx + aby * bpy + abz * bpz
+    d4 = acx * bpx + acy * bpy + acz * bpz
+    if d3 >= 0.0 and d4 <= d3:
+        return 0.0, 1.0, 0.0
+    cpx, cpy, cpz = px - cx, py - cy, pz - cz
+    d5 = abx * cpx + aby * cpy + abz * cpz
+    d6 = acx * cpx + acy * cpy + acz * cpz
+    if d6 >= 0.0 and d5 <= d6:
+        return 0.0, 0.0, 1.0
+    vc = d1 * d4 - d3 * d2
+    if vc <= 0.0 and d1 >= 0.0 and d3 <= 0.0:
+        den = d1 - d3
+        if den != 0.0:
+            v = d1 / den
+            return 1.0 - v, v, 0.0
+        return _nearest_corner(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz)
+    vb = d5 * d2 - d1 * d6
+    if vb <= 0.0 and d2 >= 0.0 and d6 <= 0.0:
+        den = d2 - d6
+        if den != 0.0:
+            w = d2 / den
+            return 1.0 - w, 0.0, w
+        return _nearest_corner(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz)
+    va = d3 * d6 - d5 * d4
+    if va <= 0.0 and d4 - d3 >= 0.0 and d5 - d6 >= 0.0:
+        den = (d4 - d3) + (d5 - d6)
+        if den != 0.0:
+            w = (d4 - d3) / den
+            return 0.0, 1.0 - w, w
+        return _nearest_corner(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz)
+    den = va + vb + vc
+    if den == 0.0 or not np.isfinite(den):  # degenerate triangle
+        return 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0
+    v = vb / den
+    w = vc / den
+    return 1.0 - v - w, v, w
+
+
+@nb.njit(cache=True, inline="always")
+def _nearest_corner(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz):
+    """A collapsed triangle: its nearest corner is exact."""
+    da = (px - ax) ** 2 + (py - ay) ** 2 + (pz - az) ** 2
+    db = (px - bx) ** 2 + (py - by) ** 2 + (pz - bz) ** 2
+    dc = (px - cx) ** 2 + (py - cy) ** 2 + (pz - cz) ** 2
+    if da <= db and da <= dc:
+        return 1.0, 0.0, 0.0
+    if db <= dc:
+        return 0.0, 1.0, 0.0
+    return 0.0, 0.0, 1.0
+
+
+@nb.njit(cache=True, parallel=True)
+def _closest_on_candidates(q: np.ndarray, vertices: np.ndarray, faces: np.ndarray, cand: np.ndarray,
+                           face: np.ndarray, bary: np.ndarray) -> None:
+    """For each query ``q[i]`` the closest point over triangles ``cand[i] (m,)`` (-1: none),
+    written to ``face[i]`` and ``bary[i]``. Our own kernel: the vectorised NumPy version of
+    the same test took 0.23 s of a 0.4 s query (25k points, ~11 candidates each) on this
+    CPU, mostly temporaries; no mesh library answers per-point candidate lists."""
+    n, m = cand.shape
+    for i in nb.prange(n):
+        px, py, pz = q[i, 0], q[i, 1], q[i, 2]
+        best = np.inf
+        bf, bu, bv, bw = cand[i, 0], 1.0, 0.0, 0.0
+        for j in range(m):
+            f = cand[i, j]
+            if f < 0:
+                continue
+            a, b, c = faces[f, 0], faces[f, 1], faces[f, 2]
+            ax, ay, az = vertices[a, 0], vertices[a, 1], vertices[a, 2]
+            bx, by, bz = vertices[b, 0], vertices[b, 1], vertices[b, 2]
+            cx, cy, cz = vertices[c, 0], vertices[c, 1], vertices[c, 2]
+            u, v, w = _bary(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz)
+            dx = u * ax + v * bx + w * cx - px
+            dy = u * ay + v * by + w * cy - py
+            dz = u * az + v * bz + w * cz - pz
+            d2 = dx * dx + dy * dy + dz * dz
+            if d2 < best:
+                best, bf, bu, bv, bw = d2, f, u, v, w
+        face[i] = bf
+        bary[i, 0], bary[i, 1], bary[i, 2] = bu, bv, bw
 
 
 def closest_point_triangles(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     """Barycentric coordinates ``(N, 3)`` of the closest point of triangles ``abc`` to ``p``.
 
-    All inputs ``(N, 3)``; Ericson, *Real-Time Collision Detection*, 5.1.5, vectorised.
+    All inputs ``(N, 3)`` (row ``i``: point ``p[i]``, triangle ``a[i] b[i] c[i]``).
     """
-    ab, ac, ap = b - a, c - a, p - a
-    d1 = np.einsum("ij,ij->i", ab, ap)
-    d2 = np.einsum("ij,ij->i", ac, ap)
-    bp = p - b
-    d3 = np.einsum("ij,ij->i", ab, bp)
-    d4 = np.einsum("ij,ij->i", ac, bp)
-    cp = p - c
-    d5 = np.einsum("ij,ij->i", ab, cp)
-    d6 = np.einsum("ij,ij->i", ac, cp)
-    n = p.shape[0]
-    out = np.zeros((n, 3))
-    done = np.zeros(n, bool)
-
-    def assign(mask: np.ndarray, w: np.ndarray) -> None:
-        m = mask & ~done
-        out[m] = w[m] if w.ndim == 2 else w
-        done[m] = True
-
-    with np.errstate(divide="ignore", invalid="ignore"):
-        assign((d1 <= 0) & (d2 <= 0), np.array([1.0, 0, 0]))
-        assign((d3 >= 0) & (d4 <= d3), np.array([0.0, 1, 0]))
-        assign((d6 >= 0) & (d5 <= d6), np.array([0.0, 0, 1]))
-        vc = d1 * d4 - d3 * d2
-        v = d1 / (d1 - d3)
-        assign((vc <= 0) & (d1 >= 0) & (d3 <= 0), np.stack([1 - v, v, np.zeros(n)], 1))
-        vb = d5 * d2 - d1 * d6
-        w = d2 / (d2 - d6)
-        assign((vb <= 0) & (d2 >= 0) & (d6 <= 0), np.stack([1 - w, np.zeros(n), w], 1))
-        va = d3 * d6 - d5 * d4
-        w = (d4 - d3) / ((d4 - d3) + (d5 - d6))
-        assign((va <= 0) & ((d4 - d3) >= 0) & ((d5 - d6) >= 0), np.stack([np.zeros(n), 1 - w, w], 1))
-        denom = 1.0 / (va + vb + vc)
-        v = vb * denom
-        w = vc * denom
-        inside = np.stack([1 - v - w, v, w], 1)
-        inside[~np.isfinite(inside).all(1)] = 1.0 / 3.0  # degenerate triangle
-        assign(np.ones(n, bool), inside)
-    # degenerate (zero-area) triangles can make an edge branch divide 0 by 0: fall back to
-    # the nearest corner, which is exact for a collapsed triangle
-    bad = ~np.isfinite(out).all(axis=1)
-    if bad.any():
-        corners = np.stack([a[bad], b[bad], c[bad]], axis=1)
-        k = np.argmin(np.linalg.norm(corners - p[bad, None, :], axis=2), axis=1)
-        out[bad] = np.eye(3)[k]
-    return out
+    p = np.ascontiguousarray(p, np.float64)
+    n = len(p)
+    verts = np.ascontiguousarray(np.stack([a, b, c], axis=1).reshape(-1, 3), np.float64)
+    faces = np.arange(3 * n, dtype=np.int64).reshape(n, 3)
+    face, bary = np.empty(n, np.int64), np.empty((n, 3))
+    _closest_on_candidates(p, verts, faces, np.arange(n, dtype=np.int64)[:, None], face, bary)
+    return bary
 
 
 class ClosestPoint:
@@ -80,8 +138,8 @@ class ClosestPoint:
     """
 
     def __init__(self, vertices: np.ndarray, faces: np.ndarray) -> None:
-        self.vertices = np.asarray(vertices, np.float64)
-        self.faces = np.asarray(faces, np.int64)
+        self.vertices = np.ascontiguousarray(vertices, np.float64)
+        self.faces = np.ascontiguousarray(faces, np.int64)
         tri = self.vertices[self.faces]
         self._centroids = tri.mean(axis=1)
         self._ctree = cKDTree(self._centroids)
@@ -124,32 +182,19 @@ class ClosestPoint:
         distance : ``(N,) float64``
             Euclidean distance to it.
         """
-        q = np.asarray(points, np.float64).reshape(-1, 3)
+        q = np.ascontiguousarray(np.asarray(points, np.float64).reshape(-1, 3))
         n = q.shape[0]
         face = np.empty(n, np.int64)
         bary = np.empty((n, 3))
         for s in range(0, n, chunk):
             e = min(n, s + chunk)
             qq = q[s:e]
-            _, ic = self._ctree.query(qq, k=min(k, len(self._centroids)))
+            _, ic = self._ctree.query(qq, k=min(k, len(self._centroids)), workers=-1)
             ic = np.atleast_2d(ic.reshape(len(qq), -1))
-            _, iv = self._vtree.query(qq, k=min(max(rings, 1), len(self.vertices)))
+            _, iv = self._vtree.query(qq, k=min(max(rings, 1), len(self.vertices)), workers=-1)
             iv = np.atleast_2d(iv.reshape(len(qq), -1))
-            cand = np.concatenate([ic, self._vf[iv].reshape(len(qq), -1)], axis=1)
-            m = cand.shape[1]
-            valid = cand >= 0
-            cand_safe = np.where(valid, cand, cand[:, :1])
-            flat = cand_safe.ravel()
-            tri = self.vertices[self.faces[flat]]
-            pp = np.repeat(qq, m, axis=0)
-            w = closest_point_triangles(pp, tri[:, 0], tri[:, 1], tri[:, 2])
-            cp = np.einsum("ij,ijk->ik", w, tri)
-            d2 = np.einsum("ij,ij->i", cp - pp, cp - pp).reshape(len(qq), m)
-            d2[~valid] = np.inf
-            best = np.argmin(d2, axis=1)
-            rows = np.arange(len(qq))
-            face[s:e] = cand_safe[rows, best]
-            bary[s:e] = w.reshape(len(qq), m, 3)[rows, best]
+            cand = np.ascontiguousarray(np.concatenate([ic, self._vf[iv].reshape(len(qq), -1)], axis=1))
+            _closest_on_candidates(qq, self.vertices, self.faces, cand, face[s:e], bary[s:e])
         point = np.einsum("ij,ijk->ik", bary, self.vertices[self.faces[face]])
         return face, bary, point, np.linalg.norm(point - q, axis=1)
 
