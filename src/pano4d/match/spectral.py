@@ -15,12 +15,12 @@ the basis step by step:
    is the functional map pulling target functions back to the source).
 3. The new map sends each source vertex to the target vertex whose ``Phi_t[:, :k] C^T``
    row is nearest to its ``Phi_s[:, :k]`` row (exact, chunked torch search; iterations
-   on farthest-point samples of both meshes). From ``local_from`` functions on, the
-   search is local: among the 32 target-sample vertices nearest in space to the current
-   target (the low frequencies have placed the limbs by then; the rest sharpens).
+   on farthest-point samples of both meshes). Optionally (``local_from``), from that
+   many functions on the search is local: among the 32 target-sample vertices nearest in
+   space to the current target (faster, but a region on the wrong limb can no longer move).
 4. ``k += step`` (``fine_step`` from ``fine_from`` on) until ``K``; the last step maps
-   every source vertex (the target of its nearest sample vertex, then the spectrally
-   nearest of the 32 target vertices around it).
+   every source vertex (for reduced bases: the target of its nearest sample vertex, then
+   the spectrally nearest of the 32 target vertices around it).
 
 Because only the ``k0`` lowest frequencies of the seed matter at first, a seed whose
 errors are local (the usual failure of per-pixel descriptors) is pulled back to a
