@@ -27,13 +27,19 @@ def _fake_stack(points: np.ndarray, mask: np.ndarray) -> PDMStack:
                     np.where(mask, 0, -1).astype(np.int32), points.astype(np.float32), None)
 
 
-def test_votes_are_counted_as_algorithm_1():
-    rng = np.random.default_rng(0)
-    Vs, Vt, P, H, W, d = 7, 9, 2, 3, 4, 5
+def _random_views(seed: int, Vs: int, Vt: int, P: int, H: int, W: int, d: int, fill: float):
+    """Random vertices, masks, back-projected points and features of two fake stacks."""
+    rng = np.random.default_rng(seed)
     vs, vt = rng.random((Vs, 3)), rng.random((Vt, 3))
-    ms, mt = rng.random((P, H, W)) < 0.7, rng.random((P, H, W)) < 0.7
+    ms, mt = rng.random((P, H, W)) < fill, rng.random((P, H, W)) < fill
     ps, pt = rng.random((P, H, W, 3)), rng.random((P, H, W, 3))
     fs, ft = rng.standard_normal((P, H, W, d)), rng.standard_normal((P, H, W, d))
+    return vs, vt, ms, mt, ps, pt, fs, ft
+
+
+def test_votes_are_counted_as_algorithm_1():
+    Vs, Vt, P, H, W, d = 7, 9, 2, 3, 4, 5
+    vs, vt, ms, mt, ps, pt, fs, ft = _random_views(0, Vs, Vt, P, H, W, d, 0.7)
     votes = vote_matrix(_fake_stack(ps, ms), fs, vs, _fake_stack(pt, mt), ft, vt).toarray()
     # Brute force, line by line of Algorithm 1.
     ref = np.zeros((Vs, Vt), int)
@@ -378,12 +384,8 @@ def test_cli_match_zoomout(tmp_path, tiny_model, blob):
 
 
 def test_voting_on_some_rows_gives_exactly_those_rows():
-    rng = np.random.default_rng(2)
-    Vs, Vt, P, H, W, d = 12, 9, 3, 4, 5, 6
-    vs, vt = rng.random((Vs, 3)), rng.random((Vt, 3))
-    ms, mt = rng.random((P, H, W)) < 0.8, rng.random((P, H, W)) < 0.8
-    ps, pt = rng.random((P, H, W, 3)), rng.random((P, H, W, 3))
-    fs, ft = rng.standard_normal((P, H, W, d)), rng.standard_normal((P, H, W, d))
+    Vs = 12
+    vs, vt, ms, mt, ps, pt, fs, ft = _random_views(2, Vs, 9, 3, 4, 5, 6, 0.8)
     full = vote_matrix(_fake_stack(ps, ms), fs, vs, _fake_stack(pt, mt), ft, vt).toarray()
     rows = np.array([1, 4, 5, 10])
     part = vote_matrix(_fake_stack(ps, ms), fs, vs, _fake_stack(pt, mt), ft, vt, rows=rows).toarray()

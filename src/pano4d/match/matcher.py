@@ -156,7 +156,7 @@ class Matcher:
             t = time.perf_counter()
             c = zoomout_refine(s.vertices, s.faces, g.vertices, g.faces, c, st, device=dev,
                                src_basis=s.spectral_basis(st.k, st.resolution),
-                               tgt_basis=g.spectral_basis(st.k, st.resolution))
+                               tgt_basis=g.spectral_basis(st.k, st.resolution), rows=rows)
             self.timings["zoomout"] = self.timings.get("zoomout", 0.0) + time.perf_counter() - t
         return c
 

@@ -122,7 +122,7 @@ def _reduced_basis(v: np.ndarray, f: np.ndarray, k: int, resolution: int) -> Spe
     # Candidates: the 4 nearest centroids and the fan of the nearest vertex. The query points
     # lie on the original surface, a fraction of an edge from the decimated one, so this is
     # nearly exact (25k-vertex scan -> 4k: 10 of 25k vertices differ by more than 5 % of the
-    # largest entry from the 8-centroid, 4-fan query) at 0.3 s instead of 2 s.
+    # largest entry from the 8-centroid, 4-fan query) at 0.05 s instead of 0.08 s.
     face, bary, _, _ = ClosestPoint(dv, df).query(v, k=4, rings=1)
     vec = np.einsum("ij,ijk->ik", bary, b.vectors[df[face]])
     sample = np.unique(cKDTree(v).query(dv)[1]).astype(np.int64)
@@ -190,7 +190,8 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
             k0: int = 20, step: int = 2, samples: int = 3000, init_weights: np.ndarray | None = None,
             device: str | torch.device = "cpu", tgt_points: np.ndarray | None = None,
             exact_final_limit: float = 2e8, fine_from: int | None = None, fine_step: int | None = None,
-            local_from: int | None = None, jump_candidates: int = 0) -> np.ndarray:
+            local_from: int | None = None, jump_candidates: int = 0, sample: np.ndarray | None = None
+            ) -> np.ndarray:
     """ZoomOut from an initial point map; see the module docstring.
 
     Parameters
@@ -225,6 +226,9 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
         the wrong limb can jump; 0: purely local.
     init_weights
         ``(V_s,)`` non-negative weights of the seed in the first fit (``None``: uniform).
+    sample
+        ``(S,)`` the source iteration sample if already drawn (:func:`zoomout_rows`; a
+        farthest-point sample of a full mesh is not free); ``None``: drawn here.
     tgt_points
         ``(V_t, 3)`` target positions; needed for the local final step.
     exact_final_limit
@@ -244,7 +248,8 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
         return np.asarray(init_map, np.int64)
     ps, pt = src_basis.vectors, tgt_basis.vectors
     src_points = np.asarray(src_points, np.float64)
-    sample = _spread_sample(src_basis.sample, src_points, samples)
+    if sample is None:
+        sample = _spread_sample(src_basis.sample, src_points, samples)
     # Iterate on a target sample too (the final step searches all target vertices):
     # the target sample is the seed's image of the source sample plus a spread sample of
     # the target (its reduced basis' sample, or a farthest-point sample of its embedding's
@@ -318,9 +323,7 @@ def _tensor(a: np.ndarray, dev: torch.device) -> torch.Tensor:
 
 def _nn(query: np.ndarray, base: np.ndarray, dev: torch.device, index: np.ndarray | None = None) -> np.ndarray:
     """Nearest row of ``base (m, k)`` for each row of ``query (n, k)`` (optionally mapped through ``index``)."""
-    q = torch.from_numpy(np.ascontiguousarray(query, np.float32)).to(dev)
-    b = torch.from_numpy(np.ascontiguousarray(base, np.float32)).to(dev)
-    j = nearest_features(q, b).cpu().numpy()
+    j = nearest_features(_tensor(query, dev), _tensor(base, dev)).cpu().numpy()
     return j if index is None else index[j]
 
 
@@ -421,7 +424,7 @@ class ZoomOutSettings:
 def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices: np.ndarray, tgt_faces: np.ndarray,
                    corr: Correspondence, settings: ZoomOutSettings | None = None,
                    src_basis: SpectralBasis | None = None, tgt_basis: SpectralBasis | None = None,
-                   device: str | torch.device = "cpu") -> Correspondence:
+                   device: str | torch.device = "cpu", rows: np.ndarray | None = None) -> Correspondence:
     """Refine a voting correspondence with ZoomOut.
 
     Parameters
@@ -435,6 +438,9 @@ def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices
     src_basis, tgt_basis
         Precomputed bases with at least ``settings.k`` functions (e.g. one per frame of a
         sequence); computed with ``settings.resolution`` when ``None``.
+    rows
+        :func:`zoomout_rows` of ``src_basis`` if the caller already drew them (the voting
+        seed was restricted to them); ``None``: drawn here.
 
     Returns
     -------
@@ -452,7 +458,8 @@ def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices
     tb = SpectralBasis(tb.vectors[:, :k], tb.values[:k], tb.sample)
     # First-fit weights: the winning vote share of the voted sample vertices at or above
     # their median, 0 elsewhere (read on the sample only, like the seed itself).
-    rows = zoomout_rows(sb, src_vertices, st)
+    if rows is None:
+        rows = zoomout_rows(sb, src_vertices, st)
     conf = np.asarray(corr.confidence, np.float64)[rows]
     voted = np.asarray(corr.voted, bool)[rows]
     med = np.median(conf[voted]) if voted.any() else 0.0
@@ -464,7 +471,7 @@ def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices
     T = zoomout(sb, tb, corr.target_vertex, src_vertices, k0=k0, step=st.step, samples=st.samples,
                 init_weights=weights, device=device, tgt_points=None if exact else tgt_vertices,
                 fine_from=st.fine_from, fine_step=st.fine_step, local_from=st.local_from,
-                jump_candidates=st.jump_candidates)
+                jump_candidates=st.jump_candidates, sample=rows)
     tv = np.asarray(tgt_vertices, np.float64)
     diag = float(np.linalg.norm(tv.max(0) - tv.min(0)))
     moved = np.linalg.norm(tv[T] - tv[corr.target_vertex], axis=1) > 0.05 * diag
