@@ -63,3 +63,32 @@ def test_closest_point_triangles_against_dense_sampling():
     dense = np.linalg.norm(pts - p[:, None], axis=2).min(1)
     assert np.all(d <= dense + 1e-12)
     assert np.allclose(closest_point_triangles(a, a, b, c)[40:, 0], 1.0)  # a corner is its own closest point
+
+
+def test_farthest_points_against_definition():
+    from pano4d.ops.sampling import farthest_points
+
+    rng = np.random.default_rng(3)
+    p = rng.normal(size=(300, 3))
+    p[17] = p[5]  # a duplicate point must never be picked twice while others remain
+    idx = farthest_points(p, 300, first=7)
+    assert idx[0] == 7 and len(np.unique(idx[:299])) == 299
+    d2 = ((p[:, None] - p[None]) ** 2).sum(-1)
+    for s in range(1, 60):  # each pick: the point farthest from all earlier picks (first on ties)
+        assert idx[s] == np.argmax(d2[idx[:s]].min(0))
+    assert np.array_equal(farthest_points(p, 10, first=7), idx[:10])  # prefixes
+    assert len(farthest_points(p, 1000)) == 300 and len(farthest_points(p[:0], 5)) == 0
+
+
+def test_numpy_blas_single_thread_restores():
+    from threadpoolctl import threadpool_info
+
+    from pano4d.ops.device import numpy_blas_single_thread
+
+    def blas_threads():
+        return [i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"]
+
+    before = blas_threads()
+    with numpy_blas_single_thread():
+        assert all(n == 1 for n in blas_threads())
+    assert blas_threads() == before

@@ -30,6 +30,7 @@ import numpy as np
 import torch
 
 from pano4d.match.voting import Correspondence, nearest_features
+from pano4d.ops.sampling import farthest_points
 
 
 @dataclass(frozen=True)
@@ -40,29 +41,6 @@ class RefineReport:
     targets: np.ndarray
     scale: float
     candidates: int
-
-
-def _fps(points: np.ndarray, k: int, first: int = 0) -> np.ndarray:
-    """Indices of ``k`` farthest-point samples of ``points (n, 3)`` (Euclidean)."""
-    k = min(k, len(points))
-    p = np.ascontiguousarray(points, np.float64)
-    idx = np.empty(k, np.int64)
-    idx[0] = first
-    # squared distances updated in place: 5x faster than norms (3,000 of 4,000 points: 0.08 vs 0.43 s)
-    x, y, z = (np.ascontiguousarray(p[:, j]) for j in range(3))
-    d = (x - x[first]) ** 2 + (y - y[first]) ** 2 + (z - z[first]) ** 2
-    t = np.empty_like(d)
-    for i in range(1, k):
-        j = int(np.argmax(d))
-        idx[i] = j
-        np.subtract(x, x[j], out=t)
-        e = t * t
-        np.subtract(y, y[j], out=t)
-        e += t * t
-        np.subtract(z, z[j], out=t)
-        e += t * t
-        np.minimum(d, e, out=d)
-    return idx
 
 
 def geodesic_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices: np.ndarray, tgt_faces: np.ndarray,
@@ -100,7 +78,7 @@ def geodesic_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertice
         return corr, RefineReport(np.zeros(0, np.int64), np.zeros(0, np.int64), 1.0, len(voted))
     conf = corr.confidence[voted]
     cand = voted[conf >= np.quantile(conf, 0.5)]
-    pick = cand[_fps(sv[cand], n_anchors, int(np.argmax(corr.confidence[cand])))]
+    pick = cand[farthest_points(sv[cand], n_anchors, int(np.argmax(corr.confidence[cand])))]
     s_solver = pp3d.MeshHeatMethodDistanceSolver(sv, np.asarray(src_faces, np.int64))
     t_solver = pp3d.MeshHeatMethodDistanceSolver(tv, np.asarray(tgt_faces, np.int64))
     Ds = np.stack([s_solver.compute_distance(int(a)) for a in pick], 1)  # (V_s, n)

@@ -40,8 +40,9 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 import torch
 
-from pano4d.match.refine import _fps as _fps_indices
 from pano4d.match.voting import Correspondence, nearest_features, propagate
+from pano4d.ops.device import numpy_blas_single_thread
+from pano4d.ops.sampling import farthest_points
 
 
 @dataclass(frozen=True)
@@ -126,7 +127,7 @@ def _reduced_basis(v: np.ndarray, f: np.ndarray, k: int, resolution: int) -> Spe
     face, bary, _, _ = ClosestPoint(dv, df).query(v, k=4, rings=1)
     vec = np.einsum("ij,ijk->ik", bary, b.vectors[df[face]])
     sample = np.unique(cKDTree(v).query(dv)[1]).astype(np.int64)
-    sample = sample[_fps_indices(v[sample], len(sample))]  # farthest-point order: every prefix is spread
+    sample = sample[farthest_points(v[sample], len(sample))]  # farthest-point order: every prefix is spread
     return SpectralBasis(vec, b.values, sample)
 
 
@@ -268,36 +269,39 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
     coarse = np.searchsorted(ts, spread[:jump_candidates])  # positions in ts of the jump candidates
     # float32 torch copies of the sampled rows: the per-iteration products run in torch
     ps_s, pt_ts = _tensor(ps[sample], dev), _tensor(pt[ts], dev)
-    for i, k in enumerate(ks):
-        C = _fit(ps[sample, :k], pt[T, :k], w if i == 0 else None)
-        last = i == len(ks) - 1
-        if last and exact:
-            return _nn(ps[:, :k], pt[:, :k] @ C.T, dev).astype(np.int64)
-        # The map back from C, as in ZoomOut: each source row Phi_s[i] against the target
-        # rows pulled through the adjoint, Phi_t C^T (measured on an a-pose -> squat pair
-        # from the exact map, K = 80: median 0.6-0.7 cm this way, 5.4 cm with Phi_s C
-        # against Phi_t, since the least-squares C is not orthogonal).
-        q, emb_ts = ps_s[:, :k], pt_ts[:, :k] @ _tensor(C.T, dev)
-        if tgt_pos is not None and local_from is not None and k >= local_from:
-            if near_ts is None:
-                near_ts = _neighbours(tgt_pos[ts], tgt_pos[ts])
-            cand = near_ts[np.searchsorted(ts, T)]  # T is always in ts
-            if len(coarse):  # compared on the first local_from functions only (those the full searches used)
-                kj = min(k, local_from)
-                jump = nearest_features(q[:, :kj], emb_ts[torch.from_numpy(coarse).to(dev), :kj]).cpu().numpy()
-                cand = np.concatenate([cand, coarse[jump][:, None]], axis=1)
-            T = ts[_local_nn(q.cpu().numpy(), emb_ts.cpu().numpy(), cand)]
-        else:
-            T = ts[nearest_features(q, emb_ts).cpu().numpy()]
-        if last:  # every source vertex: the target of its nearest sample vertex, then a local search
-            assert tgt_pos is not None
-            from scipy.spatial import cKDTree
+    # NumPy's fits on one BLAS thread: its pool and torch's otherwise fight for the cores
+    # (2-core CPU, 25k pair: 3.9 s for these iterations with both pools, 1.6 s this way)
+    with numpy_blas_single_thread():
+        for i, k in enumerate(ks):
+            C = _fit(ps[sample, :k], pt[T, :k], w if i == 0 else None)
+            last = i == len(ks) - 1
+            if last and exact:
+                return _nn(ps[:, :k], pt[:, :k] @ C.T, dev).astype(np.int64)
+            # The map back from C, as in ZoomOut: each source row Phi_s[i] against the target
+            # rows pulled through the adjoint, Phi_t C^T (measured on an a-pose -> squat pair
+            # from the exact map, K = 80: median 0.6-0.7 cm this way, 5.4 cm with Phi_s C
+            # against Phi_t, since the least-squares C is not orthogonal).
+            q, emb_ts = ps_s[:, :k], pt_ts[:, :k] @ _tensor(C.T, dev)
+            if tgt_pos is not None and local_from is not None and k >= local_from:
+                if near_ts is None:
+                    near_ts = _neighbours(tgt_pos[ts], tgt_pos[ts])
+                cand = near_ts[np.searchsorted(ts, T)]  # T is always in ts
+                if len(coarse):  # compared on the first local_from functions only (those the full searches used)
+                    kj = min(k, local_from)
+                    jump = nearest_features(q[:, :kj], emb_ts[torch.from_numpy(coarse).to(dev), :kj]).cpu().numpy()
+                    cand = np.concatenate([cand, coarse[jump][:, None]], axis=1)
+                T = ts[_local_nn(q.cpu().numpy(), emb_ts.cpu().numpy(), cand)]
+            else:
+                T = ts[nearest_features(q, emb_ts).cpu().numpy()]
+            if last:  # every source vertex: the target of its nearest sample vertex, then a local search
+                assert tgt_pos is not None
+                from scipy.spatial import cKDTree
 
-            # all target rows, float32 torch (2x faster than float64 NumPy at 25k x 160 x 160)
-            emb_t = (_tensor(pt[:, :k], dev) @ _tensor(C.T, dev)).cpu().numpy()
-            cand = _neighbours(tgt_pos, tgt_pos[T])  # around each sample vertex's target
-            _, near = cKDTree(src_points[sample]).query(src_points, workers=-1)
-            return _local_nn(ps[:, :k], emb_t, cand[near])
+                # all target rows, float32 torch (2x faster than float64 NumPy at 25k x 160 x 160)
+                emb_t = (_tensor(pt[:, :k], dev) @ _tensor(C.T, dev)).cpu().numpy()
+                cand = _neighbours(tgt_pos, tgt_pos[T])  # around each sample vertex's target
+                _, near = cKDTree(src_points[sample]).query(src_points, workers=-1)
+                return _local_nn(ps[:, :k], emb_t, cand[near])
     raise AssertionError("unreachable")
 
 
@@ -313,7 +317,7 @@ def _spread_sample(reduced: np.ndarray | None, coords: np.ndarray, n: int) -> np
     """At most ``n`` well-spread vertices in farthest-point order: the first ``n`` of a reduced
     basis' sample (already in that order), else a farthest-point sample of ``coords (V, c)``."""
     if reduced is None:
-        return _fps_indices(coords, n)
+        return farthest_points(coords, n)
     return reduced[:n]
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from contextlib import AbstractContextManager
+
 import torch
 
 
@@ -10,3 +12,18 @@ def resolve_device(device: str = "auto") -> torch.device:
     if device == "auto":
         return torch.device("cuda" if torch.cuda.is_available() else "cpu")
     return torch.device(device)
+
+
+def numpy_blas_single_thread() -> AbstractContextManager:
+    """Context in which NumPy's and SciPy's BLAS (OpenBLAS) run on one thread (``threadpoolctl``).
+
+    For loops where torch's products and small NumPy BLAS calls alternate: both
+    libraries keep a pool with a thread per core, and OpenBLAS's threads keep spinning
+    for a while after each call, so on a small machine the two pools fight for the same
+    cores. Measured on this 2-core CPU, ZoomOut's 41 iterations on a 25k x 25k pair
+    (torch searches, NumPy least-squares fits): 3.9 s with both pools, 1.6 s inside this
+    context. torch's own threads are not affected.
+    """
+    from threadpoolctl import threadpool_limits
+
+    return threadpool_limits(limits=1, user_api="blas")

@@ -1,0 +1,65 @@
+"""Farthest-point sampling of point sets.
+
+A compiled loop of our own (numba): no library this project installs offers it
+(trimesh samples surfaces, not point subsets), and the NumPy version (one vectorised
+update per pick) took 0.11 s to order the 4,000 sample vertices of a reduced Laplacian
+basis and 0.27 s for 3,000 of 25,000 points; this loop takes 0.03 and 0.14 s (same
+picks).
+"""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+
+
+def farthest_points(points: np.ndarray, k: int, first: int = 0) -> np.ndarray:
+    """Indices of ``k`` farthest-point samples of ``points (n, 3)`` (Euclidean), in pick order.
+
+    Starts at ``first``; each next pick is the point farthest from those picked so far
+    (the first such point on ties), so every prefix of the result is well spread.
+
+    Parameters
+    ----------
+    points
+        ``(n, 3)`` positions (any unit).
+    k
+        Number of samples (at most ``n``).
+    first
+        Index of the first sample.
+
+    Returns
+    -------
+    ``(min(k, n),) int64`` indices into ``points``.
+    """
+    p = np.asarray(points, np.float64)
+    if p.ndim != 2 or p.shape[1] != 3:
+        raise ValueError(f"points must be (n, 3), got {p.shape}")
+    if len(p) == 0 or k < 1:
+        return np.empty(0, np.int64)
+    if not 0 <= first < len(p):
+        raise ValueError(f"first sample {first} is not one of the {len(p)} points")
+    return _fps_kernel(np.ascontiguousarray(p), int(min(k, len(p))), int(first))
+
+
+@nb.njit(cache=True)
+def _fps_kernel(p: np.ndarray, k: int, first: int) -> np.ndarray:
+    # one pass per pick: update the distances to the newest sample and find the next pick
+    n = p.shape[0]
+    x, y, z = p[:, 0].copy(), p[:, 1].copy(), p[:, 2].copy()
+    idx = np.empty(k, np.int64)
+    idx[0] = first
+    d = np.full(n, np.inf)
+    j = first
+    for s in range(1, k):
+        qx, qy, qz = x[j], y[j], z[j]
+        best, nxt = -1.0, 0
+        for i in range(n):
+            dx, dy, dz = x[i] - qx, y[i] - qy, z[i] - qz
+            e = dx * dx + dy * dy + dz * dz
+            d[i] = min(d[i], e)
+            if d[i] > best:
+                best, nxt = d[i], i
+        idx[s] = nxt
+        j = nxt
+    return idx
