@@ -3,8 +3,10 @@
 FAUST-like pairs of the same kinds as ``bench/correspondence.py``'s but *disjoint from
 them* (``--pairs`` of each kind drawn with ``--seed``, skipping the 30 + 30 evaluation
 pairs), so that choosing settings here does not tune on the evaluation; the shipped PDM
-model's voting maps as seeds (computed once), then ZoomOut with each setting. Reports the mean and median error (cm), the mean error of
-each pair, and the ZoomOut seconds per pair (bases apart, per scan). This is the evidence
+model's voting maps as seeds, voted on ZoomOut's sample rows only as
+:meth:`pano4d.match.Matcher.match` does (one row compares a seed from full voting), then
+ZoomOut with each setting. Reports the mean and median error (cm), the mean error of
+each pair, and the ZoomOut seconds per pair (bases and voting apart; bases per scan). This is the evidence
 behind the defaults of :class:`pano4d.match.ZoomOutSettings`.
 
 Writes ``docs/benchmarks/zoomout_settings.json`` and ``.md``.
@@ -29,17 +31,26 @@ from tqdm import tqdm
 
 from pano4d._atomic import write_text
 from pano4d.io import load_mesh
-from pano4d.match import Matcher, ZoomOutSettings, laplacian_basis, zoomout_refine
+from pano4d.match import (
+    Matcher,
+    ZoomOutSettings,
+    laplacian_basis,
+    match_by_voting,
+    zoomout_refine,
+)
+from pano4d.match.spectral import zoomout_rows
 from pano4d.synth import correspondence_error, load_ground_truth
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "benchmarks"
 
+FULL_SEED = "default, seed from full voting"  # every vertex voted, not just ZoomOut's sample rows
 SETTINGS = {  # full searches in every iteration unless local_from is set
     "k80 (step 2)": ZoomOutSettings(k=80, fine_from=None),
     "k120 (step 2)": ZoomOutSettings(k=120, fine_from=None),
     "k120 (step 4)": ZoomOutSettings(k=120, step=4, fine_from=None),
     "k160 (2 to 80, then 8) = default": ZoomOutSettings(),
+    FULL_SEED: ZoomOutSettings(),
     "k200 (2 to 80, then 10)": ZoomOutSettings(k=200, fine_step=10),
     "k160, 3,000-vertex bases": ZoomOutSettings(resolution=3000),
     "k160, local searches from 80": ZoomOutSettings(local_from=80),
@@ -74,7 +85,8 @@ def main() -> None:
     for i in tqdm(used, desc="describe"):
         s = load_mesh(args.data / gt.names[i])
         described[i] = m.describe(s.vertices, s.faces)
-    seeds = {ab: m.match(described[ab[0]], described[ab[1]]) for p in pairs.values() for ab in p}
+    full_seeds = {ab: m.match(described[ab[0]], described[ab[1]]) for p in pairs.values() for ab in p}
+    row_seeds: dict = {}  # (pair, resolution, samples) -> (rows, seed voted on them alone)
     names = [n for n in SETTINGS if not args.only or n in args.only.split(";")]
     res: dict = {"data": {"folder": str(args.data), "pairs": pairs},
                  "platform": {"python": platform.python_version(), "torch": torch.__version__,
@@ -93,18 +105,31 @@ def main() -> None:
         bases, basis_mean = basis_cache[(st.k, st.resolution)]
         row: dict = {"settings": dataclasses.asdict(st), "basis_seconds_per_scan": basis_mean}
         for kind, prs in pairs.items():
-            errs, secs = [], []
+            errs, secs, voted = [], [], []
             for a, b in tqdm(prs, desc=f"{name} {kind}", leave=False):
                 da, db = described[a], described[b]
+                if name == FULL_SEED:
+                    rows, seed = None, full_seeds[(a, b)]
+                else:
+                    key = ((a, b), st.resolution, st.samples)
+                    if key not in row_seeds:
+                        r = zoomout_rows(bases[a], da.vertices, st)
+                        row_seeds[key] = (r, match_by_voting(da.stack, da.features, da.vertices, da.faces, db.stack,
+                                                             db.features, db.vertices, device=m.descriptor.device,
+                                                             rows=r))
+                    rows, seed = row_seeds[key]
                 t = time.perf_counter()
-                c = zoomout_refine(da.vertices, da.faces, db.vertices, db.faces, seeds[(a, b)], st,
-                                   src_basis=bases[a], tgt_basis=bases[b])
+                c = zoomout_refine(da.vertices, da.faces, db.vertices, db.faces, seed, st,
+                                   src_basis=bases[a], tgt_basis=bases[b], rows=rows)
                 secs.append(time.perf_counter() - t)
+                if rows is not None:
+                    voted.append(float(seed.voted[rows].mean()))
                 errs.append(correspondence_error(c.target_vertex, gt.true_targets(a, b), db.vertices))
             e = np.concatenate(errs)
             row[kind] = {"mean_cm": float(e.mean()), "median_cm": float(np.median(e)),
                          "zoomout_seconds_per_pair": float(np.mean(secs)),
-                         "per_pair_mean_cm": [round(float(x.mean()), 3) for x in errs]}
+                         "per_pair_mean_cm": [round(float(x.mean()), 3) for x in errs],
+                         "sample_voted_fraction": [round(x, 3) for x in voted]}
         res["settings"][name] = row
         print(f"{name}: intra {row['intra']['mean_cm']:.2f} / {row['intra']['median_cm']:.2f}, inter "
               f"{row['inter']['mean_cm']:.2f} / {row['inter']['median_cm']:.2f} cm, "
@@ -120,6 +145,12 @@ def main() -> None:
                  f"{r['inter']['mean_cm']:.2f} / {r['inter']['median_cm']:.2f} | "
                  f"{np.mean([r['intra']['zoomout_seconds_per_pair'], r['inter']['zoomout_seconds_per_pair']]):.1f} | "
                  f"{r['basis_seconds_per_scan']:.2f} |")
+    fr = [x for r in res["settings"].values() for kind in ("intra", "inter") for x in r[kind]["sample_voted_fraction"]]
+    if fr:
+        L += ["", (f"Seeds voted on ZoomOut's sample rows only (as the Matcher does): {100 * min(fr):.0f}–"
+                   f"{100 * max(fr):.0f} % of the sample vertices got votes (mean {100 * np.mean(fr):.0f} %); "
+                   "the others take the target of the nearest voted sample vertex. "
+                   f"The row \"{FULL_SEED}\" seeds from full voting instead.")]
     write_text(OUT / "zoomout_settings.md", "\n".join(L) + "\n")
     print("\n".join(L))
 

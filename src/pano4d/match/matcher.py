@@ -116,8 +116,11 @@ class Matcher:
         seeded by the geodesic refinement it collapsed, so the two are exclusive); ``True``
         uses the matcher's settings, a :class:`~pano4d.match.spectral.ZoomOutSettings`
         these. ZoomOut reads its seed on a sample of the source only, so voting then runs
-        for those rows alone (the same map, a fraction of the voting time; ``voted`` marks
-        only sample vertices) unless ``keep_votes``.
+        for those rows alone unless ``keep_votes`` (a fraction of the voting time; ``voted``
+        marks only sample vertices). Their votes are those of full voting; a sample vertex
+        without votes takes the target of the nearest voted *sample* vertex (full voting:
+        of the nearest voted vertex), so the map is not always the one ZoomOut gives from a
+        full seed (``bench/zoomout_settings.py`` compares the two).
         """
         if method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")

@@ -125,7 +125,10 @@ def _reduced_basis(v: np.ndarray, f: np.ndarray, k: int, resolution: int) -> Spe
     # nearly exact (25k-vertex scan -> 4k: 10 of 25k vertices differ by more than 5 % of the
     # largest entry from the 8-centroid, 4-fan query) at 0.05 s instead of 0.08 s.
     face, bary, _, _ = ClosestPoint(dv, df).query(v, k=4, rings=1)
-    vec = np.einsum("ij,ijk->ik", bary, b.vectors[df[face]])
+    # as a sparse (V, V_d) interpolation matrix: 0.012 s at 25k x 160, against 0.11-0.2 s for
+    # the einsum over the gathered (V, 3, K) corner vectors (the same values)
+    W = sp.csr_matrix((bary.ravel(), (np.repeat(np.arange(len(v)), 3), df[face].ravel())), shape=(len(v), len(dv)))
+    vec = np.asarray(W @ b.vectors)
     sample = np.unique(cKDTree(v).query(dv)[1]).astype(np.int64)
     sample = sample[farthest_points(v[sample], len(sample))]  # farthest-point order: every prefix is spread
     return SpectralBasis(vec, b.values, sample)
@@ -145,13 +148,17 @@ def _full_basis(v: np.ndarray, f: np.ndarray, k: int) -> SpectralBasis:
     # Isolated vertices (unreferenced) have zero mass; give them a tiny one so M stays definite.
     m = M.diagonal().copy()
     m[m <= 0] = 1e-12
-    M = sp.diags(m)
+    # The mass matrix is diagonal, so L x = lambda M x is the standard problem
+    # (M^-1/2 L M^-1/2) y = lambda y with x = M^-1/2 y: the same eigenpairs (to 1e-14) without
+    # ARPACK's mass-matrix products (4,000-vertex copy, 160 pairs: 0.62 vs 0.70 s).
+    s = 1.0 / np.sqrt(m)
+    A = (sp.diags(s) @ L @ sp.diags(s)).tocsc()
     # A seeded start vector: ARPACK's own random start changes from call to call, and with
     # it the eigenvectors' signs (harmless to ZoomOut, but not reproducible).
     v0 = np.random.default_rng(0).standard_normal(v.shape[0])
-    vals, vecs = sla.eigsh(L.tocsc(), k=k, M=M.tocsc(), sigma=-1e-6, which="LM", v0=v0)
+    vals, vecs = sla.eigsh(A, k=k, sigma=-1e-6, which="LM", v0=v0)
     order = np.argsort(vals)
-    return SpectralBasis(vecs[:, order], vals[order])
+    return SpectralBasis(vecs[:, order] * s[:, None], vals[order])
 
 
 def _fit(phi_s: np.ndarray, phi_t_mapped: np.ndarray, weights: np.ndarray | None = None) -> np.ndarray:
@@ -379,24 +386,24 @@ class ZoomOutSettings:
     k
         Final number of Laplace–Beltrami functions (160: in ``bench/zoomout_settings.py``,
         12 + 12 FAUST-like tuning pairs disjoint from the benchmark's, full searches,
-        intra / inter mean error 4.82 / 4.23 cm with 80 functions, 4.49 / 3.84 cm with 160,
-        4.39 / 3.84 cm with 200, whose bases take 40 % longer).
+        intra / inter mean error 4.74 / 4.23 cm with 80 functions, 4.39 / 3.85 cm with 160,
+        4.29 / 3.87 cm with 200, whose bases take 44 % longer).
     resolution
         Bases of meshes with more vertices come from a decimated copy of about this many
         vertices (:func:`laplacian_basis`); ``None``: the full mesh (slow for large ``k``).
     k0, step, fine_from, fine_step
         The schedule (:func:`zoomout_schedule`): ``k0, k0 + step, ...`` up to
         ``fine_from``, then ``fine_step`` apart up to ``k`` (41 iterations by default;
-        with 120 functions, steps of 4 all the way were 0.42 / 0.44 cm worse than 2).
+        with 120 functions, steps of 4 all the way were 0.49 / 0.40 cm worse than 2).
     samples
         Source vertices used in the iterations.
     local_from
         From this many functions on, local searches (:func:`zoomout`; ``None``: full
         searches throughout). Only where the final step is local too (reduced bases,
-        or ``exact_final=False``). From 40 on: 1.5 instead of 4.2 s of ZoomOut per pair,
-        but 4.79 / 4.08 cm instead of 4.49 / 3.84 on the tuning pairs (medians unchanged)
-        and 3.84 / 3.82 instead of 3.21 / 3.40 cm on the benchmark's 30 + 30 pairs, so
-        the default stays with full searches.
+        or ``exact_final=False``). From 40 on: 0.9 instead of 2.0 s of ZoomOut per pair,
+        but 4.78 / 4.07 cm instead of 4.39 / 3.85 on the tuning pairs (medians unchanged)
+        and larger losses on the benchmark's 30 + 30 pairs (``docs/match.md``), so the
+        default stays with full searches.
     jump_candidates
         Coarse global candidates in the local searches (:func:`zoomout`; 0: none).
     exact_final
@@ -451,8 +458,9 @@ def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices
     The refined :class:`Correspondence`; ``confidence`` is the seed's (an unvoted vertex:
     that of its nearest voted vertex along the edges) where the map kept the seed's target
     within 5 % of the target's bounding-box diagonal, else half of it (ZoomOut gives no
-    score of its own). ZoomOut reads the seed only on :func:`zoomout_rows`, so a seed
-    voted on those rows alone (``match_by_voting(..., rows=)``) gives the same result.
+    score of its own). ZoomOut reads the seed only on :func:`zoomout_rows`, so only those
+    rows need votes (``match_by_voting(..., rows=)``); there, a row without votes counts
+    with its propagated target, which then comes from the nearest voted sample vertex.
     """
     st = settings if settings is not None else ZoomOutSettings()
     k, k0 = st.k, st.k0

@@ -78,7 +78,10 @@ class Descriptor:
         x = input_of(stack)
         out = []
         for s in range(0, len(x), batch):
-            y = self.net(torch.from_numpy(x[s:s + batch]).to(self.device))
+            # channels-last (NHWC) activations: oneDNN's convolutions on this CPU take 0.17
+            # instead of 0.30 s for a 6-view stack (descriptors equal to ~1e-6)
+            xb = torch.from_numpy(x[s:s + batch]).to(self.device).contiguous(memory_format=torch.channels_last)
+            y = self.net(xb)
             out.append(y.permute(0, 2, 3, 1).float().cpu().numpy())
         return np.concatenate(out)
 
@@ -138,6 +141,6 @@ def load_descriptor(path: str | os.PathLike[str] | None = None, device: str = "a
         raise
     except Exception as exc:
         raise InputError(f"not a usable descriptor model ({exc.__class__.__name__}: {exc})", p) from None
-    net.to(dev).eval()
+    net.to(dev, memory_format=torch.channels_last).eval()
     return Descriptor(net, meta["views"], int(meta["size"]), meta, dev,
                       None if segs is None else segs.numpy().astype(np.int16))
