@@ -78,6 +78,10 @@ def test_farthest_points_against_definition():
         assert idx[s] == np.argmax(d2[idx[:s]].min(0))
     assert np.array_equal(farthest_points(p, 10, first=7), idx[:10])  # prefixes
     assert len(farthest_points(p, 1000)) == 300 and len(farthest_points(p[:0], 5)) == 0
+    q = rng.normal(size=(50, 2))  # other dimensions (ZoomOut samples spectral coordinates too)
+    i2 = farthest_points(q, 5)
+    d2q = ((q[:, None] - q[None]) ** 2).sum(-1)
+    assert all(i2[s] == np.argmax(d2q[i2[:s]].min(0)) for s in range(1, 5))
 
 
 def test_numpy_blas_single_thread_restores():

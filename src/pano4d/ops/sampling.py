@@ -14,7 +14,7 @@ import numpy as np
 
 
 def farthest_points(points: np.ndarray, k: int, first: int = 0) -> np.ndarray:
-    """Indices of ``k`` farthest-point samples of ``points (n, 3)`` (Euclidean), in pick order.
+    """Indices of ``k`` farthest-point samples of ``points (n, c)`` (Euclidean), in pick order.
 
     Starts at ``first``; each next pick is the point farthest from those picked so far
     (the first such point on ties), so every prefix of the result is well spread.
@@ -22,7 +22,7 @@ def farthest_points(points: np.ndarray, k: int, first: int = 0) -> np.ndarray:
     Parameters
     ----------
     points
-        ``(n, 3)`` positions (any unit).
+        ``(n, c)`` coordinates, usually positions ``(n, 3)`` (any unit).
     k
         Number of samples (at most ``n``).
     first
@@ -33,8 +33,8 @@ def farthest_points(points: np.ndarray, k: int, first: int = 0) -> np.ndarray:
     ``(min(k, n),) int64`` indices into ``points``.
     """
     p = np.asarray(points, np.float64)
-    if p.ndim != 2 or p.shape[1] != 3:
-        raise ValueError(f"points must be (n, 3), got {p.shape}")
+    if p.ndim != 2 or p.shape[1] < 1:
+        raise ValueError(f"points must be (n, c), got {p.shape}")
     if len(p) == 0 or k < 1:
         return np.empty(0, np.int64)
     if not 0 <= first < len(p):
@@ -45,18 +45,18 @@ def farthest_points(points: np.ndarray, k: int, first: int = 0) -> np.ndarray:
 @nb.njit(cache=True)
 def _fps_kernel(p: np.ndarray, k: int, first: int) -> np.ndarray:
     # one pass per pick: update the distances to the newest sample and find the next pick
-    n = p.shape[0]
-    x, y, z = p[:, 0].copy(), p[:, 1].copy(), p[:, 2].copy()
+    n, c = p.shape
     idx = np.empty(k, np.int64)
     idx[0] = first
     d = np.full(n, np.inf)
     j = first
     for s in range(1, k):
-        qx, qy, qz = x[j], y[j], z[j]
         best, nxt = -1.0, 0
         for i in range(n):
-            dx, dy, dz = x[i] - qx, y[i] - qy, z[i] - qz
-            e = dx * dx + dy * dy + dz * dz
+            e = 0.0
+            for a in range(c):
+                t = p[i, a] - p[j, a]
+                e += t * t
             d[i] = min(d[i], e)
             if d[i] > best:
                 best, nxt = d[i], i
