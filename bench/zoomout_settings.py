@@ -85,7 +85,7 @@ def main() -> None:
     for i in tqdm(used, desc="describe"):
         s = load_mesh(args.data / gt.names[i])
         described[i] = m.describe(s.vertices, s.faces)
-    full_seeds = {ab: m.match(described[ab[0]], described[ab[1]]) for p in pairs.values() for ab in p}
+    full_seeds: dict = {}  # pair -> seed from full voting (only the FULL_SEED row needs it)
     row_seeds: dict = {}  # (pair, resolution, samples) -> (rows, seed voted on them alone)
     names = [n for n in SETTINGS if not args.only or n in args.only.split(";")]
     res: dict = {"data": {"folder": str(args.data), "pairs": pairs},
@@ -109,6 +109,8 @@ def main() -> None:
             for a, b in tqdm(prs, desc=f"{name} {kind}", leave=False):
                 da, db = described[a], described[b]
                 if name == FULL_SEED:
+                    if (a, b) not in full_seeds:
+                        full_seeds[(a, b)] = m.match(da, db)
                     rows, seed = None, full_seeds[(a, b)]
                 else:
                     key = ((a, b), st.resolution, st.samples)

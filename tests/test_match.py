@@ -425,7 +425,7 @@ def test_zoomout_local_phase_keeps_an_exact_map(blob):
 
 
 def test_zoomout_reads_the_seed_on_its_rows_only(posed, body_model):
-    """A seed voted on zoomout_rows alone gives the very map a complete seed gives."""
+    """A seed that agrees with the complete one on zoomout_rows (junk elsewhere) gives the very same map."""
     from pano4d.match import Correspondence, ZoomOutSettings
     from pano4d.match.spectral import laplacian_basis, zoomout_refine, zoomout_rows
 

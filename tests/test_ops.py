@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import trimesh
 
 from pano4d.ops import RayCaster
@@ -82,6 +83,8 @@ def test_farthest_points_against_definition():
     i2 = farthest_points(q, 5)
     d2q = ((q[:, None] - q[None]) ** 2).sum(-1)
     assert all(i2[s] == np.argmax(d2q[i2[:s]].min(0)) for s in range(1, 5))
+    with pytest.raises(ValueError):
+        farthest_points(rng.normal(size=(10, 4)), 3)
 
 
 def test_numpy_blas_single_thread_restores():

@@ -39,6 +39,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 import torch
+from scipy.spatial import cKDTree
 
 from pano4d.match.voting import Correspondence, nearest_features, propagate
 from pano4d.ops.device import numpy_blas_single_thread
@@ -100,7 +101,6 @@ def laplacian_basis(vertices: np.ndarray, faces: np.ndarray, k: int = 80, resolu
 
 def _reduced_basis(v: np.ndarray, f: np.ndarray, k: int, resolution: int) -> SpectralBasis | None:
     import fast_simplification
-    from scipy.spatial import cKDTree
 
     from pano4d.ops.closest import ClosestPoint
 
@@ -302,8 +302,6 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
                 T = ts[nearest_features(q, emb_ts).cpu().numpy()]
             if last:  # every source vertex: the target of its nearest sample vertex, then a local search
                 assert tgt_pos is not None
-                from scipy.spatial import cKDTree
-
                 # all target rows, float32 torch (2x faster than float64 NumPy at 25k x 160 x 160)
                 emb_t = (_tensor(pt[:, :k], dev) @ _tensor(C.T, dev)).cpu().numpy()
                 cand = _neighbours(tgt_pos, tgt_pos[T])  # around each sample vertex's target
@@ -332,16 +330,13 @@ def _tensor(a: np.ndarray, dev: torch.device) -> torch.Tensor:
     return torch.from_numpy(np.ascontiguousarray(a, np.float32)).to(dev)
 
 
-def _nn(query: np.ndarray, base: np.ndarray, dev: torch.device, index: np.ndarray | None = None) -> np.ndarray:
-    """Nearest row of ``base (m, k)`` for each row of ``query (n, k)`` (optionally mapped through ``index``)."""
-    j = nearest_features(_tensor(query, dev), _tensor(base, dev)).cpu().numpy()
-    return j if index is None else index[j]
+def _nn(query: np.ndarray, base: np.ndarray, dev: torch.device) -> np.ndarray:
+    """Nearest row of ``base (m, k)`` for each row of ``query (n, k)``."""
+    return nearest_features(_tensor(query, dev), _tensor(base, dev)).cpu().numpy()
 
 
 def _neighbours(points: np.ndarray, anchors: np.ndarray, n: int = 32) -> np.ndarray:
     """``(A, min(n, P))`` indices of the ``n`` points of ``points (P, 3)`` nearest to each of ``anchors (A, 3)``."""
-    from scipy.spatial import cKDTree
-
     n = min(n, len(points))
     return np.asarray(cKDTree(points).query(anchors, k=n, workers=-1)[1], np.int64).reshape(len(anchors), n)
 
