@@ -27,6 +27,9 @@ def test_demo_writes_picture(tmp_path):
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "sequence.png").stat().st_size > 1000
     assert (tmp_path / "sequence" / "groundtruth.npz").exists()
+    for name in ("anim.npz", "track.png", "sequence.p4d"):  # tracked, drawn, compressed
+        assert (tmp_path / name).stat().st_size > 1000, name
+    assert "tracked from frame" in r.stdout
 
 
 def test_usage_error_is_one_message_not_a_traceback():

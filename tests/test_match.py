@@ -465,7 +465,7 @@ def test_matcher_votes_only_zoomouts_rows(tiny_model, blob):
     assert z.voted.sum() <= 200  # only the sample voted
     full = m.match(a, b)
     assert full.voted.sum() > 400
-    ref = zoomout_refine(a.vertices, a.faces, b.vertices, b.faces, full, st, a.basis, b.basis)
+    ref = zoomout_refine(a.vertices, a.faces, b.vertices, b.faces, full, st, a.basis(st.k, st.resolution), b.basis(st.k, st.resolution))
     # equal here; in general the unvoted sample vertices' propagated targets (from voted sample
     # vertices only, against all voted vertices) can make the two maps differ a little
     np.testing.assert_array_equal(z.target_vertex, ref.target_vertex)

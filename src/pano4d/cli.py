@@ -13,6 +13,7 @@ from enum import Enum
 from pathlib import Path
 from typing import Annotated, Optional
 
+import numpy as np
 import typer
 
 from pano4d.errors import InputError, Pano4dError
@@ -256,11 +257,6 @@ class MatchMethod(str, Enum):
     vertex = "vertex"
 
 
-class Up(str, Enum):
-    z = "z"
-    y = "y"
-
-
 @app.command("match")
 def match_cmd(
     src: Annotated[Path, typer.Argument(help="Source mesh.")],
@@ -314,6 +310,65 @@ def match_cmd(
             else f"{corr.n_unvoted} without votes (propagated)")
     typer.echo(f"wrote {out}: {len(corr.target_vertex)} source vertices, {seed}, "
                f"median confidence {float(np.median(corr.confidence)):.2f}, {sec:.1f} s")
+
+
+@app.command("track")
+def track_cmd(
+    frames: Annotated[list[Path], typer.Argument(help="A folder of per-frame meshes (natural sort) or the mesh files in order.")],
+    out: Annotated[Path, typer.Option("--out", help="Output .npz: faces, vertices (N,V,3), reference, frame_face, frame_bary, confidence, outlier, frames.")],
+    reference: Annotated[Optional[int], typer.Option("--reference", help="Reference frame index (default: lowest genus).")] = None,
+    frame_range: Annotated[Optional[str], typer.Option("--frames", help="Only frames a:b (Python slice of the sorted files).")] = None,
+    up: Annotated[Up, typer.Option("--up", help="The meshes' up axis.")] = Up.z,
+    png: Annotated[Optional[Path], typer.Option("--png", help="Also draw a strip of tracked frames coloured by a fixed texture on the reference.")] = None,
+    work: Annotated[Optional[Path], typer.Option("--work", help="Folder for per-frame results (resumable; default: OUT's name + '.work').")] = None,
+    model: Annotated[Optional[str], typer.Option("--model", help="Descriptor model (default: the shipped PDM model).")] = None,
+    refine: Annotated[bool, typer.Option("--refine/--no-refine", help="Sequence refinement (outliers, registration, smoothing).")] = True,
+    fps: Annotated[float, typer.Option("--fps", min=0.001, help="Frame rate of the sequence (metadata).")] = 30.0,
+    device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
+) -> None:
+    """Track a sequence of uncorrelated scans: one mesh (the reference frame) moving through every frame."""
+    from pano4d.io.mesh import list_mesh_files, load_mesh
+    from pano4d.match import Matcher
+    from pano4d.track import track
+
+    if out.suffix != ".npz":
+        raise InputError("output must end in .npz", out)
+    if len(frames) == 1 and frames[0].is_dir():
+        files = list_mesh_files(frames[0])
+    else:
+        for p in frames:
+            if p.is_dir():
+                raise InputError("give one folder or a list of mesh files, not both", p)
+        files = list(frames)
+    fr = _frame_range(frame_range)
+    if fr is not None:
+        files = files[slice(*fr)]
+    if not files:
+        raise InputError(f"--frames {frame_range} selects no frame")
+    meshes = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # one unit check for the whole sequence (track refuses mixed units)
+        for p in files:
+            meshes.append(load_mesh(p, check_units=False))
+    if reference is not None and not 0 <= reference < len(meshes):
+        raise InputError(f"--reference {reference} out of range: {len(meshes)} frames (0..{len(meshes) - 1})")
+    m = Matcher(model, device=device.value, up=up.value)
+    wdir = work if work is not None else out.with_name(out.stem + ".work")
+    tr = track(meshes, m, reference=reference, names=[p.name for p in files], work=wdir, progress=True,
+               refine=refine, fps=fps)
+    tr.save(out)
+    if png is not None:
+        from pano4d.viz.track import save_track_strip
+
+        save_track_strip(png, tr.vertices, tr.faces, tr.reference, up=up.value, labels=tr.frames,
+                         title=f"tracked from {tr.frames[tr.reference]} (fixed texture on the reference)")
+    t = tr.topology
+    genus = ", ".join(f"{n}:{x.genus}/{x.boundaries}/{x.components}" for n, x in enumerate(t))
+    sec = tr.stats["seconds"]["total"]
+    typer.echo(f"frames (genus/boundaries/components): {genus}")
+    typer.echo(f"wrote {out}: {tr.n_frames} frames x {tr.n_vertices} vertices, reference {tr.reference} "
+               f"({tr.frames[tr.reference]}), outliers {100 * float(tr.outlier.mean()):.1f} %, "
+               f"median confidence {float(np.median(tr.confidence)):.2f}, {sec / tr.n_frames:.2f} s/frame")
 
 
 @app.command("compress")
@@ -403,40 +458,18 @@ def demo(
     frames: Annotated[int, typer.Option("--frames", min=2, help="Frames.")] = 8,
     seed: Seed = 0,
 ) -> None:
-    """Built-in default: synthesise an uncorrelated sequence, draw it, render its PDMs and
-    compress its ground-truth animation."""
-    import numpy as np
+    """Built-in default: synthesise an uncorrelated sequence, draw it, render its PDMs, track
+    it into one animation and compress that."""
+    from pano4d.pipeline import run_demo
+    from pano4d.synth import MOTIONS
 
-    from pano4d.codec import Animation, EncodeOptions, decode, encode
-    from pano4d.eval import kg_error
-    from pano4d.io import load_mesh
-    from pano4d.pdm import render_pdms
-    from pano4d.synth import make_motion
-    from pano4d.synth.scan import ScanOptions
-    from pano4d.viz import image_grid, render_mesh, save_png
-    from pano4d.viz.pdm import save_pdm_figure
-
-    seq = out / "sequence"
-    gt = make_motion(seq, motion, frames, fps=10.0, options=ScanOptions(method="mc", vertices=(10_000, 20_000)),
-                     seed=seed)
-    scans = [load_mesh(seq / n) for n in gt.names]
-    allv = np.concatenate([s.vertices for s in scans])
-    bounds = (allv.min(0), allv.max(0))
-    ims = [render_mesh(s.vertices, s.faces, 200, 300, azimuth_deg=20, bounds=bounds) for s in scans]
-    labels = [f"{s.name}: {s.n_vertices} v" for s in scans]
-    save_png(out / "sequence.png", image_grid(ims, labels, columns=min(8, frames),
-                                              title=f"pano4d demo: uncorrelated '{motion}' scans"))
-    st = render_pdms(scans[0].vertices, scans[0].faces, backend="raster")
-    save_pdm_figure(out / "pdm_frame0.png", st, title=f"6 PDMs of {scans[0].name}")
-    anim = Animation(gt.faces, gt.vertices, 10.0)
-    stream, rep = encode(anim, EncodeOptions(bpvf=8.0, seed=seed))  # few frames: bits per vertex are scarce
-    from pano4d._atomic import atomic_path
-
-    with atomic_path(out / "groundtruth.p4d") as tmp:
-        tmp.write_bytes(stream)
-    kg = kg_error(anim.vertices, decode(stream).animation.vertices)
-    typer.echo(f"wrote {seq}/ ({frames} scans + groundtruth.npz), {out / 'sequence.png'}, {out / 'pdm_frame0.png'}, "
-               f"{out / 'groundtruth.p4d'} ({rep.bpvf:.2f} bpvf, KG {kg:.2f})")
+    if motion not in MOTIONS:
+        raise InputError(f"unknown motion {motion!r}; known: {', '.join(MOTIONS)}")
+    r = run_demo(out, motion, frames, seed)
+    typer.echo(f"wrote {r['sequence']}/ ({frames} scans + groundtruth.npz), {r['sequence_png']}, {r['pdm_png']}")
+    typer.echo(f"tracked from frame {r['reference']}: {r['anim']} (mean error {r['track_error_cm']:.2f} cm against "
+               f"the ground truth), {r['track_png']}")
+    typer.echo(f"compressed: {r['stream']} ({r['bpvf']:.2f} bpvf, KG {r['kg']:.2f} against the tracked animation)")
 
 
 def main() -> None:

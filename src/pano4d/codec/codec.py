@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pano4d.codec.animation import Animation, validate_animation
+from pano4d.io.animation import Animation, validate_animation
 from pano4d.codec.predict import Predictor
 from pano4d.codec.container import (
     MAX_Q_CODE,

@@ -1,4 +1,6 @@
-"""Mesh and mesh-sequence I/O (trimesh underneath)."""
+"""Mesh, mesh-sequence and animation I/O (trimesh underneath)."""
+
+from pano4d.io.animation import Animation, load_animation, save_animation, validate_animation
 
 from pano4d.io.mesh import (
     MESH_SUFFIXES,
@@ -14,6 +16,10 @@ from pano4d.io.mesh import (
 )
 
 __all__ = [
+    "Animation",
+    "load_animation",
+    "save_animation",
+    "validate_animation",
     "MESH_SUFFIXES",
     "Mesh",
     "Sequence",

@@ -8,7 +8,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pano4d.io.mesh import validate_mesh
 from pano4d.match.spectral import ZoomOutSettings
 from pano4d.match.voting import (
     Correspondence,
@@ -16,47 +15,14 @@ from pano4d.match.voting import (
     match_by_voting,
 )
 from pano4d.net.model import Descriptor, load_descriptor
+from pano4d.surface import Surface
 
 METHODS: tuple[str, ...] = ("voting", "vertex")
 
 
-@dataclass
-class Described:
-    """A mesh with its rendered views and per-pixel descriptors.
-
-    Attributes
-    ----------
-    vertices
-        ``(V, 3) float64``, as given (any unit: the network input is scale-free).
-    faces
-        ``(F, 3) int64``.
-    stack
-        Its :class:`~pano4d.pdm.render.PDMStack` (PDMs or perspective views).
-    features
-        ``(P, H, W, d) float32`` unit descriptors.
-    basis
-        Its Laplace–Beltrami basis (:class:`~pano4d.match.spectral.SpectralBasis`),
-        computed on first use by ZoomOut and kept (a mesh matched many times pays once);
-        ``basis_resolution`` is the decimation it was computed with.
-    """
-
-    vertices: np.ndarray
-    faces: np.ndarray
-    stack: object
-    features: np.ndarray
-    basis: object = None
-    basis_resolution: int | None = None
-
-    def spectral_basis(self, k: int, resolution: int | None = None):
-        """The first ``k`` Laplace–Beltrami eigenpairs (cached; ``resolution``: see
-        :func:`~pano4d.match.spectral.laplacian_basis`)."""
-        from pano4d.match.spectral import laplacian_basis
-
-        k = min(k, len(self.vertices) - 2)  # what the eigensolver can give
-        if self.basis is None or self.basis.vectors.shape[1] < k or self.basis_resolution != resolution:
-            self.basis = laplacian_basis(self.vertices, self.faces, k, resolution=resolution)
-            self.basis_resolution = resolution
-        return self.basis
+#: The value :meth:`Matcher.describe` returns: a :class:`~pano4d.surface.Surface` that keeps
+#: its views and descriptors (and its spectral bases) for every later match.
+Described = Surface
 
 
 @dataclass
@@ -93,22 +59,43 @@ class Matcher:
         assert isinstance(self.model, Descriptor)
         return self.model
 
-    def describe(self, vertices: np.ndarray, faces: np.ndarray) -> Described:
-        """Render the views the model expects and compute their descriptors."""
-        v, f = validate_mesh(vertices, faces, check_units=False)
-        t = time.perf_counter()
-        stack = self.descriptor.render(v, f, up=self.up)
-        t1 = time.perf_counter()
-        feats = self.descriptor(stack)
-        t2 = time.perf_counter()
-        self.timings["render"] = self.timings.get("render", 0.0) + t1 - t
-        self.timings["network"] = self.timings.get("network", 0.0) + t2 - t1
-        return Described(v, f, stack, feats)
+    def describe(self, vertices: np.ndarray | Surface, faces: np.ndarray | None = None) -> Surface:
+        """Render the views the model expects and compute their descriptors, once per surface.
 
-    def match(self, source: Described | tuple[np.ndarray, np.ndarray], target: Described | tuple[np.ndarray, np.ndarray],
+        Parameters
+        ----------
+        vertices
+            ``(V, 3)`` positions (any unit), or a :class:`~pano4d.surface.Surface`.
+        faces
+            ``(F, 3)`` triangles (not with a ``Surface``).
+
+        Returns
+        -------
+        The :class:`~pano4d.surface.Surface`, holding ``(stack, features (P, H, W, d))``
+        for this matcher's model and view axis; describing it again costs nothing.
+        """
+        s = vertices if isinstance(vertices, Surface) else Surface(vertices, faces)
+        key = self._key
+        if s.described(key) is None:
+            t = time.perf_counter()
+            stack = self.descriptor.render(s.vertices, s.faces, up=self.up)
+            t1 = time.perf_counter()
+            feats = self.descriptor(stack)
+            t2 = time.perf_counter()
+            self.timings["render"] = self.timings.get("render", 0.0) + t1 - t
+            self.timings["network"] = self.timings.get("network", 0.0) + t2 - t1
+            s.keep_described(key, stack, feats)
+        return s
+
+    @property
+    def _key(self) -> tuple:
+        return (id(self.model), self.up)
+
+    def match(self, source: Surface | tuple[np.ndarray, np.ndarray], target: Surface | tuple[np.ndarray, np.ndarray],
               method: str = "voting", keep_votes: bool = False, refine: bool = False,
               zoomout: bool | ZoomOutSettings = False) -> Correspondence:
-        """Correspondence from ``source`` to ``target`` (meshes as ``(V, F)`` or already described).
+        """Correspondence from ``source`` to ``target`` (meshes as ``(V, F)`` or :class:`~pano4d.surface.Surface`;
+        a surface keeps its descriptors and bases, so matching it again is cheaper).
 
         ``method``: ``"voting"`` (Algorithm 1) or ``"vertex"`` (the averaged-feature ablation).
         ``refine``: follow with geodesic-consistency refinement (:mod:`pano4d.match.refine`).
@@ -126,8 +113,10 @@ class Matcher:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")
         if refine and zoomout:
             raise ValueError("refine and zoomout are alternatives; choose one")
-        s = source if isinstance(source, Described) else self.describe(*source)
-        g = target if isinstance(target, Described) else self.describe(*target)
+        s = self.describe(source) if isinstance(source, Surface) else self.describe(*source)
+        g = self.describe(target) if isinstance(target, Surface) else self.describe(*target)
+        s_stack, s_feats = s.described(self._key)
+        g_stack, g_feats = g.described(self._key)
         dev = self.descriptor.device
         st = zoomout if isinstance(zoomout, ZoomOutSettings) else self.zoomout
         rows = None
@@ -137,14 +126,14 @@ class Matcher:
             from pano4d.match.spectral import zoomout_rows
 
             t = time.perf_counter()
-            rows = zoomout_rows(s.spectral_basis(st.k, st.resolution), s.vertices, st)
+            rows = zoomout_rows(s.basis(st.k, st.resolution), s.vertices, st)
             self.timings["zoomout"] = self.timings.get("zoomout", 0.0) + time.perf_counter() - t
         t = time.perf_counter()
         if method == "voting":
-            c = match_by_voting(s.stack, s.features, s.vertices, s.faces, g.stack, g.features, g.vertices,
+            c = match_by_voting(s_stack, s_feats, s.vertices, s.faces, g_stack, g_feats, g.vertices,
                                 keep_votes=keep_votes, device=dev, rows=rows)
         else:
-            c = match_by_vertex_features(s.stack, s.features, s.vertices, s.faces, g.stack, g.features, g.vertices,
+            c = match_by_vertex_features(s_stack, s_feats, s.vertices, s.faces, g_stack, g_feats, g.vertices,
                                          g.faces, device=dev)
         self.timings["match"] = self.timings.get("match", 0.0) + time.perf_counter() - t
         if refine:
@@ -158,8 +147,8 @@ class Matcher:
 
             t = time.perf_counter()
             c = zoomout_refine(s.vertices, s.faces, g.vertices, g.faces, c, st, device=dev,
-                               src_basis=s.spectral_basis(st.k, st.resolution),
-                               tgt_basis=g.spectral_basis(st.k, st.resolution), rows=rows)
+                               src_basis=s.basis(st.k, st.resolution),
+                               tgt_basis=g.basis(st.k, st.resolution), rows=rows)
             self.timings["zoomout"] = self.timings.get("zoomout", 0.0) + time.perf_counter() - t
         return c
 
