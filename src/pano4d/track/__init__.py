@@ -23,5 +23,5 @@ from pano4d.track.temporal import (
 from pano4d.track.tracker import TRACKED_KEYS, Tracked, check_units, load_tracked, track
 
 __all__ = ["TRACKED_KEYS", "FrameResult", "ReferenceContext", "TrackSettings", "Tracked", "check_units",
-           "choose_reference", "fit_displacement", "load_tracked", "match_frame", "resolve_outliers",
+           "choose_reference", "fit_displacement", "load_tracked", "match_frame", "register_frames", "resolve_outliers",
            "smooth_and_project", "smoothing_matrix", "temporal_outliers", "track"]

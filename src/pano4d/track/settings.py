@@ -64,7 +64,7 @@ class TrackSettings:
         Smooth + re-project passes.
     coherent
         Frame-to-frame registration anchored by the per-frame maps
-        (:func:`~pano4d.track.temporal.coherent_track`) before smoothing.
+        (:func:`~pano4d.track.temporal.register_frames`) before smoothing.
     icp_iterations
         Closest-point passes per frame in that registration.
     icp_k
@@ -72,7 +72,14 @@ class TrackSettings:
     icp_robust_cm
         Cauchy scale of its closest-point distances.
     prior_pull
-        Share of the way to the per-frame map's point taken at every pass.
+        Weight of the per-frame map's point against the closest point (1) at every pass.
+    registration
+        ``"arap"`` (as-rigid-as-possible solves) or ``"smooth"`` (smooth-field moves).
+    stiffness
+        Weight of the as-rigid-as-possible energy.
+    prior_motion
+        Share of the maps' frame-to-frame motion used to start each frame (0: start from
+        the previous frame).
     """
 
     zoomout: ZoomOutSettings = field(default_factory=ZoomOutSettings)
@@ -104,6 +111,8 @@ class TrackSettings:
     def __post_init__(self) -> None:
         if self.fit_k < 2 or self.anchors < 3 or self.candidates < 1:
             raise ValueError(f"invalid track settings {self}")
+        if self.registration not in ("arap", "smooth"):
+            raise ValueError(f"registration must be 'arap' or 'smooth', got {self.registration!r}")
         if self.smooth < 0 or self.fit_ridge < 0 or self.geodesic_weight < 0:
             raise ValueError("smooth, fit_ridge and geodesic_weight must be >= 0")
 

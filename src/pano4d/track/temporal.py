@@ -15,7 +15,10 @@ The per-frame stage gives the trajectory matrix ``A`` (``P (N, V, 3)``: referenc
    ``g_ik`` the geodesic distance of the neighbours' points to their anchors (the
    paper's ``d_g(c_i^(n-1), c_k^(n-1))`` and ``d_g(c_i^(n+1), c_k^(n+1))``), or the
    reference's where no neighbour is an inlier. Repeated ``refine_iterations`` times.
-3. *Smoothing*: each trajectory is smoothed by ``min sum ||z_n - c_n||^2 + mu ||D2 z||^2``
+3. *Registration* (:func:`register_frames`): frame to frame from the reference outwards,
+   each frame started from the previous one moved by the maps' smooth motion, then pulled
+   onto the frame's surface by as-rigid-as-possible solves, weakly anchored to the maps.
+4. *Smoothing*: each trajectory is smoothed by ``min sum ||z_n - c_n||^2 + mu ||D2 z||^2``
    (the reference frame held fixed), then re-projected onto each frame's surface;
    ``smooth_iterations`` passes. The second difference keeps constant-velocity and
    constant-acceleration motion exactly, so fast motion is not flattened; only what
@@ -220,54 +223,6 @@ def _smooth_field(ctx, field: np.ndarray, weights: np.ndarray, k: int, passes: i
     return low + num / np.maximum(den, 1e-9)[:, None]
 
 
-def coherent_track(ctx, frames: Sequence[Surface], prior: np.ndarray, reference: int, settings: TrackSettings
-                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Frame-to-frame registration anchored by the reference-to-frame maps.
-
-    Starting at the reference and going out in both directions, frame ``n``'s points
-    start from frame ``n -/+ 1``'s plus the motion the per-frame maps see between the two
-    frames (``prior[n] - prior[n -/+ 1]``), then ``icp_iterations`` times move by a
-    smooth field (:func:`_smooth_field`) towards their closest points on frame ``n``
-    (robust weights) and, with weight ``prior_pull``, towards the per-frame map's point
-    (which keeps the chain from drifting). The closest-point term fixes the normal
-    direction exactly; the tangential position follows the smooth motion, so it does not
-    re-draw the map's per-frame noise at every frame.
-
-    Returns
-    -------
-    P : ``(N, V, 3)`` points on the frames; face, bary; dist : ``(N, V)`` last distance to the
-    frame before the final projection (metres).
-    """
-    st = settings
-    N, V, _ = prior.shape
-    P = np.empty_like(prior)
-    face = np.empty((N, V), np.int64)
-    bary = np.empty((N, V, 3))
-    dist = np.zeros((N, V))
-    R = frames[reference]
-    P[reference] = R.vertices
-    f, b, _, _ = R.closest.query(R.vertices)
-    face[reference], bary[reference] = f, b
-    c = st.icp_robust_cm / 100.0
-    for step in (1, -1):
-        prev = reference
-        for n in range(reference + step, N if step > 0 else -1, step):
-            S = frames[n]
-            motion = prior[n] - prior[prev]
-            mag = np.linalg.norm(motion - np.median(motion, axis=0), axis=1)
-            wm = 1.0 / (1.0 + (mag / max(3.0 * float(np.median(mag)), 1e-3)) ** 2)
-            x = P[prev] + _smooth_field(ctx, motion, wm, st.icp_k, st.detail_iterations)
-            for _ in range(st.icp_iterations):
-                _, _, p, d = S.closest.query(x)
-                w = 1.0 / (1.0 + (d / c) ** 2)
-                field = (p - x) + st.prior_pull * (prior[n] - x)
-                x = x + _smooth_field(ctx, field, w, st.icp_k, st.detail_iterations)
-            f, b, p, d = S.closest.query(x)
-            P[n], face[n], bary[n], dist[n] = p, f, b, d
-            prev = n
-    return P, face, bary, dist
-
-
 class _Arap:
     """As-rigid-as-possible deformation of the reference (uniform edge weights), for the
     frame-to-frame registration. Rest shape: the reference frame."""
@@ -320,10 +275,27 @@ class _Arap:
         return out
 
 
-def arap_track(ctx, frames: Sequence[Surface], prior: np.ndarray, reference: int, settings: TrackSettings
-               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Frame-to-frame non-rigid registration (as-rigid-as-possible to the reference shape),
-    anchored by the reference-to-frame maps; see :func:`coherent_track` for the schedule."""
+def register_frames(ctx, frames: Sequence[Surface], prior: np.ndarray, reference: int, settings: TrackSettings
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Frame-to-frame registration anchored by the reference-to-frame maps.
+
+    Starting at the reference and going out in both directions, frame ``n``'s points
+    start from frame ``n -/+ 1``'s moved by the smooth part of the motion the per-frame
+    maps see between the two frames (``prior[n] - prior[n -/+ 1]``, robustly fitted by
+    :func:`_smooth_field`; ``prior_motion`` scales it), then ``icp_iterations`` times move
+    towards their closest points on frame ``n`` (Cauchy weights, ``icp_robust_cm``) and,
+    with weight ``prior_pull``, towards the per-frame map's point (which keeps the chain
+    from drifting). ``registration="arap"``: each move is an as-rigid-as-possible solve
+    (stiffness ``stiffness``, rest shape the reference); ``"smooth"``: a smooth field
+    (:func:`_smooth_field`). The closest-point term fixes the normal direction exactly;
+    the tangential position follows the smooth motion, so the maps' per-frame noise is not
+    redrawn at every frame.
+
+    Returns
+    -------
+    P : ``(N, V, 3)`` points on the frames; face, bary; dist : ``(N, V)`` last distance to the
+    frame before the final projection (metres).
+    """
     st = settings
     N, V, _ = prior.shape
     P = np.empty_like(prior)
@@ -334,7 +306,7 @@ def arap_track(ctx, frames: Sequence[Surface], prior: np.ndarray, reference: int
     P[reference] = R.vertices
     f, b, _, _ = R.closest.query(R.vertices)
     face[reference], bary[reference] = f, b
-    arap = _Arap(ctx)
+    arap = _Arap(ctx) if st.registration == "arap" else None
     c = st.icp_robust_cm / 100.0
     for step in (1, -1):
         prev = reference
@@ -347,9 +319,15 @@ def arap_track(ctx, frames: Sequence[Surface], prior: np.ndarray, reference: int
             for _ in range(st.icp_iterations):
                 _, _, p, d = S.closest.query(x)
                 w = 1.0 / (1.0 + (d / c) ** 2)
-                tgt = (w[:, None] * p + st.prior_pull * prior[n]) / (w + st.prior_pull)[:, None]
-                x = arap.solve(x, st.stiffness, w + st.prior_pull, tgt)
+                if arap is None:
+                    field = (p - x) + st.prior_pull * (prior[n] - x)
+                    x = x + _smooth_field(ctx, field, w, st.icp_k, st.detail_iterations)
+                else:
+                    tgt = (w[:, None] * p + st.prior_pull * prior[n]) / (w + st.prior_pull)[:, None]
+                    x = arap.solve(x, st.stiffness, w + st.prior_pull, tgt)
             f, b, p, d = S.closest.query(x)
             P[n], face[n], bary[n], dist[n] = p, f, b, d
             prev = n
     return P, face, bary, dist
+
+

@@ -21,8 +21,7 @@ from pano4d.track.frame import FrameResult, ReferenceContext, match_frame
 from pano4d.track.reference import choose_reference
 from pano4d.track.settings import TrackSettings
 from pano4d.track.temporal import (
-    arap_track,
-    coherent_track,
+    register_frames,
     resolve_outliers,
     smooth_and_project,
     temporal_outliers,
@@ -300,8 +299,7 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
                                      ctx.geodesic.astype(np.float64), st)
             refine_stats[f"pass_{it_}"] = {"temporal_outliers": float(tout.mean()), "resolved": int(moved)}
         if st.coherent:
-            reg = arap_track if st.registration == "arap" else coherent_track
-            P, face, bary, _ = reg(ctx, surfaces, P, reference, st)
+            P, face, bary, _ = register_frames(ctx, surfaces, P, reference, st)
         for _ in range(st.smooth_iterations if st.smooth > 0 else 0):
             # mu is set for 30 fps: the same cut-off in Hz at another rate is mu (fps / 30)^4
             P, face, bary, _ = smooth_and_project(surfaces, P, reference, st.smooth * (fps / 30.0) ** 4)
