@@ -45,7 +45,7 @@ OUT = ROOT / "docs" / "benchmarks"
 IMG = ROOT / "docs" / "img"
 
 #: name -> (motion, seed, holes, noise_mm); subjects differ by seed. The tracker's settings
-#: were chosen on other motions (march, seed 3: bench --tune is not part of this table).
+#: were chosen on another motion (march, seed 3; docs/track.md), not on these.
 MOTIONS = {
     "boxing": ("boxing", 11, 0, 0.0),
     "kick": ("kick", 12, 0, 0.0),

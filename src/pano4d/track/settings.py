@@ -11,9 +11,9 @@ from pano4d.match.spectral import ZoomOutSettings
 class TrackSettings:
     """How :func:`pano4d.track.track` turns per-frame maps into trajectories.
 
-    The defaults were chosen on the repository's own synthetic motions
-    (``bench/track.py --tune``, motions and subjects disjoint from the benchmark's);
-    ``docs/track.md`` lists what was tried.
+    The defaults were chosen on a synthetic motion outside the benchmark (``march``,
+    seed 3, 40 frames at 30 fps); ``docs/track.md`` lists what was tried. Temporal
+    figures are given at 30 fps and scaled with the sequence's frame rate.
 
     Attributes
     ----------
@@ -46,7 +46,7 @@ class TrackSettings:
         A point whose jump from the midpoint of its neighbours in time exceeds this many
         times the vertex's median jump (and ``temporal_floor_cm``) is a temporal outlier.
     temporal_floor_cm
-        Jumps below this are never outliers.
+        Jumps below this are never outliers (at 30 fps; scaled by ``(30 / fps)^2``).
     candidates
         Candidate surface points searched per outlier (nearest frame vertices around the
         prediction), paper's *K*.
@@ -59,7 +59,8 @@ class TrackSettings:
         Outlier detection + re-solve passes.
     smooth
         Weight ``mu`` of the temporal smoother ``sum w ||z - p||^2 + mu ||D2 z||^2`` (per
-        vertex, robust); 0 disables it.
+        vertex) at 30 fps, scaled by ``(fps / 30)^4`` (the same cut-off in Hz); 0
+        disables it.
     smooth_iterations
         Smooth + re-project passes.
     coherent

@@ -147,9 +147,17 @@ def _settings_key(settings: TrackSettings, reference: int, ref_name: str, model_
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
-def _work_file(work: Path, key: str, n: int, name: str) -> Path:
+def _digest(surface: Surface) -> str:
+    """A short content hash of a mesh (a rewritten scan under the same name is not reused)."""
+    h = hashlib.blake2b(digest_size=6)
+    h.update(np.ascontiguousarray(surface.vertices).tobytes())
+    h.update(np.ascontiguousarray(surface.faces).tobytes())
+    return h.hexdigest()
+
+
+def _work_file(work: Path, key: str, n: int, name: str, digest: str) -> Path:
     safe = "".join(c if c.isalnum() or c in "._-" else "_" for c in name)
-    return work / f"frame_{n:05d}_{safe}_{key}.npz"
+    return work / f"frame_{n:05d}_{safe}_{key}_{digest}.npz"
 
 
 def _load_frame(path: Path) -> FrameResult | None:
@@ -177,8 +185,10 @@ def _identity_result(ctx: ReferenceContext, n: int) -> FrameResult:
         face[s.faces[:, j]] = np.arange(s.n_faces)
         corner[s.faces[:, j]] = j
     bary[np.arange(V), corner] = 1.0
-    used = np.zeros(V, bool)
-    used[s.faces.ravel()] = True
+    used = s.used
+    if not used.all():  # an unreferenced vertex: its closest surface point
+        f, b, _, _ = s.closest.query(s.vertices[~used])
+        face[~used], bary[~used] = f, b
     conf = used.astype(np.float32)
     geo = ctx.geodesic.astype(np.float32)
     return FrameResult(face, bary, s.vertices.copy(), conf, np.zeros(V, bool), geo, np.arange(V, dtype=np.int64),
@@ -248,13 +258,13 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     ctx = ReferenceContext(surfaces[reference], matcher, st)
     t_ref = time.perf_counter() - t0
     wdir = Path(work) if work is not None else None
-    key = _settings_key(st, reference, nm[reference], str(matcher.descriptor.meta.get("trained", ""))
-                        + str(matcher.descriptor.meta.get("net", "")))
+    key = _settings_key(st, reference, nm[reference] + _digest(surfaces[reference]),
+                        str(matcher.descriptor.meta.get("trained", "")) + str(matcher.descriptor.meta.get("net", "")))
     if wdir is not None:
         wdir.mkdir(parents=True, exist_ok=True)
 
     def one(n: int) -> FrameResult:
-        path = _work_file(wdir, key, n, nm[n]) if wdir is not None else None
+        path = _work_file(wdir, key, n, nm[n], _digest(surfaces[n])) if wdir is not None else None
         if path is not None and path.exists():
             r = _load_frame(path)
             if r is not None and len(r.face) == ctx.n_vertices:
