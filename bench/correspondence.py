@@ -121,7 +121,7 @@ class Methods:
                 key = (scan, zoomout.k, zoomout.resolution)
                 if key not in self._basis_seconds:
                     t0 = time.perf_counter()
-                    d.spectral_basis(zoomout.k, zoomout.resolution)
+                    d.basis(zoomout.k, zoomout.resolution)
                     self._basis_seconds[key] = time.perf_counter() - t0
                 extra += self._basis_seconds[key]
         t0 = time.perf_counter()

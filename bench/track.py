@@ -216,6 +216,14 @@ def main() -> int:
     return 0
 
 
+def _row(name: str, r: dict) -> str:
+    """One method's line of the Markdown tables."""
+    sp = r.get("s_per_frame")
+    return (f"| {name} | {r['mean_cm']:.2f} | {r['median_cm']:.2f} | {r['p95_cm']:.2f} | "
+            f"{100 * r['share_over_5cm']:.1f} % | {r['worst_frame_cm']:.2f} | {r['jitter_mm']:.1f} | "
+            f"{'' if sp is None else f'{sp:.2f}'} |")
+
+
 def write_table(res: dict, path: Path) -> None:
     intro = ("Errors of every tracked point in every frame against the ground truth (cm), jitter "
              "`mean ||D2 A - D2 A_true||` (mm), seconds per frame on this machine "
@@ -230,19 +238,13 @@ def write_table(res: dict, path: Path) -> None:
                   "| method | mean | median | p95 | > 5 cm | worst frame | jitter (mm) | s / frame |",
                   "|---|---|---|---|---|---|---|---|"]
         for k, r in m["methods"].items():
-            sp = r.get("s_per_frame")
-            lines.append(f"| {k} | {r['mean_cm']:.2f} | {r['median_cm']:.2f} | {r['p95_cm']:.2f} | "
-                         f"{100 * r['share_over_5cm']:.1f} % | {r['worst_frame_cm']:.2f} | {r['jitter_mm']:.1f} | "
-                         f"{'' if sp is None else f'{sp:.2f}'} |")
+            lines.append(_row(k, r))
         lines.append("")
     lines += ["## Overall (mean over motions; worst frame: the worst of all)", "",
               "| method | mean | median | p95 | > 5 cm | worst frame | jitter (mm) | s / frame |",
               "|---|---|---|---|---|---|---|---|"]
     for k, r in res["overall"].items():
-        sp = r.get("s_per_frame")
-        lines.append(f"| {k} | {r['mean_cm']:.2f} | {r['median_cm']:.2f} | {r['p95_cm']:.2f} | "
-                     f"{100 * r['share_over_5cm']:.1f} % | {r['worst_frame_cm']:.2f} | {r['jitter_mm']:.1f} | "
-                     f"{'' if sp is None else f'{sp:.2f}'} |")
+        lines.append(_row(k, r))
     path.write_text("\n".join(lines) + "\n")
 
 

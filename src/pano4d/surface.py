@@ -186,41 +186,50 @@ class Surface:
         return u
 
     @cached_property
+    def _compact(self) -> tuple[np.ndarray, np.ndarray]:
+        """``(keep (U,), remap (V,))``: the referenced vertices and each vertex's index among
+        them (-1 for unreferenced ones)."""
+        keep = np.flatnonzero(self.used)
+        remap = np.full(self.n_vertices, -1, np.int64)
+        remap[keep] = np.arange(len(keep))
+        return keep, remap
+
+    @cached_property
     def heat_solver(self):
         """``potpourri3d.MeshHeatMethodDistanceSolver`` of the mesh's referenced vertices
         (factorised once; geometry-central refuses unreferenced vertices), or ``None`` where
         it refuses the mesh (then :meth:`geodesics` measures along the edges)."""
         import potpourri3d as pp3d
 
-        keep = np.flatnonzero(self.used)
-        remap = np.full(self.n_vertices, -1, np.int64)
-        remap[keep] = np.arange(len(keep))
+        keep, remap = self._compact
         try:
             return pp3d.MeshHeatMethodDistanceSolver(self.vertices[keep], remap[self.faces])
         except RuntimeError:  # e.g. degenerate input geometry-central cannot build
             return None
 
     @cached_property
+    def _face_cross(self) -> np.ndarray:
+        """``(F, 3)`` ``(b - a) x (c - a)`` per triangle: twice its area along its normal."""
+        tri = self.vertices[self.faces]
+        return np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+
+    @cached_property
     def face_areas(self) -> np.ndarray:
         """``(F,)`` triangle areas."""
-        tri = self.vertices[self.faces]
-        return 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+        return 0.5 * np.linalg.norm(self._face_cross, axis=1)
 
     @cached_property
     def face_normals(self) -> np.ndarray:
         """``(F, 3)`` unit normals (zero for collapsed triangles)."""
-        tri = self.vertices[self.faces]
-        n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+        n = self._face_cross
         return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
 
     @cached_property
     def vertex_normals(self) -> np.ndarray:
         """``(V, 3)`` area-weighted unit vertex normals."""
-        tri = self.vertices[self.faces]
-        n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
         out = np.zeros_like(self.vertices)
         for j in range(3):
-            np.add.at(out, self.faces[:, j], n)
+            np.add.at(out, self.faces[:, j], self._face_cross)
         return out / np.maximum(np.linalg.norm(out, axis=1, keepdims=True), 1e-300)
 
     @cached_property
@@ -247,10 +256,6 @@ class Surface:
             return have
         return SpectralBasis(have.vectors[:, :k], have.values[:k], have.sample)
 
-    def spectral_basis(self, k: int, resolution: int | None = None) -> SpectralBasis:
-        """Alias of :meth:`basis` (the name the matcher used before)."""
-        return self.basis(k, resolution)
-
     def geodesics(self, sources: np.ndarray) -> np.ndarray:
         """``(V, S)`` geodesic distances from each of ``sources (S,)`` vertex indices, metres.
 
@@ -259,24 +264,19 @@ class Surface:
         components than the source.
         """
         src = np.asarray(sources, np.int64)
-        out = np.full((self.n_vertices, len(src)), np.inf)
         solver = self.heat_solver
         if solver is None:
             from scipy.sparse.csgraph import dijkstra
 
             return dijkstra(self.edge_graph, directed=False, indices=src).T
-        keep = np.flatnonzero(self.used)
-        remap = np.full(self.n_vertices, -1, np.int64)
-        remap[keep] = np.arange(len(keep))
+        keep, remap = self._compact
+        _, lab = self.components
+        out = np.full((self.n_vertices, len(src)), np.inf)
         for j, s in enumerate(src):
             if remap[s] < 0:
                 continue
-            d = np.asarray(solver.compute_distance(int(remap[s])), np.float64)
-            out[keep, j] = d
-        if len(src):  # other components: the heat method gives junk there, not inf
-            _, lab = self.components
-            for j, s in enumerate(src):
-                out[lab != lab[s], j] = np.inf
+            out[keep, j] = solver.compute_distance(int(remap[s]))
+            out[lab != lab[s], j] = np.inf  # other components: the heat method gives junk there
         return out
 
     @cached_property
@@ -314,12 +314,4 @@ class Surface:
 
     def drop_described(self) -> None:
         """Forget the kept views and descriptors (the largest cached item)."""
-        self._described.clear()
-
-    def drop_cache(self) -> None:
-        """Forget every derived structure (frees memory; the arrays stay)."""
-        for name in ("kdtree", "edge_graph", "closest", "heat_solver", "face_areas", "face_normals",
-                     "vertex_normals", "topology", "diagonal", "used", "components"):
-            self.__dict__.pop(name, None)
-        self._bases.clear()
         self._described.clear()

@@ -125,6 +125,21 @@ class ReferenceContext:
     def n_vertices(self) -> int:
         return self.surface.n_vertices
 
+    def ring_average(self, values: np.ndarray, weights: np.ndarray, passes: int) -> tuple[np.ndarray, np.ndarray]:
+        """Weighted average of ``values (V, c)`` over ``passes`` rings of the reference's edges.
+
+        Returns
+        -------
+        mean : ``(V, c)``; support : ``(V,)`` the averaged weight (near 0 where no weighted
+        vertex lies within reach).
+        """
+        num = values * weights[:, None]
+        den = np.asarray(weights, np.float64)
+        for _ in range(passes):
+            num = self.average @ num
+            den = self.average @ den
+        return num / np.maximum(den, 1e-9)[:, None], den
+
 
 def _cauchy(r: np.ndarray, c: float) -> np.ndarray:
     return 1.0 / (1.0 + (r / c) ** 2)
@@ -193,13 +208,8 @@ def match_frame(ctx: ReferenceContext, surface: Surface, index: int = -1) -> Fra
     scale = 1.4826 * float(np.median(r))
     map_out = r > max(st.map_outlier_cm / 100.0, 4.0 * scale)
     # detail: average the inliers' residual over the reference's edges, add it back
-    num = np.where(map_out[:, None], 0.0, resid)
-    den = (~map_out).astype(np.float64)
-    for _ in range(st.detail_iterations):
-        num = ctx.average @ num
-        den = ctx.average @ den
-    detail = num / np.maximum(den, 1e-9)[:, None]
-    detail[den < 1e-6] = 0.0
+    detail, support = ctx.ring_average(resid, (~map_out).astype(np.float64), st.detail_iterations)
+    detail[support < 1e-6] = 0.0
     x = fitted + detail
     face, bary, points, dist = surface.closest.query(x)
     t2 = time.perf_counter()

@@ -215,12 +215,7 @@ def _smooth_field(ctx, field: np.ndarray, weights: np.ndarray, k: int, passes: i
     low = phi @ alpha
     if passes <= 0:
         return low
-    num = (field - low) * weights[:, None]
-    den = weights.copy()
-    for _ in range(passes):
-        num = ctx.average @ num
-        den = ctx.average @ den
-    return low + num / np.maximum(den, 1e-9)[:, None]
+    return low + ctx.ring_average(field - low, weights, passes)[0]
 
 
 class _Arap:

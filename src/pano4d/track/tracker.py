@@ -317,7 +317,7 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
         outlier = flagged
     t_refine = time.perf_counter() - t1
     # the reference frame is the reference scan itself
-    ident = _identity_result(ctx, reference)
+    ident = results[reference]  # _identity_result, as computed (or read back) above
     P[reference], face[reference], bary[reference] = ident.points, ident.face, ident.bary
     conf[reference], outlier[reference] = ident.confidence, False
     stats = {"reference": int(reference), "frames": [r.stats for r in results],
