@@ -94,18 +94,6 @@ def test_temporal_outlier_finds_a_spike():
 
 # ----------------------------------------------------------------------------- whole sequences
 
-@pytest.fixture(scope="module")
-def small_body(posed):
-    import fast_simplification
-
-    from pano4d.synth import get_body_model
-
-    faces = get_body_model().faces
-    v, f = fast_simplification.simplify(posed[0].astype(np.float32), np.asarray(faces, np.int32),
-                                        target_reduction=1 - 3000 / len(posed[0]))
-    return np.asarray(v, np.float64), np.asarray(f, np.int64)
-
-
 def _rigid(v: np.ndarray, k: int) -> np.ndarray:
     R = Rotation.from_euler("z", 4.0 * k, degrees=True).as_matrix()
     c = v.mean(0)

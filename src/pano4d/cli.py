@@ -451,25 +451,156 @@ def info_cmd(stream: Annotated[Path, typer.Argument(help=".p4d file.")]) -> None
     typer.echo(f"{'bpvf':12s} {8 * len(data) / (hdr.vertices * hdr.frames):.4f}")
 
 
+def _client(scheduler: str, workers: int | None):
+    from pano4d.parallel import connect
+
+    return connect(scheduler, workers)
+
+
+Scheduler = Annotated[str, typer.Option("--scheduler", help="Where the per-frame work runs: local (a Dask local cluster sized to this machine), serial (this process) or a scheduler address, e.g. tcp://host:8786.")]
+Workers = Annotated[Optional[int], typer.Option("--workers", min=1, help="Workers of the local cluster (default: one per core).")]
+
+
+def _echo_run(r: dict) -> None:
+    f = r["figures"]
+    typer.echo(f"tracked {f['frames']} frames from {f['reference_name']} ({f['vertices']} vertices); "
+               f"stream {f['bpvf']:.2f} bpvf (Draco 11-bit of the scans: {f['draco11_bpvf_of_scans']:.2f}), "
+               f"KG {f['kg']:.2f}")
+    typer.echo(f"decoded vs input scans: mean {f['mean_mm']:.2f} mm, Hausdorff {f['hausdorff_mm_mean']:.2f} mm "
+               f"(worst {f['hausdorff_mm_max']:.2f} mm, frame {f['worst_frame']})"
+               + (f"; vs ground truth {f['gt_error_cm']:.2f} cm" if "gt_error_cm" in f else ""))
+    typer.echo(f"{r['seconds']['total']:.1f} s ({r['seconds']['total'] / f['frames']:.2f} s/frame)")
+    out = Path(r["output"])
+    typer.echo(f"report: {out / 'report.html'}")
+    typer.echo(f"viewer: {out / 'viewer.html'}")
+
+
+@app.command("run")
+def run_cmd(
+    scans: Annotated[Path, typer.Argument(help="Folder of per-frame scans (natural sort), metres.")],
+    out: Annotated[Path, typer.Option("--out", help="Output folder (anim.npz, sequence.p4d, decoded.npz, report.html, viewer.html, sequence.glb, sequence.pc2, run.json; work/ to resume).")],
+    bpvf: Annotated[float, typer.Option("--bpvf", min=0.01, help="Target rate of the stream, bits per vertex per frame.")] = 1.0,
+    reference: Annotated[Optional[int], typer.Option("--reference", help="Reference frame index (default: lowest genus).")] = None,
+    up: Annotated[Up, typer.Option("--up", help="The scans' up axis.")] = Up.z,
+    fps: Annotated[float, typer.Option("--fps", min=0.001, help="Frame rate of the sequence.")] = 30.0,
+    scheduler: Scheduler = "local",
+    workers: Workers = None,
+    force: Annotated[bool, typer.Option("--force", help="Start over instead of resuming from OUT/work.")] = False,
+    model: Annotated[Optional[str], typer.Option("--model", help="Descriptor model (default: the shipped PDM model).")] = None,
+    seed: Seed = 0,
+    device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
+) -> None:
+    """The main job: scans -> tracked animation -> stream -> evaluation, report, viewer and exports."""
+    from pano4d.pipeline import run_sequence
+
+    client = _client(scheduler, workers)
+    try:
+        r = run_sequence(scans, out, bpvf=bpvf, reference=reference, up=up.value, fps=fps, client=client,
+                         model=model, device=device.value, force=force, seed=seed)
+    finally:
+        from pano4d.parallel import close_client
+
+        close_client(client)
+    _echo_run(r)
+
+
+@app.command("batch")
+def batch_cmd(
+    listing: Annotated[Path, typer.Argument(help="Text file: one scan folder per line (# comments and blank lines skipped; relative paths from the file's folder).")],
+    out: Annotated[Path, typer.Option("--out", help="Output folder: one sub-folder per sequence, named after its scan folder.")],
+    bpvf: Annotated[float, typer.Option("--bpvf", min=0.01, help="Target rate, bits per vertex per frame.")] = 1.0,
+    up: Annotated[Up, typer.Option("--up", help="The scans' up axis.")] = Up.z,
+    fps: Annotated[float, typer.Option("--fps", min=0.001, help="Frame rate of the sequences.")] = 30.0,
+    scheduler: Scheduler = "local",
+    workers: Workers = None,
+    force: Annotated[bool, typer.Option("--force", help="Redo finished sequences too.")] = False,
+    model: Annotated[Optional[str], typer.Option("--model", help="Descriptor model.")] = None,
+    device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
+) -> None:
+    """Run many sequences on one scheduler, skipping those already finished (their run.json exists)."""
+    from pano4d.pipeline import batch_folders, run_sequence
+
+    jobs = batch_folders(listing, out)
+    client = _client(scheduler, workers)
+    done = skipped = 0
+    try:
+        for src, dst in jobs:
+            if not force and (dst / "run.json").exists():
+                typer.echo(f"skip {src} (finished: {dst / 'run.json'})")
+                skipped += 1
+                continue
+            typer.echo(f"run {src} -> {dst}")
+            r = run_sequence(src, dst, bpvf=bpvf, up=up.value, fps=fps, client=client, model=model,
+                             device=device.value, force=force)
+            _echo_run(r)
+            done += 1
+    finally:
+        from pano4d.parallel import close_client
+
+        close_client(client)
+    typer.echo(f"{done} sequences run, {skipped} skipped, into {out}")
+
+
+class ExportFormat(str, Enum):
+    glb = "glb"
+    pc2 = "pc2"
+    obj_seq = "obj-seq"
+
+
+@app.command("export")
+def export_cmd(
+    source: Annotated[Path, typer.Argument(help="An animation (.npz from pano4d track / run, or decoded.npz) or a stream (.p4d).")],
+    to: Annotated[ExportFormat, typer.Option("--to", help="glb (glTF 2.0, morph targets), pc2 (Blender Point Cache 2, with an .obj beside it) or obj-seq (a folder of OBJ frames).")],
+    out: Annotated[Path, typer.Option("--out", help="Output file (glb, pc2) or folder (obj-seq).")],
+) -> None:
+    """Export an animation or a stream for other tools."""
+    from pano4d.codec import decode, load_animation
+    from pano4d.io.export import export_animation
+
+    base, names = 0, None
+    if source.suffix.lower() == ".p4d":
+        if not source.is_file():
+            raise InputError("no such file", source)
+        anim = decode(source.read_bytes(), source=str(source)).animation
+    else:
+        anim = load_animation(source)
+        if source.suffix.lower() == ".npz":
+            from pano4d._atomic import load_npz
+
+            z = load_npz(source)
+            if "reference" in z:
+                base = int(z["reference"])
+            if "frames" in z:
+                names = [str(x) for x in z["frames"]]
+    p = export_animation(anim, to.value, out, base=base, names=names)
+    typer.echo(f"wrote {p}: {anim.n_frames} frames x {anim.n_vertices} vertices ({to.value})")
+
+
 @app.command("demo")
 def demo(
     out: Annotated[Path, typer.Option("--out", help="Output folder.")] = Path("demo_out"),
     motion: Annotated[str, typer.Option("--motion", help="Motion to synthesise.")] = "jumping_jacks",
     frames: Annotated[int, typer.Option("--frames", min=2, help="Frames.")] = 8,
+    scheduler: Scheduler = "serial",
     seed: Seed = 0,
 ) -> None:
-    """Built-in default: synthesise an uncorrelated sequence, draw it, render its PDMs, track
-    it into one animation and compress that."""
+    """Built-in default: synthesise an uncorrelated sequence and run the main job on it
+    (track, compress, decode, evaluate; report, viewer and exports)."""
     from pano4d.pipeline import run_demo
     from pano4d.synth import MOTIONS
 
     if motion not in MOTIONS:
         raise InputError(f"unknown motion {motion!r}; known: {', '.join(MOTIONS)}")
-    r = run_demo(out, motion, frames, seed)
-    typer.echo(f"wrote {r['sequence']}/ ({frames} scans + groundtruth.npz), {r['sequence_png']}, {r['pdm_png']}")
-    typer.echo(f"tracked from frame {r['reference']}: {r['anim']} (mean error {r['track_error_cm']:.2f} cm against "
-               f"the ground truth), {r['track_png']}")
-    typer.echo(f"compressed: {r['stream']} ({r['bpvf']:.2f} bpvf, KG {r['kg']:.2f} against the tracked animation)")
+    client = _client(scheduler, None)
+    try:
+        r = run_demo(out, motion, frames, seed, client=client)
+    finally:
+        from pano4d.parallel import close_client
+
+        close_client(client)
+    typer.echo(f"wrote {r['sequence']}/ ({frames} scans + groundtruth.npz), {r['sequence_png']}, {r['pdm_png']}, "
+               f"{r['track_png']}")
+    _echo_run(r)
 
 
 def main() -> None:

@@ -9,27 +9,27 @@ import numpy as np
 
 
 def run_demo(out: str | os.PathLike[str], motion: str = "jumping_jacks", frames: int = 8, seed: int = 0,
-             progress: bool = True) -> dict:
-    """The built-in default: synthesise an uncorrelated sequence, draw it, render its PDMs,
-    track it and compress the tracked animation.
+             progress: bool = True, client=None) -> dict:
+    """The built-in default: synthesise an uncorrelated sequence, draw it and its PDMs, then
+    run the main job on it (:func:`run_sequence`: track, compress, decode, evaluate, report,
+    viewer, exports).
 
     Writes into ``out``: ``sequence/`` (scans + ``groundtruth.npz``), ``sequence.png``,
-    ``pdm_frame0.png``, ``anim.npz`` (tracked), ``track.png`` (the strip), ``sequence.p4d``.
+    ``pdm_frame0.png``, ``track.png`` (the tracked strip) and everything
+    :func:`run_sequence` writes (:data:`RUN_OUTPUTS`). The stream is asked for 8 bpvf: a
+    sequence of 8 frames cannot be coded at 1 bpvf (the connectivity and the decoder alone
+    cost more; the codec warns when a budget cannot be met).
 
     Returns
     -------
-    A dict of what was written and measured (paths, tracking error against the ground
-    truth in cm, bpvf, KG error of the stream against the tracked animation).
+    ``run.json``'s content plus the demo's own paths (``sequence``, ``sequence_png``,
+    ``pdm_png``, ``track_png``).
     """
-    from pano4d._atomic import atomic_path
-    from pano4d.codec import EncodeOptions, decode, encode
-    from pano4d.eval import kg_error
     from pano4d.io import load_mesh
-    from pano4d.match import Matcher
     from pano4d.pdm import render_pdms
     from pano4d.synth import make_motion
     from pano4d.synth.scan import ScanOptions
-    from pano4d.track import track
+    from pano4d.track import load_tracked
     from pano4d.viz import image_grid, render_mesh, save_png
     from pano4d.viz.pdm import save_pdm_figure
     from pano4d.viz.track import save_track_strip
@@ -47,19 +47,340 @@ def run_demo(out: str | os.PathLike[str], motion: str = "jumping_jacks", frames:
                                               title=f"pano4d demo: uncorrelated '{motion}' scans"))
     st = render_pdms(scans[0].vertices, scans[0].faces, backend="raster")
     save_pdm_figure(out / "pdm_frame0.png", st, title=f"6 PDMs of {scans[0].name}")
-    tr = track(scans, Matcher(None), names=gt.names, work=out / "work", progress=progress, fps=10.0)
-    tr.save(out / "anim.npz")
+    info = run_sequence(seq, out, bpvf=8.0, fps=10.0, client=client, seed=seed, progress=progress)
+    tr = load_tracked(out / "anim.npz")
     save_track_strip(out / "track.png", tr.vertices, tr.faces, tr.reference, labels=tr.frames,
                      title=f"tracked '{motion}': fixed texture on the reference {tr.frames[tr.reference]}")
-    f, b = gt.scan(tr.reference)
-    truth = np.stack([gt.points_on(n, f, b) for n in range(len(gt))])
-    err_cm = 100.0 * np.linalg.norm(tr.vertices - truth, axis=2)
+    info.update({"sequence": seq, "sequence_png": out / "sequence.png", "pdm_png": out / "pdm_frame0.png",
+                 "track_png": out / "track.png"})
+    return info
+
+
+def batch_folders(listing: str | os.PathLike[str], out: str | os.PathLike[str]) -> list[tuple[Path, Path]]:
+    """``(scan folder, output folder)`` per line of a batch list.
+
+    Blank lines and ``#`` comments are skipped; relative paths are read from the list's
+    folder. Output folders are ``out/<scan folder name>`` (``_2``, ``_3`` ... where two
+    folders share a name).
+
+    Raises
+    ------
+    InputError
+        A missing list, an empty one, or a line that is not a folder (the message names the
+        line).
+    """
+    from pano4d.errors import InputError
+
+    p = Path(listing)
+    if not p.is_file():
+        raise InputError("no such batch list", p)
+    jobs: list[tuple[Path, Path]] = []
+    seen: dict[str, int] = {}
+    for i, line in enumerate(p.read_text().splitlines(), 1):
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        src = Path(line) if Path(line).is_absolute() else p.parent / line
+        if not src.is_dir():
+            raise InputError(f"line {i}: {line!r} is not a folder", p)
+        name = src.resolve().name
+        seen[name] = seen.get(name, 0) + 1
+        jobs.append((src, Path(out) / (name if seen[name] == 1 else f"{name}_{seen[name]}")))
+    if not jobs:
+        raise InputError("the batch list names no scan folder", p)
+    return jobs
+
+
+# ----------------------------------------------------------------------------- pano4d run
+
+#: What ``pano4d run`` writes into its output folder.
+RUN_OUTPUTS: tuple[str, ...] = ("anim.npz", "sequence.p4d", "decoded.npz", "report.html", "viewer.html",
+                                "sequence.glb", "sequence.pc2", "sequence.obj", "run.json")
+
+
+def _versions() -> dict[str, str]:
+    import platform
+    from importlib.metadata import PackageNotFoundError, version
+
+    out = {"python": platform.python_version()}
+    for p in ("pano4d", "numpy", "scipy", "torch", "trimesh", "potpourri3d", "DracoPy", "dask", "distributed",
+              "pygltflib"):
+        try:
+            out[p] = version(p)
+        except PackageNotFoundError:
+            out[p] = "absent"
+    return out
+
+
+def _digest_arrays(*arrays: np.ndarray) -> str:
+    """Content hash of arrays (shape, dtype and bytes): a stage's input key."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for a in arrays:
+        a = np.ascontiguousarray(a)
+        h.update(f"{a.shape}{a.dtype}".encode())
+        h.update(a.tobytes())
+    return h.hexdigest()[:16]
+
+
+class _Stages:
+    """``DIR/work/stages.json``: the key (inputs + settings) each finished stage was run with,
+    so that a rerun skips a stage whose key is unchanged (written atomically)."""
+
+    def __init__(self, path: Path) -> None:
+        import json
+
+        self.path = path
+        self.keys: dict = {}
+        if path.exists():
+            try:
+                self.keys = json.loads(path.read_text())
+            except ValueError:  # a damaged file: run every stage again
+                self.keys = {}
+
+    def fresh(self, stage: str, key: str, *outputs: Path) -> bool:
+        return self.keys.get(stage, {}).get("key") == key and all(p.exists() for p in outputs)
+
+    def done(self, stage: str, key: str, **info) -> None:
+        import json
+
+        from pano4d._atomic import atomic_path
+
+        self.keys[stage] = {"key": key, **info}
+        with atomic_path(self.path) as tmp:
+            tmp.write_text(json.dumps(self.keys, indent=1))
+
+
+def list_scans(scans: str | os.PathLike[str]) -> list[Path]:
+    """The mesh files of a scan folder in natural order (``groundtruth.npz`` and other
+    non-mesh files are ignored)."""
+    from pano4d.io.mesh import list_mesh_files
+
+    return list_mesh_files(scans)
+
+
+def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpvf: float = 1.0,
+                 reference: int | None = None, up: str = "z", fps: float = 30.0, client=None,
+                 model: str | None = None, device: str = "auto", force: bool = False, seed: int = 0,
+                 progress: bool = True, iterations: int | None = None) -> dict:
+    """The main job: a folder of uncorrelated scans -> tracked animation, stream, evaluation,
+    report, viewer and exports.
+
+    Runs track -> compress (rate control at ``bpvf``) -> decode -> evaluate against the input
+    scans (and against ``groundtruth.npz`` when ``pano4d synth`` left one beside them), then
+    writes :data:`RUN_OUTPUTS` into ``out``.
+
+    Parameters
+    ----------
+    scans
+        Folder of per-frame meshes (natural sort), metres.
+    out
+        Output folder; ``out/work`` keeps the per-frame tracking results and the stage keys,
+        so an interrupted run resumes and a finished one is not redone.
+    bpvf
+        Target rate of the stream, bits per vertex per frame.
+    reference
+        Reference frame (default: lowest genus).
+    up
+        The scans' up axis.
+    fps
+        Frame rate of the sequence.
+    client
+        A ``distributed.Client`` for the per-frame tracking work, or ``None`` (in process).
+    model, device
+        Descriptor model (default: the shipped one) and ``"auto"`` / ``"cpu"`` / ``"cuda"``.
+    force
+        Start over (forget ``out/work``).
+    seed
+        Seed of the codec's training.
+    progress
+        Progress bars per stage.
+    iterations
+        Codec training iterations (default: the codec's).
+
+    Returns
+    -------
+    The ``run.json`` content (figures, per-frame table, settings, versions, seconds per stage).
+    """
+    import json
+    import shutil
+    import time
+    import warnings
+
+    from pano4d._atomic import atomic_path, save_npz
+    from pano4d.codec import EncodeOptions, decode, encode
+    from pano4d.errors import InputError
+    from pano4d.eval import bpvf as bpvf_of
+    from pano4d.eval import kg_error, scan_distances
+    from pano4d.io.animation import Animation
+    from pano4d.io.export import save_glb, save_pc2
+    from pano4d.match import Matcher
+    from pano4d.surface import Surface
+    from pano4d.track import load_tracked, track
+    from pano4d.viz.report import write_report
+    from pano4d.viz.track import reference_texture
+    from pano4d.viz.viewer import write_viewer
+
+    t_all = time.perf_counter()
+    src, out = Path(scans), Path(out)
+    if not src.is_dir():
+        raise InputError("not a folder of scans", src)
+    if out.resolve() == src.resolve():
+        raise InputError("--out must differ from the scan folder", out)
+    if force and (out / "work").exists():
+        shutil.rmtree(out / "work")
+    out.mkdir(parents=True, exist_ok=True)
+    files = list_scans(src)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # one unit check for the whole sequence (track refuses mixed units)
+        it = files
+        if progress:
+            from tqdm import tqdm
+
+            it = tqdm(files, desc="reading scans", unit="scan")
+        surfaces = [Surface.load(p, check_units=False) for p in it]
+    names = [p.name for p in files]
+    if reference is not None and not 0 <= reference < len(surfaces):
+        raise InputError(f"--reference {reference} out of range: {len(surfaces)} frames (0..{len(surfaces) - 1})")
+    stages = _Stages(out / "work" / "stages.json")
+    seconds: dict[str, float] = {}
+
+    # 1. track (per-frame results resume from out/work/track)
+    t = time.perf_counter()
+    matcher = Matcher(model, device=device, up=up)
+    tr = track(surfaces, matcher, reference=reference, names=names, work=out / "work" / "track", progress=progress,
+               fps=fps, client=client)
+    tr.save(out / "anim.npz")
+    tr = load_tracked(out / "anim.npz")  # what the file holds (float32), as the codec will read it
+    seconds["track"] = time.perf_counter() - t
     anim = tr.animation()
-    stream, rep = encode(anim, EncodeOptions(bpvf=8.0, seed=seed, progress=progress))  # few frames: few bits
-    with atomic_path(out / "sequence.p4d") as tmp:
-        tmp.write_bytes(stream)
-    kg = kg_error(anim.vertices, decode(stream).animation.vertices)
-    return {"sequence": seq, "sequence_png": out / "sequence.png", "pdm_png": out / "pdm_frame0.png",
-            "anim": out / "anim.npz", "track_png": out / "track.png", "stream": out / "sequence.p4d",
-            "frames": frames, "reference": tr.reference, "track_error_cm": float(err_cm.mean()),
-            "bpvf": rep.bpvf, "kg": kg}
+
+    # 2. compress (skipped when the tracked animation and the options are unchanged)
+    t = time.perf_counter()
+    opts = EncodeOptions(bpvf=bpvf, seed=seed, device=device, progress=progress)
+    if iterations is not None:
+        opts.iterations = iterations
+    key = _digest_arrays(anim.faces, anim.vertices) + json.dumps(
+        {k: v for k, v in vars(opts).items() if k != "progress"}, sort_keys=True, default=str)
+    stream_path = out / "sequence.p4d"
+    if not force and stages.fresh("compress", key, stream_path):
+        enc = stages.keys["compress"]["report"]
+        stream = stream_path.read_bytes()
+    else:
+        stream, rep = encode(anim, opts)
+        with atomic_path(stream_path) as tmp:
+            tmp.write_bytes(stream)
+        enc = {"n_bytes": rep.n_bytes, "bpvf": rep.bpvf, "sections": rep.sections, "code_size": rep.code_size,
+               "hidden": list(rep.hidden), "q_code": rep.q_code, "q_weight": rep.q_weight,
+               "train_mse": rep.train_mse, "seconds": rep.seconds}
+        stages.done("compress", key, report=enc)
+    seconds["compress"] = time.perf_counter() - t
+
+    # 3. decode
+    t = time.perf_counter()
+    dec = decode(stream, source=str(stream_path)).animation
+    save_npz(out / "decoded.npz", faces=dec.faces.astype(np.int64), vertices=dec.vertices.astype(np.float32),
+             fps=np.float64(fps))
+    seconds["decode"] = time.perf_counter() - t
+
+    # 4. evaluate against the input scans (and the ground truth where there is one)
+    t = time.perf_counter()
+    it2 = range(len(surfaces))
+    if progress:
+        from tqdm import tqdm
+
+        it2 = tqdm(it2, desc="evaluating frames", unit="frame")
+    dist_dec = [scan_distances(dec.vertices[n], dec.faces, surfaces[n]) for n in it2]
+    dist_trk = [scan_distances(anim.vertices[n], anim.faces, surfaces[n]) for n in range(len(surfaces))]
+    gt_err = gt_dec = None
+    gt_file = src / "groundtruth.npz"
+    if gt_file.exists():
+        from pano4d.synth.groundtruth import GroundTruth
+
+        gt = GroundTruth.load(gt_file)
+        if len(gt) == len(surfaces) and list(gt.names) == names:
+            f, b = gt.scan(tr.reference)
+            truth = np.stack([gt.points_on(n, f, b) for n in range(len(gt))])
+            gt_err = 100.0 * np.linalg.norm(anim.vertices - truth, axis=2).mean(1)
+            gt_dec = 100.0 * np.linalg.norm(dec.vertices - truth, axis=2).mean(1)
+    kg = kg_error(anim.vertices, dec.vertices)
+    rate = bpvf_of(len(stream), anim.n_vertices, anim.n_frames)
+    draco = _draco_bpvf(surfaces)
+    seconds["evaluate"] = time.perf_counter() - t
+
+    per_frame = []
+    for n in range(len(surfaces)):
+        tp = tr.topology[n]
+        row = {"frame": n, "name": names[n], "vertices": surfaces[n].n_vertices, "genus": tp.genus,
+               "boundaries": tp.boundaries, "components": tp.components,
+               "hausdorff_mm": 1000 * dist_dec[n]["hausdorff"], "mean_mm": 1000 * dist_dec[n]["mean"],
+               "to_scan_mean_mm": 1000 * dist_dec[n]["to_scan_mean"],
+               "from_scan_mean_mm": 1000 * dist_dec[n]["from_scan_mean"],
+               "tracked_hausdorff_mm": 1000 * dist_trk[n]["hausdorff"], "tracked_mean_mm": 1000 * dist_trk[n]["mean"],
+               "confidence": float(tr.confidence[n].mean()), "outlier_share": float(tr.outlier[n].mean())}
+        if gt_err is not None:
+            row["gt_error_cm"] = float(gt_err[n])
+            row["gt_error_decoded_cm"] = float(gt_dec[n])
+        per_frame.append(row)
+    worst = int(np.argmax([r["hausdorff_mm"] for r in per_frame]))
+    figures = {"frames": len(surfaces), "vertices": anim.n_vertices, "reference": tr.reference,
+               "reference_name": names[tr.reference], "bpvf": rate, "target_bpvf": bpvf, "stream_bytes": len(stream),
+               "kg": kg, "hausdorff_mm_mean": float(np.mean([r["hausdorff_mm"] for r in per_frame])),
+               "hausdorff_mm_max": float(np.max([r["hausdorff_mm"] for r in per_frame])),
+               "mean_mm": float(np.mean([r["mean_mm"] for r in per_frame])),
+               "tracked_mean_mm": float(np.mean([r["tracked_mean_mm"] for r in per_frame])),
+               "tracked_hausdorff_mm_mean": float(np.mean([r["tracked_hausdorff_mm"] for r in per_frame])),
+               "confidence_mean": float(tr.confidence.mean()), "outlier_share": float(tr.outlier.mean()),
+               "worst_frame": worst, "worst_frame_name": names[worst], "draco11_bpvf_of_scans": draco,
+               "input_vertices_mean": float(np.mean([s.n_vertices for s in surfaces]))}
+    if gt_err is not None:
+        figures["gt_error_cm"] = float(gt_err.mean())
+        figures["gt_error_decoded_cm"] = float(gt_dec.mean())
+
+    # 5. exports, viewer, report
+    t = time.perf_counter()
+    save_glb(out / "sequence.glb", anim, base=tr.reference, names=names)
+    save_pc2(out / "sequence.pc2", Animation(anim.faces, anim.vertices, fps), mesh_suffix=None)
+    from pano4d.io.mesh import save_mesh
+
+    save_mesh(out / "sequence.obj", anim.vertices[tr.reference], anim.faces)  # Mesh Cache modifier's mesh
+    seconds["export"] = time.perf_counter() - t
+    t = time.perf_counter()
+    colors = reference_texture(anim.vertices[tr.reference])
+    write_viewer(out / "viewer.html", dec.faces, dec.vertices, colors, fps=fps, names=names,
+                 scans=[(s.vertices, s.faces) for s in surfaces], up=up, title=f"pano4d: {src.name} (decoded)")
+    seconds["viewer"] = time.perf_counter() - t
+    info = {"input": str(src), "output": str(out), "figures": figures, "per_frame": per_frame,
+            "encode": enc, "settings": {"track": tr.stats.get("settings", {}), "bpvf": bpvf, "up": up, "fps": fps,
+                                        "model": model or "descriptor_pdm", "device": device, "seed": seed,
+                                        "scheduler": _scheduler_name(client)},
+            "tracking_seconds": tr.stats.get("seconds", {}), "versions": _versions(),
+            "outputs": {k: str(out / k) for k in RUN_OUTPUTS}}
+    t = time.perf_counter()
+    write_report(out / "report.html", info, anim, dec, surfaces, colors, up=up)
+    seconds["report"] = time.perf_counter() - t
+    seconds["total"] = time.perf_counter() - t_all
+    info["seconds"] = seconds
+    info["seconds_per_frame"] = {k: v / len(surfaces) for k, v in seconds.items()}
+    with atomic_path(out / "run.json") as tmp:
+        tmp.write_text(json.dumps(info, indent=1, default=float))
+    return info
+
+
+def _scheduler_name(client) -> str:
+    if client is None:
+        return "serial"
+    try:
+        return str(client.scheduler.address)
+    except AttributeError:
+        return "dask"
+
+
+def _draco_bpvf(surfaces) -> float:
+    """Bits per vertex per frame of Draco (11-bit positions, level 10) on the input scans,
+    each scan alone: what a studio stores today."""
+    import DracoPy
+
+    total = sum(len(DracoPy.encode(s.vertices, s.faces, quantization_bits=11, compression_level=10)) for s in surfaces)
+    return 8.0 * total / sum(s.n_vertices for s in surfaces)

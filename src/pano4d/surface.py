@@ -140,6 +140,18 @@ class Surface:
         self._bases: dict = {}
         self._described: dict = {}
 
+    #: caches that hold solver objects (not picklable) or are cheap to rebuild: dropped when a
+    #: surface is pickled (e.g. broadcast to Dask workers) and rebuilt there on first use
+    _UNPICKLED = ("heat_solver", "closest", "kdtree")
+
+    def __getstate__(self) -> dict:
+        return {k: v for k, v in self.__dict__.items() if k not in self._UNPICKLED}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        for a in ("vertices", "faces"):
+            getattr(self, a).setflags(write=False)
+
     def __repr__(self) -> str:
         return f"Surface({self.name or 'mesh'}: {self.n_vertices} vertices, {self.n_faces} faces)"
 

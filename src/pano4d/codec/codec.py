@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import struct
 import time
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -78,6 +79,16 @@ class EncodeReport:
     q_weight: int
     seconds: dict[str, float] = field(default_factory=dict)
     train_mse: float = 0.0
+    #: ``False`` when the ``bpvf`` budget was below the smallest stream (a :class:`RateWarning` said so)
+    rate_met: bool = True
+
+
+class RateWarning(UserWarning):
+    """The rate budget cannot be met: the stream is larger than asked."""
+
+
+#: the rate nudge never quantises codes coarser than this (coarser ruins the stream)
+MIN_Q_NUDGE = 4
 
 
 # ------------------------------------------------------------------------- helpers
@@ -291,7 +302,7 @@ def _column_bits(r: np.ndarray) -> np.ndarray:
 
 
 def _plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int,
-               pred: Predictor) -> tuple[int, tuple[int, int], int]:
+               pred: Predictor) -> tuple[int, tuple[int, int], int, bool]:
     """Rate-distortion plan for a byte budget, using PCA codes as a proxy for the AE's.
 
     For code sizes ``k`` on a grid and code quantisations ``q``, the stream size is
@@ -299,7 +310,8 @@ def _plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight:
     the decoder weights; the distortion by the PCA tail energy
     plus the quantisation noise ``step^2 / 12`` per entry (sizes from the entropy of the
     predicted entries' residuals, :func:`_entropy_bytes`). Returns ``(k, hidden, q_code)``
-    of least distortion within the budget.
+    of least distortion within the budget, and whether any plan fits it (``False``: the
+    smallest plan, 2 functions at 8 bits, which the caller must report).
 
     Widths 16 or 32, ``k`` up to 512. Plans whose estimated KG error is below 0.001
     count as equal (the fit of the trained decoder, not the budget, limits them there),
@@ -339,8 +351,8 @@ def _plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight:
         if best is not None and best[1] < k and size > target_bytes and q == 6:
             break
     if best is None:
-        return 2, (16, 16), 6
-    return best[1], best[2], best[3]
+        return 2, (16, 16), 8, False
+    return best[1], best[2], best[3], True
 
 
 def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes, EncodeReport]:
@@ -381,12 +393,18 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
         # The linear path's weight precision sets a floor (~0.25 mm at 14 bits on a body):
         # worth 16 bits once the budget is generous.
         q_linear = 16 if opt.bpvf >= 1.5 else opt.q_linear
-        k, hidden, q_code = _plan_rate(x, opt.bpvf * v * n / 8, fixed / 8, q_weight, q_linear, pred)
+        k, hidden, q_code, rate_met = _plan_rate(x, opt.bpvf * v * n / 8, fixed / 8, q_weight, q_linear, pred)
+        if not rate_met:
+            warnings.warn(RateWarning(f"a {opt.bpvf:g} bpvf budget ({opt.bpvf * v * n / 8 / 1024:.1f} KiB for {n} frames x "
+                                      f"{v} vertices) is below the smallest stream (connectivity and decoder alone); "
+                                      "encoding the smallest plan instead: the stream will be larger than asked"),
+                          stacklevel=2)
         if opt.hidden is not None:
             hidden = opt.hidden
     else:
         k = int(opt.code_size)
         hidden = opt.hidden or (64, 64)
+        rate_met = True
     if not 1 <= k <= 1024:
         raise InputError(f"code size must be in [1, 1024], got {k}")
     t0 = time.perf_counter()
@@ -423,7 +441,7 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
         dev = next(model.parameters()).device
         xt = torch.from_numpy(x).to(dev)
         raw_codes = torch.cat([model.encode(xt[s : s + 8192]) for s in range(0, v, 8192)])
-    if opt.bpvf is not None:
+    if opt.bpvf is not None and rate_met:
         # pick the code quantisation whose stream lands closest to the target
         target = opt.bpvf * v * n / 8
         # estimate each candidate's size from the code entropy (LZMA only for the final stream)
@@ -438,21 +456,21 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
     codes = finetune_quantised(model, x, q_code, q_weight, opt.finetune_iterations, seed=opt.seed,
                                progress=opt.progress, q_linear=q_linear)
     stream, secs = build(codes, q_code)
-    if opt.bpvf is not None:
+    if opt.bpvf is not None and rate_met:
         target = opt.bpvf * v * n / 8
         for _ in range(4):  # final nudge within +-10 % without retraining
             ratio = len(stream) / target
             if abs(ratio - 1) <= 0.1:
                 break
             nq = q_code - 1 if ratio > 1 else q_code + 1
-            if not 1 <= nq <= MAX_Q_CODE:
+            if not MIN_Q_NUDGE <= nq <= MAX_Q_CODE:
                 break
             q_code = nq
             stream, secs = build(codes, q_code)
     times["quantise_finetune"] = time.perf_counter() - t0
     times["total"] = sum(times.values())
     report = EncodeReport(len(stream), 8 * len(stream) / (v * n), secs, k, hidden, q_code, q_weight, times,
-                          log.losses[-1] if log.losses else 0.0)
+                          log.losses[-1] if log.losses else 0.0, rate_met)
     return stream, report
 
 

@@ -66,3 +66,35 @@ def mean_hausdorff(frames_a: list[tuple[np.ndarray, np.ndarray]], frames_b: list
 def bpvf(n_bytes: int, n_vertices: int, n_frames: int) -> float:
     """Bits per vertex per frame: ``8 * bytes / (V * N)``."""
     return 8.0 * n_bytes / (n_vertices * n_frames)
+
+
+def scan_distances(vertices: np.ndarray, faces: np.ndarray, scan) -> dict[str, float]:
+    """Distances between one frame of an animation and the input scan of that frame.
+
+    Parameters
+    ----------
+    vertices
+        ``(V, 3)`` the animation's frame (e.g. decoded), metres.
+    faces
+        ``(F, 3)`` its triangles.
+    scan
+        The input scan: a :class:`~pano4d.surface.Surface` (its closest-point index is
+        built once and kept) or ``(vertices (V_s, 3), faces (F_s, 3))``.
+
+    Returns
+    -------
+    ``to_scan_mean``, ``to_scan_max`` (the frame's vertices to the scan's surface),
+    ``from_scan_mean``, ``from_scan_max`` (the scan's vertices to the frame's surface), and
+    ``mean`` (the average of the two means) and ``hausdorff`` (the larger maximum, the
+    symmetric Hausdorff distance); metres.
+    """
+    from pano4d.surface import Surface
+
+    s = scan if isinstance(scan, Surface) else Surface(scan[0], scan[1], validate=False)
+    used = np.zeros(len(vertices), bool)
+    used[np.asarray(faces).ravel()] = True  # vertices no triangle uses are not on the surface
+    d_to = s.closest.query(np.asarray(vertices, np.float64)[used])[3]
+    d_from = ClosestPoint(vertices, faces).query(s.vertices[s.used])[3]
+    return {"to_scan_mean": float(d_to.mean()), "to_scan_max": float(d_to.max()),
+            "from_scan_mean": float(d_from.mean()), "from_scan_max": float(d_from.max()),
+            "mean": float(0.5 * (d_to.mean() + d_from.mean())), "hausdorff": float(max(d_to.max(), d_from.max()))}

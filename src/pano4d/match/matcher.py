@@ -89,7 +89,7 @@ class Matcher:
 
     @property
     def _key(self) -> tuple:
-        return (id(self.model), self.up)
+        return (self.descriptor.token, self.up)
 
     def match(self, source: Surface | tuple[np.ndarray, np.ndarray], target: Surface | tuple[np.ndarray, np.ndarray],
               method: str = "voting", keep_votes: bool = False, refine: bool = False,

@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import json
 import os
-from dataclasses import dataclass
+import uuid
+from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
@@ -56,6 +57,9 @@ class Descriptor:
     meta: dict
     device: torch.device
     segmentations: np.ndarray | None = None
+    #: identity of this loaded model (kept by a pickled copy, e.g. on a Dask worker): the key
+    #: under which a :class:`~pano4d.surface.Surface` keeps its descriptors
+    token: str = field(default_factory=lambda: uuid.uuid4().hex, compare=False)
 
     @property
     def dim(self) -> int:

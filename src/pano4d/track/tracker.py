@@ -6,7 +6,7 @@ import hashlib
 import json
 import os
 import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -195,11 +195,28 @@ def _identity_result(ctx: ReferenceContext, n: int) -> FrameResult:
                        geo, {"frame": n, "reference": True, "seconds": {}})
 
 
+def _frame_task(ctx: ReferenceContext, vertices: np.ndarray, faces: np.ndarray, name: str, n: int) -> FrameResult:
+    """One frame on a Dask worker, with as many threads as the worker has."""
+    import torch
+    from threadpoolctl import threadpool_limits
+
+    try:
+        from distributed import get_worker
+
+        threads = max(1, int(get_worker().state.nthreads))
+    except (ImportError, ValueError):
+        threads = 1
+    import numba
+
+    torch.set_num_threads(threads)
+    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    with threadpool_limits(threads):
+        return match_frame(ctx, Surface(vertices, faces, name, validate=False), n)
+
+
 def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matcher=None, reference: int | None = None,
           settings: TrackSettings | None = None, names: Sequence[str] | None = None, work: str | os.PathLike[str] | None = None,
-          progress: bool = False, refine: bool = True, fps: float = 30.0,
-          frame_map: Callable[[Callable[[int], FrameResult], Iterable[int]], Iterable[FrameResult]] | None = None
-          ) -> Tracked:
+          progress: bool = False, refine: bool = True, fps: float = 30.0, client=None) -> Tracked:
     """Track a sequence of uncorrelated meshes: reference frame -> every frame.
 
     Parameters
@@ -226,9 +243,11 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
         gives the per-frame stage's points (for comparisons).
     fps
         Frame rate (metadata of the output).
-    frame_map
-        ``frame_map(fn, indices)`` applying ``fn`` to every frame index (a parallel map,
-        e.g. over Dask); ``None``: in order, in this process.
+    client
+        A ``distributed.Client``: the frames are matched on its workers (the reference
+        context is broadcast once, each task gets one frame's arrays; work files are read
+        and written here, so the workers need no shared disk). ``None``: in order, in this
+        process. Both give the same result.
 
     Returns
     -------
@@ -263,29 +282,57 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     if wdir is not None:
         wdir.mkdir(parents=True, exist_ok=True)
 
-    def one(n: int) -> FrameResult:
-        path = _work_file(wdir, key, n, nm[n], _digest(surfaces[n])) if wdir is not None else None
+    def work_path(n: int) -> Path | None:
+        return _work_file(wdir, key, n, nm[n], _digest(surfaces[n])) if wdir is not None else None
+
+    def done(n: int) -> FrameResult | None:
+        path = work_path(n)
         if path is not None and path.exists():
             r = _load_frame(path)
             if r is not None and len(r.face) == ctx.n_vertices:
                 return r
-        r = _identity_result(ctx, n) if n == reference else match_frame(ctx, surfaces[n], n)
+        return None
+
+    def keep(n: int, r: FrameResult) -> FrameResult:
+        path = work_path(n)
         if path is not None:
             _save_frame(path, r)
         if n != reference:
             surfaces[n].drop_described()
         return r
 
-    order = range(len(surfaces))
-    if frame_map is None:
-        it: Iterable[FrameResult] = (one(n) for n in order)
-        if progress:
-            from tqdm import tqdm
+    found: dict[int, FrameResult] = {}
+    for n in range(len(surfaces)):
+        r = done(n)
+        if r is not None:
+            found[n] = r
+    if reference not in found:
+        found[reference] = keep(reference, _identity_result(ctx, reference))
+    todo = [n for n in range(len(surfaces)) if n not in found]
+    bar = None
+    if progress:
+        from tqdm import tqdm
 
-            it = tqdm(it, total=len(surfaces), desc="tracking frames", unit="frame")
-        results = list(it)
+        bar = tqdm(total=len(surfaces), initial=len(surfaces) - len(todo), desc="tracking frames", unit="frame")
+    if client is None:
+        for n in todo:
+            found[n] = keep(n, match_frame(ctx, surfaces[n], n))
+            if bar is not None:
+                bar.update()
     else:
-        results = list(frame_map(one, order))
+        from distributed import as_completed
+
+        shared = client.scatter(ctx, broadcast=True, hash=False)
+        futures = {client.submit(_frame_task, shared, surfaces[n].vertices, surfaces[n].faces, nm[n], n,
+                                 pure=False): n for n in todo}
+        for fut in as_completed(futures):
+            n = futures[fut]
+            found[n] = keep(n, fut.result())
+            if bar is not None:
+                bar.update()
+    if bar is not None:
+        bar.close()
+    results = [found[n] for n in range(len(surfaces))]
     t_frames = time.perf_counter() - t0 - t_ref
     N = len(results)
     P = np.stack([r.points for r in results])

@@ -1,0 +1,130 @@
+"""``viewer.html``: a page that plays an animation in the browser, offline.
+
+The page inlines the committed bundle ``assets/viewer.bundle.js`` (three.js 0.187.0 from the
+npm registry, MIT, licence in ``assets/THREE_LICENSE``; rebuilt by ``viz/web/build.sh``) and
+the animation, quantised to 16 bits per coordinate over the sequence's bounding box (a step of
+about 0.03 mm for a 2 m box). The input scans, for the comparison toggle, go into
+``viewer_scans/`` beside the page as small classic scripts, loaded on demand: browsers let a
+page opened from ``file://`` load scripts from its folder but not ``fetch`` files.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import json
+import os
+from collections.abc import Sequence
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from pano4d._atomic import atomic_path
+
+SCAN_FOLDER = "viewer_scans"
+
+
+def _b64(a: np.ndarray) -> str:
+    return base64.b64encode(np.ascontiguousarray(a).tobytes()).decode("ascii")
+
+
+def quantise16(points: np.ndarray) -> tuple[np.ndarray, list[float], list[float]]:
+    """``points (..., 3)`` -> ``(q uint16 (..., 3), origin (3,), step (3,))`` with
+    ``points ~ origin + q * step`` (error at most ``step / 2``)."""
+    p = np.asarray(points, np.float64).reshape(-1, 3)
+    lo, hi = p.min(0), p.max(0)
+    step = np.maximum(hi - lo, 1e-9) / 65535.0
+    q = np.rint((np.asarray(points, np.float64) - lo) / step).clip(0, 65535).astype("<u2")
+    return q, lo.tolist(), step.tolist()
+
+
+def _bundle() -> str:
+    return resources.files("pano4d.viz").joinpath("assets/viewer.bundle.js").read_text(encoding="utf-8")
+
+
+PAGE = """<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>{title}</title>
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<style>
+ html, body {{ margin: 0; height: 100%; font: 14px system-ui, sans-serif; background: #f4f4f4; }}
+ #bar {{ position: fixed; left: 0; right: 0; bottom: 0; padding: 8px 12px; background: rgba(255,255,255,.92);
+        display: flex; gap: 14px; align-items: center; border-top: 1px solid #ddd; }}
+ #frame {{ flex: 1; }} #fps {{ width: 4em; }}
+ #view {{ width: 100%; height: calc(100% - 46px); display: block; }}
+ #title {{ position: fixed; top: 8px; left: 12px; color: #333; }}
+</style></head><body>
+<canvas id="view"></canvas>
+<div id="title">{title}</div>
+<div id="bar">
+ <button id="play">play</button>
+ <input id="frame" type="range" min="0" max="0" value="0" step="1" aria-label="frame">
+ <span id="label"></span>
+ <label>fps <input id="fps" type="number" min="1" max="120" step="1"></label>
+ <label><input id="texture" type="checkbox" checked> correspondence texture</label>
+ <label><input id="scan" type="checkbox"{scan_disabled}> input scan</label>
+</div>
+<script id="pano4d-data" type="application/json">{data}</script>
+<script>{bundle}</script>
+</body></html>
+"""
+
+
+def write_viewer(path: str | os.PathLike[str], faces: np.ndarray, frames: np.ndarray, colors: np.ndarray,
+                 fps: float = 30.0, names: Sequence[str] | None = None,
+                 scans: Sequence[tuple[np.ndarray, np.ndarray]] | None = None, up: str = "z",
+                 title: str = "pano4d") -> Path:
+    """Write ``viewer.html`` (and ``viewer_scans/`` when ``scans`` are given).
+
+    Parameters
+    ----------
+    path
+        The page to write.
+    faces
+        ``(F, 3)`` triangles of the animation.
+    frames
+        ``(N, V, 3)`` positions per frame, metres (e.g. the decoded stream).
+    colors
+        ``(V, 3)`` RGB in ``[0, 1]``: the correspondence texture (a fixed colour per
+        reference vertex, :func:`~pano4d.viz.track.reference_texture`).
+    fps
+        Playback rate (the page lets the user change it).
+    names
+        Frame names shown under the slider.
+    scans
+        ``N`` input scans ``(vertices (V_n, 3), faces (F_n, 3))`` for the comparison toggle.
+    up
+        ``"z"`` or ``"y"``.
+    title
+        Page title.
+
+    Returns
+    -------
+    The page's path. Everything it needs is inline or in ``viewer_scans/`` beside it.
+    """
+    p = Path(path)
+    N, V, _ = frames.shape
+    q, origin, step = quantise16(frames)
+    scan_files = None
+    if scans is not None:
+        d = p.parent / SCAN_FOLDER
+        d.mkdir(parents=True, exist_ok=True)
+        scan_files = []
+        for n, (sv, sf) in enumerate(scans):
+            sq, so, ss = quantise16(sv)
+            rel = f"{SCAN_FOLDER}/frame_{n:04d}.js"
+            body = json.dumps({"vertices": _b64(sq), "faces": _b64(np.asarray(sf, "<u4")), "origin": so, "step": ss})
+            with atomic_path(p.parent / rel) as tmp:
+                tmp.write_text(f"window.pano4dScan({n}, {body});\n", encoding="utf-8")
+            scan_files.append(rel)
+    data = {"title": title, "fps": float(fps), "up": up, "n_frames": int(N), "n_vertices": int(V),
+            "names": list(names) if names is not None else None, "faces": _b64(np.asarray(faces, "<u4")),
+            "origin": origin, "step": step, "frames": _b64(q),
+            "colors": _b64(np.clip(np.rint(np.asarray(colors) * 255), 0, 255).astype(np.uint8)),
+            "scans": scan_files}
+    page = PAGE.format(title=html.escape(title), data=json.dumps(data).replace("</", "<\\/"),
+                       bundle=_bundle().replace("</script", "<\\/script"),
+                       scan_disabled="" if scan_files else " disabled")
+    with atomic_path(p) as tmp:
+        tmp.write_text(page, encoding="utf-8")
+    return p

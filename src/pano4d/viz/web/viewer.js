@@ -1,0 +1,192 @@
+// pano4d's offline viewer: plays a decoded animation embedded in the page.
+// Built into ../assets/viewer.bundle.js (three.js inlined) by `npm run build`; the page works
+// from file:// with no network.  Data: <script id="pano4d-data" type="application/json">
+//   {title, fps, names[T], n_frames, n_vertices, faces (base64 uint32 LE, F*3),
+//    origin[3], step[3], frames (base64 uint16 LE, T*V*3, position = origin + q*step),
+//    colors (base64 uint8, V*3), scans: ["viewer_scans/frame_0000.js", ...] | null}
+// A scan file calls window.pano4dScan(index, {vertices, faces, origin, step}) (same encodings).
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
+
+const errors = (window.pano4dErrors = window.pano4dErrors || []);
+window.addEventListener("error", (e) => errors.push(String(e.message || e)));
+window.addEventListener("unhandledrejection", (e) => errors.push(String(e.reason)));
+
+function bytes(b64) {
+  const s = atob(b64);
+  const out = new Uint8Array(s.length);
+  for (let i = 0; i < s.length; i++) out[i] = s.charCodeAt(i);
+  return out;
+}
+const u16 = (b64) => new Uint16Array(bytes(b64).buffer);
+const u32 = (b64) => new Uint32Array(bytes(b64).buffer);
+
+function dequantise(q, origin, step, out) {
+  for (let i = 0; i < q.length; i += 3) {
+    out[i] = origin[0] + q[i] * step[0];
+    out[i + 1] = origin[1] + q[i + 1] * step[1];
+    out[i + 2] = origin[2] + q[i + 2] * step[2];
+  }
+  return out;
+}
+
+// Loads sequence.glb (or any glTF) with three.js' GLTFLoader: {meshes, morphTargets, animations, vertices}.
+async function checkGLB(url) {
+  const gltf = await new GLTFLoader().loadAsync(url);
+  let meshes = 0, morphs = 0, vertices = 0;
+  gltf.scene.traverse((o) => {
+    if (o.isMesh) {
+      meshes++;
+      vertices += o.geometry.attributes.position.count;
+      morphs += (o.geometry.morphAttributes.position || []).length;
+    }
+  });
+  const tracks = gltf.animations.map((a) => ({ name: a.name, duration: a.duration, tracks: a.tracks.length }));
+  return { meshes, morphTargets: morphs, animations: tracks, vertices };
+}
+
+function start() {
+  const el = document.getElementById("pano4d-data");
+  if (el === null) return;  // a page that only uses checkGLB
+  const data = JSON.parse(el.textContent);
+  const T = data.n_frames, V = data.n_vertices;
+  const frames = u16(data.frames);
+  const index = u32(data.faces);
+  const colors = new Float32Array(bytes(data.colors)).map((c) => c / 255);
+
+  const canvas = document.getElementById("view");
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xf4f4f4);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x666666, 1.6));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+  sun.position.set(2, -3, 4);
+  scene.add(sun);
+
+  const positions = new Float32Array(V * 3);
+  const geom = new THREE.BufferGeometry();
+  geom.setAttribute("position", new THREE.BufferAttribute(positions, 3));
+  geom.setAttribute("color", new THREE.BufferAttribute(colors, 3));
+  geom.setIndex(new THREE.BufferAttribute(index, 1));
+  const plain = new THREE.MeshStandardMaterial({ color: 0xc8b8a8, roughness: 0.8, side: THREE.DoubleSide });
+  const textured = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.8, side: THREE.DoubleSide });
+  const mesh = new THREE.Mesh(geom, textured);
+  scene.add(mesh);
+
+  const scanMat = new THREE.MeshStandardMaterial({ color: 0x3070d0, roughness: 0.9, transparent: true,
+    opacity: 0.45, side: THREE.DoubleSide, depthWrite: false });
+  const scanMesh = new THREE.Mesh(new THREE.BufferGeometry(), scanMat);
+  scanMesh.visible = false;
+  scene.add(scanMesh);
+  const scans = {};  // index -> BufferGeometry
+  window.pano4dScan = (i, s) => {
+    const g = new THREE.BufferGeometry();
+    const q = u16(s.vertices);
+    g.setAttribute("position", new THREE.BufferAttribute(dequantise(q, s.origin, s.step, new Float32Array(q.length)), 3));
+    g.setIndex(new THREE.BufferAttribute(u32(s.faces), 1));
+    g.computeVertexNormals();
+    scans[i] = g;
+    if (i === state.frame) showScan();
+  };
+
+  // frame the whole sequence's box (origin + 65535 step): z (or y) up, camera in front
+  const lo = new THREE.Vector3(...data.origin);
+  const hi = new THREE.Vector3(...data.step).multiplyScalar(65535).add(lo);
+  const box = new THREE.Box3(lo, hi), centre = new THREE.Vector3(), size = new THREE.Vector3();
+  box.getCenter(centre);
+  box.getSize(size);
+  const up = data.up === "y" ? new THREE.Vector3(0, 1, 0) : new THREE.Vector3(0, 0, 1);
+  const camera = new THREE.PerspectiveCamera(35, 1, 0.01, 100);
+  camera.up.copy(up);
+  const dist = 1.8 * Math.max(size.x, size.y, size.z);
+  camera.position.copy(centre).add(data.up === "y" ? new THREE.Vector3(0, 0, dist) : new THREE.Vector3(0, -dist, 0));
+  const controls = new OrbitControls(camera, canvas);
+  controls.target.copy(centre);
+  controls.update();
+
+  const slider = document.getElementById("frame");
+  const label = document.getElementById("label");
+  const play = document.getElementById("play");
+  const fpsIn = document.getElementById("fps");
+  const scanBox = document.getElementById("scan");
+  const texBox = document.getElementById("texture");
+  slider.max = String(T - 1);
+  fpsIn.value = String(data.fps);
+
+  const state = (window.pano4dViewer = { ready: false, frame: -1, drawn: 0, playing: false, nFrames: T,
+    setFrame, checkGLB, errors });
+
+  function showScan() {
+    const g = scans[state.frame];
+    scanMesh.visible = scanBox.checked && g !== undefined;
+    if (g !== undefined) scanMesh.geometry = g;
+    if (scanBox.checked && g === undefined && data.scans && data.scans[state.frame]) {
+      const el = document.createElement("script");  // a classic script loads from file:// too
+      el.src = data.scans[state.frame];
+      el.onerror = () => errors.push("cannot load " + el.src);
+      document.head.appendChild(el);
+    }
+  }
+
+  function setFrame(n) {
+    n = Math.max(0, Math.min(T - 1, n | 0));
+    if (n === state.frame) return;
+    state.frame = n;
+    dequantise(frames.subarray(n * V * 3, (n + 1) * V * 3), data.origin, data.step, positions);
+    geom.attributes.position.needsUpdate = true;
+    geom.computeVertexNormals();
+    slider.value = String(n);
+    label.textContent = `frame ${n + 1} / ${T}  ${data.names ? data.names[n] : ""}`;
+    showScan();
+  }
+
+  function resize() {
+    const w = canvas.clientWidth, h = canvas.clientHeight;
+    if (canvas.width !== Math.floor(w * renderer.getPixelRatio()) || canvas.height !== Math.floor(h * renderer.getPixelRatio())) {
+      renderer.setSize(w, h, false);
+      camera.aspect = w / Math.max(h, 1);
+      camera.updateProjectionMatrix();
+    }
+  }
+
+  slider.addEventListener("input", () => setFrame(Number(slider.value)));
+  play.addEventListener("click", () => {
+    state.playing = !state.playing;
+    play.textContent = state.playing ? "pause" : "play";
+  });
+  scanBox.addEventListener("change", showScan);
+  texBox.addEventListener("change", () => { mesh.material = texBox.checked ? textured : plain; });
+  window.addEventListener("keydown", (e) => {
+    if (e.key === " ") play.click();
+    if (e.key === "ArrowRight") setFrame(state.frame + 1);
+    if (e.key === "ArrowLeft") setFrame(state.frame - 1);
+  });
+
+  let last = performance.now(), acc = 0;
+  function tick(now) {
+    const fps = Math.max(0.1, Number(fpsIn.value) || data.fps);
+    if (state.playing) {
+      acc += (now - last) / 1000;
+      if (acc >= 1 / fps) {
+        acc %= 1 / fps;
+        setFrame((state.frame + 1) % T);
+      }
+    }
+    last = now;
+    resize();
+    controls.update();
+    renderer.render(scene, camera);
+    state.drawn++;
+    state.drawnFrame = state.frame;
+    state.ready = true;
+    requestAnimationFrame(tick);
+  }
+  setFrame(0);
+  requestAnimationFrame(tick);
+}
+
+window.pano4dCheckGLB = checkGLB;
+if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
+else start();

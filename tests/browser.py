@@ -1,0 +1,92 @@
+"""Headless Debian Chromium driven by Selenium (chromium + chromium-driver from apt; .ci/run
+installs them), for the viewer and report tests and for the screenshots in docs/run.md."""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+import http.server
+import io
+import os
+import shutil
+import tempfile
+import threading
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+
+CHROMIUM = os.environ.get("PANO4D_CHROMIUM", "/usr/bin/chromium")
+CHROMEDRIVER = os.environ.get("PANO4D_CHROMEDRIVER", "/usr/bin/chromedriver")
+
+# No network (the machine has none; the pages need none) and WebGL through SwiftShader.
+FLAGS = ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync",
+         "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--window-size=1000,700")
+
+
+def available() -> bool:
+    return Path(CHROMIUM).exists() and Path(CHROMEDRIVER).exists()
+
+
+@contextlib.contextmanager
+def chromium() -> Iterator:
+    """A Selenium ``webdriver.Chrome`` on the system Chromium (never a downloaded browser)."""
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = CHROMIUM
+    profile = tempfile.mkdtemp(prefix="pano4d-chromium-")
+    for a in (*FLAGS, f"--user-data-dir={profile}"):
+        opts.add_argument(a)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=opts)
+    try:
+        yield driver
+    finally:
+        driver.quit()
+        shutil.rmtree(profile, ignore_errors=True)
+
+
+@contextlib.contextmanager
+def serve(folder: Path) -> Iterator[str]:
+    """Serve ``folder`` on localhost; yields the base URL."""
+
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args) -> None:
+            pass
+
+    srv = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(Quiet, directory=str(folder)))
+    threading.Thread(target=srv.serve_forever, daemon=True).start()
+    try:
+        yield f"http://127.0.0.1:{srv.server_port}"
+    finally:
+        srv.shutdown()
+
+
+def wait_for(driver, script: str, timeout: float = 30.0):
+    """Poll ``return <script>`` until it is truthy; returns its value."""
+    t = time.monotonic()
+    while True:
+        v = driver.execute_script(f"return {script}")
+        if v:
+            return v
+        if time.monotonic() - t > timeout:
+            raise TimeoutError(f"waited {timeout:.0f} s for {script}")
+        time.sleep(0.1)
+
+
+def canvas_pixels(driver, element_id: str = "view") -> np.ndarray:
+    """``(H, W, 3) uint8`` of what the element shows (a screenshot of it)."""
+    from PIL import Image
+
+    png = driver.find_element("id", element_id).screenshot_as_png
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
+
+
+def severe_console_messages(driver) -> list[str]:
+    """Console errors of the page (Chromium's log), without the favicon 404 a file page gets."""
+    return [m["message"] for m in driver.get_log("browser")
+            if m.get("level") == "SEVERE" and "favicon" not in m["message"]]

@@ -1,0 +1,96 @@
+"""The viewer and the report in a real browser (headless Debian Chromium), and the glb in three.js'
+GLTFLoader. CI (.ci/run) installs Chromium and sets PANO4D_REQUIRE_BROWSER=1, so there a missing
+browser fails instead of skipping."""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+import browser  # noqa: E402
+
+pytestmark = pytest.mark.skipif(not browser.available() and not os.environ.get("PANO4D_REQUIRE_BROWSER"),
+                                reason="needs Debian's chromium and chromium-driver (apt-get install chromium "
+                                       "chromium-driver)")
+
+SHOTS = os.environ.get("PANO4D_SCREENSHOTS")  # folder: keep the screenshots (docs/run.md's pictures)
+
+
+def test_bundle_is_vendored_with_its_licence():
+    from importlib import resources
+
+    assets = resources.files("pano4d.viz").joinpath("assets")
+    assert "MIT License" in assets.joinpath("THREE_LICENSE").read_text()
+    js = assets.joinpath("viewer.bundle.js").read_text()
+    assert len(js) > 300_000 and '"187"' in js  # three.js r187 itself, not a stub
+    assert "pano4dCheckGLB" in js and "KHR_materials" in js  # the viewer and GLTFLoader are in it
+    page = resources.files("pano4d.viz").joinpath("viewer.py").read_text()
+    assert "<script src=" not in page  # the page inlines the bundle: nothing to fetch
+
+
+@pytest.mark.slow
+def test_viewer_plays_the_decoded_run_offline(finished_run):
+    out, info = finished_run
+    page = (out / "viewer.html").read_text()
+    assert "<script src=\"http" not in page and "import(" not in page.split("pano4d-data")[0]
+    with browser.chromium() as d:
+        d.get((out / "viewer.html").resolve().as_uri())  # file://, as a user double-clicks it
+        browser.wait_for(d, "window.pano4dViewer && window.pano4dViewer.drawn > 2")
+        first = browser.canvas_pixels(d).astype(np.int32)
+        bg = np.array([0xF4, 0xF4, 0xF4])
+        assert (np.abs(first - bg).sum(2) > 30).mean() > 0.02, "the canvas shows no body"
+        assert first.std() > 5
+        if SHOTS:
+            d.save_screenshot(str(Path(SHOTS) / "viewer.png"))
+        n = d.execute_script("return window.pano4dViewer.nFrames")
+        assert n == info["figures"]["frames"]
+        d.execute_script("const s = document.getElementById('frame'); s.value = String(s.max);"
+                         "s.dispatchEvent(new Event('input'));")
+        browser.wait_for(d, f"window.pano4dViewer.drawnFrame === {n - 1}")
+        last = browser.canvas_pixels(d).astype(np.int32)
+        assert np.abs(last - first).mean() > 0.05, "stepping the slider did not change the drawing"
+        assert d.execute_script("return document.getElementById('label').textContent").startswith(f"frame {n} / {n}")
+        # the input-scan toggle loads that frame's scan from viewer_scans/ (a classic script: works from file://)
+        d.execute_script("document.getElementById('scan').click()")
+        browser.wait_for(d, f"document.querySelectorAll('script[src*=\"frame_{n - 1:04d}\"]').length > 0")
+        d.execute_script("document.getElementById('texture').click()")  # texture off
+        d.execute_script("document.getElementById('play').click()")
+        browser.wait_for(d, f"window.pano4dViewer.frame !== {n - 1}", timeout=10)
+        assert d.execute_script("return window.pano4dErrors") == []
+        assert browser.severe_console_messages(d) == []
+
+
+@pytest.mark.slow
+def test_glb_opens_in_threejs_gltfloader(finished_run):
+    out, info = finished_run
+    with browser.serve(out) as url, browser.chromium() as d:
+        d.get(f"{url}/viewer.html")
+        browser.wait_for(d, "window.pano4dCheckGLB !== undefined")
+        r = d.execute_async_script("const done = arguments[arguments.length - 1];"
+                                   "window.pano4dCheckGLB('sequence.glb').then(done, e => done({error: String(e)}));")
+    assert "error" not in r, r
+    f = info["figures"]
+    assert r["meshes"] == 1 and r["vertices"] == f["vertices"] and r["morphTargets"] == f["frames"]
+    assert r["animations"][0]["tracks"] == 1
+    assert r["animations"][0]["duration"] == pytest.approx((f["frames"] - 1) / 10.0, rel=1e-5)
+
+
+@pytest.mark.slow
+def test_report_opens_offline_with_its_pictures(finished_run):
+    out, _ = finished_run
+    with browser.chromium() as d:
+        d.get((out / "report.html").resolve().as_uri())
+        browser.wait_for(d, "document.readyState === 'complete'")
+        imgs = d.execute_script("return Array.from(document.images).map(i => [i.alt, i.naturalWidth])")
+        assert len(imgs) >= 5 and all(w > 100 for _, w in imgs), imgs  # every image decoded, none missing
+        text = d.execute_script("return document.body.innerText")
+        assert "Hausdorff" in text and "bpvf" in text and "Worst frame" in text
+        if SHOTS:
+            d.set_window_size(1000, 2400)
+            d.save_screenshot(str(Path(SHOTS) / "report.png"))
+        assert browser.severe_console_messages(d) == []
