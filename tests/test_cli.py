@@ -27,9 +27,10 @@ def test_demo_writes_picture(tmp_path):
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "sequence.png").stat().st_size > 1000
     assert (tmp_path / "sequence" / "groundtruth.npz").exists()
-    for name in ("anim.npz", "track.png", "sequence.p4d"):  # tracked, drawn, compressed
+    for name in ("anim.npz", "track.png", "sequence.p4d", "decoded.npz", "report.html", "viewer.html", "sequence.glb",
+                 "sequence.pc2", "run.json"):  # pano4d run's outputs
         assert (tmp_path / name).stat().st_size > 1000, name
-    assert "tracked from frame" in r.stdout
+    assert f"report: {tmp_path / 'report.html'}" in r.stdout and f"viewer: {tmp_path / 'viewer.html'}" in r.stdout
 
 
 def test_usage_error_is_one_message_not_a_traceback():

@@ -11,7 +11,9 @@ tongue); pano4d's template is the body component, re-indexed.
 
 from __future__ import annotations
 
+import contextlib
 import os
+import sys
 import threading
 import warnings
 from dataclasses import dataclass
@@ -29,16 +31,36 @@ def cache_dir() -> Path:
     return Path(os.environ.get("PANO4D_CACHE", Path.home() / ".cache" / "pano4d"))
 
 
+@contextlib.contextmanager
+def _stderr_silenced():
+    """File descriptor 2 to /dev/null for the block (C libraries print past ``sys.stderr``)."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 2)
+            yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
 def _import_anny():
     # anny's first model build writes ~0.8 GB of cache: keep it in pano4d's cache folder.
     os.environ.setdefault("ANNY_CACHE_DIR", str(cache_dir() / "anny"))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        import anny  # noqa: PLC0415
         import warp  # noqa: PLC0415
 
-        warp.config.quiet = True  # warp prints a CUDA warning on CPU machines and works
+        # anny's warp prints a banner, module-load lines and (from C, on stderr) a CUDA-driver
+        # warning on every CPU machine, where it works: initialise it quietly, once
+        warp.config.quiet = True
         warp.config.verbose = False
+        if hasattr(warp.config, "log_level") and hasattr(warp, "LOG_WARNING"):
+            warp.config.log_level = warp.LOG_WARNING
+        with _stderr_silenced():
+            warp.init()
+        import anny  # noqa: PLC0415
     return anny
 
 

@@ -62,7 +62,7 @@ PAGE = """<!doctype html>
  <span id="label"></span>
  <label>fps <input id="fps" type="number" min="1" max="120" step="1"></label>
  <label><input id="texture" type="checkbox" checked> correspondence texture</label>
- <label><input id="scan" type="checkbox"{scan_disabled}> input scan</label>
+ <label><input id="scan" type="checkbox"{scan_disabled}> input scan beside it</label>
 </div>
 <script id="pano4d-data" type="application/json">{data}</script>
 <script>{bundle}</script>

@@ -75,8 +75,8 @@ function start() {
   const mesh = new THREE.Mesh(geom, textured);
   scene.add(mesh);
 
-  const scanMat = new THREE.MeshStandardMaterial({ color: 0x3070d0, roughness: 0.9, transparent: true,
-    opacity: 0.45, side: THREE.DoubleSide, depthWrite: false });
+  // the input scan stands beside the decoded frame (an overlay z-fights with it)
+  const scanMat = new THREE.MeshStandardMaterial({ color: 0x8fa8c8, roughness: 0.85, side: THREE.DoubleSide });
   const scanMesh = new THREE.Mesh(new THREE.BufferGeometry(), scanMat);
   scanMesh.visible = false;
   scene.add(scanMesh);
@@ -105,6 +105,16 @@ function start() {
   const controls = new OrbitControls(camera, canvas);
   controls.target.copy(centre);
   controls.update();
+  const beside = new THREE.Vector3(1.15 * Math.max(size.x, 0.5 * size.z), 0, 0);  // the scan's offset, metres
+  scanMesh.position.copy(beside);
+  function frameView(both) {  // move the camera so that one body, or both side by side, fill the view
+    const target = centre.clone().addScaledVector(beside, both ? 0.5 : 0);
+    const dir = camera.position.clone().sub(controls.target);
+    dir.setLength(dir.length() * (both ? 1.35 : 1 / 1.35));
+    controls.target.copy(target);
+    camera.position.copy(target).add(dir);
+    controls.update();
+  }
 
   const slider = document.getElementById("frame");
   const label = document.getElementById("label");
@@ -156,7 +166,7 @@ function start() {
     state.playing = !state.playing;
     play.textContent = state.playing ? "pause" : "play";
   });
-  scanBox.addEventListener("change", showScan);
+  scanBox.addEventListener("change", () => { frameView(scanBox.checked); showScan(); });
   texBox.addEventListener("change", () => { mesh.material = texBox.checked ? textured : plain; });
   window.addEventListener("keydown", (e) => {
     if (e.key === " ") play.click();

@@ -1,0 +1,282 @@
+"""End-to-end benchmark of ``pano4d run`` on synthetic motions, and rate-distortion on the tracked
+animations against what a studio stores today.
+
+For every motion (``pano4d synth motion``, 60 frames at 30 fps, ``mc`` scans of 15k-25k vertices:
+merged contacts and genus changes; motions and subjects that the tracker was not tuned on):
+
+- the whole run (:func:`pano4d.pipeline.run_sequence`, serial, ``--bpvf 1``) from scratch:
+  seconds per frame of every stage, bpvf, KG against the tracked animation, mean and Hausdorff
+  distance of the decoded frames to the **input scans**, the correspondence error against the
+  ground truth;
+- on the first motion (``--dask-motions`` to change): the tracking stage on a 2-worker Dask
+  local cluster (:func:`pano4d.parallel.local_client`) from fresh surfaces, against the serial
+  run's own tracking stage just before it (same frames, same benchmark run), and whether both
+  give the same animation;
+- on the first motion (``--rd-motions``): rate-distortion of the tracked animation, bpvf against
+  the mean distance to the input scans: the pano4d codec at several rates, trajectory PCA
+  (``pano4d.codec.baselines.trajectory_pca``), and Draco per frame of the input scans
+  (what a studio stores today) at 8-14 bits.
+
+Writes ``docs/benchmarks/pipeline.{json,md}`` and ``docs/img/pipeline_rd.png``. Run it with
+nothing else on the machine: the times are the point.
+
+Usage::
+
+    python bench/pipeline.py
+    python bench/pipeline.py --motions squat --frames 20 --no-dask --no-rd    # quick look
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import shutil
+import sys
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "docs" / "benchmarks"
+IMG = ROOT / "docs" / "img"
+WORK = ROOT / "bench" / "work" / "pipeline"
+
+#: name -> (motion, seed); none of these was used to choose the tracker's settings (march, seed 3)
+MOTIONS = {"squat": ("squat", 21), "wave": ("wave", 22), "run": ("run", 23)}
+
+
+def ensure(folder: Path, motion: str, seed: int, frames: int) -> None:
+    from pano4d.synth import make_motion
+    from pano4d.synth.scan import ScanOptions
+
+    if (folder / "groundtruth.npz").exists():
+        return
+    make_motion(folder, motion, frames, fps=30.0, options=ScanOptions(method="mc", vertices=(15_000, 25_000)),
+                seed=seed, progress=True)
+
+
+def surfaces_of(folder: Path):
+    from pano4d.pipeline import list_scans
+    from pano4d.surface import Surface
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return [Surface.load(p, check_units=False) for p in list_scans(folder)]
+
+
+def dask_vs_serial(folder: Path, run_dir: Path, serial_seconds: float) -> dict:
+    """The tracking stage on a 2-worker Dask local cluster, from fresh surfaces, against the
+    serial run's own tracking stage (``serial_seconds``, same benchmark run) and its animation."""
+    from pano4d.match import Matcher
+    from pano4d.parallel import close_client, local_client
+    from pano4d.track import load_tracked, track
+
+    a = load_tracked(run_dir / "anim.npz")
+    m = Matcher(None, device="cpu")
+    t = time.perf_counter()
+    client = local_client(2)
+    t_start = time.perf_counter() - t
+    try:
+        t = time.perf_counter()
+        b = track(surfaces_of(folder), m, fps=30.0, progress=True, client=client)
+        t_dask = time.perf_counter() - t
+    finally:
+        close_client(client)
+    n = a.n_frames
+    return {"frames": n, "serial_s": serial_seconds, "dask2_s": t_dask, "cluster_start_s": t_start,
+            "serial_s_per_frame": serial_seconds / n, "dask2_s_per_frame": t_dask / n,
+            "speedup": serial_seconds / t_dask, "speedup_with_start": serial_seconds / (t_dask + t_start),
+            "same_vertices": bool(np.array_equal(a.vertices, b.vertices.astype(np.float32))),
+            "max_vertex_difference_m": float(np.abs(a.vertices - b.vertices).max())}
+
+
+def rate_distortion(folder: Path, run_dir: Path, rates: list[float], run_bpvf: float) -> dict:
+    """bpvf vs mean / Hausdorff distance to the input scans, on the tracked animation."""
+    from pano4d.codec import EncodeOptions, decode, encode
+    from pano4d.codec.baselines import trajectory_pca
+    from pano4d.eval import scan_distances
+    from pano4d.track import load_tracked
+
+    scans = surfaces_of(folder)
+    tr = load_tracked(run_dir / "anim.npz")
+    anim = tr.animation()
+    N, V = anim.n_frames, anim.n_vertices
+
+    def dist(frames: np.ndarray, faces: np.ndarray) -> tuple[float, float]:
+        d = [scan_distances(frames[n], faces, scans[n]) for n in range(N)]
+        return 1000 * float(np.mean([x["mean"] for x in d])), 1000 * float(np.mean([x["hausdorff"] for x in d]))
+
+    rows = {"tracked (uncompressed)": [], "pano4d": [], "trajectory PCA": [], "Draco per frame (input scans)": []}
+    m, h = dist(anim.vertices, anim.faces)
+    rows["tracked (uncompressed)"].append({"bpvf": 32 * 3.0, "mean_mm": m, "hausdorff_mm": h})
+    for r in rates:
+        if r == run_bpvf:  # the run's own stream
+            stream = (run_dir / "sequence.p4d").read_bytes()
+            rep = json.loads((run_dir / "run.json").read_text())["encode"]
+            sec, got, met = rep["seconds"].get("total", float("nan")), rep["bpvf"], True
+        else:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                t = time.perf_counter()
+                stream, rp = encode(anim, EncodeOptions(bpvf=r, seed=0, progress=False))
+                sec = time.perf_counter() - t
+            got, met = rp.bpvf, rp.rate_met
+        dec = decode(stream).animation
+        m, h = dist(dec.vertices, dec.faces)
+        rows["pano4d"].append({"target": r, "bpvf": got, "mean_mm": m, "hausdorff_mm": h, "encode_s": sec,
+                               "rate_met": met})
+        print(f"  pano4d {r:g}: {got:.3f} bpvf, {m:.3f} mm mean, {h:.2f} mm Hausdorff ({sec:.0f} s)", flush=True)
+    for c in (2, 4, 8, 16):
+        nbytes, out = trajectory_pca(anim.vertices, anim.faces, c)
+        m, h = dist(out.astype(np.float32), anim.faces)
+        rows["trajectory PCA"].append({"components": c, "bpvf": 8 * nbytes / (N * V), "mean_mm": m, "hausdorff_mm": h})
+    import DracoPy
+
+    nv = sum(s.n_vertices for s in scans)
+    for bits in (8, 9, 10, 11, 12, 14):
+        total, ds = 0, []
+        for s in scans:
+            blob = DracoPy.encode(s.vertices, s.faces, quantization_bits=bits, compression_level=10)
+            total += len(blob)
+            mm = DracoPy.decode(blob)
+            # the decoded scan against the input scan, both directions (as for the stream)
+            ds.append(scan_distances(np.asarray(mm.points, np.float64), np.asarray(mm.faces, np.int64), s))
+        rows["Draco per frame (input scans)"].append({"bits": bits, "bpvf": 8 * total / nv,
+                                                      "mean_mm": 1000 * float(np.mean([x["mean"] for x in ds])),
+                                                      "hausdorff_mm": 1000 * float(np.mean([x["hausdorff"] for x in ds]))})
+    # Draco's rate at pano4d's 1-bpvf distance (log-linear interpolation in distance)
+    d = rows["Draco per frame (input scans)"]
+    one = min(rows["pano4d"], key=lambda x: abs(x["target"] - 1.0))
+    xs = np.log([x["mean_mm"] for x in d])[::-1]
+    ys = np.array([x["bpvf"] for x in d])[::-1]
+    at = float(np.interp(np.log(one["mean_mm"]), xs, ys)) if xs[0] <= np.log(one["mean_mm"]) <= xs[-1] else None
+    return {"frames": N, "vertices": V, "rows": rows, "draco_bpvf_at_pano4d_1bpvf_distance": at,
+            "ratio_draco_to_pano4d_at_equal_distance": (at / one["bpvf"]) if at else None,
+            "pano4d_1bpvf": one}
+
+
+def plot_rd(rd: dict, path: Path, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    style = {"pano4d": "-o", "trajectory PCA": "-s", "Draco per frame (input scans)": "-^"}
+    for name, st in style.items():
+        r = rd["rows"][name]
+        ax.plot([x["bpvf"] for x in r], [x["mean_mm"] for x in r], st, label=name)
+    t = rd["rows"]["tracked (uncompressed)"][0]
+    ax.axhline(t["mean_mm"], color="gray", ls=":", label="tracked animation, uncompressed")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("bits per vertex per frame")
+    ax.set_ylabel("mean distance to the input scans (mm)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--motions", nargs="*", default=list(MOTIONS))
+    ap.add_argument("--frames", type=int, default=60)
+    ap.add_argument("--bpvf", type=float, default=1.0)
+    ap.add_argument("--dask-motions", type=int, default=1, help="how many motions get the Dask comparison")
+    ap.add_argument("--rd-motions", type=int, default=1, help="how many motions get the rate-distortion sweep")
+    ap.add_argument("--rates", type=float, nargs="*", default=[0.5, 1.0, 2.0, 4.0])
+    ap.add_argument("--no-dask", action="store_true")
+    ap.add_argument("--no-rd", action="store_true")
+    ap.add_argument("--out", type=Path, default=OUT)
+    a = ap.parse_args()
+
+    import torch
+
+    from pano4d.pipeline import _versions, run_sequence
+
+    res: dict = {"machine": {"cpu": platform.processor() or platform.machine(), "threads": torch.get_num_threads(),
+                             "python": platform.python_version()},
+                 "versions": _versions(), "frames": a.frames, "bpvf": a.bpvf, "motions": {}}
+    for i, name in enumerate(a.motions):
+        motion, seed = MOTIONS[name]
+        folder = WORK / f"{name}_{a.frames}"
+        ensure(folder, motion, seed, a.frames)
+        run_dir = WORK / f"{name}_{a.frames}_run"
+        if run_dir.exists():
+            shutil.rmtree(run_dir)  # from scratch: the timings are the point
+        print(f"{name}: pano4d run", flush=True)
+        info = run_sequence(folder, run_dir, bpvf=a.bpvf, fps=30.0, client=None, progress=True)
+        entry = {"figures": info["figures"], "seconds": info["seconds"], "seconds_per_frame": info["seconds_per_frame"],
+                 "tracking_seconds": info["tracking_seconds"], "encode": info["encode"]}
+        f = info["figures"]
+        print(f"  {info['seconds_per_frame']['total']:.2f} s/frame, {f['bpvf']:.3f} bpvf, KG {f['kg']:.2f}, "
+              f"mean {f['mean_mm']:.3f} mm, Hausdorff {f['hausdorff_mm_mean']:.2f} mm, "
+              f"gt {f.get('gt_error_cm', float('nan')):.2f} cm", flush=True)
+        if not a.no_dask and i < a.dask_motions:
+            print(f"{name}: tracking serial vs 2 Dask workers", flush=True)
+            entry["dask"] = dask_vs_serial(folder, run_dir, info["seconds"]["track"])
+            print(f"  {entry['dask']}", flush=True)
+        if not a.no_rd and i < a.rd_motions:
+            print(f"{name}: rate-distortion", flush=True)
+            entry["rd"] = rate_distortion(folder, run_dir, sorted(set(a.rates) | {a.bpvf}), a.bpvf)
+            IMG.mkdir(parents=True, exist_ok=True)
+            plot_rd(entry["rd"], IMG / "pipeline_rd.png",
+                    f"'{name}', {a.frames} frames: tracked animation vs Draco on the input scans")
+        res["motions"][name] = entry
+        a.out.mkdir(parents=True, exist_ok=True)
+        (a.out / "pipeline.json").write_text(json.dumps(res, indent=1, default=float))
+    (a.out / "pipeline.md").write_text(markdown(res))
+    print(markdown(res))
+
+
+def markdown(res: dict) -> str:
+    L = [f"# pano4d run end to end ({res['frames']} frames per motion, target {res['bpvf']:g} bpvf)", "",
+         f"`python bench/pipeline.py` on {res['machine']['cpu']} ({res['machine']['threads']} threads), serial run. "
+         "Distances: decoded frames vs the **input scans** (both directions, vertices to surface); KG against the "
+         "tracked animation; ground truth: tracked points vs the true anatomical points.", "",
+         "| motion | scans (vertices) | s/frame total | track | compress | evaluate | report+viewer+export | bpvf | KG | "
+         "mean (mm) | Hausdorff (mm) | tracked mean (mm) | vs truth (cm) | Draco 11-bit (bpvf) |",
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for name, e in res["motions"].items():
+        f, s = e["figures"], e["seconds_per_frame"]
+        other = s.get("report", 0) + s.get("viewer", 0) + s.get("export", 0)
+        L.append(f"| {name} | {f['frames']} ({f['input_vertices_mean']:.0f}) | {s['total']:.2f} | {s['track']:.2f} | "
+                 f"{s['compress']:.2f} | {s['evaluate']:.2f} | {other:.2f} | {f['bpvf']:.3f} | {f['kg']:.2f} | "
+                 f"{f['mean_mm']:.3f} | {f['hausdorff_mm_mean']:.2f} | {f['tracked_mean_mm']:.3f} | "
+                 f"{f.get('gt_error_cm', float('nan')):.2f} | {f['draco11_bpvf_of_scans']:.2f} |")
+    for name, e in res["motions"].items():
+        if "dask" in e:
+            d = e["dask"]
+            L += ["", f"## Tracking stage: serial vs 2 Dask workers ('{name}', same run)", "",
+                  "| serial (s/frame) | 2 workers (s/frame) | speed-up | with cluster start-up | same animation |",
+                  "|---|---|---|---|---|",
+                  f"| {d['serial_s_per_frame']:.2f} | {d['dask2_s_per_frame']:.2f} | {d['speedup']:.2f}x | "
+                  f"{d['speedup_with_start']:.2f}x | {'yes' if d['same_vertices'] else 'no'} "
+                  f"(max difference {1000 * d['max_vertex_difference_m']:.4f} mm) |"]
+        if "rd" in e:
+            rd = e["rd"]
+            L += ["", f"## Rate-distortion on the tracked '{name}' ({rd['frames']} frames, {rd['vertices']} vertices)",
+                  "", "![rd](../img/pipeline_rd.png)", "", "| method | setting | bpvf | mean to scans (mm) | "
+                  "Hausdorff to scans (mm) |", "|---|---|---|---|---|"]
+            for meth, rows in rd["rows"].items():
+                for r in rows:
+                    setting = (f"target {r['target']:g}" if "target" in r else f"{r['components']} components"
+                               if "components" in r else f"{r['bits']} bits" if "bits" in r else "float32")
+                    L.append(f"| {meth} | {setting} | {r['bpvf']:.3f} | {r['mean_mm']:.3f} | {r['hausdorff_mm']:.2f} |")
+            if rd.get("ratio_draco_to_pano4d_at_equal_distance"):
+                L += ["", f"At the 1-bpvf stream's mean distance ({rd['pano4d_1bpvf']['mean_mm']:.3f} mm), Draco per "
+                      f"frame of the input scans needs {rd['draco_bpvf_at_pano4d_1bpvf_distance']:.2f} bpvf: "
+                      f"{rd['ratio_draco_to_pano4d_at_equal_distance']:.1f}x the stream."]
+            else:
+                L += ["", "Draco's distances do not bracket the 1-bpvf stream's mean distance: no equal-distance ratio."]
+    return "\n".join(L) + "\n"
+
+
+if __name__ == "__main__":
+    sys.exit(main())
