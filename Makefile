@@ -19,6 +19,7 @@ demo: setup
 	$(VENV)/bin/pano4d demo --out demo_out
 
 test: setup
+	$(VENV)/bin/ruff check src tests bench
 	$(PY) -m pytest -q
 
 clean:

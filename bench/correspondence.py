@@ -189,7 +189,7 @@ def speed_pair(seed: int = 0) -> dict:
     t = time.perf_counter()
     m = Matcher("pdm", device="auto")
     load = time.perf_counter() - t
-    m.match((scans[0].vertices, scans[0].faces), (scans[1].vertices, scans[1].faces))  # warm-up (numba, torch)
+    m.match((scans[0].vertices, scans[0].faces), (scans[1].vertices, scans[1].faces), zoomout=False)  # warm-up
     out = {"vertices": [len(scans[0].vertices), len(scans[1].vertices)], "model_load_seconds": load}
     for key, refine, zoomout in (("voting", False, False), ("voting+refine", True, False),
                                  ("voting+zoomout", False, ZoomOutSettings()), ("voting+zoomout-local", False, LOCAL),

@@ -89,7 +89,8 @@ def dask_vs_serial(folder: Path, run_dir: Path, serial_seconds: float) -> dict:
     return {"frames": n, "serial_s": serial_seconds, "dask2_s": t_dask, "cluster_start_s": t_start,
             "serial_s_per_frame": serial_seconds / n, "dask2_s_per_frame": t_dask / n,
             "speedup": serial_seconds / t_dask, "speedup_with_start": serial_seconds / (t_dask + t_start),
-            "same_vertices": bool(np.array_equal(a.vertices, b.vertices.astype(np.float32))),
+            # the serial animation comes back from anim.npz: equal to float rounding (1 nm) counts as the same
+            "same_vertices": bool(np.abs(a.vertices - b.vertices).max() <= 1e-9),
             "max_vertex_difference_m": float(np.abs(a.vertices - b.vertices).max())}
 
 
@@ -153,9 +154,13 @@ def rate_distortion(folder: Path, run_dir: Path, rates: list[float], run_bpvf: f
     xs = np.log([x["mean_mm"] for x in d])[::-1]
     ys = np.array([x["bpvf"] for x in d])[::-1]
     at = float(np.interp(np.log(one["mean_mm"]), xs, ys)) if xs[0] <= np.log(one["mean_mm"]) <= xs[-1] else None
-    return {"frames": N, "vertices": V, "rows": rows, "draco_bpvf_at_pano4d_1bpvf_distance": at,
+    # bpvf counts each method's own vertices (the scans' for Draco, the tracked mesh's for pano4d):
+    # the size ratio weighs them
+    size_ratio = (at * nv) / (one["bpvf"] * N * V) if at else None
+    return {"frames": N, "vertices": V, "input_vertices_mean": nv / N, "rows": rows,
+            "draco_bpvf_at_pano4d_1bpvf_distance": at,
             "ratio_draco_to_pano4d_at_equal_distance": (at / one["bpvf"]) if at else None,
-            "pano4d_1bpvf": one}
+            "size_ratio_draco_to_pano4d_at_equal_distance": size_ratio, "pano4d_1bpvf": one}
 
 
 def plot_rd(rd: dict, path: Path, title: str) -> None:
@@ -258,7 +263,7 @@ def markdown(res: dict) -> str:
                   "|---|---|---|---|---|",
                   f"| {d['serial_s_per_frame']:.2f} | {d['dask2_s_per_frame']:.2f} | {d['speedup']:.2f}x | "
                   f"{d['speedup_with_start']:.2f}x | {'yes' if d['same_vertices'] else 'no'} "
-                  f"(max difference {1000 * d['max_vertex_difference_m']:.4f} mm) |"]
+                  f"(largest vertex difference {d['max_vertex_difference_m']:.1e} m) |"]
         if "rd" in e:
             rd = e["rd"]
             L += ["", f"## Rate-distortion on the tracked '{name}' ({rd['frames']} frames, {rd['vertices']} vertices)",
@@ -271,8 +276,11 @@ def markdown(res: dict) -> str:
                     L.append(f"| {meth} | {setting} | {r['bpvf']:.3f} | {r['mean_mm']:.3f} | {r['hausdorff_mm']:.2f} |")
             if rd.get("ratio_draco_to_pano4d_at_equal_distance"):
                 L += ["", f"At the 1-bpvf stream's mean distance ({rd['pano4d_1bpvf']['mean_mm']:.3f} mm), Draco per "
-                      f"frame of the input scans needs {rd['draco_bpvf_at_pano4d_1bpvf_distance']:.2f} bpvf: "
-                      f"{rd['ratio_draco_to_pano4d_at_equal_distance']:.1f}x the stream."]
+                      f"frame of the input scans needs {rd['draco_bpvf_at_pano4d_1bpvf_distance']:.2f} bpvf "
+                      f"(interpolated between its bit depths): "
+                      f"{rd['ratio_draco_to_pano4d_at_equal_distance']:.1f}x the stream's bpvf; in bytes "
+                      f"(the scans have {rd['input_vertices_mean']:.0f} vertices on average, the tracked mesh "
+                      f"{rd['vertices']}) {rd['size_ratio_draco_to_pano4d_at_equal_distance']:.1f}x the stream."]
             else:
                 L += ["", "Draco's distances do not bracket the 1-bpvf stream's mean distance: no equal-distance ratio."]
     return "\n".join(L) + "\n"

@@ -110,7 +110,7 @@ def main() -> None:
                 da, db = described[a], described[b]
                 if name == FULL_SEED:
                     if (a, b) not in full_seeds:
-                        full_seeds[(a, b)] = m.match(da, db)
+                        full_seeds[(a, b)] = m.match(da, db, zoomout=False)
                     rows, seed = None, full_seeds[(a, b)]
                 else:
                     key = ((a, b), st.resolution, st.samples)

@@ -3,6 +3,8 @@ from __future__ import annotations
 import subprocess
 import sys
 
+import pytest
+
 
 def run(*args: str):
     return subprocess.run([sys.executable, "-m", "pano4d.cli", *args], capture_output=True, text=True)
@@ -40,3 +42,24 @@ def test_usage_error_is_one_message_not_a_traceback():
     p = subprocess.run([sys.executable, "-m", "pano4d.cli", "synth", "train"], capture_output=True, text=True)
     assert p.returncode == 2
     assert "Missing option '--out'" in p.stderr and "Traceback" not in p.stderr
+
+
+def test_a_bug_keeps_its_traceback_and_a_known_name_error_is_one_line(tmp_path, monkeypatch, capsys):
+    """Only the errors pano4d raises on purpose become one-line messages: a KeyError from a bug
+    propagates (its traceback shows), an unknown motion name is a message."""
+    import pano4d.pipeline
+    from pano4d.cli import main
+    from pano4d.errors import UnknownNameError
+
+    def bug(*a, **k):
+        return {}["missing"]
+
+    monkeypatch.setattr(pano4d.pipeline, "run_demo", bug)
+    monkeypatch.setattr(sys, "argv", ["pano4d", "demo", "--out", str(tmp_path)])
+    with pytest.raises(KeyError, match="missing"):
+        main()
+    from pano4d.synth.motions import get_motion
+
+    with pytest.raises(KeyError, match="unknown motion"):  # still a KeyError for callers
+        get_motion("moonwalk")
+    assert isinstance(UnknownNameError("x"), KeyError) and str(UnknownNameError("a b")) == "a b"

@@ -23,7 +23,7 @@ def test_shipped_model_matches_two_subjects(posed, body_model):
 
     src, tgt, f = posed[0], posed[2], body_model.faces
     m = Matcher("pdm", device="cpu")
-    c = m.match((src, f), (tgt, f))
+    c = m.match((src, f), (tgt, f), zoomout=False)  # voting alone
     err = np.linalg.norm(tgt[c.target_vertex] - tgt, axis=1)
     assert np.median(err) < MEDIAN_CM / 100
     # Left/right: vertices on the body's left (+X) land on the target's left.

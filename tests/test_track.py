@@ -79,7 +79,10 @@ def test_smoother_keeps_constant_velocity_and_the_reference():
     noisy = lin + np.random.default_rng(0).normal(0, 0.01, lin.shape)
     out = S @ noisy
     assert np.allclose(out[3], noisy[3], atol=1e-6)  # the reference frame does not move
-    d2 = lambda x: np.abs(x[2:] - 2 * x[1:-1] + x[:-2]).mean()
+
+    def d2(x: np.ndarray) -> float:
+        return float(np.abs(x[2:] - 2 * x[1:-1] + x[:-2]).mean())
+
     assert d2(out) < 0.5 * d2(noisy)
 
 

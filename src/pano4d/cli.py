@@ -30,11 +30,6 @@ class Method(str, Enum):
     fast = "fast"
 
 
-def _fail(msg: str, code: int = 2) -> None:
-    typer.echo(f"pano4d: error: {msg}", err=True)
-    raise typer.Exit(code)
-
-
 def _scan_options(method: Method, vmin: int, vmax: int, noise_mm: float, holes: int, merge: bool):
     from pano4d.synth.scan import ScanOptions
 
@@ -266,7 +261,7 @@ def match_cmd(
     method: Annotated[MatchMethod, typer.Option("--method", help="voting (Algorithm 1) or vertex (averaged per-vertex features, the ablation).")] = MatchMethod.voting,
     up: Annotated[Up, typer.Option("--up", help="The meshes' up axis.")] = Up.z,
     refine: Annotated[bool, typer.Option("--refine/--no-refine", help="Geodesic-consistency refinement after voting (docs/match.md).")] = False,
-    zoomout: Annotated[bool, typer.Option("--zoomout/--no-zoomout", help="ZoomOut (spectral refinement) seeded by the voting map instead (docs/match.md).")] = False,
+    zoomout: Annotated[Optional[bool], typer.Option("--zoomout/--no-zoomout", help="ZoomOut (spectral refinement) seeded by the voting map: the default, the most accurate (docs/match.md); --no-zoomout: the paper's voting alone.")] = None,
     png: Annotated[Optional[Path], typer.Option("--png", help="Also draw source and target side by side, the target coloured through the map.")] = None,
     device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
 ) -> None:
@@ -281,6 +276,8 @@ def match_cmd(
 
     if out.suffix != ".npz":
         raise InputError("output must end in .npz", out)
+    if zoomout is None:
+        zoomout = not refine  # the best measured configuration unless --refine asks for the other
     if refine and zoomout:
         raise InputError("--refine and --zoomout are alternatives; choose one")
     meshes = []
@@ -613,9 +610,6 @@ def main() -> None:
     except (InputError, Pano4dError) as exc:
         typer.echo(f"pano4d: error: {exc}", err=True)
         sys.exit(2)
-    except KeyError as exc:
-        typer.echo(f"pano4d: error: {exc.args[0] if exc.args else exc}", err=True)
-        sys.exit(2)
     except FileNotFoundError as exc:
         typer.echo(f"pano4d: error: {exc.filename}: no such file or folder", err=True)
         sys.exit(2)
@@ -631,9 +625,10 @@ def main() -> None:
         if isinstance(exc, click.exceptions.ClickException):
             exc.show()
             sys.exit(exc.exit_code)
-        if isinstance(exc, click.exceptions.Abort):
+        abort = getattr(click.exceptions, "Abort", None) or getattr(click, "Abort", None)
+        if abort is not None and isinstance(exc, abort):
             sys.exit(1)
-        raise
+        raise  # a bug: its traceback shows
 
 
 if __name__ == "__main__":

@@ -28,3 +28,11 @@ class InputError(Pano4dError, ValueError):
         self.path = None if path is None else str(path)
         self.message = message
         super().__init__(f"{self.path}: {message}" if self.path else message)
+
+
+class UnknownNameError(Pano4dError, KeyError):
+    """A name not in a table (a motion, a pose, a degree of freedom, a bone); the message
+    lists the known ones. A ``KeyError``, so ``except KeyError`` still catches it."""
+
+    def __str__(self) -> str:  # KeyError would quote the whole message
+        return str(self.args[0]) if self.args else ""

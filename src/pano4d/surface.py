@@ -23,8 +23,8 @@ from scipy.spatial import cKDTree
 from pano4d.io.mesh import validate_mesh
 
 if TYPE_CHECKING:  # pragma: no cover
-    from pano4d.match.spectral import SpectralBasis
     from pano4d.ops.closest import ClosestPoint
+    from pano4d.ops.spectral import SpectralBasis
 
 
 @dataclass(frozen=True)
@@ -179,7 +179,7 @@ class Surface:
     @cached_property
     def edge_graph(self) -> sp.csr_matrix:
         """Symmetric ``(V, V)`` CSR graph of the edges weighted by length."""
-        from pano4d.match.voting import edge_graph
+        from pano4d.ops.graph import edge_graph
 
         return edge_graph(self.vertices, self.faces)
 
@@ -257,7 +257,7 @@ class Surface:
     def basis(self, k: int, resolution: int | None = None) -> SpectralBasis:
         """The first ``k`` Laplace–Beltrami eigenpairs (:func:`~pano4d.match.spectral.laplacian_basis`),
         computed once per ``resolution``; a request for fewer functions reuses a larger basis."""
-        from pano4d.match.spectral import SpectralBasis, laplacian_basis
+        from pano4d.ops.spectral import SpectralBasis, laplacian_basis
 
         k = min(int(k), self.n_vertices - 2)  # what the eigensolver can give
         have = self._bases.get(resolution)

@@ -120,11 +120,6 @@ def principal_directions(flat: np.ndarray, max_rows: int = 20000, seed: int = 0
     return mu, energy, vec[:, order].T
 
 
-def n_decoder_params(n_frames: int, code_size: int, hidden: tuple[int, int]) -> int:
-    h1, h2 = hidden
-    return 3 * (code_size * h2 + h2 + h2 * h1 + h1 + h1 * n_frames + n_frames + code_size * n_frames + n_frames)
-
-
 def fake_quant_sym(w: torch.Tensor, bits: int) -> torch.Tensor:
     """Symmetric quantisation with one scale per row (all axes but the last), with a
     straight-through gradient: what the stream stores (:func:`row_scales`)."""

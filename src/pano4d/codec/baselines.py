@@ -39,8 +39,8 @@ def _quant(a: np.ndarray, bits: int, common: bool = False) -> tuple[np.ndarray, 
 
 def connectivity_bytes(faces: np.ndarray, n_vertices: int) -> int:
     """Draco (Edgebreaker) connectivity with the vertex order, as in pano4d's stream."""
-    from pano4d.io.animation import Animation
     from pano4d.codec.codec import _encode_connectivity
+    from pano4d.io.animation import Animation
 
     blob, _ = _encode_connectivity(Animation(faces, np.zeros((1, n_vertices, 3), np.float32)))
     return len(blob)
@@ -120,20 +120,6 @@ def draco_per_frame(vertices: np.ndarray, faces: np.ndarray, bits: int = 11) -> 
         _, idx = cKDTree(pts).query(vertices[k])
         out[k] = pts[idx]
     return total, out
-
-
-def draco_frames_bytes(frames: list[tuple[np.ndarray, np.ndarray]], bits: int = 11) -> tuple[int, list]:
-    """Draco on uncorrelated frames (own vertex counts); returns bytes and decoded meshes."""
-    import DracoPy
-
-    total = 0
-    dec = []
-    for v, f in frames:
-        blob = DracoPy.encode(np.asarray(v, np.float64), np.asarray(f), quantization_bits=bits, compression_level=10)
-        total += len(blob)
-        m = DracoPy.decode(blob)
-        dec.append((np.asarray(m.points, np.float64), np.asarray(m.faces, np.int64)))
-    return total, dec
 
 
 def raw_float32(vertices: np.ndarray, faces: np.ndarray) -> int:

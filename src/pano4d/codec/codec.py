@@ -17,8 +17,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pano4d.io.animation import Animation, validate_animation
-from pano4d.codec.predict import Predictor
 from pano4d.codec.container import (
     MAX_Q_CODE,
     Header,
@@ -27,7 +25,9 @@ from pano4d.codec.container import (
     read_container,
     write_container,
 )
+from pano4d.codec.predict import Predictor
 from pano4d.errors import InputError
+from pano4d.io.animation import Animation, validate_animation
 
 
 @dataclass
@@ -102,10 +102,6 @@ def _unzigzag(u: np.ndarray) -> np.ndarray:
     """Inverse of :func:`_zigzag` for values below ``2**32`` (int64 out)."""
     u = u.astype(np.uint32)
     return ((u >> np.uint32(1)).view(np.int32) ^ -(u & np.uint32(1)).view(np.int32)).astype(np.int64)
-
-
-def _int_dtype(bits: int) -> np.dtype:
-    return np.dtype(np.uint8) if bits <= 8 else np.dtype(np.uint16)
 
 
 def _encode_connectivity(anim: Animation) -> tuple[bytes, np.ndarray]:

@@ -1,7 +1,6 @@
 """Mesh, mesh-sequence and animation I/O (trimesh underneath)."""
 
 from pano4d.io.animation import Animation, load_animation, save_animation, validate_animation
-
 from pano4d.io.mesh import (
     MESH_SUFFIXES,
     Mesh,

@@ -93,7 +93,7 @@ class Matcher:
 
     def match(self, source: Surface | tuple[np.ndarray, np.ndarray], target: Surface | tuple[np.ndarray, np.ndarray],
               method: str = "voting", keep_votes: bool = False, refine: bool = False,
-              zoomout: bool | ZoomOutSettings = False) -> Correspondence:
+              zoomout: bool | ZoomOutSettings | None = None) -> Correspondence:
         """Correspondence from ``source`` to ``target`` (meshes as ``(V, F)`` or :class:`~pano4d.surface.Surface`;
         a surface keeps its descriptors and bases, so matching it again is cheaper).
 
@@ -102,7 +102,9 @@ class Matcher:
         ``zoomout``: instead, ZoomOut seeded by that map (:mod:`pano4d.match.spectral`;
         seeded by the geodesic refinement it collapsed, so the two are exclusive); ``True``
         uses the matcher's settings, a :class:`~pano4d.match.spectral.ZoomOutSettings`
-        these. ZoomOut reads its seed on a sample of the source only, so voting then runs
+        these, ``False`` none (the paper's voting alone). ``None`` (default): the most
+        accurate configuration ``bench/correspondence.py`` measured, voting seeding ZoomOut,
+        unless ``refine`` asks for the geodesic refinement. ZoomOut reads its seed on a sample of the source only, so voting then runs
         for those rows alone unless ``keep_votes`` (a fraction of the voting time; ``voted``
         marks only sample vertices). Their votes are those of full voting; a sample vertex
         without votes takes the target of the nearest voted *sample* vertex (full voting:
@@ -111,6 +113,8 @@ class Matcher:
         """
         if method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+        if zoomout is None:
+            zoomout = not refine
         if refine and zoomout:
             raise ValueError("refine and zoomout are alternatives; choose one")
         s = self.describe(source) if isinstance(source, Surface) else self.describe(*source)

@@ -36,129 +36,15 @@ from dataclasses import dataclass
 
 import numba as nb
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.linalg as sla
 import torch
 from scipy.spatial import cKDTree
 
-from pano4d.match.voting import Correspondence, nearest_features, propagate
+from pano4d.match.voting import Correspondence
 from pano4d.ops.device import numpy_blas_single_thread
+from pano4d.ops.graph import propagate
+from pano4d.ops.nn import nearest_features
 from pano4d.ops.sampling import farthest_points
-
-
-@dataclass(frozen=True)
-class SpectralBasis:
-    """Laplace–Beltrami eigenpairs of a mesh.
-
-    Attributes
-    ----------
-    vectors
-        ``(V, K) float64`` eigenvectors, mass-orthonormal on the unit-area mesh.
-    values
-        ``(K,)`` eigenvalues, ascending (unit-area mesh, so comparable across scales).
-    """
-
-    vectors: np.ndarray
-    values: np.ndarray
-    sample: np.ndarray | None = None
-    """``(S,) int64`` well-spread vertices (a reduced basis: the vertex nearest to each
-    vertex of the decimated mesh), in farthest-point order, or ``None``."""
-
-
-def laplacian_basis(vertices: np.ndarray, faces: np.ndarray, k: int = 80, resolution: int | None = None
-                    ) -> SpectralBasis:
-    """The first ``k`` Laplace–Beltrami eigenpairs of a mesh (scaled to unit area).
-
-    Parameters
-    ----------
-    vertices
-        ``(V, 3)`` positions (any unit: the mesh is scaled to unit area).
-    faces
-        ``(F, 3)`` triangles.
-    k
-        Number of eigenpairs (at most ``V - 1``).
-    resolution
-        If set and the mesh has more than 1.25 times as many vertices, the eigenproblem
-        is solved on a quadric-decimated copy of about ``resolution`` vertices
-        (``fast_simplification``) and the eigenvectors are interpolated at every vertex
-        from its closest point on that copy (:mod:`pano4d.ops.closest`). The low
-        frequencies barely change (25k-vertex scan -> 4k: eigenvalues 5, 20, 40, 80 within
-        1-5 %) while the solve is several times faster; the vectors are then only
-        approximately mass-orthonormal. Falls back to the full mesh if decimation fails.
-
-    Returns
-    -------
-    :class:`SpectralBasis` with ``vectors (V, k)``.
-    """
-    v = np.asarray(vertices, np.float64)
-    f = np.asarray(faces, np.int64)
-    if resolution is not None and len(v) > 1.25 * resolution:
-        reduced = _reduced_basis(v, f, k, int(resolution))
-        if reduced is not None:
-            return reduced
-    return _full_basis(v, f, k)
-
-
-def _reduced_basis(v: np.ndarray, f: np.ndarray, k: int, resolution: int) -> SpectralBasis | None:
-    import fast_simplification
-
-    from pano4d.ops.closest import ClosestPoint
-
-    try:
-        dv, df = fast_simplification.simplify(v.astype(np.float32), f.astype(np.int32),
-                                              target_reduction=1.0 - resolution / len(v))
-    except Exception:  # the decimator refuses some inputs; the full basis still works
-        return None
-    dv, df = np.asarray(dv, np.float64), np.asarray(df, np.int64)
-    used = np.unique(df)
-    if len(used) < max(3 * k, 100):
-        return None
-    remap = np.full(len(dv), -1, np.int64)
-    remap[used] = np.arange(len(used))
-    dv, df = dv[used], remap[df]
-    try:
-        b = _full_basis(dv, df, k)
-    except ValueError:
-        return None
-    # Candidates: the 4 nearest centroids and the fan of the nearest vertex. The query points
-    # lie on the original surface, a fraction of an edge from the decimated one, so this is
-    # nearly exact (25k-vertex scan -> 4k: 10 of 25k vertices differ by more than 5 % of the
-    # largest entry from the 8-centroid, 4-fan query) at 0.05 s instead of 0.08 s.
-    face, bary, _, _ = ClosestPoint(dv, df).query(v, k=4, rings=1)
-    # as a sparse (V, V_d) interpolation matrix: 0.012 s at 25k x 160, against 0.11-0.2 s for
-    # the einsum over the gathered (V, 3, K) corner vectors (the same values)
-    W = sp.csr_matrix((bary.ravel(), (np.repeat(np.arange(len(v)), 3), df[face].ravel())), shape=(len(v), len(dv)))
-    vec = np.asarray(W @ b.vectors)
-    sample = np.unique(cKDTree(v).query(dv)[1]).astype(np.int64)
-    sample = sample[farthest_points(v[sample], len(sample))]  # farthest-point order: every prefix is spread
-    return SpectralBasis(vec, b.values, sample)
-
-
-def _full_basis(v: np.ndarray, f: np.ndarray, k: int) -> SpectralBasis:
-    import robust_laplacian
-
-    tri = v[f]
-    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum()
-    if not np.isfinite(area) or area <= 0:
-        raise ValueError("mesh has no area")
-    v = (v - v.mean(0)) / np.sqrt(area)
-    L, M = robust_laplacian.mesh_laplacian(v, f)
-    k = int(min(k, v.shape[0] - 2))
-    # Shift-invert about a small negative shift: L is only semi-definite (constants).
-    # Isolated vertices (unreferenced) have zero mass; give them a tiny one so M stays definite.
-    m = M.diagonal().copy()
-    m[m <= 0] = 1e-12
-    # The mass matrix is diagonal, so L x = lambda M x is the standard problem
-    # (M^-1/2 L M^-1/2) y = lambda y with x = M^-1/2 y: the same eigenpairs (to 1e-14) without
-    # ARPACK's mass-matrix products (4,000-vertex copy, 160 pairs: 0.62 vs 0.70 s).
-    s = 1.0 / np.sqrt(m)
-    A = (sp.diags(s) @ L @ sp.diags(s)).tocsc()
-    # A seeded start vector: ARPACK's own random start changes from call to call, and with
-    # it the eigenvectors' signs (harmless to ZoomOut, but not reproducible).
-    v0 = np.random.default_rng(0).standard_normal(v.shape[0])
-    vals, vecs = sla.eigsh(A, k=k, sigma=-1e-6, which="LM", v0=v0)
-    order = np.argsort(vals)
-    return SpectralBasis(vecs[:, order] * s[:, None], vals[order])
+from pano4d.ops.spectral import SpectralBasis, _full_basis, _reduced_basis, laplacian_basis  # noqa: F401 (re-exported)
 
 
 def _fit(phi_s: np.ndarray, phi_t_mapped: np.ndarray, weights: np.ndarray | None = None) -> np.ndarray:
@@ -278,36 +164,41 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
     ps_s, pt_ts = _tensor(ps[sample], dev), _tensor(pt[ts], dev)
     # NumPy's fits on one BLAS thread: its pool and torch's otherwise fight for the cores
     # (2-core CPU, 25k pair: 3.9 s for these iterations with both pools, 1.6 s this way)
+    def step(k: int, C: np.ndarray, T: np.ndarray) -> np.ndarray:
+        """The map back from ``C`` on the samples: each source row Phi_s[i] against the target
+        rows pulled through the adjoint, Phi_t C^T, as in ZoomOut (measured on an a-pose ->
+        squat pair from the exact map, K = 80: median 0.6-0.7 cm this way, 5.4 cm with
+        Phi_s C against Phi_t, since the least-squares C is not orthogonal)."""
+        nonlocal near_ts
+        q, emb_ts = ps_s[:, :k], pt_ts[:, :k] @ _tensor(C.T, dev)
+        if tgt_pos is not None and local_from is not None and k >= local_from:
+            if near_ts is None:
+                near_ts = _neighbours(tgt_pos[ts], tgt_pos[ts])
+            cand = near_ts[np.searchsorted(ts, T)]  # T is always in ts
+            if len(coarse):  # compared on the first local_from functions only (those the full searches used)
+                kj = min(k, local_from)
+                jump = nearest_features(q[:, :kj], emb_ts[torch.from_numpy(coarse).to(dev), :kj]).cpu().numpy()
+                cand = np.concatenate([cand, coarse[jump][:, None]], axis=1)
+            return ts[_local_nn(q.cpu().numpy(), emb_ts.cpu().numpy(), cand)]
+        return ts[nearest_features(q, emb_ts).cpu().numpy()]
+
+    # NumPy's fits on one BLAS thread: its pool and torch's otherwise fight for the cores
+    # (2-core CPU, 25k pair: 3.9 s for these iterations with both pools, 1.6 s this way)
     with numpy_blas_single_thread():
         for i, k in enumerate(ks):
             C = _fit(ps[sample, :k], pt[T, :k], w if i == 0 else None)
-            last = i == len(ks) - 1
-            if last and exact:
-                return _nn(ps[:, :k], pt[:, :k] @ C.T, dev).astype(np.int64)
-            # The map back from C, as in ZoomOut: each source row Phi_s[i] against the target
-            # rows pulled through the adjoint, Phi_t C^T (measured on an a-pose -> squat pair
-            # from the exact map, K = 80: median 0.6-0.7 cm this way, 5.4 cm with Phi_s C
-            # against Phi_t, since the least-squares C is not orthogonal).
-            q, emb_ts = ps_s[:, :k], pt_ts[:, :k] @ _tensor(C.T, dev)
-            if tgt_pos is not None and local_from is not None and k >= local_from:
-                if near_ts is None:
-                    near_ts = _neighbours(tgt_pos[ts], tgt_pos[ts])
-                cand = near_ts[np.searchsorted(ts, T)]  # T is always in ts
-                if len(coarse):  # compared on the first local_from functions only (those the full searches used)
-                    kj = min(k, local_from)
-                    jump = nearest_features(q[:, :kj], emb_ts[torch.from_numpy(coarse).to(dev), :kj]).cpu().numpy()
-                    cand = np.concatenate([cand, coarse[jump][:, None]], axis=1)
-                T = ts[_local_nn(q.cpu().numpy(), emb_ts.cpu().numpy(), cand)]
-            else:
-                T = ts[nearest_features(q, emb_ts).cpu().numpy()]
-            if last:  # every source vertex: the target of its nearest sample vertex, then a local search
-                assert tgt_pos is not None
-                # all target rows, float32 torch (2x faster than float64 NumPy at 25k x 160 x 160)
-                emb_t = (_tensor(pt[:, :k], dev) @ _tensor(C.T, dev)).cpu().numpy()
-                cand = _neighbours(tgt_pos, tgt_pos[T])  # around each sample vertex's target
-                _, near = cKDTree(src_points[sample]).query(src_points, workers=-1)
-                return _local_nn(ps[:, :k], emb_t, cand[near])
-    raise AssertionError("unreachable")
+            if i < len(ks) - 1 or not exact:  # the exact final step needs only the last C
+                T = step(k, C, T)
+        k = ks[-1]
+        if exact:  # every source vertex against every target vertex
+            return _nn(ps[:, :k], pt[:, :k] @ C.T, dev).astype(np.int64)
+        # every source vertex: the target of its nearest sample vertex, then a local search
+        # (tgt_points is given: exact otherwise); all target rows, float32 torch (2x faster
+        # than float64 NumPy at 25k x 160 x 160)
+        emb_t = (_tensor(pt[:, :k], dev) @ _tensor(C.T, dev)).cpu().numpy()
+        cand = _neighbours(tgt_pos, tgt_pos[T])  # around each sample vertex's target
+        _, near = cKDTree(src_points[sample]).query(src_points, workers=-1)
+        return _local_nn(ps[:, :k], emb_t, cand[near])
 
 
 def zoomout_rows(src_basis: SpectralBasis, src_points: np.ndarray, settings: ZoomOutSettings | None = None

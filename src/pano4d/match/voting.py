@@ -20,8 +20,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 import torch
-from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
+
+from pano4d.ops.graph import edge_graph, propagate  # noqa: F401 (re-exported)
+from pano4d.ops.nn import nearest_features, nearest_vertices  # noqa: F401 (re-exported)
 
 
 @dataclass(frozen=True)
@@ -48,29 +50,6 @@ class Correspondence:
     @property
     def n_unvoted(self) -> int:
         return int((~self.voted).sum())
-
-
-def nearest_vertices(vertices: np.ndarray, points: np.ndarray, tree: cKDTree | None = None) -> np.ndarray:
-    """*nnsearch(S, P)*: ``(n,) int64`` index of the nearest of ``vertices (V, 3)`` to each of ``points (n, 3)``."""
-    tree = tree or cKDTree(np.asarray(vertices, np.float64))
-    return tree.query(np.asarray(points, np.float64), k=1)[1].astype(np.int64)
-
-
-def nearest_features(query: torch.Tensor, base: torch.Tensor, chunk: int = 256) -> torch.Tensor:
-    """*nnsearch(f_t, f_s)*: index into ``base (m, d)`` of the nearest (Euclidean) row for each of ``query (n, d)``.
-
-    Exact: ``argmin ||q - b||^2 = argmax (q.b - ||b||^2 / 2)``, one fused ``addmm`` per chunk
-    of ``chunk`` queries (small chunks keep the score block in cache; measured on this
-    CPU: 1.4-1.5x faster than a separate matmul and subtraction, at 3,500 x 3,500 x 16
-    (voting) and 4,000 x 7,000 x 80 (ZoomOut); a KD-tree is 4x slower in 16-D).
-    Returns ``(n,) int64``.
-    """
-    half = (base * base).sum(1).mul_(-0.5)
-    bt = base.T
-    out = torch.empty(query.shape[0], dtype=torch.long, device=query.device)
-    for s in range(0, query.shape[0], chunk):
-        out[s:s + chunk] = torch.addmm(half, query[s:s + chunk], bt).argmax(1)
-    return out
 
 
 def _views(stack, features: np.ndarray, vertices: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -165,53 +144,6 @@ def row_argmax(votes: sp.csr_matrix) -> tuple[np.ndarray, np.ndarray, np.ndarray
     totals = np.add.reduceat(v.data, v.indptr[:-1][voted])
     share[voted] = v.data[win] / totals
     return target, share, voted
-
-
-def edge_graph(vertices: np.ndarray, faces: np.ndarray) -> sp.csr_matrix:
-    """Symmetric ``(V, V)`` CSR graph of the mesh edges weighted by their length (metres)."""
-    f = np.asarray(faces, np.int64)
-    e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
-    e = np.sort(e, axis=1)
-    V = len(vertices)
-    key = np.unique(e[:, 0] * V + e[:, 1])  # one int64 per edge: 7x faster than unique(axis=0) at 25k vertices
-    e = np.stack([key // V, key % V], axis=1)
-    w = np.linalg.norm(vertices[e[:, 0]] - vertices[e[:, 1]], axis=1)
-    w = np.maximum(w, 1e-12)  # csgraph treats explicit zeros as missing edges
-    g = sp.coo_matrix((np.concatenate([w, w]), (np.concatenate([e[:, 0], e[:, 1]]), np.concatenate([e[:, 1], e[:, 0]]))),
-                      shape=(V, V))
-    return g.tocsr()
-
-
-def propagate(values: np.ndarray, known: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """Give every unknown vertex the value of its nearest known vertex along the mesh edges.
-
-    Parameters
-    ----------
-    values
-        ``(V, ...)`` values, meaningful where ``known``.
-    known
-        ``(V,) bool``.
-
-    Returns
-    -------
-    ``(V, ...)`` values; vertices in components without a known vertex take the value of
-    the Euclidean-nearest known vertex.
-    """
-    out = np.array(values, copy=True)
-    known = np.asarray(known, bool)
-    if known.all() or not known.any():
-        return out
-    src = np.flatnonzero(known)
-    _, _, source = dijkstra(edge_graph(vertices, faces), directed=False, indices=src, min_only=True,
-                            return_predecessors=True)
-    todo = ~known
-    reach = todo & (source >= 0)
-    out[reach] = values[source[reach]]
-    rest = todo & (source < 0)
-    if rest.any():
-        near = cKDTree(vertices[src]).query(vertices[rest])[1]
-        out[rest] = values[src[near]]
-    return out
 
 
 def match_by_voting(src_stack, src_features: np.ndarray, src_vertices: np.ndarray, src_faces: np.ndarray,

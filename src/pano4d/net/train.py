@@ -290,24 +290,6 @@ def export_model(run: Path, net: DescriptorNet, cfg: TrainConfig, kind: str, siz
     return path
 
 
-def export_run(run: str | os.PathLike[str], out: str | os.PathLike[str], extra: dict | None = None) -> Path:
-    """Export a finished run's final checkpoint (with classifiers and segmentations) to ``out``."""
-    run = Path(run)
-    cfg = TrainConfig.from_json(json.loads((run / "config.json").read_text()))
-    net = DescriptorNet(cfg.net)
-    meta = load_checkpoint(run, net, None, torch.device("cpu"))
-    if int(meta["step"]) != cfg.steps:
-        raise InputError(f"run stopped at step {meta['step']} of {cfg.steps}; finish it with --resume", run)
-    segs = load_npz(run / "segmentations.npz")["labels"]
-    info = {}
-    if (run / "model.json").exists():
-        m = json.loads((run / "model.json").read_text())
-        info = {k: m[k] for k in ("steps", "train_seconds", "device", "world_size", "train_samples", "val_samples",
-                                  "validation") if k in m}
-    info.update(extra or {})
-    return export_model(run, net, cfg, cfg.views, cfg.size, info, segs, Path(out))
-
-
 # ---------------------------------------------------------------- validation and plots
 
 @torch.no_grad()

@@ -22,6 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
+from pano4d.errors import UnknownNameError
+
 _LOCK = threading.Lock()
 _MODEL: BodyModel | None = None
 
@@ -163,7 +165,7 @@ class BodyModel:
             pose = {}
             for bone, r in rotations.items():
                 if bone not in self.bone_index:
-                    raise KeyError(f"unknown bone {bone!r}")
+                    raise UnknownNameError(f"unknown bone {bone!r}")
                 rr = np.broadcast_to(np.asarray(r, dtype=np.float64), (b, 3, 3))
                 t = torch.eye(4, dtype=self.dtype).repeat(b, 1, 1)
                 t[:, :3, :3] = torch.from_numpy(np.array(rr))

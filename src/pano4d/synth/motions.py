@@ -13,6 +13,7 @@ from typing import Callable  # noqa: UP035
 
 import numpy as np
 
+from pano4d.errors import UnknownNameError
 from pano4d.synth.poses import DOF_INDEX, _p, clip_to_limits, pose_vector
 
 
@@ -176,7 +177,7 @@ def get_motion(name: str) -> Motion:
     try:
         return MOTIONS[name]
     except KeyError:
-        raise KeyError(f"unknown motion {name!r}; known: {', '.join(MOTIONS)}") from None
+        raise UnknownNameError(f"unknown motion {name!r}; known: {', '.join(MOTIONS)}") from None
 
 
 def motion_poses(name: str, frames: int, fps: float = 30.0, start: float = 0.0, variation: float = 1.0,

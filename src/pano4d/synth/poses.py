@@ -14,6 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pano4d.errors import UnknownNameError
+
 #: Degrees of freedom, their limits (degrees), in vector order.
 _DOF_TABLE: list[tuple[str, float, float]] = [
     ("root.yaw", -180.0, 180.0),     # whole-body turn to the left about +Z
@@ -53,7 +55,7 @@ def pose_vector(pose: dict[str, float] | np.ndarray | None) -> np.ndarray:
         v = np.zeros(len(DOFS))
         for k, a in pose.items():
             if k not in DOF_INDEX:
-                raise KeyError(f"unknown degree of freedom {k!r}; known: {', '.join(DOFS)}")
+                raise UnknownNameError(f"unknown degree of freedom {k!r}; known: {', '.join(DOFS)}")
             v[DOF_INDEX[k]] = a
         return v
     v = np.asarray(pose, dtype=np.float64)
@@ -191,7 +193,7 @@ def get_pose(name: str) -> NamedPose:
     try:
         return POSES[name]
     except KeyError:
-        raise KeyError(f"unknown pose {name!r}; known: {', '.join(POSES)}") from None
+        raise UnknownNameError(f"unknown pose {name!r}; known: {', '.join(POSES)}") from None
 
 
 def random_poses(n: int, rng: np.random.Generator, split: str = "train", noise: float = 0.12,

@@ -33,6 +33,7 @@ import trimesh
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
+from pano4d.errors import InputError
 from pano4d.ops.raycast import RayCaster
 
 METHODS: tuple[str, ...] = ("mc", "acvd", "fast")
@@ -240,8 +241,12 @@ def _remesh_mc(v: np.ndarray, f: np.ndarray, n_target: int, rng: np.random.Gener
 
 
 def _remesh_acvd(v: np.ndarray, f: np.ndarray, n_target: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, dict]:
-    import pyacvd
-    import pyvista as pv
+    try:
+        import pyacvd
+        import pyvista as pv
+    except ImportError:
+        raise InputError("scan method 'acvd' needs the optional extra (pyacvd, which pulls VTK): "
+                         "pip install 'pano4d[acvd]'") from None
 
     faces_pv = np.hstack([np.full((len(f), 1), 3), f]).ravel()
     # A random rigid jitter of the input makes the clustering differ scan to scan.
@@ -249,7 +254,6 @@ def _remesh_acvd(v: np.ndarray, f: np.ndarray, n_target: int, rng: np.random.Gen
     clus = pyacvd.Clustering(mesh)
     nsub = 2 if n_target < 40_000 else 3
     clus.subdivide(nsub)
-    np.random.seed(int(rng.integers(2**31)))  # pyacvd draws its initial clusters from numpy's global RNG
     clus.cluster(n_target)
     out = clus.create_mesh()
     ov = np.asarray(out.points, np.float64)

@@ -135,7 +135,7 @@ def check_units(surfaces: Sequence[Surface], names: Sequence[str]) -> None:
     """Refuse a sequence whose frames differ in size by more than 20x (mixed units: mm beside m)."""
     diag = np.array([s.diagonal for s in surfaces])
     med = float(np.median(diag))
-    for s, d, name in zip(surfaces, diag, names, strict=True):
+    for d, name in zip(diag, names, strict=True):
         if med > 0 and not (med / 20.0 <= d <= med * 20.0):
             raise InputError(f"frame is {d / med:.3g}x the size of the others (bounding-box diagonal "
                              f"{d:.4g} vs median {med:.4g}): frames in different units?", name)
