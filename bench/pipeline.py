@@ -59,12 +59,9 @@ def ensure(folder: Path, motion: str, seed: int, frames: int) -> None:
 
 
 def surfaces_of(folder: Path):
-    from pano4d.pipeline import list_scans
-    from pano4d.surface import Surface
+    from pano4d.pipeline import load_scans
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        return [Surface.load(p, check_units=False) for p in list_scans(folder)]
+    return load_scans(folder)[0]
 
 
 def dask_vs_serial(folder: Path, run_dir: Path, serial_seconds: float) -> dict:
@@ -117,7 +114,7 @@ def rate_distortion(folder: Path, run_dir: Path, rates: list[float], run_bpvf: f
         if r == run_bpvf:  # the run's own stream
             stream = (run_dir / "sequence.p4d").read_bytes()
             rep = json.loads((run_dir / "run.json").read_text())["encode"]
-            sec, got, met = rep["seconds"].get("total", float("nan")), rep["bpvf"], True
+            sec, got, met = rep["seconds"].get("total", float("nan")), rep["bpvf"], rep.get("rate_met", True)
         else:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")

@@ -448,12 +448,6 @@ def info_cmd(stream: Annotated[Path, typer.Argument(help=".p4d file.")]) -> None
     typer.echo(f"{'bpvf':12s} {8 * len(data) / (hdr.vertices * hdr.frames):.4f}")
 
 
-def _client(scheduler: str, workers: int | None):
-    from pano4d.parallel import connect
-
-    return connect(scheduler, workers)
-
-
 Scheduler = Annotated[str, typer.Option("--scheduler", help="Where the per-frame work runs: local (a Dask local cluster sized to this machine), serial (this process) or a scheduler address, e.g. tcp://host:8786.")]
 Workers = Annotated[Optional[int], typer.Option("--workers", min=1, help="Workers of the local cluster (default: one per core).")]
 
@@ -488,16 +482,12 @@ def run_cmd(
     device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
 ) -> None:
     """The main job: scans -> tracked animation -> stream -> evaluation, report, viewer and exports."""
+    from pano4d.parallel import scheduler_client
     from pano4d.pipeline import run_sequence
 
-    client = _client(scheduler, workers)
-    try:
+    with scheduler_client(scheduler, workers) as client:
         r = run_sequence(scans, out, bpvf=bpvf, reference=reference, up=up.value, fps=fps, client=client,
                          model=model, device=device.value, force=force, seed=seed)
-    finally:
-        from pano4d.parallel import close_client
-
-        close_client(client)
     _echo_run(r)
 
 
@@ -515,12 +505,12 @@ def batch_cmd(
     device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
 ) -> None:
     """Run many sequences on one scheduler, skipping those already finished (their run.json exists)."""
+    from pano4d.parallel import scheduler_client
     from pano4d.pipeline import batch_folders, run_sequence
 
     jobs = batch_folders(listing, out)
-    client = _client(scheduler, workers)
     done = skipped = 0
-    try:
+    with scheduler_client(scheduler, workers) as client:
         for src, dst in jobs:
             if not force and (dst / "run.json").exists():
                 typer.echo(f"skip {src} (finished: {dst / 'run.json'})")
@@ -531,10 +521,6 @@ def batch_cmd(
                              device=device.value, force=force)
             _echo_run(r)
             done += 1
-    finally:
-        from pano4d.parallel import close_client
-
-        close_client(client)
     typer.echo(f"{done} sequences run, {skipped} skipped, into {out}")
 
 
@@ -588,13 +574,10 @@ def demo(
 
     if motion not in MOTIONS:
         raise InputError(f"unknown motion {motion!r}; known: {', '.join(MOTIONS)}")
-    client = _client(scheduler, None)
-    try:
-        r = run_demo(out, motion, frames, seed, client=client)
-    finally:
-        from pano4d.parallel import close_client
+    from pano4d.parallel import scheduler_client
 
-        close_client(client)
+    with scheduler_client(scheduler) as client:
+        r = run_demo(out, motion, frames, seed, client=client)
     typer.echo(f"wrote {r['sequence']}/ ({frames} scans + groundtruth.npz), {r['sequence_png']}, {r['pdm_png']}, "
                f"{r['track_png']}")
     _echo_run(r)

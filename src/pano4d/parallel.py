@@ -6,8 +6,10 @@ Frames are independent given the reference, so they are plain Dask tasks
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
+from collections.abc import Iterator
 
 from pano4d.errors import InputError
 
@@ -71,3 +73,13 @@ def close_client(client) -> None:
     client.close()
     if cluster is not None:
         cluster.close()
+
+
+@contextlib.contextmanager
+def scheduler_client(scheduler: str, workers: int | None = None) -> Iterator:
+    """:func:`connect` for the block, then :func:`close_client` (also on error)."""
+    client = connect(scheduler, workers)
+    try:
+        yield client
+    finally:
+        close_client(client)

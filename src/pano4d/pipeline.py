@@ -152,12 +152,25 @@ class _Stages:
             tmp.write_text(json.dumps(self.keys, indent=1))
 
 
-def list_scans(scans: str | os.PathLike[str]) -> list[Path]:
-    """The mesh files of a scan folder in natural order (``groundtruth.npz`` and other
-    non-mesh files are ignored)."""
-    from pano4d.io.mesh import list_mesh_files
+def load_scans(folder: str | os.PathLike[str], progress: bool = False) -> tuple[list, list[str]]:
+    """The scans of a folder (natural order; ``groundtruth.npz`` and other non-mesh files are
+    ignored) as :class:`~pano4d.surface.Surface` objects, and their file names. Units are not checked
+    per file: :func:`~pano4d.track.track` checks the whole sequence at once."""
+    import warnings
 
-    return list_mesh_files(scans)
+    from pano4d.io.mesh import list_mesh_files
+    from pano4d.surface import Surface
+
+    files = list_mesh_files(folder)
+    it = files
+    if progress:
+        from tqdm import tqdm
+
+        it = tqdm(files, desc="reading scans", unit="scan")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        surfaces = [Surface.load(p, check_units=False) for p in it]
+    return surfaces, [p.name for p in files]
 
 
 def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpvf: float = 1.0,
@@ -203,20 +216,18 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     -------
     The ``run.json`` content (figures, per-frame table, settings, versions, seconds per stage).
     """
+    import dataclasses
     import json
     import shutil
     import time
-    import warnings
 
     from pano4d._atomic import atomic_path, save_npz
     from pano4d.codec import EncodeOptions, decode, encode
     from pano4d.errors import InputError
     from pano4d.eval import bpvf as bpvf_of
     from pano4d.eval import kg_error, scan_distances
-    from pano4d.io.animation import Animation
     from pano4d.io.export import save_glb, save_pc2
     from pano4d.match import Matcher
-    from pano4d.surface import Surface
     from pano4d.track import load_tracked, track
     from pano4d.viz.report import write_report
     from pano4d.viz.track import reference_texture
@@ -231,16 +242,7 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     if force and (out / "work").exists():
         shutil.rmtree(out / "work")
     out.mkdir(parents=True, exist_ok=True)
-    files = list_scans(src)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # one unit check for the whole sequence (track refuses mixed units)
-        it = files
-        if progress:
-            from tqdm import tqdm
-
-            it = tqdm(files, desc="reading scans", unit="scan")
-        surfaces = [Surface.load(p, check_units=False) for p in it]
-    names = [p.name for p in files]
+    surfaces, names = load_scans(src, progress)
     if reference is not None and not 0 <= reference < len(surfaces):
         raise InputError(f"--reference {reference} out of range: {len(surfaces)} frames (0..{len(surfaces) - 1})")
     stages = _Stages(out / "work" / "stages.json")
@@ -271,9 +273,7 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
         stream, rep = encode(anim, opts)
         with atomic_path(stream_path) as tmp:
             tmp.write_bytes(stream)
-        enc = {"n_bytes": rep.n_bytes, "bpvf": rep.bpvf, "sections": rep.sections, "code_size": rep.code_size,
-               "hidden": list(rep.hidden), "q_code": rep.q_code, "q_weight": rep.q_weight,
-               "train_mse": rep.train_mse, "seconds": rep.seconds}
+        enc = dataclasses.asdict(rep)
         stages.done("compress", key, report=enc)
     seconds["compress"] = time.perf_counter() - t
 
@@ -341,10 +341,7 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     # 5. exports, viewer, report
     t = time.perf_counter()
     save_glb(out / "sequence.glb", anim, base=tr.reference, names=names)
-    save_pc2(out / "sequence.pc2", Animation(anim.faces, anim.vertices, fps), mesh_suffix=None)
-    from pano4d.io.mesh import save_mesh
-
-    save_mesh(out / "sequence.obj", anim.vertices[tr.reference], anim.faces)  # Mesh Cache modifier's mesh
+    save_pc2(out / "sequence.pc2", anim, mesh_frame=tr.reference)  # + sequence.obj, the Mesh Cache modifier's mesh
     seconds["export"] = time.perf_counter() - t
     t = time.perf_counter()
     colors = reference_texture(anim.vertices[tr.reference])

@@ -105,9 +105,9 @@ def save_glb(path: str | os.PathLike[str], anim: Animation, base: int = 0, names
 
 
 def save_pc2(path: str | os.PathLike[str], anim: Animation, start_frame: float = 0.0,
-             mesh_suffix: str | None = ".obj") -> Path:
+             mesh_suffix: str | None = ".obj", mesh_frame: int = 0) -> Path:
     """Write Blender's Point Cache 2 (``.pc2``, for the Mesh Cache modifier) and, beside it,
-    frame 0 as a mesh with the same vertex order (``mesh_suffix``; ``None``: no mesh).
+    frame ``mesh_frame`` as a mesh with the same vertex order (``mesh_suffix``; ``None``: no mesh).
 
     Layout (little endian): ``b"POINTCACHE2\\0"``, int32 version 1, int32 points, float32
     start frame, float32 sample rate (1 = every frame), int32 samples, then
@@ -122,7 +122,7 @@ def save_pc2(path: str | os.PathLike[str], anim: Animation, start_frame: float =
             fh.write(header)
             fh.write(V.tobytes())
     if mesh_suffix is not None:
-        save_mesh(p.with_suffix(mesh_suffix), anim.vertices[0], anim.faces)
+        save_mesh(p.with_suffix(mesh_suffix), anim.vertices[mesh_frame], anim.faces)
     return p
 
 
