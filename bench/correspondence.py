@@ -92,7 +92,7 @@ class Methods:
 
     def __init__(self) -> None:
         self._matchers: dict = {}
-        self._described: dict = {}  # (views, scan index) -> (Described, seconds to describe)
+        self._described: dict = {}  # (views, scan index) -> (Surface, seconds to describe)
         self._basis_seconds: dict = {}  # (scan index, k, resolution) -> seconds of its Laplacian basis
 
     def _matcher(self, views: str):
@@ -103,7 +103,7 @@ class Methods:
         return self._matchers[views]
 
     def describe(self, views: str, mesh, key: int):
-        """Descriptors of a scan, computed once per model; returns (Described, seconds it took)."""
+        """Descriptors of a scan, computed once per model; returns (Surface, seconds it took)."""
         if (views, key) not in self._described:
             t = time.perf_counter()
             d = self._matcher(views).describe(mesh.vertices, mesh.faces)

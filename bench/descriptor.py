@@ -78,7 +78,7 @@ def pixel_true_points(stack, scan_faces: np.ndarray, gt, scan: int, body: int) -
     return pts
 
 
-def run(data: Path, n_pairs: int, n_pixels: int, seed: int) -> dict:
+def run(data: Path, n_pairs: int, n_pixels: int, seed: int, models: dict[str, str] | None = None) -> dict:
     gt = load_ground_truth(data)
     meta = gt.meta
     pairs = inter_pairs(meta, n_pairs, seed)
@@ -87,12 +87,12 @@ def run(data: Path, n_pairs: int, n_pixels: int, seed: int) -> dict:
     res: dict = {"data": {"folder": str(data), "scans": len(scans), "pairs": pairs, "pixels_per_pair": n_pixels},
                  "platform": {"python": platform.python_version(), "torch": torch.__version__,
                               "cpu_threads": torch.get_num_threads()}, "models": {}}
-    for name, path in MODELS.items():
+    for name, path in (models or MODELS).items():
         if not (path in ("pdm", "perspective") or Path(path).exists()):
             print(f"skipping {name}: {path} missing")
             continue
         model = load_descriptor(path, device="auto")
-        segs = model.segmentations
+        segs = model.segmentations[:model.net.config.n_segmentations]  # fine rows (coarse ones follow)
         t0 = time.perf_counter()
         stacks, feats = {}, {}
         for i, m in scans.items():
@@ -163,8 +163,14 @@ def main() -> None:
     ap.add_argument("--pairs", type=int, default=12)
     ap.add_argument("--pixels", type=int, default=4000)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--model", action="append", default=[], metavar="NAME=PATH",
+                    help="another model to run beside the listed ones (repeatable)")
     args = ap.parse_args()
-    res = run(faust_set(args.data), args.pairs, args.pixels, args.seed)
+    models = dict(MODELS)
+    for item in args.model:
+        name, _, path = item.partition("=")
+        models[name] = path
+    res = run(faust_set(args.data), args.pairs, args.pixels, args.seed, models)
     OUT.mkdir(parents=True, exist_ok=True)
     write_text(OUT / "descriptor.json", json.dumps(res, indent=1))
     write_text(OUT / "descriptor.md", table(res))

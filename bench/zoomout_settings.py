@@ -38,7 +38,7 @@ from pano4d.match import (
     match_by_voting,
     zoomout_refine,
 )
-from pano4d.match.spectral import zoomout_rows
+from pano4d.match.zoomout import sampling_plan
 from pano4d.synth import correspondence_error, load_ground_truth
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -111,21 +111,21 @@ def main() -> None:
                 if name == FULL_SEED:
                     if (a, b) not in full_seeds:
                         full_seeds[(a, b)] = m.match(da, db, zoomout=False)
-                    rows, seed = None, full_seeds[(a, b)]
+                    plan, seed = None, full_seeds[(a, b)]
                 else:
                     key = ((a, b), st.resolution, st.samples)
                     if key not in row_seeds:
-                        r = zoomout_rows(bases[a], da.vertices, st)
-                        row_seeds[key] = (r, match_by_voting(da.stack, da.features, da.vertices, da.faces, db.stack,
+                        p = sampling_plan(bases[a], da.vertices, st)
+                        row_seeds[key] = (p, match_by_voting(da.stack, da.features, da.vertices, da.faces, db.stack,
                                                              db.features, db.vertices, device=m.descriptor.device,
-                                                             rows=r))
-                    rows, seed = row_seeds[key]
+                                                             rows=p.rows))
+                    plan, seed = row_seeds[key]
                 t = time.perf_counter()
                 c = zoomout_refine(da.vertices, da.faces, db.vertices, db.faces, seed, st,
-                                   src_basis=bases[a], tgt_basis=bases[b], rows=rows)
+                                   src_basis=bases[a], tgt_basis=bases[b], plan=plan)
                 secs.append(time.perf_counter() - t)
-                if rows is not None:
-                    voted.append(float(seed.voted[rows].mean()))
+                if plan is not None:
+                    voted.append(float(seed.voted[plan.rows].mean()))
                 errs.append(correspondence_error(c.target_vertex, gt.true_targets(a, b), db.vertices))
             e = np.concatenate(errs)
             row[kind] = {"mean_cm": float(e.mean()), "median_cm": float(np.median(e)),

@@ -7,6 +7,38 @@ import pytest
 import trimesh
 from scipy.spatial.transform import Rotation
 
+# Calls that build (or need) the anny body model; a test using any of them, or a fixture
+# that depends on ``body_model``, is marked ``slow`` below, so ``-m "not slow"`` is the
+# quick subset. PANO4D_CHECK_QUICK=1 makes the body model raise, to prove that subset
+# never builds it.
+_BODY_CALLS = ("get_body_model", "pose_bodies", "sample_subjects", "make_motion", "make_faust", "make_training_set",
+               "template_segmentations", "run_demo")
+
+
+def pytest_collection_modifyitems(config, items):
+    import inspect
+
+    for item in items:
+        fn = getattr(item, "function", None)
+        try:
+            src = inspect.getsource(fn) if fn is not None else ""
+        except (OSError, TypeError):
+            src = ""
+        if "body_model" in getattr(item, "fixturenames", ()) or any(c in src for c in _BODY_CALLS):
+            item.add_marker(pytest.mark.slow)
+
+
+def pytest_configure(config):
+    import os
+
+    if os.environ.get("PANO4D_CHECK_QUICK"):
+        import pano4d.synth.body as body
+
+        def forbidden():
+            raise RuntimeError("the quick test subset must not build the body model")
+
+        body.BodyModel.__init__ = lambda self: forbidden()
+
 
 @pytest.fixture(scope="session")
 def sphere() -> trimesh.Trimesh:

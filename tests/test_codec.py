@@ -81,14 +81,60 @@ def test_rate_control_lands_within_10_percent(small_anim):
         assert abs(rep.bpvf / target - 1) <= 0.10, (target, rep.bpvf)
 
 
-def test_beats_pca_at_equal_code_budget(small_anim, encoded):
+def test_beats_pca_at_equal_byte_budget(small_anim, encoded):
+    """The stream against trajectory PCA given at least as many bytes (the smallest PCA
+    stream that is no smaller than ours), and against per-frame PCA likewise."""
     stream, rep = encoded
     kg_ours = kg_error(small_anim.vertices, decode(stream).animation.vertices)
-    n_bytes, rec = trajectory_pca(small_anim.vertices, small_anim.faces, components=4, clusters=1)
-    assert kg_error(small_anim.vertices, rec) > 0  # the baseline runs and is lossy
-    nb, rec2 = frame_pca(small_anim.vertices, small_anim.faces, components=4)
-    assert nb > 0 and rec2.shape == small_anim.vertices.shape
-    assert kg_ours < 5.0
+    for baseline in (lambda c: trajectory_pca(small_anim.vertices, small_anim.faces, components=c, clusters=1),
+                     lambda c: frame_pca(small_anim.vertices, small_anim.faces, components=c)):
+        for c in range(1, 24):
+            n_bytes, rec = baseline(c)
+            if n_bytes >= len(stream):
+                break
+        assert n_bytes >= len(stream) and rec.shape == small_anim.vertices.shape
+        assert kg_ours < kg_error(small_anim.vertices, rec)
+
+
+def test_draco_fallback_connectivity_round_trips(small_anim):
+    """A mesh Draco refuses (here: a vertex no triangle uses) goes into the LZMA fallback
+    section, and decodes to the same triangles and positions."""
+    from pano4d.codec.connectivity import decode_connectivity, encode_connectivity
+
+    v = np.concatenate([small_anim.vertices, small_anim.vertices[:, :1] + 0.5], axis=1)  # vertex V unused
+    anim = Animation(small_anim.faces, v, small_anim.fps)
+    blob, order = encode_connectivity(anim)
+    assert blob[:1] == b"L" and np.array_equal(order, np.arange(anim.n_vertices))
+    faces, order2 = decode_connectivity(blob, anim.n_vertices, len(anim.faces), None)
+    np.testing.assert_array_equal(faces, anim.faces)
+    stream, _ = encode(anim, EncodeOptions(code_size=6, iterations=100, finetune_iterations=20))
+    sections = read_container(stream)[1]
+    assert sections[b"CONN"][:1] == b"L"
+    d = decode(stream).animation
+    np.testing.assert_array_equal(d.faces, anim.faces)
+    assert kg_error(anim.vertices[:, :-1], d.vertices[:, :-1]) < 10.0
+    with pytest.raises(InputError, match="CONN"):
+        decode_connectivity(b"L" + blob[1:][:-5], anim.n_vertices, len(anim.faces), None)
+
+
+def test_decoder_layout_is_shared_and_round_trips():
+    from pano4d.codec.autoencoder import TrajectoryAE
+    from pano4d.codec.layout import DecoderLayout, pack_weights, unpack_weights
+
+    layout = DecoderLayout(6, (16, 12), 10, q_weight=8, q_linear=14)
+    model = TrajectoryAE(10, 6, (16, 12))
+    params = {n: p.detach().numpy() for n, p in model.decoder_tensors()}
+    assert [t.name for t in layout.tensors] == list(params)  # the model's order is the stream's
+    assert all(params[t.name].shape == t.shape for t in layout.tensors)
+    raw = pack_weights(params, layout)
+    assert len(raw) == layout.raw_bytes
+    back = unpack_weights(raw, layout)
+    for t in layout.tensors:
+        tol = np.abs(params[t.name]).max() / (2 ** (t.bits - 1) - 1) if t.is_weight else 1e-7
+        assert np.abs(back[t.name] - params[t.name]).max() <= tol * 0.51 + 1e-7
+    assert layout.bits_of("lin.weight") == 14 and layout.bits_of("dec2.weight") == 8 and layout.bits_of("dec1.bias") == 0
+    with pytest.raises(ValueError):
+        unpack_weights(raw[:-1], layout)
 
 
 def test_container_rejects_bad_files(encoded):
@@ -226,7 +272,8 @@ def test_parallelogram_prediction_round_trip_and_linear_fields(small_anim):
 def test_row_scales_isolate_a_spiky_row():
     import torch
 
-    from pano4d.codec.autoencoder import fake_quant_sym, row_scales
+    from pano4d.codec.autoencoder import fake_quant_sym
+    from pano4d.codec.layout import row_scales
 
     w = np.full((2, 3, 50), 0.01)
     w[0, 0, 7] = 5.0  # one spike
@@ -240,8 +287,9 @@ def test_row_scales_isolate_a_spiky_row():
 def test_planner_code_sizes_match_the_exact_entropy(small_anim):
     """The planner's per-column sizes equal the exact residual entropy (narrow columns) and
     grow by one bit per entry and step halving in the high-rate regime."""
-    from pano4d.codec.codec import _CodeSizes, _column_bits, _entropy_bytes
     from pano4d.codec.predict import Predictor
+    from pano4d.codec.rate import _CodeSizes, _column_bits
+    from pano4d.codec.rate import entropy_bytes as _entropy_bytes
 
     rng = np.random.default_rng(0)
     r = rng.integers(-50, 50, size=(500, 4)) * np.array([1, 3, 100, 2000])

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import trimesh
@@ -258,7 +260,7 @@ def test_geodesic_refinement_removes_outliers(posed, body_model):
 def test_laplacian_basis_is_mass_orthonormal_and_scale_free(blob):
     import robust_laplacian
 
-    from pano4d.match.spectral import laplacian_basis
+    from pano4d.match.zoomout import laplacian_basis
 
     v, f = blob
     b = laplacian_basis(v, f, 12)
@@ -275,7 +277,7 @@ def test_laplacian_basis_is_mass_orthonormal_and_scale_free(blob):
 @pytest.mark.slow
 def test_zoomout_repairs_local_errors(posed, body_model):
     from pano4d.match import Correspondence
-    from pano4d.match.spectral import zoomout_refine
+    from pano4d.match.zoomout import zoomout_refine
 
     src, tgt, f = posed[0], posed[1], body_model.faces  # a-pose -> squat of one subject: truth is the identity
     V = len(src)
@@ -298,7 +300,7 @@ def test_reduced_basis_matches_the_full_one(posed, body_model):
     """Decimated eigenproblem, interpolated: the low spectrum and the functions agree."""
     import robust_laplacian
 
-    from pano4d.match.spectral import laplacian_basis
+    from pano4d.match.zoomout import laplacian_basis
 
     v, f = posed[0], np.asarray(body_model.faces)
     full = laplacian_basis(v, f, 20)
@@ -335,7 +337,7 @@ def test_light_closest_point_query_near_the_surface(posed, body_model):
 
 def test_zoomout_keeps_an_exact_map(blob):
     from pano4d.match import Correspondence, ZoomOutSettings
-    from pano4d.match.spectral import zoomout_refine
+    from pano4d.match.zoomout import zoomout_refine
 
     v, f = blob
     perm = np.random.default_rng(0).permutation(len(v))
@@ -345,7 +347,7 @@ def test_zoomout_keeps_an_exact_map(blob):
     r = zoomout_refine(v, f, vt, ft, c, ZoomOutSettings(k=20))
     assert np.mean(r.target_vertex == inv) > 0.95
     # the local final step (used for large meshes) keeps it too
-    from pano4d.match.spectral import laplacian_basis, zoomout
+    from pano4d.match.zoomout import laplacian_basis, zoomout
 
     T = zoomout(laplacian_basis(v, f, 20), laplacian_basis(vt, ft, 20), inv, v, tgt_points=vt, exact_final_limit=0)
     assert np.mean(T == inv) > 0.95
@@ -353,7 +355,7 @@ def test_zoomout_keeps_an_exact_map(blob):
 
 def test_zoomout_schedule_and_settings():
     from pano4d.match import ZoomOutSettings
-    from pano4d.match.spectral import zoomout_schedule
+    from pano4d.match.zoomout import zoomout_schedule
 
     ks = zoomout_schedule(20, 160, 2, 80, 8)
     assert ks[:3] == [20, 22, 24] and ks[29:32] == [78, 80, 88] and ks[-2:] == [152, 160] and len(ks) == 41
@@ -400,7 +402,7 @@ def test_voting_on_some_rows_gives_exactly_those_rows():
 
 
 def test_best_candidate_kernel_is_exact():
-    from pano4d.match.spectral import _best_candidate
+    from pano4d.match.zoomout import _best_candidate
 
     rng = np.random.default_rng(0)
     q, base = rng.standard_normal((500, 40)).astype(np.float32), rng.standard_normal((300, 40)).astype(np.float32)
@@ -414,25 +416,24 @@ def test_best_candidate_kernel_is_exact():
 
 
 def test_zoomout_local_phase_keeps_an_exact_map(blob):
-    from pano4d.match.spectral import laplacian_basis, zoomout
+    from pano4d.match.zoomout import ZoomOutSettings, laplacian_basis, zoomout
 
     v, f = blob
     perm = np.random.default_rng(0).permutation(len(v))
     inv = np.argsort(perm)
     vt, ft = v[perm], inv[f]
     sb, tb = laplacian_basis(v, f, 30), laplacian_basis(vt, ft, 30)
-    T = zoomout(sb, tb, inv, v, k0=6, step=2, samples=400, tgt_points=vt, exact_final_limit=0, fine_from=16,
-                fine_step=4, local_from=12)
+    st = ZoomOutSettings(k=30, k0=6, step=2, samples=400, fine_from=16, fine_step=4, local_from=12)
+    T = zoomout(sb, tb, inv, v, st, tgt_points=vt, exact_final_limit=0)
     assert np.mean(T == inv) > 0.95
-    T = zoomout(sb, tb, inv, v, k0=6, step=2, samples=400, tgt_points=vt, exact_final_limit=0, fine_from=16,
-                fine_step=4, local_from=12, jump_candidates=50)
+    T = zoomout(sb, tb, inv, v, dataclasses.replace(st, jump_candidates=50), tgt_points=vt, exact_final_limit=0)
     assert np.mean(T == inv) > 0.95
 
 
 def test_zoomout_reads_the_seed_on_its_rows_only(posed, body_model):
-    """A seed that agrees with the complete one on zoomout_rows (junk elsewhere) gives the very same map."""
+    """A seed that agrees with the complete one on the sampling plan's rows (junk elsewhere) gives the very same map."""
     from pano4d.match import Correspondence, ZoomOutSettings
-    from pano4d.match.spectral import laplacian_basis, zoomout_refine, zoomout_rows
+    from pano4d.match.zoomout import laplacian_basis, sampling_plan, zoomout_refine
 
     src, tgt, f = posed[0], posed[1], np.asarray(body_model.faces)
     st = ZoomOutSettings(k=40, resolution=2000, k0=10, fine_from=30, fine_step=5, samples=800,
@@ -445,14 +446,15 @@ def test_zoomout_reads_the_seed_on_its_rows_only(posed, body_model):
     nbrs = cKDTree(tgt).query(tgt, k=100)[1]
     seed = Correspondence(nbrs[np.arange(V), rng.integers(0, 100, V)].astype(np.int64),
                           rng.uniform(0.2, 1.0, V).astype(np.float32), rng.random(V) < 0.9)
-    rows = zoomout_rows(sb, src, st)
+    plan = sampling_plan(sb, src, st)
+    rows = plan.rows
     assert len(rows) == 800 and len(np.unique(rows)) == 800
     keep = np.zeros(V, bool)
     keep[rows] = True
     junk = Correspondence(np.where(keep, seed.target_vertex, rng.integers(0, V, V)),
                           np.where(keep, seed.confidence, 0.0).astype(np.float32), seed.voted & keep)
     a = zoomout_refine(src, f, tgt, f, seed, st, sb, tb)
-    b = zoomout_refine(src, f, tgt, f, junk, st, sb, tb)
+    b = zoomout_refine(src, f, tgt, f, junk, st, sb, tb, plan=plan)
     np.testing.assert_array_equal(a.target_vertex, b.target_vertex)
     assert np.median(np.linalg.norm(tgt[a.target_vertex] - tgt, axis=1)) < 0.03  # and it is a good map
     assert b.confidence.shape == (V,) and (b.confidence[~keep] > 0).mean() > 0.9  # propagated, not zero
@@ -460,7 +462,7 @@ def test_zoomout_reads_the_seed_on_its_rows_only(posed, body_model):
 
 def test_matcher_votes_only_zoomouts_rows(tiny_model, blob):
     from pano4d.match import ZoomOutSettings
-    from pano4d.match.spectral import zoomout_refine
+    from pano4d.match.zoomout import zoomout_refine
 
     v, f = blob
     m = Matcher(tiny_model, device="cpu")
@@ -475,3 +477,52 @@ def test_matcher_votes_only_zoomouts_rows(tiny_model, blob):
     # *sample* vertex here, from the nearest voted vertex in full voting; the maps agree almost
     # everywhere (bench/zoomout_settings.py measures the error of both)
     assert np.mean(z.target_vertex == ref.target_vertex) > 0.9
+
+
+def test_geodesic_refine_on_several_components():
+    """Two disjoint shells (a scan with a stray blob): geodesics between them are infinite;
+    the refinement still runs, keeps every vertex on its own shell and removes outliers."""
+    from pano4d.match import Correspondence
+    from pano4d.match.refine import geodesic_refine
+
+    a = trimesh.creation.icosphere(3)
+    a.vertices = a.vertices * [0.3, 0.2, 0.6]
+    b = a.copy()
+    b.vertices = b.vertices * 0.5 + [1.5, 0.0, 0.0]
+    m = trimesh.util.concatenate([a, b])
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    V, first = len(v), len(a.vertices)
+    rng = np.random.default_rng(0)
+    target = np.arange(V)
+    bad = rng.random(V) < 0.2
+    target[bad] = np.where(np.arange(V)[bad] < first, rng.integers(0, first, bad.sum()),
+                           rng.integers(first, V, bad.sum()))  # outliers within each shell
+    c = Correspondence(target, np.where(bad, 0.4, 0.9).astype(np.float32), np.ones(V, bool))
+    r, rep = geodesic_refine(v, f, v, f, c)
+    assert r.target_vertex.shape == (V,) and np.isfinite(r.confidence).all()
+    same_shell = (r.target_vertex < first) == (np.arange(V) < first)
+    assert same_shell.mean() > 0.99
+    err0 = np.linalg.norm(v[target] - v, axis=1).mean()
+    err1 = np.linalg.norm(v[r.target_vertex] - v, axis=1).mean()
+    assert err1 < 0.5 * err0
+
+
+def test_reduced_basis_falls_back_to_the_full_one(blob, monkeypatch):
+    """When the decimated copy cannot carry the basis (the decimator fails, or too few of
+    its vertices remain for k functions), laplacian_basis solves on the full mesh."""
+    import fast_simplification
+
+    from pano4d.ops.spectral import _full_basis, laplacian_basis
+
+    v, f = blob
+    full = _full_basis(v, f, 20)
+    few = laplacian_basis(v, f, 60, resolution=150)  # 150 vertices cannot carry 60 functions (3k needed)
+    assert few.sample is None and few.vectors.shape == (len(v), 60)
+
+    def refuse(*a, **k):
+        raise RuntimeError("decimator refuses")
+
+    monkeypatch.setattr(fast_simplification, "simplify", refuse)
+    b = laplacian_basis(v, f, 20, resolution=len(v) // 3)
+    assert b.sample is None
+    np.testing.assert_allclose(b.values, full.values, rtol=1e-9, atol=1e-12)

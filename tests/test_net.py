@@ -12,9 +12,10 @@ import trimesh
 
 from pano4d.errors import InputError
 from pano4d.net import DescriptorNet, NetConfig, data_loss, fps_segmentation, reg_loss
-from pano4d.net.data import Cache, pixel_template_vertices, render_views
+from pano4d.net.data import Cache, pixel_template_vertices
 from pano4d.net.inputs import input_of
 from pano4d.net.train import TrainConfig, load_checkpoint, train
+from pano4d.pdm.views import render_views
 
 TINY = NetConfig(width=8, depth=2, stacks=2, descriptor_dim=4, n_labels=12, n_segmentations=2)
 

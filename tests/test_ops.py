@@ -99,3 +99,43 @@ def test_numpy_blas_single_thread_restores():
     with numpy_blas_single_thread():
         assert all(n == 1 for n in blas_threads())
     assert blas_threads() == before
+
+
+def _brute_closest(q, v, f):
+    """Closest point over every triangle (chunked brute force)."""
+    from pano4d.ops.closest import closest_point_triangles
+
+    best = np.full(len(q), np.inf)
+    for s in range(0, len(q), 64):
+        qq = q[s:s + 64]
+        n = len(qq)
+        p = np.repeat(qq, len(f), axis=0)
+        a, b, c = (np.tile(v[f[:, j]], (n, 1)) for j in range(3))
+        w = closest_point_triangles(p, a, b, c)
+        pts = w[:, :1] * a + w[:, 1:2] * b + w[:, 2:] * c
+        best[s:s + n] = np.linalg.norm(pts - p, axis=1).reshape(n, len(f)).min(1)
+    return best
+
+
+@pytest.mark.parametrize("which", ["small", "body"])
+def test_exact_closest_point_equals_brute_force(which, posed, body_model):
+    """exact=True: the distance over all triangles, for points near, inside and far from
+    the surface; the default query is exact near the surface."""
+    rng = np.random.default_rng(1)
+    if which == "small":
+        m = trimesh.creation.icosphere(2)
+        m.vertices = m.vertices * [1.0, 0.4, 0.2] + rng.normal(0, 0.02, m.vertices.shape)  # thin, uneven
+        v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    else:
+        v, f = posed[1], np.asarray(body_model.faces)
+    n = 300
+    near = v[rng.choice(len(v), n)] + rng.normal(0, 0.004, (n, 3))
+    far = rng.normal(0, 0.6, (n, 3)) + v.mean(0)
+    q = np.concatenate([near, far])
+    ref = _brute_closest(q, v, f)
+    cp = ClosestPoint(v, f)
+    d_exact = cp.query(q, exact=True)[3]
+    np.testing.assert_allclose(d_exact, ref, rtol=0, atol=1e-12)
+    d_fast = cp.query(q)[3]
+    np.testing.assert_allclose(d_fast[:n], ref[:n], rtol=0, atol=1e-12)  # near the surface: exact
+    assert np.all(d_fast >= ref - 1e-12)  # never below the truth anywhere

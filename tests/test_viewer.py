@@ -24,7 +24,7 @@ SHOTS = os.environ.get("PANO4D_SCREENSHOTS")  # folder: keep the screenshots (do
 def test_bundle_is_vendored_with_its_licence():
     from importlib import resources
 
-    assets = resources.files("pano4d.viz").joinpath("assets")
+    assets = resources.files("pano4d.viz").joinpath("vendor")
     assert "MIT License" in assets.joinpath("THREE_LICENSE").read_text()
     js = assets.joinpath("viewer.bundle.js").read_text()
     assert len(js) > 300_000 and '"187"' in js  # three.js r187 itself, not a stub

@@ -28,6 +28,7 @@ class Method(str, Enum):
     mc = "mc"
     acvd = "acvd"
     fast = "fast"
+    capture = "capture"
 
 
 def _scan_options(method: Method, vmin: int, vmax: int, noise_mm: float, holes: int, merge: bool):
@@ -39,7 +40,7 @@ def _scan_options(method: Method, vmin: int, vmax: int, noise_mm: float, holes: 
         raise InputError(str(exc)) from None
 
 
-ScanMethod = Annotated[Method, typer.Option("--method", help="Re-meshing: mc (faithful, merges contacts), acvd (faithful, keeps topology), fast (training volume).")]
+ScanMethod = Annotated[Method, typer.Option("--method", help="Re-meshing: mc (faithful, merges contacts), acvd (faithful, keeps topology), fast (training volume), capture (camera ring + screened Poisson, like a studio).")]
 VMin = Annotated[int, typer.Option("--min-vertices", help="Fewest vertices per scan.")]
 VMax = Annotated[int, typer.Option("--max-vertices", help="Most vertices per scan.")]
 Noise = Annotated[float, typer.Option("--noise-mm", help="Normal noise std, millimetres.")]
@@ -99,17 +100,19 @@ def synth_train(
     out: Annotated[Path, typer.Option("--out", help="Output folder (re-running resumes).")],
     subjects: Annotated[int, typer.Option("--subjects", min=1, help="Training subjects.")] = 200,
     poses: Annotated[int, typer.Option("--poses", min=1, help="Random poses per subject.")] = 10,
-    method: ScanMethod = Method.fast,
+    method: Annotated[Optional[list[Method]], typer.Option("--method", help="Re-meshing (repeat for a mixed set: each sample draws one).")] = None,
     min_vertices: VMin = 10_000,
     max_vertices: VMax = 30_000,
     noise_mm: Noise = 0.0,
     holes: Holes = 0,
+    vary: Annotated[bool, typer.Option("--vary", help="Per sample: noise uniform in [0, --noise-mm], holes in 0..--holes.")] = False,
     seed: Annotated[int, typer.Option("--seed", help="Random seed.")] = 1,
 ) -> None:
     """A training set for the descriptor network (resumable)."""
     from pano4d.synth import make_training_set
 
-    paths = make_training_set(out, subjects, poses, _scan_options(method, min_vertices, max_vertices, noise_mm, holes, True), seed)
+    opts = [_scan_options(m, min_vertices, max_vertices, noise_mm, holes, True) for m in (method or [Method.fast])]
+    paths = make_training_set(out, subjects, poses, opts if len(opts) > 1 else opts[0], seed, vary=vary)
     typer.echo(f"{len(paths)} samples in {out}")
 
 
@@ -164,11 +167,8 @@ def pdm_cmd(
     png: Annotated[Optional[Path], typer.Option("--png", help="Also draw the PDMs into this PNG.")] = None,
 ) -> None:
     """Render the panoramic depth maps of a mesh."""
-    import numpy as np
-
-    from pano4d._atomic import save_npz
     from pano4d.io import load_mesh
-    from pano4d.pdm import render_pdms
+    from pano4d.pdm import render_pdms, save_stack
 
     m = load_mesh(mesh)
     try:
@@ -177,9 +177,7 @@ def pdm_cmd(
     except InputError as exc:
         raise InputError(exc.message, mesh) from None
     cam = st.camera
-    save_npz(out, depth=st.depth, face=st.face, vertex=st.vertex, bary=st.bary, points=st.points,
-             latitudes=np.asarray(cam.latitudes_deg, np.float32), radius=np.float64(cam.radius),
-             fov=np.float64(cam.fov_deg), center=np.asarray(cam.center), up=np.array(cam.up))
+    save_stack(out, st)
     if png is not None:
         from pano4d.viz.pdm import save_pdm_figure
 
@@ -197,7 +195,7 @@ class Device(str, Enum):
 
 @app.command("train")
 def train_cmd(
-    data: Annotated[Path, typer.Option("--data", help="Training set folder (pano4d synth train) or a rendered cache .npz.")],
+    data: Annotated[list[Path], typer.Option("--data", help="Training set folder (pano4d synth train) or a rendered cache .npz; repeat to join several.")],
     out: Annotated[Path, typer.Option("--out", help="Run folder (checkpoints, metrics, curves, model).")],
     config: Annotated[Optional[Path], typer.Option("--config", help="JSON file of TrainConfig fields (others keep defaults).")] = None,
     resume: Annotated[bool, typer.Option("--resume", help="Continue the run in --out from its checkpoint.")] = False,
@@ -238,8 +236,8 @@ def train_cmd(
         cfg.init = str(init.resolve())
     if resume and (out / "config.json").exists():
         cfg = TrainConfig.from_json(_json.loads((out / "config.json").read_text()))
-    cache = cache_for(data, cfg)
-    info = train(cache, out, cfg, device=device.value, resume=resume)
+    caches = [cache_for(d, cfg) for d in data]
+    info = train(caches, out, cfg, device=device.value, resume=resume)
     if int(os.environ.get("RANK", "0")) != 0:
         return
     val = info.get("validation", {})
@@ -293,16 +291,10 @@ def match_cmd(
     save_npz(out, target_vertex=corr.target_vertex.astype(np.int64), confidence=corr.confidence.astype(np.float32),
              voted=corr.voted)
     if png is not None:
-        from pano4d.match import map_colors
-        from pano4d.viz.render import image_grid, render_mesh, save_png
+        from pano4d.viz.match import save_match_figure
 
-        sc, tc = map_colors(meshes[0].vertices, meshes[1].vertices, meshes[1].faces, corr.target_vertex)
-        ims, labels = [], []
-        for az, side in ((0.0, "front"), (180.0, "back")):
-            for mesh, col, who in ((meshes[0], sc, "source"), (meshes[1], tc, "target via map")):
-                ims.append(render_mesh(mesh.vertices, mesh.faces, colors=col / 255.0, azimuth_deg=az, up=up.value))
-                labels.append(f"{who}, {side}")
-        save_png(png, image_grid(ims, labels, columns=4, title=f"{src.name} -> {tgt.name}"))
+        save_match_figure(png, meshes[0].vertices, meshes[0].faces, meshes[1].vertices, meshes[1].faces,
+                          corr.target_vertex, up=up.value, title=f"{src.name} -> {tgt.name}")
     seed = (f"ZoomOut from votes on {int(corr.voted.sum())} sample vertices" if zoomout
             else f"{corr.n_unvoted} without votes (propagated)")
     typer.echo(f"wrote {out}: {len(corr.target_vertex)} source vertices, {seed}, "

@@ -15,9 +15,9 @@ from pano4d.errors import InputError
 
 #: Worker settings for tracking. Dask's nanny starts workers with ``MALLOC_TRIM_THRESHOLD_=65536``
 #: (it returns freed memory to the system at once); matching a frame allocates and frees large
-#: arrays all the time, and under that setting it ran 1.8x slower in a worker than in a plain
-#: process (14.4 vs 7.8 s for the same frame, one thread each). The statistical profiler, which
-#: samples every thread's stack every 10 ms, cost a further few per cent. Both are off here; BLAS
+#: arrays all the time, and under that setting it ran much slower in a worker than in a plain
+#: process (docs/design-notes.md, dask-malloc-trim). The statistical profiler, which samples
+#: every thread's stack every 10 ms, cost a few per cent more. Both are off here; BLAS
 #: and OpenMP stay at one thread per worker thread, as Dask sets them.
 WORKER_CONFIG: dict = {
     "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,

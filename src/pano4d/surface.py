@@ -255,7 +255,7 @@ class Surface:
         return float(np.linalg.norm(self.vertices.max(0) - self.vertices.min(0)))
 
     def basis(self, k: int, resolution: int | None = None) -> SpectralBasis:
-        """The first ``k`` Laplace–Beltrami eigenpairs (:func:`~pano4d.match.spectral.laplacian_basis`),
+        """The first ``k`` Laplace–Beltrami eigenpairs (:func:`~pano4d.match.zoomout.laplacian_basis`),
         computed once per ``resolution``; a request for fewer functions reuses a larger basis."""
         from pano4d.ops.spectral import SpectralBasis, laplacian_basis
 

@@ -15,6 +15,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from pano4d.codec.layout import DecoderLayout
 from pano4d.ops.device import resolve_device
 
 
@@ -107,8 +108,8 @@ def principal_directions(flat: np.ndarray, max_rows: int = 20000, seed: int = 0
     at most ``max_rows`` rows.
 
     By the eigendecomposition of the ``D x D`` scatter matrix rather than an SVD of the
-    sample (measured 9.9 s -> 1.4 s for 20,000 x 900 on this CPU under load; float64, so the
-    squared condition number costs nothing at the precision the codec keeps).
+    sample (several times faster; float64, so the squared condition number costs nothing
+    at the precision the codec keeps: ``docs/design-notes.md``, pca-eigh).
     """
     v = flat.shape[0]
     mu = flat.mean(0)
@@ -122,22 +123,10 @@ def principal_directions(flat: np.ndarray, max_rows: int = 20000, seed: int = 0
 
 def fake_quant_sym(w: torch.Tensor, bits: int) -> torch.Tensor:
     """Symmetric quantisation with one scale per row (all axes but the last), with a
-    straight-through gradient: what the stream stores (:func:`row_scales`)."""
+    straight-through gradient: what the stream stores (:func:`pano4d.codec.layout.row_scales`)."""
     qmax = 2 ** (bits - 1) - 1
     scale = w.detach().abs().amax(dim=-1, keepdim=True).clamp_min(1e-12) / qmax
     return w + (torch.round(w / scale).clamp(-qmax, qmax) * scale - w).detach()
-
-
-def row_scales(w: np.ndarray, bits: int) -> np.ndarray:
-    """Quantisation step per row of ``w (..., n)``: ``max |row| / (2^(bits-1) - 1)``, shape ``w.shape[:-1]``.
-
-    Per row rather than per tensor: one spiky row (a low-energy PCA direction of the
-    linear path) would otherwise coarsen every other row. Measured on boxing, k = 128,
-    15-bit codes, 14-bit linear weights: KG 0.336 per tensor, 0.087 per row (float
-    weights: 0.084).
-    """
-    qmax = 2 ** (bits - 1) - 1
-    return (np.maximum(np.abs(w).max(axis=-1), 1e-12) / qmax).astype(np.float32).astype(np.float64)
 
 
 def code_step(c: torch.Tensor | np.ndarray, bits: int) -> float:
@@ -230,8 +219,8 @@ def _full_mse(model: TrajectoryAE, data: torch.Tensor) -> float:
     return tot / data.numel()
 
 
-def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, q_weight: int, iterations: int = 600,
-                       lr: float = 2e-4, seed: int = 0, progress: bool = False, q_linear: int = 14) -> torch.Tensor:
+def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, layout: DecoderLayout, iterations: int = 600,
+                       lr: float = 2e-4, seed: int = 0, progress: bool = False) -> torch.Tensor:
     """Quantisation-aware fine-tuning: decoder weights and the codes themselves.
 
     The codes become free parameters (the decoder never needs the encoder), optimised
@@ -250,8 +239,8 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, q_weight
         codes0 = torch.cat([model.encode(data[s : s + 8192]) for s in range(0, data.shape[0], 8192)])
     # The codes as a sparse embedding: each step touches only its batch's rows (lazy Adam),
     # where a dense Adam would update all V x k entries (and keep moving untouched rows
-    # with stale momentum). Measured: 100 steps at 25k x 128 took 20.8 s against 22.2 s
-    # dense; the step is dominated by the decoder's matmuls, not the optimiser.
+    # with stale momentum); a little faster too, the decoder's matmuls dominate the step
+    # (docs/design-notes.md, sparse-codes).
     table = nn.Embedding.from_pretrained(codes0, freeze=False, sparse=True)
     codes = table.weight
     dec_params = [p for _, p in model.decoder_tensors()]
@@ -261,8 +250,7 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, q_weight
             lo = codes.amin(dim=0)
             step = ((codes.amax(dim=0) - lo).max() / (2**q_code - 1)).clamp_min(1e-12)
             cq = torch.round((codes - lo) / step) * step + lo
-            params = {n: fake_quant_sym(p, q_linear if n.startswith("lin") else q_weight) if n.endswith("weight")
-                      else p for n, p in model.decoder_tensors()}
+            params = _fake_quantised(model, layout)
             tot = 0.0
             for s in range(0, v, 8192):
                 tot += float(((_decode_with(params, cq[s : s + 8192]) - data[s : s + 8192]) ** 2).sum())
@@ -284,8 +272,7 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, q_weight
             step = ((codes.amax(dim=0) - lo).max() / (2**q_code - 1)).clamp_min(1e-12)
         cb = table(idx)
         cq = cb + (torch.round((cb - lo) / step) * step + lo - cb).detach()
-        params = {n: fake_quant_sym(p, q_linear if n.startswith("lin") else q_weight) if n.endswith("weight") else p
-                  for n, p in model.decoder_tensors()}
+        params = _fake_quantised(model, layout)
         y = _decode_with(params, cq)
         loss = torch.mean((y - data[idx]) ** 2)
         opt.zero_grad(set_to_none=True)
@@ -301,13 +288,20 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, q_weight
     return codes.detach()
 
 
+def _fake_quantised(model: TrajectoryAE, layout: DecoderLayout) -> dict[str, torch.Tensor]:
+    """The decoder's tensors as the stream will hold them (weights fake-quantised at the
+    layout's bits, biases as they are)."""
+    p = dict(model.decoder_tensors())
+    return {t.name: fake_quant_sym(p[t.name], t.bits) if t.is_weight else p[t.name] for t in layout.tensors}
+
+
 def _decode_with(p: dict[str, torch.Tensor], c: torch.Tensor) -> torch.Tensor:
     """The decoder on ``c (B, k)`` with parameters ``p`` (``dec1..3``, ``lin``) -> ``(B, 3, N)``.
 
     The code is shared by the three branches, so the first layer and the linear path are
     one ``(B, k) @ (k, 3 h)`` matmul each instead of a batched product over a broadcast
-    code (the same speed on this CPU, measured; one code path for training, fine-tuning
-    and their checks).
+    code (as fast: ``docs/design-notes.md``, shared-code-matmul; one code path for
+    training, fine-tuning and their checks).
     """
     b, k = c.shape
     w1, wl = p["dec1.weight"], p["lin.weight"]  # (3, k, h2), (3, k, N)

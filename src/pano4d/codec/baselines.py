@@ -39,10 +39,10 @@ def _quant(a: np.ndarray, bits: int, common: bool = False) -> tuple[np.ndarray, 
 
 def connectivity_bytes(faces: np.ndarray, n_vertices: int) -> int:
     """Draco (Edgebreaker) connectivity with the vertex order, as in pano4d's stream."""
-    from pano4d.codec.codec import _encode_connectivity
+    from pano4d.codec.connectivity import encode_connectivity
     from pano4d.io.animation import Animation
 
-    blob, _ = _encode_connectivity(Animation(faces, np.zeros((1, n_vertices, 3), np.float32)))
+    blob, _ = encode_connectivity(Animation(faces, np.zeros((1, n_vertices, 3), np.float32)))
     return len(blob)
 
 

@@ -15,9 +15,8 @@ and decoder agree bit for bit):
 2. else the rounded mean of ``q_j`` over the earlier neighbours ``j < i``;
 3. else ``q_{i-1}`` (``0`` for the first vertex);
 
-clamped to ``[0, hi]``. Measured on a 13k-vertex body, 40 codes, 15-bit quantisation:
-zeroth-order entropy of the residuals 156 kB against 230 kB for deltas along the
-traversal (LZMA of those deltas: 222 kB).
+clamped to ``[0, hi]``. Its residuals carry about a third less entropy than deltas along
+the traversal (``docs/design-notes.md``, parallelogram).
 
 No library offers this for arbitrary attribute arrays (Draco predicts only the
 attributes it encodes itself, at most a few per vertex and not from NumPy), hence the
@@ -101,9 +100,9 @@ class Predictor:
         """Encoder side: ``q (V, k)`` integers in ``[0, hi]`` -> residuals ``(V, k)`` int64.
 
         Every ``q`` is known, so each prediction reads the true values: the same integers
-        :meth:`reconstruct` inverts. (numba, like the decoder: 19 calls at 25k x 512 in the
-        rate planner took 11.1 s with scipy sparse matrices and NumPy integer division,
-        2.0 s this way including the first compilation.)
+        :meth:`reconstruct` inverts. (numba, like the decoder: several times faster than
+        scipy sparse matrices and NumPy integer division, ``docs/design-notes.md``,
+        numba-predictor.)
         """
         q = np.ascontiguousarray(q, np.int64)
         if q.ndim != 2 or q.shape[0] != self.n_vertices:

@@ -42,10 +42,10 @@ def max_vertex_error(original: np.ndarray, decoded: np.ndarray) -> float:
 
 
 def hausdorff(va: np.ndarray, fa: np.ndarray, vb: np.ndarray, fb: np.ndarray) -> float:
-    """Symmetric Hausdorff distance between two meshes (vertex-to-surface, both ways), metres."""
-    d_ab = ClosestPoint(vb, fb).query(va)[3].max()
-    d_ba = ClosestPoint(va, fa).query(vb)[3].max()
-    return float(max(d_ab, d_ba))
+    """Symmetric Hausdorff distance between two meshes (vertex-to-surface, both ways, exact
+    closest points; vertices no triangle uses are not on the surface), metres: the
+    ``"hausdorff"`` of :func:`scan_distances`."""
+    return scan_distances(va, fa, (vb, fb))["hausdorff"]
 
 
 def mean_hausdorff(frames_a: list[tuple[np.ndarray, np.ndarray]], frames_b: list[tuple[np.ndarray, np.ndarray]]
@@ -86,15 +86,53 @@ def scan_distances(vertices: np.ndarray, faces: np.ndarray, scan) -> dict[str, f
     ``to_scan_mean``, ``to_scan_max`` (the frame's vertices to the scan's surface),
     ``from_scan_mean``, ``from_scan_max`` (the scan's vertices to the frame's surface), and
     ``mean`` (the average of the two means) and ``hausdorff`` (the larger maximum, the
-    symmetric Hausdorff distance); metres.
+    symmetric Hausdorff distance); metres. Closest points are exact
+    (:meth:`~pano4d.ops.closest.ClosestPoint.query` with ``exact=True``): a maximum is where
+    a near-optimal triangle would show.
     """
     from pano4d.surface import Surface
 
     s = scan if isinstance(scan, Surface) else Surface(scan[0], scan[1], validate=False)
     used = np.zeros(len(vertices), bool)
     used[np.asarray(faces).ravel()] = True  # vertices no triangle uses are not on the surface
-    d_to = s.closest.query(np.asarray(vertices, np.float64)[used])[3]
-    d_from = ClosestPoint(vertices, faces).query(s.vertices[s.used])[3]
+    d_to = s.closest.query(np.asarray(vertices, np.float64)[used], exact=True)[3]
+    d_from = ClosestPoint(vertices, faces).query(s.vertices[s.used], exact=True)[3]
     return {"to_scan_mean": float(d_to.mean()), "to_scan_max": float(d_to.max()),
             "from_scan_mean": float(d_from.mean()), "from_scan_max": float(d_from.max()),
             "mean": float(0.5 * (d_to.mean() + d_from.mean())), "hausdorff": float(max(d_to.max(), d_from.max()))}
+
+
+#: the limb on the other side of each limb label (:data:`pano4d.synth.body.LIMBS`)
+OPPOSITE_LIMB = np.array([0, 2, 1, 4, 3], np.int8)
+
+
+def limb_swaps(source_limb: np.ndarray, matched_limb: np.ndarray, threshold: float = 0.3) -> dict:
+    """How much of each limb a map sends to the limb on the other side.
+
+    Parameters
+    ----------
+    source_limb
+        ``(V_src,) int`` limb of every source vertex (0 torso, 1 left arm, 2 right arm,
+        3 left leg, 4 right leg), from the ground truth.
+    matched_limb
+        ``(V_src,) int`` true limb of the target point each source vertex is mapped to.
+    threshold
+        A limb counts as swapped when more than this share of its vertices lands on the
+        opposite limb.
+
+    Returns
+    -------
+    ``{"share": [4 floats, left arm .. right leg], "swapped": [limb names], "flipped": bool}``:
+    the share of each limb's vertices on the opposite limb, the limbs above ``threshold``
+    and whether the pair is flipped (any limb swapped).
+    """
+    from pano4d.synth.body import LIMBS
+
+    s = np.asarray(source_limb)
+    m = np.asarray(matched_limb)
+    share = []
+    for limb in range(1, 5):
+        mine = s == limb
+        share.append(float(np.mean(m[mine] == OPPOSITE_LIMB[limb])) if mine.any() else 0.0)
+    swapped = [LIMBS[i + 1] for i, x in enumerate(share) if x > threshold]
+    return {"share": share, "swapped": swapped, "flipped": bool(swapped)}

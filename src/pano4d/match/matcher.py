@@ -8,21 +8,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pano4d.match.spectral import ZoomOutSettings
-from pano4d.match.voting import (
-    Correspondence,
-    match_by_vertex_features,
-    match_by_voting,
-)
+from pano4d.match.voting import Correspondence, match_by_vertex_features, match_by_voting
+from pano4d.match.zoomout import SamplingPlan, ZoomOutSettings, sampling_plan, zoomout_refine
 from pano4d.net.model import Descriptor, load_descriptor
 from pano4d.surface import Surface
 
 METHODS: tuple[str, ...] = ("voting", "vertex")
-
-
-#: The value :meth:`Matcher.describe` returns: a :class:`~pano4d.surface.Surface` that keeps
-#: its views and descriptors (and its spectral bases) for every later match.
-Described = Surface
 
 
 @dataclass
@@ -39,7 +30,7 @@ class Matcher:
     up
         The meshes' up axis, ``"z"`` or ``"y"``.
     zoomout
-        :class:`~pano4d.match.spectral.ZoomOutSettings` of the ZoomOut refinement (the
+        :class:`~pano4d.match.zoomout.ZoomOutSettings` of the ZoomOut refinement (the
         defaults: 160 functions, bases from 4,000-vertex decimated copies; faster and
         less accurate: ``ZoomOutSettings(local_from=40)``).
     """
@@ -99,9 +90,9 @@ class Matcher:
 
         ``method``: ``"voting"`` (Algorithm 1) or ``"vertex"`` (the averaged-feature ablation).
         ``refine``: follow with geodesic-consistency refinement (:mod:`pano4d.match.refine`).
-        ``zoomout``: instead, ZoomOut seeded by that map (:mod:`pano4d.match.spectral`;
+        ``zoomout``: instead, ZoomOut seeded by that map (:mod:`pano4d.match.zoomout`;
         seeded by the geodesic refinement it collapsed, so the two are exclusive); ``True``
-        uses the matcher's settings, a :class:`~pano4d.match.spectral.ZoomOutSettings`
+        uses the matcher's settings, a :class:`~pano4d.match.zoomout.ZoomOutSettings`
         these, ``False`` none (the paper's voting alone). ``None`` (default): the most
         accurate configuration ``bench/correspondence.py`` measured, voting seeding ZoomOut,
         unless ``refine`` asks for the geodesic refinement. ZoomOut reads its seed on a sample of the source only, so voting then runs
@@ -123,15 +114,15 @@ class Matcher:
         g_stack, g_feats = g.described(self._key)
         dev = self.descriptor.device
         st = zoomout if isinstance(zoomout, ZoomOutSettings) else self.zoomout
-        rows = None
-        if zoomout and method == "voting" and not keep_votes:
-            # ZoomOut reads the seed on its sample only: vote for those rows alone (the same
-            # rows as full voting, about 8x fewer source pixels at 25k vertices).
-            from pano4d.match.spectral import zoomout_rows
-
+        plan: SamplingPlan | None = None
+        if zoomout:
+            # ZoomOut reads the seed on its sample only: one plan for both stages, and
+            # voting votes for those rows alone (the same rows as full voting, about 8x
+            # fewer source pixels at 25k vertices) unless all votes are asked for.
             t = time.perf_counter()
-            rows = zoomout_rows(s.basis(st.k, st.resolution), s.vertices, st)
+            plan = sampling_plan(s.basis(st.k, st.resolution), s.vertices, st)
             self.timings["zoomout"] = self.timings.get("zoomout", 0.0) + time.perf_counter() - t
+        rows = plan.rows if plan is not None and method == "voting" and not keep_votes else None
         t = time.perf_counter()
         if method == "voting":
             c = match_by_voting(s_stack, s_feats, s.vertices, s.faces, g_stack, g_feats, g.vertices,
@@ -147,39 +138,9 @@ class Matcher:
             c, _ = geodesic_refine(s.vertices, s.faces, g.vertices, g.faces, c, device=dev)
             self.timings["refine"] = self.timings.get("refine", 0.0) + time.perf_counter() - t
         if zoomout:
-            from pano4d.match.spectral import zoomout_refine
-
             t = time.perf_counter()
             c = zoomout_refine(s.vertices, s.faces, g.vertices, g.faces, c, st, device=dev,
                                src_basis=s.basis(st.k, st.resolution),
-                               tgt_basis=g.basis(st.k, st.resolution), rows=rows)
+                               tgt_basis=g.basis(st.k, st.resolution), plan=plan)
             self.timings["zoomout"] = self.timings.get("zoomout", 0.0) + time.perf_counter() - t
         return c
-
-
-def map_colors(source_vertices: np.ndarray, target_vertices: np.ndarray, target_faces: np.ndarray,
-               target_vertex: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Colours for a side-by-side check of a map.
-
-    The source is coloured by position (x, y, z scaled to its bounding box -> R, G, B);
-    each target vertex takes the mean colour of the source vertices mapped to it, and
-    target vertices nothing maps to take their nearest coloured neighbour's.
-
-    Returns
-    -------
-    source_colors : ``(V_s, 3) uint8``; target_colors : ``(V_t, 3) uint8``.
-    """
-    from pano4d.match.voting import propagate
-
-    sv = np.asarray(source_vertices, np.float64)
-    lo, hi = sv.min(0), sv.max(0)
-    sc = (sv - lo) / np.maximum(hi - lo, 1e-12)
-    sc = 0.15 + 0.8 * sc
-    Vt = len(target_vertices)
-    acc = np.zeros((Vt, 3))
-    np.add.at(acc, target_vertex, sc)
-    cnt = np.bincount(target_vertex, minlength=Vt)
-    hit = cnt > 0
-    acc[hit] /= cnt[hit, None]
-    tc = propagate(acc, hit, np.asarray(target_vertices, np.float64), target_faces)
-    return (255 * sc).astype(np.uint8), (255 * np.clip(tc, 0, 1)).astype(np.uint8)

@@ -16,8 +16,7 @@ consistent and re-derives the rest intrinsically:
    of its distances to their images (``sigma`` scaled by the size ratio); each source
    vertex maps to the target vertex with the nearest coordinates (exact, chunked). The
    exponential weights near anchors most: with raw distances, the few-per-cent
-   non-isometry of far anchors dominates (measured on a-pose -> squat of one body, 20
-   right anchors: median error 4.6 cm raw, 1.5 cm with ``sigma = 0.2 m``).
+   non-isometry of far anchors dominates (``docs/design-notes.md``, geodesic-coordinates).
 
 Geodesics by the heat method (``potpourri3d``), one solve per anchor and mesh.
 """

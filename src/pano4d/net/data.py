@@ -24,10 +24,8 @@ from pano4d._atomic import load_npz, save_npz
 from pano4d.errors import InputError
 from pano4d.net.inputs import input_of
 from pano4d.pdm.camera import DEFAULT_LATITUDES
-from pano4d.pdm.perspective import render_perspective, viewpoints
 from pano4d.pdm.render import PDMStack, render_pdms
-
-VIEW_KINDS: tuple[str, ...] = ("pdm", "perspective")
+from pano4d.pdm.views import render_views
 
 
 def scan_template_vertices(gt_face: np.ndarray, gt_bary: np.ndarray, template_faces: np.ndarray) -> np.ndarray:
@@ -45,29 +43,6 @@ def pixel_template_vertices(stack: PDMStack, scan_template: np.ndarray) -> np.nd
     return np.where(stack.mask, np.asarray(scan_template)[np.where(stack.mask, stack.vertex, 0)], -1).astype(np.int32)
 
 
-def render_views(vertices: np.ndarray, faces: np.ndarray, kind: str = "pdm", size: int = 96,
-                 n_views: int = 6, rng: np.random.Generator | None = None, up: str = "z") -> PDMStack:
-    """The views the network sees for one mesh.
-
-    Parameters
-    ----------
-    kind
-        ``"pdm"``: the 6 PDMs (``n_views`` ignored). ``"perspective"``: ``n_views`` random
-        viewpoints of the 144-view grid when ``rng`` is given, else all 144.
-    size
-        Image side, pixels.
-    """
-    if kind == "pdm":
-        return render_pdms(vertices, faces, DEFAULT_LATITUDES, width=size, height=size, backend="raster", up=up)
-    if kind == "perspective":
-        az, el = viewpoints()
-        if rng is not None:
-            pick = rng.choice(len(az), size=min(n_views, len(az)), replace=False)
-            az, el = az[pick], el[pick]
-        return render_perspective(vertices, faces, az, el, size=size, up=up)
-    raise InputError(f"unknown view kind {kind!r}; known: {', '.join(VIEW_KINDS)}")
-
-
 @dataclass
 class Cache:
     """Rendered training data.
@@ -82,6 +57,9 @@ class Cache:
         ``(S,) int32`` subject index of each sample (for the train/validation split).
     kind, size
         View kind and image side.
+    group
+        ``(S,) int32`` which training set each sample came from (:meth:`concat`; zeros
+        for one set), so validation holds out subjects of every set.
     """
 
     inputs: np.ndarray
@@ -89,6 +67,7 @@ class Cache:
     subject: np.ndarray
     kind: str
     size: int
+    group: np.ndarray | None = None
 
     def save(self, path: str | os.PathLike[str]) -> None:
         save_npz(path, inputs=self.inputs, template_vertex=self.template_vertex, subject=self.subject,
@@ -100,10 +79,50 @@ class Cache:
         meta = json.loads(str(z["meta"]))
         return cls(z["inputs"], z["template_vertex"], z["subject"], meta["kind"], int(meta["size"]))
 
+    @classmethod
+    def concat(cls, caches: list[Cache]) -> Cache:
+        """One cache of several (training sets of different kinds); subjects stay apart."""
+        if not caches:
+            raise ValueError("no caches to join")
+        if len({(c.kind, c.size, c.inputs.shape[1]) for c in caches}) > 1:
+            raise InputError("caches to join differ in view kind, size or view count")
+        if len(caches) == 1:
+            return caches[0]
+        subjects, offset = [], 0
+        for c in caches:
+            subjects.append(c.subject.astype(np.int64) + offset)
+            offset += int(c.subject.max()) + 1 if len(c.subject) else 0
+        group = np.concatenate([np.full(len(c.subject), i, np.int32) for i, c in enumerate(caches)])
+        return cls(np.concatenate([c.inputs for c in caches]),
+                   np.concatenate([c.template_vertex for c in caches]),
+                   np.concatenate(subjects).astype(np.int32), caches[0].kind, caches[0].size, group)
+
+
+def jitter_pose(vertices: np.ndarray, rng: np.random.Generator, centre_cm: float, tilt_deg: float
+                ) -> tuple[np.ndarray, np.ndarray | None]:
+    """An imperfect capture set-up: the body tilted and the PDM centre moved.
+
+    Returns the vertices ``(V, 3)`` tilted by ``N(0, tilt_deg)`` degrees about a random
+    horizontal axis through the bounding-box centre, and the PDM centre ``(3,)``: that
+    centre plus ``N(0, centre_cm)`` centimetres per axis (``None`` when both are 0).
+    """
+    v = np.asarray(vertices, np.float64)
+    if centre_cm <= 0 and tilt_deg <= 0:
+        return v, None
+    c = 0.5 * (v.min(0) + v.max(0))
+    if tilt_deg > 0:
+        from scipy.spatial.transform import Rotation
+
+        a = rng.uniform(0, 2 * np.pi)
+        axis = np.array([np.cos(a), np.sin(a), 0.0])
+        R = Rotation.from_rotvec(axis * np.deg2rad(rng.normal(0, tilt_deg))).as_matrix()
+        v = (v - c) @ R.T + c
+    return v, c + rng.normal(0, centre_cm / 100.0, 3)
+
 
 def build_cache(samples: str | os.PathLike[str], kind: str = "pdm", size: int = 96, n_views: int = 6,
                 template_faces: np.ndarray | None = None, seed: int = 0, limit: int | None = None,
-                progress: bool = True) -> Cache:
+                progress: bool = True, jitter_cm: float = 0.0, jitter_deg: float = 0.0) -> Cache:
     """Render every sample of a training set (``sample_*.npz`` from ``pano4d synth train``).
 
     Parameters
@@ -118,6 +137,8 @@ def build_cache(samples: str | os.PathLike[str], kind: str = "pdm", size: int = 
         Seeds the perspective viewpoints (sample ``k`` uses ``(seed, k)``).
     limit
         Use only the first ``limit`` samples.
+    jitter_cm, jitter_deg
+        Per-sample centre and tilt jitter (:func:`jitter_pose`; PDMs only).
     """
     folder = Path(samples)
     paths = sorted(folder.glob("sample_*.npz"))
@@ -139,7 +160,12 @@ def build_cache(samples: str | os.PathLike[str], kind: str = "pdm", size: int = 
         z = load_npz(p)
         k = int(p.stem.split("_")[1])
         rng = np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=(k,)))
-        stack = render_views(z["vertices"], z["faces"], kind, size, n_views, rng)
+        if kind == "pdm" and (jitter_cm > 0 or jitter_deg > 0):
+            v, centre = jitter_pose(z["vertices"], rng, jitter_cm, jitter_deg)
+            stack = render_pdms(v, z["faces"], DEFAULT_LATITUDES, width=size, height=size, backend="raster",
+                                center=centre)
+        else:
+            stack = render_views(z["vertices"], z["faces"], kind, size, n_views, rng)
         inputs[i] = input_of(stack)
         tv[i] = pixel_template_vertices(stack, scan_template_vertices(z["gt_face"], z["gt_bary"], template_faces))
         subject[i] = k // per_subject

@@ -36,6 +36,13 @@ class NetConfig:
         ``K``, labels per segmentation.
     n_segmentations
         ``M``, one classifier each.
+    n_coarse
+        Coarse segmentations (few large patches, one classifier each, ``coarse_labels``
+        labels): a label hierarchy next to the 500-patch ones, whose patches are large
+        enough (a forearm, a thigh) that telling left from right and front from back is
+        the whole task. 0 (the older models) for none.
+    coarse_labels
+        Labels per coarse segmentation.
     logit_scale
         ``s``: logits are ``s (W f + b)`` with ``f`` unit descriptors and ``W`` rows of
         norm about 1 at start. Without it, unit-length descriptors cap the logits at the
@@ -51,6 +58,8 @@ class NetConfig:
     n_labels: int = 500
     n_segmentations: int = 8
     logit_scale: float = 32.0
+    n_coarse: int = 0
+    coarse_labels: int = 24
 
     def to_json(self) -> dict:
         return asdict(self)
@@ -118,6 +127,10 @@ class DescriptorNet(nn.Module):
         # classifiers run as a single matmul on foreground pixels.
         self.cls_weight = nn.Parameter(torch.randn(c.n_segmentations, c.n_labels, c.descriptor_dim) / (c.descriptor_dim ** 0.5 * c.logit_scale))
         self.cls_bias = nn.Parameter(torch.zeros(c.n_segmentations, c.n_labels))
+        if c.n_coarse:
+            self.coarse_weight = nn.Parameter(torch.randn(c.n_coarse, c.coarse_labels, c.descriptor_dim)
+                                              / (c.descriptor_dim ** 0.5 * c.logit_scale))
+            self.coarse_bias = nn.Parameter(torch.zeros(c.n_coarse, c.coarse_labels))
 
     def forward_all(self, x: torch.Tensor) -> list[torch.Tensor]:
         """Descriptors of every stack, each ``(B, d, H, W)``, unit length per pixel."""
@@ -141,3 +154,10 @@ class DescriptorNet(nn.Module):
         """Logits of every classifier for descriptors ``(N, d)`` -> ``(M, N, K)``."""
         s = self.config.logit_scale
         return s * (torch.einsum("nd,mkd->mnk", desc, self.cls_weight) + self.cls_bias[:, None, :])
+
+    def classify_coarse(self, desc: torch.Tensor) -> torch.Tensor:
+        """Logits of the coarse classifiers for ``(N, d)`` -> ``(M_c, N, K_c)``."""
+        if not self.config.n_coarse:
+            raise ValueError("this network has no coarse classifiers (n_coarse = 0)")
+        s = self.config.logit_scale
+        return s * (torch.einsum("nd,mkd->mnk", desc, self.coarse_weight) + self.coarse_bias[:, None, :])

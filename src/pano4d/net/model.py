@@ -82,8 +82,8 @@ class Descriptor:
         x = input_of(stack)
         out = []
         for s in range(0, len(x), batch):
-            # channels-last (NHWC) activations: oneDNN's convolutions on this CPU take 0.17
-            # instead of 0.30 s for a 6-view stack (descriptors equal to ~1e-6)
+            # channels-last (NHWC) activations: oneDNN's convolutions run faster on CPU
+            # (docs/design-notes.md, channels-last-inference; descriptors equal to ~1e-6)
             xb = torch.from_numpy(x[s:s + batch]).to(self.device).contiguous(memory_format=torch.channels_last)
             y = self.net(xb)
             out.append(y.permute(0, 2, 3, 1).float().cpu().numpy())
@@ -91,7 +91,7 @@ class Descriptor:
 
     def render(self, vertices: np.ndarray, faces: np.ndarray, up: str = "z"):
         """The stack this model expects for a mesh (its view kind and size)."""
-        from pano4d.net.data import render_views
+        from pano4d.pdm.views import render_views
 
         return render_views(vertices, faces, self.views, self.size, up=up)
 

@@ -69,6 +69,15 @@ class TrainConfig:
         Wall-clock minutes between checkpoints.
     shift
         Random circular azimuth shift of PDMs (a rotation of the cameras about the up axis).
+    coarse_weight
+        Weight of the coarse classifiers' cross-entropy in ``L_data`` (networks with
+        ``net.n_coarse > 0``).
+    jitter_cm, jitter_deg
+        Rendering jitter of the cache: the PDM centre moves by ``N(0, jitter_cm)`` per
+        axis and the body tilts by ``N(0, jitter_deg)`` about a random horizontal axis, once
+        per sample, so the descriptor survives an imperfect centre and up axis.
+    channels_last
+        Channels-last memory format (faster on CPU: ``bench/train_budget.py``).
     seed
         Everything random.
     segmentation_seed
@@ -94,6 +103,10 @@ class TrainConfig:
     val_images: int = 96
     checkpoint_minutes: float = 5.0
     shift: bool = True
+    coarse_weight: float = 1.0
+    jitter_cm: float = 0.0
+    jitter_deg: float = 0.0
+    channels_last: bool = False
     seed: int = 0
     segmentation_seed: int = 0
     init: str = ""
@@ -128,29 +141,37 @@ def learning_rate(cfg: TrainConfig, step: int) -> float:
 class _Objective(nn.Module):
     """The network plus its loss in one ``forward`` (what DDP wraps)."""
 
-    def __init__(self, net: DescriptorNet, reg_weight: float) -> None:
+    def __init__(self, net: DescriptorNet, reg_weight: float, coarse_weight: float = 1.0) -> None:
         super().__init__()
         self.net = net
         self.reg_weight = reg_weight
+        self.coarse_weight = coarse_weight
 
     def forward(self, x: torch.Tensor, fg: torch.Tensor, sel: torch.Tensor, labels: torch.Tensor,
                 reg_labels: torch.Tensor, image: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        K = self.net.config.n_labels
+        K, M = self.net.config.n_labels, self.net.config.n_segmentations
         ld = lr_ = x.new_zeros(())
         for out in self.net.forward_all(x):
             d = out.permute(0, 2, 3, 1).reshape(-1, out.shape[1])[fg]  # (N_fg, d)
-            ld = ld + data_loss(self.net.classify(d[sel]), labels)
+            ld = ld + data_loss(self.net.classify(d[sel]), labels[:M])
+            if self.net.config.n_coarse:
+                ld = ld + self.coarse_weight * data_loss(self.net.classify_coarse(d[sel]), labels[M:])
             if self.reg_weight:
                 lr_ = lr_ + reg_loss(d, reg_labels, image, K)
         return ld + self.reg_weight * lr_, ld.detach(), lr_.detach()
 
 
-def split_samples(subject: np.ndarray, val_fraction: float) -> tuple[np.ndarray, np.ndarray]:
-    """Sample indices of the training and validation subjects (the last subjects validate)."""
-    subs = np.unique(subject)
-    n_val = max(1, int(round(len(subs) * val_fraction))) if len(subs) > 1 else 0
-    val_subs = subs[len(subs) - n_val:]
-    is_val = np.isin(subject, val_subs)
+def split_samples(subject: np.ndarray, val_fraction: float, group: np.ndarray | None = None
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """Sample indices of the training and validation subjects: the last subjects of each
+    ``group`` (training set) validate."""
+    group = np.zeros(len(subject), np.int32) if group is None else np.asarray(group)
+    is_val = np.zeros(len(subject), bool)
+    for g in np.unique(group):
+        mine = group == g
+        subs = np.unique(subject[mine])
+        n_val = max(1, int(round(len(subs) * val_fraction))) if len(subs) > 1 else 0
+        is_val |= mine & np.isin(subject, subs[len(subs) - n_val:])
     return np.flatnonzero(~is_val), np.flatnonzero(is_val)
 
 
@@ -177,11 +198,11 @@ class _Batches:
         items = self.samples[:, None] * self.n_views + np.arange(self.n_views)[None]
         idx = rng.choice(items.ravel(), size=cfg.batch, replace=len(items.ravel()) < cfg.batch)
         x, tv = self.images(idx, rng)
-        return (x, *pixel_targets(tv, self.segs, cfg.pixels, rng))
+        return (x, *pixel_targets(tv, self.segs, cfg.pixels, rng, cfg.net.n_segmentations))
 
 
-def pixel_targets(tv: np.ndarray, segs: np.ndarray, pixels: int, rng: np.random.Generator | None
-                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def pixel_targets(tv: np.ndarray, segs: np.ndarray, pixels: int, rng: np.random.Generator | None,
+                  n_fine: int | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Targets of a batch.
 
     Parameters
@@ -189,15 +210,17 @@ def pixel_targets(tv: np.ndarray, segs: np.ndarray, pixels: int, rng: np.random.
     tv
         ``(B, H, W) int64`` template vertex per pixel, -1 background.
     segs
-        ``(M, V)`` segmentations.
+        ``(M + M_c, V)`` segmentations: the ``M`` fine ones first, then any coarse ones.
     pixels
         Foreground pixels kept for ``L_data`` (all when ``rng`` is None).
+    n_fine
+        ``M`` (all rows when ``None``): ``L_reg`` uses fine segmentations only.
 
     Returns
     -------
     fg : ``(N,)`` flat indices of foreground pixels in ``(B, H, W)``.
     sel : ``(n,)`` the subset of ``range(N)`` entering ``L_data``.
-    labels : ``(M, n)`` their labels in every segmentation.
+    labels : ``(M + M_c, n)`` their labels in every segmentation.
     reg_labels : ``(N,)`` labels in segmentation ``m(i) = i mod M`` of each pixel's image ``i``.
     image : ``(N,)`` image index of each foreground pixel.
     """
@@ -210,7 +233,7 @@ def pixel_targets(tv: np.ndarray, segs: np.ndarray, pixels: int, rng: np.random.
         sel = np.arange(len(fg))
     labels = segs[:, verts[sel]].astype(np.int64)
     image = fg // (tv.shape[1] * tv.shape[2])
-    reg_labels = segs[image % len(segs), verts].astype(np.int64)
+    reg_labels = segs[image % (n_fine or len(segs)), verts].astype(np.int64)
     return fg, sel, labels, reg_labels, image
 
 
@@ -294,10 +317,12 @@ def export_model(run: Path, net: DescriptorNet, cfg: TrainConfig, kind: str, siz
 
 @torch.no_grad()
 def evaluate(net: DescriptorNet, cache: Cache, samples: np.ndarray, segs: np.ndarray, n_images: int,
-             device: torch.device, batch: int = 12) -> dict:
+             device: torch.device, batch: int = 12, channels_last: bool = False) -> dict:
     """Per-pixel accuracy of every classifier on a fixed set of images.
 
-    Returns ``{"accuracy": [M floats], "mean_accuracy": float, "loss_data": float}``.
+    Returns ``{"accuracy": [M floats], "mean_accuracy": float, "loss_data": float}`` for
+    the fine classifiers, plus ``"coarse_accuracy"`` (mean over the coarse ones) when the
+    network has them.
     """
     was = net.training
     net.eval()
@@ -305,25 +330,32 @@ def evaluate(net: DescriptorNet, cache: Cache, samples: np.ndarray, segs: np.nda
     items = (samples[:, None] * P + np.arange(P)[None]).ravel()
     rng = np.random.default_rng(1234)
     items = np.sort(rng.choice(items, size=min(n_images, len(items)), replace=False))
-    M = len(segs)
+    M = net.config.n_segmentations
     correct = np.zeros(M)
+    coarse = np.zeros(max(net.config.n_coarse, 1))
     total = 0
     loss_sum = 0.0
+    cl = torch.channels_last if channels_last else torch.contiguous_format
     for s in range(0, len(items), batch):
         idx = items[s:s + batch]
         x = cache.inputs[idx // P, idx % P].astype(np.float32)
         tv = cache.template_vertex[idx // P, idx % P].astype(np.int64)
         fg, sel, labels, _, _ = pixel_targets(tv, segs, 0, None)
-        out = net(torch.from_numpy(x).to(device))
+        out = net(torch.from_numpy(x).to(device).contiguous(memory_format=cl))
         d = out.permute(0, 2, 3, 1).reshape(-1, out.shape[1])[torch.from_numpy(fg).to(device)]
         logits = net.classify(d)
         lab = torch.from_numpy(labels).to(device)
-        correct += (logits.argmax(-1) == lab).sum(1).cpu().numpy()
-        loss_sum += float(data_loss(logits, lab)) * len(fg)
+        correct += (logits.argmax(-1) == lab[:M]).sum(1).cpu().numpy()
+        if net.config.n_coarse:
+            coarse += (net.classify_coarse(d).argmax(-1) == lab[M:]).sum(1).cpu().numpy()
+        loss_sum += float(data_loss(logits, lab[:M])) * len(fg)
         total += len(fg)
     net.train(was)
     acc = (correct / max(total, 1)).tolist()
-    return {"accuracy": acc, "mean_accuracy": float(np.mean(acc)), "loss_data": loss_sum / max(total, 1)}
+    res = {"accuracy": acc, "mean_accuracy": float(np.mean(acc)), "loss_data": loss_sum / max(total, 1)}
+    if net.config.n_coarse:
+        res["coarse_accuracy"] = float(np.mean(coarse / max(total, 1)))
+    return res
 
 
 def plot_curves(run: Path) -> None:
@@ -381,7 +413,11 @@ def _init_weights(cfg: TrainConfig) -> dict[str, torch.Tensor]:
     if not p.is_file() or not js.is_file():
         raise InputError("init model needs a .safetensors file with its .json beside it", p)
     meta = json.loads(js.read_text())
-    if meta.get("net") != cfg.net.to_json():
+    coarse = ("n_coarse", "coarse_labels")
+    mine = {k: v for k, v in cfg.net.to_json().items() if k not in coarse}
+    init_net = NetConfig(**meta.get("net", {}))
+    if ({k: v for k, v in init_net.to_json().items() if k not in coarse} != mine
+            or (init_net.n_coarse and init_net.to_json() != cfg.net.to_json())):
         raise InputError(f"init model's network {meta.get('net')} differs from the config's {cfg.net.to_json()}", p)
     if meta.get("views") != cfg.views or int(meta.get("size", -1)) != cfg.size:
         raise InputError(f"init model is for {meta.get('views')} at {meta.get('size')} px, the config asks for "
@@ -389,22 +425,31 @@ def _init_weights(cfg: TrainConfig) -> dict[str, torch.Tensor]:
     return load_file(str(p), device="cpu")
 
 
-def template_segmentations(cfg: TrainConfig, progress: bool = True) -> np.ndarray:
-    """``(M, V) int16`` segmentations of the synthetic template in its rest pose."""
+def template_segmentations(cfg: TrainConfig, progress: bool = True, coarse_only: bool = False) -> np.ndarray:
+    """``(M + M_c, V) int16`` segmentations of the synthetic template in its rest pose (the
+    ``M`` fine ones, then the ``M_c`` coarse ones of ``cfg.net``; only the coarse ones with
+    ``coarse_only``)."""
     from pano4d.net.segmentation import make_segmentations
     from pano4d.synth import get_body_model
 
     model = get_body_model()
     rest = model.forward({}).vertices[0]
-    return make_segmentations(rest, model.faces, cfg.net.n_segmentations, cfg.net.n_labels,
-                              cfg.segmentation_seed, progress)
+    parts = []
+    if not coarse_only:
+        parts.append(make_segmentations(rest, model.faces, cfg.net.n_segmentations, cfg.net.n_labels,
+                                        cfg.segmentation_seed, progress))
+    if cfg.net.n_coarse:
+        parts.append(make_segmentations(rest, model.faces, cfg.net.n_coarse, cfg.net.coarse_labels,
+                                        cfg.segmentation_seed + 1000, progress))
+    return np.concatenate(parts)
 
 
 def cache_for(data: str | os.PathLike[str], cfg: TrainConfig, progress: bool = True) -> Path:
-    """The rendered cache of a training set for ``cfg``'s views and size (built once, then reused).
+    """The rendered cache of a training set for ``cfg``'s views, size and jitter (built once,
+    then reused).
 
-    ``data`` is a folder of samples (the cache goes to ``DATA/cache_<views>_<size>.npz``)
-    or a cache file.
+    ``data`` is a folder of samples (the cache goes to
+    ``DATA/cache_<views>_<size>[_j<cm>-<deg>].npz``) or a cache file.
     """
     from pano4d.net.data import build_cache
 
@@ -413,13 +458,15 @@ def cache_for(data: str | os.PathLike[str], cfg: TrainConfig, progress: bool = T
         return d
     if not d.is_dir():
         raise InputError("no such training-data folder", d)
-    path = d / f"cache_{cfg.views}_{cfg.size}.npz"
+    tag = f"_j{cfg.jitter_cm:g}-{cfg.jitter_deg:g}" if (cfg.jitter_cm or cfg.jitter_deg) else ""
+    path = d / f"cache_{cfg.views}_{cfg.size}{tag}.npz"
     if not path.exists():
-        build_cache(d, cfg.views, cfg.size, seed=cfg.seed, progress=progress).save(path)
+        build_cache(d, cfg.views, cfg.size, seed=cfg.seed, progress=progress, jitter_cm=cfg.jitter_cm,
+                    jitter_deg=cfg.jitter_deg).save(path)
     return path
 
 
-def train(cache_path: str | os.PathLike[str], run_dir: str | os.PathLike[str], cfg: TrainConfig | None = None,
+def train(cache_path: str | os.PathLike[str] | list, run_dir: str | os.PathLike[str], cfg: TrainConfig | None = None,
           device: str = "auto", resume: bool = False, progress: bool = True, segmentations: np.ndarray | None = None,
           max_steps: int | None = None) -> dict:
     """Train (or resume) a descriptor network on a rendered cache.
@@ -427,7 +474,8 @@ def train(cache_path: str | os.PathLike[str], run_dir: str | os.PathLike[str], c
     Parameters
     ----------
     cache_path
-        A cache written by :func:`pano4d.net.data.build_cache`.
+        A cache written by :func:`pano4d.net.data.build_cache`, or a list of them (joined,
+        their subjects kept apart).
     run_dir
         The run folder (created; an existing run needs ``resume=True``).
     cfg
@@ -462,13 +510,23 @@ def train(cache_path: str | os.PathLike[str], run_dir: str | os.PathLike[str], c
         if (run / "checkpoint.json").exists():
             raise InputError("run folder already holds a checkpoint; pass --resume or choose another --out", run)
         cfg = cfg or TrainConfig()
-    cache = Cache.load(cache_path)
-    if cache.kind != cfg.views or cache.size != cfg.size:
-        raise InputError(f"cache holds {cache.kind} views of {cache.size} px, the config asks for "
-                         f"{cfg.views} at {cfg.size}", Path(cache_path))
+    paths = [Path(p) for p in (cache_path if isinstance(cache_path, (list, tuple)) else [cache_path])]
+    caches = []
+    for p in paths:
+        c = Cache.load(p)
+        if c.kind != cfg.views or c.size != cfg.size:
+            raise InputError(f"cache holds {c.kind} views of {c.size} px, the config asks for "
+                             f"{cfg.views} at {cfg.size}", p)
+        caches.append(c)
+    cache = Cache.concat(caches)
+    del caches
     init_sd = _init_weights(cfg) if cfg.init and not resume else None
     if segmentations is None and init_sd is not None and "segmentations" in init_sd:
         segmentations = init_sd["segmentations"].numpy()
+        if len(segmentations) == cfg.net.n_segmentations and cfg.net.n_coarse:
+            # an init model without coarse classifiers: add them (fresh heads, new labels)
+            coarse = template_segmentations(cfg, progress and rank == 0, coarse_only=True)
+            segmentations = np.concatenate([segmentations, coarse])
     if segmentations is None:
         seg_file = run / "segmentations.npz"
         if seg_file.exists():
@@ -476,23 +534,30 @@ def train(cache_path: str | os.PathLike[str], run_dir: str | os.PathLike[str], c
         else:
             segmentations = template_segmentations(cfg, progress and rank == 0)
     segs = np.asarray(segmentations)
-    if segs.shape[0] != cfg.net.n_segmentations or int(segs.max()) >= cfg.net.n_labels:
-        raise InputError(f"segmentations {segs.shape} do not fit the network (M={cfg.net.n_segmentations}, "
-                         f"K={cfg.net.n_labels})")
+    M, Mc = cfg.net.n_segmentations, cfg.net.n_coarse
+    if (segs.shape[0] != M + Mc or int(segs[:M].max()) >= cfg.net.n_labels
+            or (Mc and int(segs[M:].max()) >= cfg.net.coarse_labels)):
+        raise InputError(f"segmentations {segs.shape} do not fit the network (M={M}, K={cfg.net.n_labels}, "
+                         f"M_c={Mc}, K_c={cfg.net.coarse_labels})")
     if int(cache.template_vertex.max()) >= segs.shape[1]:
         raise InputError(f"cache shows template vertex {int(cache.template_vertex.max())} but the "
-                         f"segmentations cover {segs.shape[1]}", Path(cache_path))
+                         f"segmentations cover {segs.shape[1]}", paths[0])
     if rank == 0:
         run.mkdir(parents=True, exist_ok=True)
         write_text(run / "config.json", json.dumps(cfg.to_json(), indent=1))
         if not (run / "segmentations.npz").exists():
             save_npz(run / "segmentations.npz", labels=segs.astype(np.int16))
-    tr, va = split_samples(cache.subject, cfg.val_fraction)
+    tr, va = split_samples(cache.subject, cfg.val_fraction, cache.group)
     torch.manual_seed(cfg.seed)
     net = DescriptorNet(cfg.net)
     if init_sd is not None:
-        net.load_state_dict({k: v for k, v in init_sd.items() if k != "segmentations"})
+        missing, unexpected = net.load_state_dict({k: v for k, v in init_sd.items() if k != "segmentations"},
+                                                  strict=False)
+        if unexpected or set(missing) - {"coarse_weight", "coarse_bias"}:
+            raise InputError(f"init model does not fit the network (missing {missing}, unexpected {unexpected})")
     net = net.to(dev)
+    if cfg.channels_last:
+        net = net.to(memory_format=torch.channels_last)
     opt = torch.optim.AdamW(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start, elapsed = 0, 0.0
     if resume:
@@ -502,7 +567,7 @@ def train(cache_path: str | os.PathLike[str], run_dir: str | os.PathLike[str], c
             keep = [ln for ln in (run / "metrics.jsonl").read_text().splitlines()
                     if ln.strip() and json.loads(ln)["step"] <= start]
             write_text(run / "metrics.jsonl", "".join(ln + "\n" for ln in keep))
-    objective: nn.Module = _Objective(net, cfg.reg_weight)
+    objective: nn.Module = _Objective(net, cfg.reg_weight, cfg.coarse_weight)
     if world > 1:
         from torch.nn.parallel import DistributedDataParallel
 
@@ -520,6 +585,8 @@ def train(cache_path: str | os.PathLike[str], run_dir: str | os.PathLike[str], c
             g["lr"] = learning_rate(cfg, step)
         x, fg, sel, labels, reg_labels, image = batches.step(step)
         t = [torch.from_numpy(a).to(dev) for a in (x, fg, sel, labels, reg_labels, image)]
+        if cfg.channels_last:
+            t[0] = t[0].contiguous(memory_format=torch.channels_last)
         loss, ld, lr_ = objective(*t)
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -529,12 +596,14 @@ def train(cache_path: str | os.PathLike[str], run_dir: str | os.PathLike[str], c
         done = step + 1
         last = done == end
         if rank == 0 and (done % cfg.val_every == 0 or last):
-            val = evaluate(net, cache, va if len(va) else tr, segs, cfg.val_images, dev)
+            val = evaluate(net, cache, va if len(va) else tr, segs, cfg.val_images, dev,
+                           channels_last=cfg.channels_last)
             row = {"step": done, "lr": learning_rate(cfg, step), "loss_data": ema[0], "loss_reg": ema[1],
                    "val": val, "seconds": elapsed + time.time() - t0}
             with open(run / "metrics.jsonl", "a") as fh:
                 fh.write(json.dumps(row) + "\n")
-            bar.set_postfix(L_data=f"{ema[0]:.3f}", L_reg=f"{ema[1]:.3f}", val_acc=f"{100 * val['mean_accuracy']:.1f}%")
+            bar.set_postfix(L_data=f"{ema[0]:.3f}", L_reg=f"{ema[1]:.3f}", val_acc=f"{100 * val['mean_accuracy']:.1f}%",
+                            **({"coarse": f"{100 * val['coarse_accuracy']:.1f}%"} if "coarse_accuracy" in val else {}))
         if rank == 0 and (last or time.time() - last_ckpt > 60 * cfg.checkpoint_minutes):
             save_checkpoint(run, net, opt, done, cfg, {"train_seconds": elapsed + time.time() - t0})
             plot_curves(run)

@@ -86,8 +86,8 @@ def _closest_on_candidates(q: np.ndarray, vertices: np.ndarray, faces: np.ndarra
                            face: np.ndarray, bary: np.ndarray) -> None:
     """For each query ``q[i]`` the closest point over triangles ``cand[i] (m,)`` (-1: none),
     written to ``face[i]`` and ``bary[i]``. Our own kernel: the vectorised NumPy version of
-    the same test took 0.23 s of a 0.4 s query (25k points, ~11 candidates each) on this
-    CPU, mostly temporaries; no mesh library answers per-point candidate lists."""
+    the same test spent most of a query on temporaries (``docs/design-notes.md``,
+    closest-kernel); no mesh library answers per-point candidate lists."""
     n, m = cand.shape
     for i in nb.prange(n):
         px, py, pz = q[i, 0], q[i, 1], q[i, 2]
@@ -155,10 +155,18 @@ class ClosestPoint:
         self._vf[fv, rank] = order // 3
         edge = np.linalg.norm(tri[:, 1] - tri[:, 0], axis=1)
         self._max_edge = float(edge.max()) if edge.size else 0.0
+        # every point of a triangle lies within this of its centroid (the exact pass)
+        self._reach = float(np.linalg.norm(tri - self._centroids[:, None], axis=2).max()) if tri.size else 0.0
 
-    def query(self, points: np.ndarray, k: int = 8, chunk: int = 65536, rings: int = 4
+    def query(self, points: np.ndarray, k: int = 8, chunk: int = 65536, rings: int = 4, exact: bool = False
               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Closest surface point of every query point.
+
+        Guarantee: with ``exact=True`` the answer is the closest point over all triangles
+        (up to floating-point ties; tested against brute force). Without it, the closest
+        point over the candidates below: exact for points on or near the surface (tested:
+        ground truth and scan distances query such points), possibly a near-optimal
+        triangle for points far from it.
 
         Parameters
         ----------
@@ -170,6 +178,11 @@ class ClosestPoint:
         rings
             Number of nearest vertices whose incident triangles are candidates (fewer:
             faster, still exact for points on or very near the surface).
+        exact
+            A second pass over every triangle whose centroid lies within the first pass's
+            distance plus the largest centroid-to-corner distance: no triangle outside that
+            ball can be closer, so the result is the true closest point. Costs little near
+            the surface (the ball holds a few triangles) and up to all triangles far from it.
 
         Returns
         -------
@@ -195,8 +208,32 @@ class ClosestPoint:
             iv = np.atleast_2d(iv.reshape(len(qq), -1))
             cand = np.ascontiguousarray(np.concatenate([ic, self._vf[iv].reshape(len(qq), -1)], axis=1))
             _closest_on_candidates(qq, self.vertices, self.faces, cand, face[s:e], bary[s:e])
+            if exact:
+                self._exact_pass(qq, face[s:e], bary[s:e])
         point = np.einsum("ij,ijk->ik", bary, self.vertices[self.faces[face]])
         return face, bary, point, np.linalg.norm(point - q, axis=1)
+
+
+    def _exact_pass(self, q: np.ndarray, face: np.ndarray, bary: np.ndarray) -> None:
+        """Re-solve each query over all triangles that could beat its current answer."""
+        cur = np.einsum("ij,ijk->ik", bary, self.vertices[self.faces[face]])
+        radius = np.linalg.norm(cur - q, axis=1) * (1 + 1e-9) + self._reach + 1e-12
+        balls = self._ctree.query_ball_point(q, radius, workers=-1)
+        sizes = np.fromiter((len(b) for b in balls), np.int64, len(balls))
+        # most queries need no more than their first answer: only those with other
+        # triangles in reach are re-solved, grouped by ball size to bound the padding
+        todo = np.flatnonzero(sizes > 1)
+        for grp in np.array_split(todo[np.argsort(sizes[todo])], max(1, len(todo) // 4096)):
+            if not len(grp):
+                continue
+            width = int(sizes[grp].max()) + 1
+            cand = -np.ones((len(grp), width), np.int64)
+            for r, i in enumerate(grp):
+                cand[r, : sizes[i]] = balls[i]
+            cand[:, -1] = face[grp]  # the first answer stays a candidate: never worse
+            f_out, b_out = np.empty(len(grp), np.int64), np.empty((len(grp), 3))
+            _closest_on_candidates(np.ascontiguousarray(q[grp]), self.vertices, self.faces, cand, f_out, b_out)
+            face[grp], bary[grp] = f_out, b_out
 
 
 def barycentric_to_points(vertices: np.ndarray, faces: np.ndarray, face: np.ndarray, bary: np.ndarray

@@ -20,9 +20,9 @@ def numpy_blas_single_thread() -> AbstractContextManager:
     For loops where torch's products and small NumPy BLAS calls alternate: both
     libraries keep a pool with a thread per core, and OpenBLAS's threads keep spinning
     for a while after each call, so on a small machine the two pools fight for the same
-    cores. Measured on this 2-core CPU, ZoomOut's 41 iterations on a 25k x 25k pair
-    (torch searches, NumPy least-squares fits): 3.9 s with both pools, 1.6 s inside this
-    context. torch's own threads are not affected.
+    cores: ZoomOut's iterations (torch searches, NumPy least-squares fits) ran more than
+    twice as fast inside this context (``docs/design-notes.md``, single-blas). torch's own
+    threads are not affected.
     """
     from threadpoolctl import threadpool_limits
 

@@ -17,9 +17,8 @@ def nearest_features(query: torch.Tensor, base: torch.Tensor, chunk: int = 256) 
     """*nnsearch(f_t, f_s)*: index into ``base (m, d)`` of the nearest (Euclidean) row for each of ``query (n, d)``.
 
     Exact: ``argmin ||q - b||^2 = argmax (q.b - ||b||^2 / 2)``, one fused ``addmm`` per chunk
-    of ``chunk`` queries (small chunks keep the score block in cache; measured on this
-    CPU: 1.4-1.5x faster than a separate matmul and subtraction, at 3,500 x 3,500 x 16
-    (voting) and 4,000 x 7,000 x 80 (ZoomOut); a KD-tree is 4x slower in 16-D).
+    of ``chunk`` queries (small chunks keep the score block in cache; faster than a separate
+    matmul and subtraction, and than a KD-tree in 16-D: ``docs/design-notes.md``, fused-nn).
     Returns ``(n,) int64``.
     """
     half = (base * base).sum(1).mul_(-0.5)

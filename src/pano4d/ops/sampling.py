@@ -2,9 +2,7 @@
 
 A compiled loop of our own (numba): no library this project installs offers it
 (trimesh samples surfaces, not point subsets), and the NumPy version (one vectorised
-update per pick) took 0.11 s to order the 4,000 sample vertices of a reduced Laplacian
-basis and 0.27 s for 3,000 of 25,000 points; this loop takes 0.03 and 0.14 s (same
-picks).
+update per pick) was 2-4x slower for the same picks (``docs/design-notes.md``, fps-kernel).
 """
 
 from __future__ import annotations

@@ -90,11 +90,10 @@ def _reduced_basis(v: np.ndarray, f: np.ndarray, k: int, resolution: int) -> Spe
         return None
     # Candidates: the 4 nearest centroids and the fan of the nearest vertex. The query points
     # lie on the original surface, a fraction of an edge from the decimated one, so this is
-    # nearly exact (25k-vertex scan -> 4k: 10 of 25k vertices differ by more than 5 % of the
-    # largest entry from the 8-centroid, 4-fan query) at 0.05 s instead of 0.08 s.
+    # nearly exact and faster than a wider query (docs/design-notes.md, reduced-basis-query).
     face, bary, _, _ = ClosestPoint(dv, df).query(v, k=4, rings=1)
-    # as a sparse (V, V_d) interpolation matrix: 0.012 s at 25k x 160, against 0.11-0.2 s for
-    # the einsum over the gathered (V, 3, K) corner vectors (the same values)
+    # as a sparse (V, V_d) interpolation matrix: an order of magnitude faster than the einsum
+    # over the gathered (V, 3, K) corner vectors, the same values (reduced-basis-query)
     W = sp.csr_matrix((bary.ravel(), (np.repeat(np.arange(len(v)), 3), df[face].ravel())), shape=(len(v), len(dv)))
     vec = np.asarray(W @ b.vectors)
     sample = np.unique(cKDTree(v).query(dv)[1]).astype(np.int64)
@@ -118,7 +117,7 @@ def _full_basis(v: np.ndarray, f: np.ndarray, k: int) -> SpectralBasis:
     m[m <= 0] = 1e-12
     # The mass matrix is diagonal, so L x = lambda M x is the standard problem
     # (M^-1/2 L M^-1/2) y = lambda y with x = M^-1/2 y: the same eigenpairs (to 1e-14) without
-    # ARPACK's mass-matrix products (4,000-vertex copy, 160 pairs: 0.62 vs 0.70 s).
+    # ARPACK's mass-matrix products (docs/design-notes.md, standard-eigenproblem).
     s = 1.0 / np.sqrt(m)
     A = (sp.diags(s) @ L @ sp.diags(s)).tocsc()
     # A seeded start vector: ARPACK's own random start changes from call to call, and with

@@ -12,13 +12,15 @@ from pano4d.pdm.render import (
     label_maps,
     pixel_values_to_vertices,
     render_pdms,
+    save_stack,
     vertex_values_to_pixels,
     visible_area_fraction,
     visible_vertices,
 )
+from pano4d.pdm.views import VIEW_KINDS, render_views
 
 __all__ = [
-    "BACKENDS", "DEFAULT_LATITUDES", "PDMCamera", "PDMStack", "label_maps", "make_camera",
-    "pixel_values_to_vertices", "render_pdms", "vertex_values_to_pixels", "visible_area_fraction",
+    "BACKENDS", "DEFAULT_LATITUDES", "VIEW_KINDS", "PDMCamera", "PDMStack", "label_maps", "make_camera",
+    "pixel_values_to_vertices", "render_pdms", "render_views", "save_stack", "vertex_values_to_pixels", "visible_area_fraction",
     "visible_vertices",
 ]

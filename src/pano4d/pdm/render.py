@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -53,6 +54,18 @@ class PDMStack:
     @property
     def shape(self) -> tuple[int, int, int]:
         return tuple(self.depth.shape)  # type: ignore[return-value]
+
+
+def save_stack(path: str | os.PathLike[str], stack: PDMStack) -> None:
+    """Write a stack as ``.npz`` (atomically): the :class:`PDMStack` arrays ``depth``, ``face``,
+    ``vertex``, ``bary`` and ``points`` as documented there; the camera's ``latitudes (P,)`` degrees,
+    ``radius`` and ``fov`` (degrees), ``center (3,)`` and ``up`` (``"z"`` or ``"y"``)."""
+    from pano4d._atomic import save_npz
+
+    cam = stack.camera
+    save_npz(path, depth=stack.depth, face=stack.face, vertex=stack.vertex, bary=stack.bary, points=stack.points,
+             latitudes=np.asarray(cam.latitudes_deg, np.float32), radius=np.float64(cam.radius),
+             fov=np.float64(cam.fov_deg), center=np.asarray(cam.center), up=np.array(cam.up))
 
 
 def _ray_grid(cam: PDMCamera, dtype=np.float32) -> tuple[np.ndarray, np.ndarray]:

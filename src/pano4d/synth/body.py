@@ -126,6 +126,27 @@ class BodyModel:
     def bone_index(self) -> dict[str, int]:
         return {b: i for i, b in enumerate(self.bone_labels)}
 
+    @cached_property
+    def limb_labels(self) -> np.ndarray:
+        """``(V,) int8`` limb of every body-template vertex, by its heaviest skinning bone:
+        0 torso and head, 1 left arm, 2 right arm, 3 left leg, 4 right leg (:data:`LIMBS`;
+        arms from the upper arm to the fingertips, legs from the upper leg to the toes)."""
+        idx = self._anny.vertex_bone_indices.cpu().numpy()
+        w = self._anny.vertex_bone_weights.cpu().numpy()
+        bone = idx[np.arange(len(idx)), np.argmax(w, axis=1)][self._body_vertex_index]
+        of_bone = np.zeros(len(self.bone_labels), np.int8)
+        arm = ("upperarm", "lowerarm", "wrist", "finger", "metacarpal")
+        leg = ("upperleg", "lowerleg", "foot", "toe")
+        for i, name in enumerate(self.bone_labels):
+            side = name.rsplit(".", 1)[-1] if "." in name else ""
+            if side not in ("L", "R"):
+                continue
+            if name.startswith(arm):
+                of_bone[i] = 1 if side == "L" else 2
+            elif name.startswith(leg):
+                of_bone[i] = 3 if side == "L" else 4
+        return of_bone[bone]
+
     def forward(self, phenotypes: list[dict[str, float]] | dict[str, float],
                 rotations: dict[str, np.ndarray] | None = None,
                 translation: np.ndarray | None = None) -> PosedBatch:
@@ -204,6 +225,9 @@ def _largest_component(faces: np.ndarray, n_vertices: int) -> tuple[np.ndarray, 
     remap[keep_v] = np.arange(keep_v.size)
     keep_f = faces[vlab[faces[:, 0]] == big]
     return keep_v, remap[keep_f]
+
+
+LIMBS: tuple[str, ...] = ("torso", "left arm", "right arm", "left leg", "right leg")
 
 
 def get_body_model() -> BodyModel:

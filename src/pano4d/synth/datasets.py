@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import json
 import os
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from pathlib import Path
 
 import numpy as np
@@ -61,6 +61,21 @@ def _scan_all(posed: np.ndarray, faces: np.ndarray, options: ScanOptions, seed: 
         counts.append(len(scan.vertices))
         secs.append(scan.seconds)
     return scans_v, {"vertices": _stats(counts), "seconds_per_scan": _stats(secs)}
+
+
+def _write_ground_truth(folder: Path, faces: np.ndarray, posed: np.ndarray, scans_v: list[np.ndarray], names: list[str],
+                        meta: dict, stats: dict, hide: tuple[str, ...] = ()) -> GroundTruth:
+    """Ground truth of a scanned set to ``folder/groundtruth.npz`` and its ``meta.json``
+    (with the scan-to-body distances and the scan statistics; ``hide``: keys kept out of
+    the JSON, too long to read)."""
+    gt, dists = GroundTruth.from_scans(faces, list(posed), scans_v, names, meta)
+    meta["scan_to_body_mm"] = {"max": float(max(d.max() for d in dists) * 1e3),
+                               "mean": float(np.mean([d.mean() for d in dists]) * 1e3)}
+    meta.update(stats)
+    gt.meta = meta
+    gt.save(folder / "groundtruth.npz")
+    write_text(folder / "meta.json", json.dumps({k: v for k, v in meta.items() if k not in hide}, indent=2))
+    return gt
 
 
 def make_motion(out: str | os.PathLike[str], motion: str = "jumping_jacks", frames: int = 20, fps: float = 30.0,
@@ -105,14 +120,7 @@ def make_motion(out: str | os.PathLike[str], motion: str = "jumping_jacks", fram
     meta = {"kind": "motion", "motion": motion, "frames": frames, "fps": fps, "seed": seed, "variation": variation,
             "subject": subject.to_json(), "scan_options": asdict(options), "poses": poses.tolist(),
             "dofs": list(DOFS), "root_height_m": heights.tolist()}
-    gt, dists = GroundTruth.from_scans(model.faces, list(posed), scans_v, names, meta)
-    meta["scan_to_body_mm"] = {"max": float(max(d.max() for d in dists) * 1e3),
-                               "mean": float(np.mean([d.mean() for d in dists]) * 1e3)}
-    meta.update(stats)
-    gt.meta = meta
-    gt.save(folder / "groundtruth.npz")
-    write_text(folder / "meta.json", json.dumps({k: v for k, v in meta.items() if k != "poses"}, indent=2))
-    return gt
+    return _write_ground_truth(folder, model.faces, posed, scans_v, names, meta, stats, hide=("poses",))
 
 
 def make_faust(out: str | os.PathLike[str], subjects: int = 10, poses: int = 10, options: ScanOptions | None = None,
@@ -141,24 +149,28 @@ def make_faust(out: str | os.PathLike[str], subjects: int = 10, poses: int = 10,
                                progress)
     meta = {"kind": "faust", "seed": seed, "subjects": [s.to_json() for s in subs],
             "scan_subject": who, "scan_pose": which, "scan_options": asdict(options)}
-    gt, dists = GroundTruth.from_scans(model.faces, list(posed_a), scans_v, names, meta)
-    meta["scan_to_body_mm"] = {"max": float(max(d.max() for d in dists) * 1e3),
-                               "mean": float(np.mean([d.mean() for d in dists]) * 1e3)}
-    meta.update(stats)
-    gt.meta = meta
-    gt.save(folder / "groundtruth.npz")
-    write_text(folder / "meta.json", json.dumps(meta, indent=2))
-    return gt
+    return _write_ground_truth(folder, model.faces, posed_a, scans_v, names, meta, stats)
 
 
 def make_training_set(out: str | os.PathLike[str], subjects: int = 200, poses_per_subject: int = 10,
-                      options: ScanOptions | None = None, seed: int = 1, progress: bool = True) -> list[Path]:
+                      options: ScanOptions | list[ScanOptions] | None = None, seed: int = 1, progress: bool = True,
+                      vary: bool = False) -> list[Path]:
     """Write (or resume) a training set: many ``"train"`` subjects in random training poses.
 
+    Parameters
+    ----------
+    options
+        How to scan; a list gives a mixed set (each sample draws one of them uniformly:
+        e.g. ``fast``, ``mc`` and ``capture`` tessellations side by side).
+    vary
+        Draw each sample's noise uniformly in ``[0, noise_mm]`` and its hole count in
+        ``0 .. holes`` instead of using the options' values for all.
+
     Each sample ``k = s * poses_per_subject + j`` depends only on ``(seed, s, j)``, so a
-    resumed or extended run produces the same files. Returns the sample paths.
+    resumed or extended run produces the same files (with the same options). Returns the
+    sample paths.
     """
-    options = options or ScanOptions(method="fast")
+    choices = list(options) if isinstance(options, (list, tuple)) else [options or ScanOptions(method="fast")]
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
     model = get_body_model()
@@ -178,16 +190,22 @@ def make_training_set(out: str | os.PathLike[str], subjects: int = 200, poses_pe
             if paths[k].exists():
                 continue
             rng = np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=(11, s, j)))
-            scan = simulate_scan(posed[j], model.faces, options, rng)
+            opt = choices[int(rng.integers(len(choices)))] if len(choices) > 1 else choices[0]
+            if vary:
+                opt = replace(opt, noise_mm=float(rng.uniform(0, opt.noise_mm)),
+                              holes=int(rng.integers(0, opt.holes + 1)))
+            scan = simulate_scan(posed[j], model.faces, opt, rng)
             f, b, d = scan_ground_truth(scan.vertices, posed[j], model.faces)
             save_npz(paths[k], vertices=scan.vertices.astype(np.float32), faces=scan.faces.astype(np.int32),
                      gt_face=f.astype(np.int32), gt_bary=b.astype(np.float32),
                      template=posed[j].astype(np.float32), pose=P[j].astype(np.float32),
-                     subject=np.array(json.dumps(sub.to_json())))
+                     subject=np.array(json.dumps(sub.to_json())),
+                     scan=np.array(json.dumps({**asdict(opt), **scan.info})))
             bar.update(1)
     bar.close()
     write_text(folder / "meta.json", json.dumps({"kind": "train", "seed": seed, "subjects": subjects,
                                                  "poses_per_subject": poses_per_subject,
-                                                 "scan_options": asdict(options), "template_faces": "see pano4d.synth.get_body_model().faces"},
+                                                 "scan_options": [asdict(o) for o in choices], "vary": vary,
+                                                 "template_faces": "see pano4d.synth.get_body_model().faces"},
                                                 indent=2))
     return paths

@@ -21,6 +21,15 @@ Methods
 ``"fast"`` (training volume)
     Midpoint subdivision, random tangential jitter and quadric decimation
     (``fast_simplification``) to the requested count.
+``"capture"`` (studio-like, optional extra ``pymeshlab``)
+    The way multi-view-stereo studios build their meshes (and the paper's captures were
+    built): a ring of virtual depth cameras (3 heights x 12 azimuths, with a random
+    rotation of the rig) sees the body, every first hit becomes a point with depth noise
+    along its ray and a noisy normal, regions no camera sees (armpits, between the legs,
+    under the chin) stay empty; screened Poisson reconstruction (``pymeshlab``) closes the
+    surface, bridging close surfaces, changing the genus from frame to frame and leaving
+    stray blobs; quadric decimation brings it to the vertex budget. ``noise_mm`` is the
+    depth noise (1.5 mm when 0 is given: a capture is never noise free).
 """
 
 from __future__ import annotations
@@ -36,7 +45,7 @@ from scipy.spatial import cKDTree
 from pano4d.errors import InputError
 from pano4d.ops.raycast import RayCaster
 
-METHODS: tuple[str, ...] = ("mc", "acvd", "fast")
+METHODS: tuple[str, ...] = ("mc", "acvd", "fast", "capture")
 
 
 @dataclass(frozen=True)
@@ -46,7 +55,7 @@ class ScanOptions:
     Attributes
     ----------
     method
-        ``"mc"``, ``"acvd"`` or ``"fast"`` (see module docstring).
+        ``"mc"``, ``"acvd"``, ``"fast"`` or ``"capture"`` (see module docstring).
     vertices
         ``(lo, hi)`` range of the vertex count, drawn uniformly per scan.
     noise_mm
@@ -283,6 +292,89 @@ def _remesh_fast(v: np.ndarray, f: np.ndarray, n_target: int, rng: np.random.Gen
     return ov, of, {"subdivided_vertices": int(len(sv))}
 
 
+def _capture_points(v: np.ndarray, f: np.ndarray, rng: np.random.Generator, noise_m: float,
+                    cameras: tuple[int, int] = (3, 12), pixels: tuple[int, int] = (200, 400)
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """Points and normals a ring of depth cameras sees of the mesh ``(v, f)``.
+
+    ``cameras = (rings, per_ring)`` pinhole cameras at 2.2 x the body's horizontal radius
+    from its vertical axis, at heights spread over the body (ring ``i`` of ``n`` at
+    ``(i + 0.5) / n`` of the height), looking at the axis, ``pixels = (cols, rows)`` each,
+    field of view holding the whole body. Every first hit is a point, displaced along its
+    ray by ``N(0, noise_m)``; normals are the hit face's, tilted by about 5 degrees of noise
+    (as a point-cloud normal estimate is) and facing the camera.
+
+    Returns ``(N, 3)`` points and ``(N, 3)`` unit normals.
+    """
+    rc = RayCaster(v, f)
+    fn = trimesh.Trimesh(v, f, process=False).face_normals
+    lo, hi = v.min(0), v.max(0)
+    centre = 0.5 * (lo + hi)
+    height = float(hi[2] - lo[2])
+    r_h = float(np.max(np.linalg.norm(v[:, :2] - centre[:2], axis=1)))
+    dist = 2.2 * max(r_h, 0.25 * height)
+    rings, per_ring = cameras
+    cols, rows = pixels
+    phase = rng.uniform(0, 2 * np.pi)
+    pts, nrm = [], []
+    for i in range(rings):
+        z = lo[2] + (i + 0.5) / rings * height
+        for j in range(per_ring):
+            a = phase + 2 * np.pi * j / per_ring
+            eye = np.array([centre[0] + dist * np.cos(a), centre[1] + dist * np.sin(a), z])
+            fwd = np.array([centre[0], centre[1], z]) - eye
+            fwd /= np.linalg.norm(fwd)
+            right = np.cross(fwd, [0.0, 0.0, 1.0])
+            right /= np.linalg.norm(right)
+            up = np.cross(right, fwd)
+            # half extents on the image plane at unit depth: the whole body seen from here
+            half_w = 1.1 * r_h / (dist - r_h)
+            half_h = 1.1 * max(z - lo[2], hi[2] - z) / (dist - r_h)
+            u = np.linspace(-half_w, half_w, cols)
+            w = np.linspace(-half_h, half_h, rows)
+            uu, ww = np.meshgrid(u, w)
+            d = fwd[None] + uu.reshape(-1, 1) * right[None] + ww.reshape(-1, 1) * up[None]
+            d /= np.linalg.norm(d, axis=1, keepdims=True)
+            face, t, _ = rc.first_hit(np.broadcast_to(eye, d.shape), d)
+            hit = face >= 0
+            tt = t[hit].astype(np.float64) + rng.normal(0, noise_m, int(hit.sum()))
+            pts.append(eye[None] + d[hit] * tt[:, None])
+            n = fn[face[hit]]
+            n = n + rng.normal(0, 0.09, n.shape)
+            n /= np.linalg.norm(n, axis=1, keepdims=True)
+            flip = np.einsum("ij,ij->i", n, d[hit]) > 0
+            n[flip] *= -1
+            nrm.append(n)
+    return np.concatenate(pts), np.concatenate(nrm)
+
+
+def _remesh_capture(v: np.ndarray, f: np.ndarray, n_target: int, rng: np.random.Generator, noise_mm: float
+                    ) -> tuple[np.ndarray, np.ndarray, dict]:
+    try:
+        import pymeshlab
+    except ImportError:
+        raise InputError("scan method 'capture' needs the optional extra (pymeshlab): "
+                         "pip install 'pano4d[capture]'") from None
+
+    noise_m = (noise_mm if noise_mm > 0 else 1.5) / 1000.0
+    pts, nrm = _capture_points(v, f, rng, noise_m)
+    ms = pymeshlab.MeshSet()
+    ms.add_mesh(pymeshlab.Mesh(vertex_matrix=pts, v_normals_matrix=nrm))
+    # depth 8 (~8 mm cells on a 2 m box) gives ~40k vertices, the top of the scan budgets;
+    # depth 9 took 4x longer for detail the decimation then removes. One thread keeps the
+    # reconstruction deterministic and lets several scans run side by side.
+    ms.generate_surface_reconstruction_screened_poisson(depth=8, samplespernode=1.5, pointweight=4.0,
+                                                        preclean=True, threads=1)
+    ms.meshing_decimation_quadric_edge_collapse(targetfacenum=int(2 * n_target), preservenormal=True,
+                                                qualitythr=0.5, optimalplacement=True)
+    m = ms.current_mesh()
+    ov = np.asarray(m.vertex_matrix(), np.float64)
+    of = np.asarray(m.face_matrix(), np.int64)
+    # Poisson's stray blobs stay (real captures have them) unless they are specks.
+    ov, of = _keep_big_components(ov, of, min_fraction=0.0005)
+    return ov, of, {"points": int(len(pts)), "poisson_depth": 8, "noise_mm": noise_m * 1000.0}
+
+
 def _punch_holes(v: np.ndarray, f: np.ndarray, count: int, radius_mm: tuple[float, float],
                  rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     centroids = v[f].mean(1)
@@ -329,9 +421,11 @@ def simulate_scan(vertices: np.ndarray, faces: np.ndarray, options: ScanOptions 
         sv, sf, info = _remesh_mc(v, f, n, g)
     elif method == "acvd":
         sv, sf, info = _remesh_acvd(v, f, n, g)
+    elif method == "capture":
+        sv, sf, info = _remesh_capture(v, f, n, g, opt.noise_mm)
     else:
         sv, sf, info = _remesh_fast(v, f, n, g)
-    if opt.noise_mm > 0:
+    if opt.noise_mm > 0 and method != "capture":  # a capture's noise is in its points
         sv = sv + _vertex_normals(sv, sf) * g.normal(0, opt.noise_mm / 1000.0, (len(sv), 1))
     if opt.holes > 0:
         sv, sf = _punch_holes(sv, sf, opt.holes, opt.hole_radius_mm, g)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
 
-from pano4d.match.spectral import ZoomOutSettings
+from pano4d.match.zoomout import ZoomOutSettings
 
 
 @dataclass(frozen=True)

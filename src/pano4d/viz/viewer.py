@@ -1,7 +1,7 @@
 """``viewer.html``: a page that plays an animation in the browser, offline.
 
-The page inlines the committed bundle ``assets/viewer.bundle.js`` (three.js 0.187.0 from the
-npm registry, MIT, licence in ``assets/THREE_LICENSE``; rebuilt by ``viz/web/build.sh``) and
+The page inlines the committed bundle ``vendor/viewer.bundle.js`` (three.js 0.187.0 from the
+npm registry, MIT, licence in ``vendor/THREE_LICENSE``; rebuilt by ``viz/web/build.sh``) and
 the animation, quantised to 16 bits per coordinate over the sequence's bounding box (a step of
 about 0.03 mm for a 2 m box). The input scans, for the comparison toggle, go into
 ``viewer_scans/`` beside the page as small classic scripts, loaded on demand: browsers let a
@@ -40,7 +40,7 @@ def quantise16(points: np.ndarray) -> tuple[np.ndarray, list[float], list[float]
 
 
 def _bundle() -> str:
-    return resources.files("pano4d.viz").joinpath("assets/viewer.bundle.js").read_text(encoding="utf-8")
+    return resources.files("pano4d.viz").joinpath("vendor/viewer.bundle.js").read_text(encoding="utf-8")
 
 
 PAGE = """<!doctype html>

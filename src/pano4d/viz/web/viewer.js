@@ -1,5 +1,5 @@
 // pano4d's offline viewer: plays a decoded animation embedded in the page.
-// Built into ../assets/viewer.bundle.js (three.js inlined) by `npm run build`; the page works
+// Built into ../vendor/viewer.bundle.js (three.js inlined) by `npm run build`; the page works
 // from file:// with no network.  Data: <script id="pano4d-data" type="application/json">
 //   {title, fps, names[T], n_frames, n_vertices, faces (base64 uint32 LE, F*3),
 //    origin[3], step[3], frames (base64 uint16 LE, T*V*3, position = origin + q*step),

@@ -44,7 +44,7 @@ from pano4d.ops.device import numpy_blas_single_thread
 from pano4d.ops.graph import propagate
 from pano4d.ops.nn import nearest_features
 from pano4d.ops.sampling import farthest_points
-from pano4d.ops.spectral import SpectralBasis, _full_basis, _reduced_basis, laplacian_basis  # noqa: F401 (re-exported)
+from pano4d.ops.spectral import SpectralBasis, laplacian_basis
 
 
 def _fit(phi_s: np.ndarray, phi_t_mapped: np.ndarray, weights: np.ndarray | None = None) -> np.ndarray:
@@ -53,9 +53,8 @@ def _fit(phi_s: np.ndarray, phi_t_mapped: np.ndarray, weights: np.ndarray | None
         w = np.sqrt(weights)[:, None]
         phi_s, phi_t_mapped = phi_s * w, phi_t_mapped * w
     # Normal equations: the sampled eigenvectors are close to orthogonal, so A^T A is well
-    # conditioned, and this is about 3x faster than the SVD-based lstsq (the 41 fits of a
-    # 3,000-vertex sample, 20 to 160 functions: 0.28 vs 0.93 s); a tiny ridge keeps a
-    # degenerate sample solvable.
+    # conditioned, and this is about 3x faster than the SVD-based lstsq
+    # (docs/design-notes.md, normal-equations); a tiny ridge keeps a degenerate sample solvable.
     ata = phi_s.T @ phi_s
     ata[np.diag_indices_from(ata)] += 1e-9 * max(float(np.trace(ata)) / len(ata), 1e-300)
     try:
@@ -80,70 +79,138 @@ def zoomout_schedule(k0: int, K: int, step: int, fine_from: int | None = None, f
     return ks + [K]
 
 
+@dataclass(frozen=True)
+class ZoomOutSettings:
+    """Parameters of :func:`zoomout_refine` (the defaults are the benchmarked ones).
+
+    Attributes
+    ----------
+    k
+        Final number of Laplace–Beltrami functions (160: on the tuning pairs of
+        ``bench/zoomout_settings.py``, disjoint from the benchmark's, clearly better than
+        80 and as good as 200, whose bases cost more; ``docs/benchmarks/zoomout_settings.md``).
+    resolution
+        Bases of meshes with more vertices come from a decimated copy of about this many
+        vertices (:func:`laplacian_basis`); ``None``: the full mesh (slow for large ``k``).
+    k0, step, fine_from, fine_step
+        The schedule (:func:`zoomout_schedule`): ``k0, k0 + step, ...`` up to
+        ``fine_from``, then ``fine_step`` apart up to ``k`` (41 iterations by default;
+        small steps in the low frequencies beat larger ones: ``bench/zoomout_settings.py``).
+    samples
+        Source vertices used in the iterations.
+    local_from
+        From this many functions on, local searches (:func:`zoomout`; ``None``: full
+        searches throughout). Only where the final step is local too (reduced bases,
+        or ``exact_final=False``). From 40 on, ZoomOut takes less than half the time but
+        loses accuracy on the tuning pairs and more on the benchmark's
+        (``docs/benchmarks/zoomout_settings.md``, ``docs/match.md``), so the default stays
+        with full searches.
+    jump_candidates
+        Coarse global candidates in the local searches (:func:`zoomout`; 0: none).
+    exact_final
+        Exhaustive final step (every source vertex against every target vertex) for
+        pairs above 2e8 vertex pairs too; ``None``: only with full-mesh bases.
+    """
+
+    k: int = 160
+    resolution: int | None = 4000
+    k0: int = 20
+    step: int = 2
+    fine_from: int | None = 80
+    fine_step: int | None = 8
+    samples: int = 3000
+    local_from: int | None = None
+    jump_candidates: int = 0
+    exact_final: bool | None = None
+
+    def __post_init__(self) -> None:
+        if self.k < 2 or self.k0 < 1:
+            raise ValueError(f"invalid ZoomOut settings {self}")
+        zoomout_schedule(self.k0, self.k, self.step, self.fine_from, self.fine_step)  # checks the steps
+        if self.samples < 1 or self.jump_candidates < 0:
+            raise ValueError("ZoomOut samples must be positive and jump candidates non-negative")
+        if self.resolution is not None and self.resolution < 100:
+            raise ValueError("ZoomOut resolution must be at least 100 vertices")
+
+
+#: The final step compares every source vertex with every target vertex while ``V_s * V_t``
+#: stays below this: 25k x 25k costs 50 G multiply-adds, where the local step is a small
+#: fraction of that (docs/design-notes.md, exact-final-limit).
+EXACT_FINAL_LIMIT = 2e8
+
+
+@dataclass(frozen=True)
+class SamplingPlan:
+    """The source vertices ZoomOut reads its seed on: its iteration sample.
+
+    One value handed to both stages: voting need only vote for these rows
+    (``match_by_voting(..., rows=plan.rows)``) and :func:`zoomout` iterates on them.
+
+    Attributes
+    ----------
+    rows
+        ``(S,) int64`` source vertex indices in farthest-point order.
+    """
+
+    rows: np.ndarray
+
+
+def sampling_plan(src_basis: SpectralBasis, src_points: np.ndarray, settings: ZoomOutSettings | None = None
+                  ) -> SamplingPlan:
+    """The :class:`SamplingPlan` of a source: the first ``settings.samples`` of its reduced
+    basis' sample (already farthest-point ordered), else a farthest-point sample of
+    ``src_points (V_s, 3)``."""
+    st = settings if settings is not None else ZoomOutSettings()
+    return SamplingPlan(_spread_sample(src_basis.sample, np.asarray(src_points, np.float64), st.samples))
+
+
 def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.ndarray, src_points: np.ndarray,
-            k0: int = 20, step: int = 2, samples: int = 3000, init_weights: np.ndarray | None = None,
-            device: str | torch.device = "cpu", tgt_points: np.ndarray | None = None,
-            exact_final_limit: float = 2e8, fine_from: int | None = None, fine_step: int | None = None,
-            local_from: int | None = None, jump_candidates: int = 0, sample: np.ndarray | None = None
-            ) -> np.ndarray:
+            settings: ZoomOutSettings | None = None, plan: SamplingPlan | None = None,
+            init_weights: np.ndarray | None = None, device: str | torch.device = "cpu",
+            tgt_points: np.ndarray | None = None, exact_final_limit: float = EXACT_FINAL_LIMIT) -> np.ndarray:
     """ZoomOut from an initial point map; see the module docstring.
 
     Parameters
     ----------
     src_basis, tgt_basis
         Bases of the source ``(V_s, K_s)`` and target ``(V_t, K_t)``; ZoomOut runs up to
-        ``min(K_s, K_t)`` functions. Their ``sample`` (reduced bases) serves as the
-        iteration samples, else farthest-point samples are drawn.
+        ``min(K_s, K_t)`` functions. A reduced basis' ``sample`` spreads the target sample.
     init_map
         ``(V_s,) int64`` target vertex of each source vertex.
     src_points
         ``(V_s, 3)`` source positions (for the samples and the final local search).
-    k0, step
-        First basis size and its increment per iteration.
-    fine_from, fine_step
-        From ``fine_from`` functions on, grow by ``fine_step`` instead (``None``: ``step``
-        all the way). The low frequencies decide which body part goes where and want
-        small steps; the high ones mostly sharpen the map.
-    samples
-        Source vertices used in the iterations (the final map covers all): the first
-        ``samples`` of a reduced basis' sample (farthest-point order).
-    local_from
-        From this many functions on, each sample vertex looks for its new target only
-        among the 32 target-sample vertices nearest in space to its current target (needs
-        ``tgt_points``; ``None``: full searches throughout). The low frequencies move
-        whole limbs; once they have, the higher ones only sharpen a map that is right in
-        the large, and a local search does that at a small fraction of the cost.
-    jump_candidates
-        In the local searches, also offer each sample vertex the nearest of the first
-        ``jump_candidates`` spread target-sample vertices in the first ``local_from``
-        coordinates of the embedding (a coarse global search), so that a region still on
-        the wrong limb can jump; 0: purely local.
+    settings
+        The schedule (``k0``, ``step``, ``fine_from``, ``fine_step``), the sample size and
+        the local searches (``local_from``, ``jump_candidates``) of
+        :class:`ZoomOutSettings`; ``settings.k`` is not read here (the bases decide).
+    plan
+        The source iteration sample (:func:`sampling_plan`; drawn here when ``None``).
     init_weights
         ``(V_s,)`` non-negative weights of the seed in the first fit (``None``: uniform).
-    sample
-        ``(S,)`` the source iteration sample if already drawn (:func:`zoomout_rows`; a
-        farthest-point sample of a full mesh is not free); ``None``: drawn here.
+    device
+        Where the nearest-neighbour searches run.
     tgt_points
-        ``(V_t, 3)`` target positions; needed for the local final step.
+        ``(V_t, 3)`` target positions. Needed for local searches; with them, pairs above
+        ``exact_final_limit`` vertex pairs get the local final step (each source vertex
+        takes the target of its nearest sample vertex, then the spectrally nearest of the
+        32 target vertices around it); without them the final step is exhaustive.
     exact_final_limit
-        The final step compares every source vertex with every target vertex while
-        ``V_s * V_t`` stays below this (and when ``tgt_points`` is missing). Above it,
-        each source vertex takes the target of its nearest sample vertex and then the
-        spectrally nearest of the 32 target vertices around that target (25k x 25k: the
-        exhaustive step costs 50 G multiply-adds, about 4 s on this CPU; the local one a
-        fraction of a second).
+        See ``tgt_points`` (:data:`EXACT_FINAL_LIMIT` by default; 0 forces the local step).
 
     Returns
     -------
     ``(V_s,) int64`` the refined map.
     """
+    st = settings if settings is not None else ZoomOutSettings()
+    k0, step, samples = st.k0, st.step, st.samples
+    fine_from, fine_step = st.fine_from, st.fine_step
+    local_from, jump_candidates = st.local_from, st.jump_candidates
     K = min(src_basis.vectors.shape[1], tgt_basis.vectors.shape[1])
     if K < 2:
         return np.asarray(init_map, np.int64)
     ps, pt = src_basis.vectors, tgt_basis.vectors
     src_points = np.asarray(src_points, np.float64)
-    if sample is None:
-        sample = _spread_sample(src_basis.sample, src_points, samples)
+    sample = (plan if plan is not None else sampling_plan(src_basis, src_points, st)).rows
     # Iterate on a target sample too (the final step searches all target vertices):
     # the target sample is the seed's image of the source sample plus a spread sample of
     # the target (its reduced basis' sample, or a farthest-point sample of its embedding's
@@ -162,13 +229,11 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
     coarse = np.searchsorted(ts, spread[:jump_candidates])  # positions in ts of the jump candidates
     # float32 torch copies of the sampled rows: the per-iteration products run in torch
     ps_s, pt_ts = _tensor(ps[sample], dev), _tensor(pt[ts], dev)
-    # NumPy's fits on one BLAS thread: its pool and torch's otherwise fight for the cores
-    # (2-core CPU, 25k pair: 3.9 s for these iterations with both pools, 1.6 s this way)
     def step(k: int, C: np.ndarray, T: np.ndarray) -> np.ndarray:
         """The map back from ``C`` on the samples: each source row Phi_s[i] against the target
-        rows pulled through the adjoint, Phi_t C^T, as in ZoomOut (measured on an a-pose ->
-        squat pair from the exact map, K = 80: median 0.6-0.7 cm this way, 5.4 cm with
-        Phi_s C against Phi_t, since the least-squares C is not orthogonal)."""
+        rows pulled through the adjoint, Phi_t C^T, as in ZoomOut (far better than Phi_s C
+        against Phi_t, since the least-squares C is not orthogonal: ``docs/design-notes.md``,
+        adjoint-step)."""
         nonlocal near_ts
         q, emb_ts = ps_s[:, :k], pt_ts[:, :k] @ _tensor(C.T, dev)
         if tgt_pos is not None and local_from is not None and k >= local_from:
@@ -183,7 +248,7 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
         return ts[nearest_features(q, emb_ts).cpu().numpy()]
 
     # NumPy's fits on one BLAS thread: its pool and torch's otherwise fight for the cores
-    # (2-core CPU, 25k pair: 3.9 s for these iterations with both pools, 1.6 s this way)
+    # (docs/design-notes.md, single-blas)
     with numpy_blas_single_thread():
         for i, k in enumerate(ks):
             C = _fit(ps[sample, :k], pt[T, :k], w if i == 0 else None)
@@ -199,14 +264,6 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
         cand = _neighbours(tgt_pos, tgt_pos[T])  # around each sample vertex's target
         _, near = cKDTree(src_points[sample]).query(src_points, workers=-1)
         return _local_nn(ps[:, :k], emb_t, cand[near])
-
-
-def zoomout_rows(src_basis: SpectralBasis, src_points: np.ndarray, settings: ZoomOutSettings | None = None
-                 ) -> np.ndarray:
-    """``(S,) int64`` the source vertices whose seed :func:`zoomout_refine` reads (its iteration
-    sample; every other vertex's seed is ignored). ``src_points (V_s, 3)``."""
-    st = settings if settings is not None else ZoomOutSettings()
-    return _spread_sample(src_basis.sample, np.asarray(src_points, np.float64), st.samples)
 
 
 def _spread_sample(reduced: np.ndarray | None, coords: np.ndarray, n: int) -> np.ndarray:
@@ -242,10 +299,10 @@ def _local_nn(emb_q: np.ndarray, emb_t: np.ndarray, cand: np.ndarray) -> np.ndar
 @nb.njit(cache=True, fastmath=True)
 def _best_candidate(q: np.ndarray, base: np.ndarray, norm2: np.ndarray, cand: np.ndarray) -> np.ndarray:
     """``cand[i, argmin_j ||q[i] - base[cand[i, j]]||]`` for every row (``q (n, k)``, ``base (m, k)``,
-    ``norm2 (m,)`` its squared row norms, ``cand (n, c)``). A kernel of our own: torch's
-    gather + batched product of the same thing took 0.12 s for 3,000 x 32 x 160 on this CPU
-    (no library scores per-row candidate sets without materialising the gather). One
-    thread: a parallel version was no faster between torch's calls on this 2-core machine."""
+    ``norm2 (m,)`` its squared row norms, ``cand (n, c)``). A kernel of our own: no library
+    scores per-row candidate sets without materialising the gather, and torch's gather +
+    batched product was slower (``docs/design-notes.md``, candidate-kernel). One thread: a
+    parallel version was no faster between torch's calls."""
     n, c = cand.shape
     k = q.shape[1]
     out = np.empty(n, np.int64)
@@ -263,65 +320,10 @@ def _best_candidate(q: np.ndarray, base: np.ndarray, norm2: np.ndarray, cand: np
     return out
 
 
-@dataclass(frozen=True)
-class ZoomOutSettings:
-    """Parameters of :func:`zoomout_refine` (the defaults are the benchmarked ones).
-
-    Attributes
-    ----------
-    k
-        Final number of Laplace–Beltrami functions (160: in ``bench/zoomout_settings.py``,
-        12 + 12 FAUST-like tuning pairs disjoint from the benchmark's, full searches,
-        intra / inter mean error 4.74 / 4.23 cm with 80 functions, 4.39 / 3.85 cm with 160,
-        4.29 / 3.87 cm with 200, whose bases take 44 % longer).
-    resolution
-        Bases of meshes with more vertices come from a decimated copy of about this many
-        vertices (:func:`laplacian_basis`); ``None``: the full mesh (slow for large ``k``).
-    k0, step, fine_from, fine_step
-        The schedule (:func:`zoomout_schedule`): ``k0, k0 + step, ...`` up to
-        ``fine_from``, then ``fine_step`` apart up to ``k`` (41 iterations by default;
-        with 120 functions, steps of 4 all the way were 0.49 / 0.40 cm worse than 2).
-    samples
-        Source vertices used in the iterations.
-    local_from
-        From this many functions on, local searches (:func:`zoomout`; ``None``: full
-        searches throughout). Only where the final step is local too (reduced bases,
-        or ``exact_final=False``). From 40 on: 0.9 instead of 2.0 s of ZoomOut per pair,
-        but 4.78 / 4.07 cm instead of 4.39 / 3.85 on the tuning pairs (medians unchanged)
-        and larger losses on the benchmark's 30 + 30 pairs (``docs/match.md``), so the
-        default stays with full searches.
-    jump_candidates
-        Coarse global candidates in the local searches (:func:`zoomout`; 0: none).
-    exact_final
-        Exhaustive final step (every source vertex against every target vertex) for
-        pairs above 2e8 vertex pairs too; ``None``: only with full-mesh bases.
-    """
-
-    k: int = 160
-    resolution: int | None = 4000
-    k0: int = 20
-    step: int = 2
-    fine_from: int | None = 80
-    fine_step: int | None = 8
-    samples: int = 3000
-    local_from: int | None = None
-    jump_candidates: int = 0
-    exact_final: bool | None = None
-
-    def __post_init__(self) -> None:
-        if self.k < 2 or self.k0 < 1:
-            raise ValueError(f"invalid ZoomOut settings {self}")
-        zoomout_schedule(self.k0, self.k, self.step, self.fine_from, self.fine_step)  # checks the steps
-        if self.samples < 1 or self.jump_candidates < 0:
-            raise ValueError("ZoomOut samples must be positive and jump candidates non-negative")
-        if self.resolution is not None and self.resolution < 100:
-            raise ValueError("ZoomOut resolution must be at least 100 vertices")
-
-
 def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices: np.ndarray, tgt_faces: np.ndarray,
                    corr: Correspondence, settings: ZoomOutSettings | None = None,
                    src_basis: SpectralBasis | None = None, tgt_basis: SpectralBasis | None = None,
-                   device: str | torch.device = "cpu", rows: np.ndarray | None = None) -> Correspondence:
+                   device: str | torch.device = "cpu", plan: SamplingPlan | None = None) -> Correspondence:
     """Refine a voting correspondence with ZoomOut.
 
     Parameters
@@ -335,41 +337,39 @@ def zoomout_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices
     src_basis, tgt_basis
         Precomputed bases with at least ``settings.k`` functions (e.g. one per frame of a
         sequence); computed with ``settings.resolution`` when ``None``.
-    rows
-        :func:`zoomout_rows` of ``src_basis`` if the caller already drew them (the voting
-        seed was restricted to them); ``None``: drawn here.
+    plan
+        :func:`sampling_plan` of ``src_basis`` if the caller already drew it (the voting
+        seed was restricted to its rows); ``None``: drawn here.
 
     Returns
     -------
     The refined :class:`Correspondence`; ``confidence`` is the seed's (an unvoted vertex:
     that of its nearest voted vertex along the edges) where the map kept the seed's target
     within 5 % of the target's bounding-box diagonal, else half of it (ZoomOut gives no
-    score of its own). ZoomOut reads the seed only on :func:`zoomout_rows`, so only those
-    rows need votes (``match_by_voting(..., rows=)``); there, a row without votes counts
+    score of its own). ZoomOut reads the seed only on the plan's rows, so only those
+    rows need votes (``match_by_voting(..., rows=plan.rows)``); there, a row without votes counts
     with its propagated target, which then comes from the nearest voted sample vertex.
     """
     st = settings if settings is not None else ZoomOutSettings()
-    k, k0 = st.k, st.k0
+    k = st.k
     sb = src_basis if src_basis is not None else laplacian_basis(src_vertices, src_faces, k, st.resolution)
     tb = tgt_basis if tgt_basis is not None else laplacian_basis(tgt_vertices, tgt_faces, k, st.resolution)
     sb = SpectralBasis(sb.vectors[:, :k], sb.values[:k], sb.sample)
     tb = SpectralBasis(tb.vectors[:, :k], tb.values[:k], tb.sample)
     # First-fit weights: the winning vote share of the voted sample vertices at or above
     # their median, 0 elsewhere (read on the sample only, like the seed itself).
-    if rows is None:
-        rows = zoomout_rows(sb, src_vertices, st)
+    plan = plan if plan is not None else sampling_plan(sb, src_vertices, st)
+    rows = plan.rows
     conf = np.asarray(corr.confidence, np.float64)[rows]
     voted = np.asarray(corr.voted, bool)[rows]
     med = np.median(conf[voted]) if voted.any() else 0.0
     weights: np.ndarray | None = np.zeros(len(src_vertices))
     weights[rows] = np.where(voted & (conf >= med), conf, 0.0)
-    if (weights[rows] > 0).sum() < 2 * k0:
+    if (weights[rows] > 0).sum() < 2 * st.k0:
         weights = None
     exact = st.exact_final if st.exact_final is not None else (sb.sample is None and tb.sample is None)
-    T = zoomout(sb, tb, corr.target_vertex, src_vertices, k0=k0, step=st.step, samples=st.samples,
-                init_weights=weights, device=device, tgt_points=None if exact else tgt_vertices,
-                fine_from=st.fine_from, fine_step=st.fine_step, local_from=st.local_from,
-                jump_candidates=st.jump_candidates, sample=rows)
+    T = zoomout(sb, tb, corr.target_vertex, src_vertices, st, plan, init_weights=weights, device=device,
+                tgt_points=None if exact else tgt_vertices)
     tv = np.asarray(tgt_vertices, np.float64)
     diag = float(np.linalg.norm(tv.max(0) - tv.min(0)))
     moved = np.linalg.norm(tv[T] - tv[corr.target_vertex], axis=1) > 0.05 * diag

@@ -1,0 +1,198 @@
+"""Encoding an animation into a ``.p4d`` bitstream.
+
+Stream contents (``docs/format.md``): normalisation (4 floats), connectivity (Draco's
+Edgebreaker, carrying the input vertex order, :mod:`pano4d.codec.connectivity`), the
+quantised per-vertex codes (per-entry minimum and a common step; parallelogram
+prediction along Draco's vertex order, :mod:`pano4d.codec.bitstream`), and the quantised
+decoder weights (:mod:`pano4d.codec.layout`, LZMA). The rate is ``8 * len(stream) / (V * N)``
+and counts every byte the decoder reads.
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from pano4d.codec.bitstream import pack_codes
+from pano4d.codec.connectivity import encode_connectivity
+from pano4d.codec.container import MAX_Q_CODE, Header, lzma_pack, write_container
+from pano4d.codec.layout import DecoderLayout, pack_weights
+from pano4d.codec.predict import Predictor
+from pano4d.codec.rate import MIN_Q_NUDGE, entropy_bytes, plan_rate
+from pano4d.errors import InputError
+from pano4d.io.animation import Animation, validate_animation
+
+
+@dataclass
+class EncodeOptions:
+    """Encoder settings.
+
+    Attributes
+    ----------
+    code_size
+        Code entries per vertex ``k`` (ignored when ``bpvf`` is set).
+    bpvf
+        Target rate; picks ``k``, widths and quantisation to land within 10 %.
+    hidden
+        Decoder widths ``(h1, h2)``; chosen from the rate when ``None``.
+    q_code, q_weight, q_linear
+        Quantisation bits of codes, of the nonlinear decoder weights and of the linear
+        (PCA-initialised) decoder path (``q_code`` is searched under rate control).
+    iterations, finetune_iterations, batch, lr
+        Training schedule (the paper: batch 200, ~6,000 iterations).
+    seed, device
+        Determinism and ``"auto"`` / ``"cpu"`` / ``"cuda"``.
+    """
+
+    code_size: int = 16
+    bpvf: float | None = None
+    hidden: tuple[int, int] | None = None
+    q_code: int = 10
+    q_weight: int = 8
+    q_linear: int = 14
+    iterations: int = 1500
+    finetune_iterations: int = 300
+    batch: int = 512
+    lr: float = 2e-3
+    seed: int = 0
+    device: str = "auto"
+    progress: bool = False
+
+
+@dataclass
+class EncodeReport:
+    """What the encoder did: sizes per section, chosen parameters, timings."""
+
+    n_bytes: int
+    bpvf: float
+    sections: dict[str, int]
+    code_size: int
+    hidden: tuple[int, int]
+    q_code: int
+    q_weight: int
+    seconds: dict[str, float] = field(default_factory=dict)
+    train_mse: float = 0.0
+    #: ``False`` when the ``bpvf`` budget was below the smallest stream (a :class:`RateWarning` said so)
+    rate_met: bool = True
+
+
+class RateWarning(UserWarning):
+    """The rate budget cannot be met: the stream is larger than asked."""
+
+
+def _normalise(anim: Animation) -> tuple[np.ndarray, np.ndarray, float]:
+    x = anim.vertices.transpose(1, 2, 0).astype(np.float64)  # (V, 3, N)
+    offset = x.mean(axis=(0, 2))
+    scale = float((x - offset[None, :, None]).std()) or 1.0
+    return ((x - offset[None, :, None]) / scale).astype(np.float32), offset, scale
+
+
+def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes, EncodeReport]:
+    """Compress an animation.
+
+    Parameters
+    ----------
+    anim
+        ``faces (F, 3)``, ``vertices (N, V, 3)`` metres.
+    options
+        :class:`EncodeOptions`; ``bpvf`` turns on rate control.
+
+    Returns
+    -------
+    stream : bytes
+        The ``.p4d`` file.
+    report : EncodeReport
+    """
+    import torch
+
+    from pano4d.codec.autoencoder import code_step, finetune_quantised, train_autoencoder
+
+    opt = options or EncodeOptions()
+    anim = validate_animation(anim.faces, anim.vertices) if not isinstance(anim, Animation) else anim
+    v, n = anim.n_vertices, anim.n_frames
+    times: dict[str, float] = {}
+    t0 = time.perf_counter()
+    conn, order = encode_connectivity(anim)
+    times["connectivity"] = time.perf_counter() - t0
+    x, offset, scale = _normalise(anim)
+    x = x[order]  # work in Draco's vertex order
+    pred = Predictor.in_stream_order(anim.faces, order)
+    fixed = 8 * (len(conn) + 200)
+    q_code, q_weight, q_linear = opt.q_code, opt.q_weight, opt.q_linear
+    if opt.bpvf is not None:
+        if opt.bpvf <= 0:
+            raise InputError("--bpvf must be > 0")
+        # The linear path's weight precision sets a floor (~0.25 mm at 14 bits on a body):
+        # worth 16 bits once the budget is generous.
+        q_linear = 16 if opt.bpvf >= 1.5 else opt.q_linear
+        k, hidden, q_code, rate_met = plan_rate(x, opt.bpvf * v * n / 8, fixed / 8, q_weight, q_linear, pred)
+        if not rate_met:
+            warnings.warn(RateWarning(f"a {opt.bpvf:g} bpvf budget ({opt.bpvf * v * n / 8 / 1024:.1f} KiB for {n} frames x "
+                                      f"{v} vertices) is below the smallest stream (connectivity and decoder alone); "
+                                      "encoding the smallest plan instead: the stream will be larger than asked"),
+                          stacklevel=2)
+        if opt.hidden is not None:
+            hidden = opt.hidden
+    else:
+        k = int(opt.code_size)
+        hidden = opt.hidden or (64, 64)
+        rate_met = True
+    if not 1 <= k <= 1024:
+        raise InputError(f"code size must be in [1, 1024], got {k}")
+    layout = DecoderLayout(k, tuple(hidden), n, q_weight, q_linear)
+    t0 = time.perf_counter()
+    model, log = train_autoencoder(x, k, hidden, opt.iterations, opt.batch, opt.lr, opt.seed, opt.device, opt.progress)
+    times["train"] = time.perf_counter() - t0
+
+    def build(codes: torch.Tensor, qc: int) -> tuple[bytes, dict[str, int]]:
+        c = codes.cpu().numpy().astype(np.float64)
+        lo = c.min(0)
+        step = np.full(k, code_step(c, qc))
+        qi = np.round((c - lo) / step).astype(np.int64)
+        code_sec = np.concatenate([lo, step]).astype(np.float32).tobytes() + pack_codes(qi, qc, pred)
+        w_sec = lzma_pack(pack_weights({nm: p.detach().cpu().numpy() for nm, p in model.decoder_tensors()}, layout))
+        norm = np.array([*offset, scale], np.float32).tobytes()
+        secs = [(b"NORM", norm), (b"CONN", conn), (b"CODE", code_sec), (b"DECW", w_sec)]
+        hdr = Header(n, v, len(anim.faces), float(anim.fps), k, hidden[0], hidden[1], qc, q_weight, q_linear, 0,
+                     len(secs))
+        return write_container(hdr, secs), {t.decode(): len(p) for t, p in secs}
+
+    t0 = time.perf_counter()
+    with torch.no_grad():
+        dev = next(model.parameters()).device
+        xt = torch.from_numpy(x).to(dev)
+        raw_codes = torch.cat([model.encode(xt[s : s + 8192]) for s in range(0, v, 8192)])
+    if opt.bpvf is not None and rate_met:
+        # pick the code quantisation whose stream lands closest to the target
+        target = opt.bpvf * v * n / 8
+        # estimate each candidate's size from the code entropy (LZMA only for the final stream)
+        c = raw_codes.cpu().numpy().astype(np.float64)
+        base = len(build(raw_codes, q_code)[0])
+        est_q = entropy_bytes(np.round((c - c.min(0)) / code_step(c, q_code)).astype(np.int64), pred, 2**q_code)
+        sizes = {}
+        for qc in range(max(3, q_code - 3), min(MAX_Q_CODE, q_code + 3) + 1):
+            e = entropy_bytes(np.round((c - c.min(0)) / code_step(c, qc)).astype(np.int64), pred, 2**qc)
+            sizes[qc] = base + (e - est_q)
+        q_code = min(sizes, key=lambda qc: abs(sizes[qc] - target))
+    codes = finetune_quantised(model, x, q_code, layout, opt.finetune_iterations, seed=opt.seed,
+                               progress=opt.progress)
+    stream, secs = build(codes, q_code)
+    if opt.bpvf is not None and rate_met:
+        target = opt.bpvf * v * n / 8
+        for _ in range(4):  # final nudge within +-10 % without retraining
+            ratio = len(stream) / target
+            if abs(ratio - 1) <= 0.1:
+                break
+            nq = q_code - 1 if ratio > 1 else q_code + 1
+            if not MIN_Q_NUDGE <= nq <= MAX_Q_CODE:
+                break
+            q_code = nq
+            stream, secs = build(codes, q_code)
+    times["quantise_finetune"] = time.perf_counter() - t0
+    times["total"] = sum(times.values())
+    report = EncodeReport(len(stream), 8 * len(stream) / (v * n), secs, k, hidden, q_code, q_weight, times,
+                          log.losses[-1] if log.losses else 0.0, rate_met)
+    return stream, report

@@ -1,0 +1,137 @@
+"""Rate planning: the code size, decoder width and code quantisation for a byte budget."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from pano4d.codec.container import MAX_Q_CODE
+from pano4d.codec.layout import DecoderLayout
+from pano4d.codec.predict import Predictor
+
+#: the rate nudge never quantises codes coarser than this (coarser ruins the stream)
+MIN_Q_NUDGE = 4
+
+
+def entropy_bytes(q: np.ndarray, pred: Predictor, hi: int) -> float:
+    """Zeroth-order entropy of the code entries' parallelogram residuals (per entry
+    column), in bytes: a fast stand-in for the packed size in rate planning (the byte-plane
+    LZMA lands close to it: ``docs/design-notes.md``, entropy-proxy)."""
+    d = pred.residuals(np.asarray(q, np.int64).reshape(len(q), -1), hi)
+    return float(_column_bits(d).sum()) / 8 if d.size else 0.0
+
+
+class _CodeSizes:
+    """Per-column entropy (bits) of the predicted, quantised PCA coefficients ``(V, K)``
+    for each step ``width / (2^q - 1)``, for the rate planner.
+
+    Computed once per ``(width, q)`` for all columns instead of once per code size
+    (the planner's grid then only sums columns). A column whose residuals span more than
+    4,096 steps is in the high-rate regime: halving the step adds one bit per entry
+    there, so its finer sizes are extrapolated instead of counted. Columns are computed
+    only as far as the grid asks (large code sizes stop at low ``q`` once over budget).
+    This cuts a plan's time by more than half (``docs/design-notes.md``, column-cache).
+    """
+
+    def __init__(self, proj: np.ndarray, lo: np.ndarray, pred: Predictor) -> None:
+        self.proj, self.lo, self.pred = proj, lo, pred
+        self.cache: dict[tuple[float, int], np.ndarray] = {}
+        self.wide: dict[tuple[float, int], np.ndarray] = {}
+
+    def bits(self, width: float, q: int, k: int) -> np.ndarray:
+        """Bits of the first ``k`` columns at step ``width / (2^q - 1)``, ``(k,)``."""
+        key = (width, q)
+        have = self.cache.get(key, np.zeros(0))
+        if len(have) >= k:
+            return have[:k]
+        v = self.proj.shape[0]
+        cols = np.arange(len(have), k)
+        bits = np.empty(len(cols))
+        wide = np.zeros(len(cols), bool)
+        if q > 6:
+            self.bits(width, q - 1, k)
+            prev = (width, q - 1)
+            wide_prev = self.wide[prev][cols]
+            bits[wide_prev] = self.cache[prev][cols][wide_prev] + v
+            wide[wide_prev] = True
+        todo = np.flatnonzero(~wide)
+        if todo.size:
+            step = max(width / (2**q - 1), 1e-12)
+            c = cols[todo]
+            qi = np.round((self.proj[:, c] - self.lo[c]) / step).astype(np.int64)
+            r = self.pred.residuals(qi, 2**q)
+            bits[todo] = _column_bits(r)
+            wide[todo] = (r.max(0) - r.min(0)) > 4096
+        self.cache[key] = np.concatenate([have, bits])
+        self.wide[key] = np.concatenate([self.wide.get(key, np.zeros(0, bool)), wide])
+        return self.cache[key][:k]
+
+
+def _column_bits(r: np.ndarray) -> np.ndarray:
+    """Zeroth-order entropy in bits of each column of ``r (V, m)`` int64, ``(m,)``."""
+    d = r - r.min(0)
+    span = d.max(0) + 1 if d.size else np.zeros(0, np.int64)
+    out = np.zeros(d.shape[1])
+    narrow = np.flatnonzero(span <= 65536)
+    if narrow.size:  # one bincount for all narrow columns, each shifted into its own range
+        offs = np.r_[0, np.cumsum(span[narrow])[:-1]]
+        counts = np.bincount((d[:, narrow] + offs).ravel(), minlength=int(span[narrow].sum())).astype(np.float64)
+        col = np.repeat(np.arange(narrow.size), span[narrow])
+        nz = counts > 0
+        out[narrow] = np.bincount(col[nz], -(counts[nz] * np.log2(counts[nz] / d.shape[0])), minlength=narrow.size)
+    for j in np.flatnonzero(span > 65536):
+        _, cnt = np.unique(d[:, j], return_counts=True)
+        out[j] = float(-(cnt * np.log2(cnt / d.shape[0])).sum())
+    return out
+
+
+def plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int,
+               pred: Predictor) -> tuple[int, tuple[int, int], int, bool]:
+    """Rate-distortion plan for a byte budget, using PCA codes as a proxy for the AE's.
+
+    For code sizes ``k`` on a grid and code quantisations ``q``, the stream size is
+    estimated from the quantised PCA coefficients (the autoencoder starts from them) and
+    the decoder weights; the distortion by the PCA tail energy
+    plus the quantisation noise ``step^2 / 12`` per entry (sizes from the entropy of the
+    predicted entries' residuals, :func:`entropy_bytes`). Returns ``(k, hidden, q_code)``
+    of least distortion within the budget, and whether any plan fits it (``False``: the
+    smallest plan, 2 functions at 8 bits, which the caller must report).
+
+    Widths 16 or 32, ``k`` up to 512. Plans whose estimated KG error is below 0.001
+    count as equal (the fit of the trained decoder, not the budget, limits them there),
+    and among those the largest is taken, so that rate control lands on a generous
+    target instead of leaving the stream smaller than asked.
+    (Before per-row weight scales, wide decoders for 4-8 bpvf lost fidelity: the
+    per-tensor scale of the linear path; that is why this range was once capped.)
+    """
+    from pano4d.codec.autoencoder import principal_directions
+
+    v, _, n = x.shape
+    flat = x.reshape(v, -1).astype(np.float64)
+    mu, energy, vh = principal_directions(flat)
+    kmax = int(min(512, len(energy), v))
+    proj = (flat - mu) @ vh[:kmax].T  # (V, kmax)
+    motion = float(((x - x.mean(axis=2, keepdims=True)) ** 2).sum())  # KG's denominator, squared
+    floor = (0.001 / 100) ** 2 * motion
+    h = 16 if target_bytes < 60_000 else 32
+    lo = proj.min(0)
+    ranges = proj.max(0) - lo
+    sizes = _CodeSizes(proj, lo, pred)
+    best = None
+    for k in sorted({int(round(x_)) for x_ in np.geomspace(2, kmax, 18)}):
+        wbytes = DecoderLayout(k, (h, h), n, q_weight, q_linear).estimated_bytes()
+        tail = float(energy[k:].sum())
+        width = float(ranges[:k].max())
+        for q in range(6, MAX_Q_CODE + 1):
+            step = max(width / (2**q - 1), 1e-12)  # = code_step(proj[:, :k], q)
+            size = fixed_bytes + wbytes + sizes.bits(width, q, k).sum() / 8 + 8 * k
+            if size > target_bytes:
+                break
+            dist = max(tail + v * k * step**2 / 12, floor)
+            # least distortion; where it is flat (saturated), spend the budget anyway
+            if best is None or dist < best[0] * 0.98 or (dist <= best[0] * 1.02 and size > best[4]):
+                best = (dist, k, (h, h), q, size)
+        if best is not None and best[1] < k and size > target_bytes and q == 6:
+            break
+    if best is None:
+        return 2, (16, 16), 8, False
+    return best[1], best[2], best[3], True
