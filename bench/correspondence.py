@@ -168,8 +168,9 @@ def summarise(errors: list[np.ndarray]) -> dict:
             "curve": [float((e <= x).mean()) for x in THRESH], "pairs": len(errors)}
 
 
-def speed_pair(seed: int = 0) -> dict:
-    """End-to-end time of one 25k x 25k pair with the shipped model (model load excluded, reported apart)."""
+def speed_pair(seed: int = 0, model: str = "pdm") -> dict:
+    """End-to-end time of one 25k x 25k pair with a model (the shipped one by default; model
+    load excluded, reported apart)."""
     from pano4d.match import Matcher
     from pano4d.synth import (
         ScanOptions,
@@ -187,7 +188,7 @@ def speed_pair(seed: int = 0) -> dict:
     opts = ScanOptions(method="fast", vertices=(25_000, 25_000))
     scans = [simulate_scan(b, model.faces, opts, np.random.default_rng(k)) for k, b in enumerate(bodies)]
     t = time.perf_counter()
-    m = Matcher("pdm", device="auto")
+    m = Matcher(model, device="auto")
     load = time.perf_counter() - t
     m.match((scans[0].vertices, scans[0].faces), (scans[1].vertices, scans[1].faces), zoomout=False)  # warm-up
     out = {"vertices": [len(scans[0].vertices), len(scans[1].vertices)], "model_load_seconds": load}
@@ -205,14 +206,28 @@ def speed_pair(seed: int = 0) -> dict:
     return out
 
 
+def scan_limbs(gt) -> list[np.ndarray]:
+    """Limb label of every vertex of every scan (its ground-truth template vertex's)."""
+    from pano4d.net.data import scan_template_vertices
+    from pano4d.synth import get_body_model
+
+    limbs = get_body_model().limb_labels
+    return [limbs[scan_template_vertices(*gt.scan(n), gt.faces)] for n in range(len(gt.names))]
+
+
 def run(args) -> dict:
+    from pano4d.eval.metrics import limb_swaps
+
     data = args.data
     if not (data / "groundtruth.npz").exists():
         make_faust(data, seed=0, progress=True)
     gt = load_ground_truth(data)
     scans = [load_mesh(data / n) for n in gt.names]
     methods = [m for m in args.methods.split(",") if m]
-    bad = set(methods) - set(ALL)
+    cand = args.candidate
+    if cand:
+        methods += [m for m in ("pano4d@new", "pano4d-zoomout@new") if m not in methods]
+    bad = set(methods) - set(ALL) - {"pano4d@new", "pano4d-zoomout@new"}
     if bad:
         raise SystemExit(f"unknown methods {bad}; known {ALL}")
     pairs = {k: sample_pairs(gt.meta, k, args.pairs, args.seed) for k in ("intra", "inter")}
@@ -224,6 +239,9 @@ def run(args) -> dict:
            "pano4d-zoomout-local": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=LOCAL),
            "pano4d-zoomout-full": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=FULL),
            "pano4d-avg": lambda s, t, a, b: impl.pano4d(s, t, a, b, "vertex", "pdm"),
+           "pano4d@new": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", str(cand)),
+           "pano4d-zoomout@new": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", str(cand),
+                                                                zoomout=ZoomOutSettings()),
            "perspective": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "perspective"),
            "zoomout": lambda s, t, a, b: impl.zoomout(s, t),
            "nricp": lambda s, t, a, b: impl.nricp(s, t)}
@@ -231,12 +249,14 @@ def run(args) -> dict:
                           "medium_pairs": args.medium_pairs,
                           "vertices": [len(s.vertices) for s in scans]},
                  "platform": {"python": platform.python_version(), "torch": torch.__version__,
-                              "threads": torch.get_num_threads()}, "methods": {}}
+                              "threads": torch.get_num_threads()}, "methods": {},
+                 "candidate": str(cand) if cand else None}
+    limbs = scan_limbs(gt)
     for name in methods:
         out = {}
         for kind, prs in pairs.items():
             n = args.slow_pairs if name in SLOW else args.medium_pairs if name in MEDIUM else len(prs)
-            errs, secs = [], []
+            errs, secs, flips = [], [], []
             for a, b in prs[:n]:
                 s, t = scans[a], scans[b]
                 t0 = time.perf_counter()
@@ -246,7 +266,11 @@ def run(args) -> dict:
                     pred, sec = pred
                 secs.append(sec)
                 errs.append(correspondence_error(pred, gt.true_targets(a, b), t.vertices))
+                flips.append(limb_swaps(limbs[a], limbs[b][pred]))
             out[kind] = {**summarise(errs), "seconds_per_pair": float(np.mean(secs)),
+                         "flipped_pairs": int(sum(f["flipped"] for f in flips)),
+                         "max_pair_mean_cm": float(max(e.mean() for e in errs)),
+                         "per_pair_swapped": [f["swapped"] for f in flips],
                          "common": summarise(errs[:args.slow_pairs]),
                          "per_pair_mean_cm": [round(float(e.mean()), 3) for e in errs]}
             print(f"{name:12s} {kind}: mean {out[kind]['mean_cm']:.2f} cm over {n} pairs, "
@@ -255,6 +279,9 @@ def run(args) -> dict:
     if args.speed:
         res["speed_25k"] = speed_pair()
         print("25k x 25k:", res["speed_25k"])
+        if cand:
+            res["speed_25k_new"] = speed_pair(model=str(cand))
+            print("25k x 25k, candidate:", res["speed_25k_new"])
     return res
 
 
@@ -265,8 +292,8 @@ def table(res: dict) -> str:
           "Produced by `python bench/correspondence.py`."), ""]
     for kind in ("inter", "intra"):
         L += [f"## {kind}-subject pairs", "",
-              "| method | pairs | mean (cm) | median | < 2 cm | < 5 cm | < 10 cm | common-subset mean (cm) | s / pair |",
-              "|---|---|---|---|---|---|---|---|---|"]
+              "| method | pairs | mean (cm) | median | < 2 cm | < 5 cm | < 10 cm | common-subset mean (cm) | worst pair (cm) | flipped pairs | s / pair |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
         for name, m in res["methods"].items():
             r = m.get(kind)
             if not r:
@@ -274,6 +301,7 @@ def table(res: dict) -> str:
             label = f"{name} (reused †)" if "reused_from" in m else name
             L.append(f"| {label} | {r['pairs']} | {r['mean_cm']:.2f} | {r['median_cm']:.2f} | {100 * r['under_2cm']:.1f} % | "
                      f"{100 * r['under_5cm']:.1f} % | {100 * r['under_10cm']:.1f} % | {r['common']['mean_cm']:.2f} | "
+                     f"{r.get('max_pair_mean_cm', float('nan')):.2f} | {r.get('flipped_pairs', '-')} | "
                      f"{r['seconds_per_pair']:.1f} |")
         L.append("")
     L.append(f"Common subset: the first {res['data']['slow_pairs']} pairs of each sample, on which every method ran. "
@@ -282,11 +310,17 @@ def table(res: dict) -> str:
     if reused:
         L.append("† copied from an earlier run of this script on the same pairs (`--reuse`; method and model unchanged "
                  "since): " + ", ".join(f"`{Path(r).name}`" for r in reused) + ".")
+    L.append("Flipped pair: more than 30 % of a limb's vertices mapped onto the opposite limb (left/right arm or leg; "
+             "`pano4d.eval.limb_swaps`, limbs from the body model's skinning).")
+    if res.get("candidate"):
+        L.append(f"`@new`: the candidate model `{res['candidate']}`, same pairs, same run.")
     if res.get("note"):
         L += ["", f"Note: {res['note']}"]
-    if "speed_25k" in res:
-        s = res["speed_25k"]
-        L += ["", f"25k x 25k pair ({s['vertices'][0]} x {s['vertices'][1]} vertices), shipped PDM model, end to end "
+    for field, who in (("speed_25k", "shipped PDM model"), ("speed_25k_new", "candidate model")):
+        if field not in res:
+            continue
+        s = res[field]
+        L += ["", f"25k x 25k pair ({s['vertices'][0]} x {s['vertices'][1]} vertices), {who}, end to end "
               f"(median of 3, model load {s['model_load_seconds']:.2f} s apart"
               + (", copied from the earlier run †" if "reused_from" in s else "") + "):", ""]
         for key in ("voting", "voting+refine", "voting+zoomout", "voting+zoomout-local", "voting+zoomout-full"):
@@ -329,6 +363,8 @@ def main() -> None:
     ap.add_argument("--slow-pairs", type=int, default=4)
     ap.add_argument("--medium-pairs", type=int, default=8)
     ap.add_argument("--methods", default=",".join(ALL))
+    ap.add_argument("--candidate", type=Path, default=None,
+                    help="a second model (.safetensors or run folder): adds pano4d@new and pano4d-zoomout@new")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--no-speed", dest="speed", action="store_false")
     ap.add_argument("--out", type=Path, default=OUT / "correspondence.json")
@@ -345,12 +381,12 @@ def main() -> None:
         for name, r in old["methods"].items():
             if name not in res["methods"]:
                 res["methods"][name] = {**r, "reused_from": str(args.reuse), "reused_platform": old["platform"]}
-        res["methods"] = {k: res["methods"][k] for k in ALL if k in res["methods"]}
+        res["methods"] = {k: res["methods"][k] for k in (*ALL, "pano4d@new", "pano4d-zoomout@new") if k in res["methods"]}
         if "speed_25k" not in res and "speed_25k" in old:
             res["speed_25k"] = {**old["speed_25k"], "reused_from": str(args.reuse)}
     write_text(args.out, json.dumps(res, indent=1))
+    write_text(args.out.with_suffix(".md"), table(res))
     if args.out == OUT / "correspondence.json":
-        write_text(OUT / "correspondence.md", table(res))
         plot(res)
     print(table(res))
 

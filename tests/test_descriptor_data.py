@@ -143,3 +143,25 @@ def test_limb_labels_and_swaps(body_model):
     flipped_arms = np.where(np.isin(limbs, (1, 2)), OPPOSITE_LIMB[limbs], limbs)
     r = limb_swaps(limbs, flipped_arms)
     assert r["flipped"] and r["swapped"] == ["left arm", "right arm"] and r["share"][:2] == [1.0, 1.0]
+
+
+def test_export_checkpoint_of_an_unfinished_run(tmp_path):
+    """A run stopped before its last step still yields a loadable model (marked partial)."""
+    from pano4d.net.model import load_descriptor
+    from pano4d.net.train import export_checkpoint
+
+    rng = np.random.default_rng(1)
+    tv = rng.integers(-1, 30, size=(8, 6, 16, 16)).astype(np.int16)
+    x = np.stack([(tv >= 0).astype(np.float16)] * 2, axis=2)
+    Cache(x, tv, np.repeat(np.arange(4), 2).astype(np.int32), "pdm", 16).save(tmp_path / "c.npz")
+    cfg = TrainConfig(net=NetConfig(width=8, depth=2, stacks=1, descriptor_dim=4, n_labels=5, n_segmentations=1),
+                      size=16, steps=6, batch=2, val_every=2, val_images=4, warmup=1, pixels=32, reg_weight=0.0)
+    train(tmp_path / "c.npz", tmp_path / "r", cfg, device="cpu", progress=False, max_steps=4,
+          segmentations=rng.integers(0, 5, size=(1, 30)))
+    assert not (tmp_path / "r" / "model.safetensors").exists()
+    path = export_checkpoint(tmp_path / "r")
+    assert path.name == "model_step4.safetensors"
+    d = load_descriptor(path, device="cpu")
+    assert d.meta["partial"] and d.meta["steps"] == 4 and d.meta["planned_steps"] == 6
+    with pytest.raises(InputError):
+        export_checkpoint(tmp_path / "nothing")

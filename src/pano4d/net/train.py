@@ -466,6 +466,30 @@ def cache_for(data: str | os.PathLike[str], cfg: TrainConfig, progress: bool = T
     return path
 
 
+def export_checkpoint(run_dir: str | os.PathLike[str], out: str | os.PathLike[str] | None = None) -> Path:
+    """The model of a run's last checkpoint, as a loadable model file (a run stopped, or still
+    going, before its last step: its learning-rate schedule has not finished).
+
+    Writes ``RUN/model_step<N>.safetensors`` + ``.json`` (or ``out``); the JSON's ``steps`` is
+    the checkpoint's step and ``partial`` is true. Returns the path.
+    """
+    run = Path(run_dir)
+    if not (run / "checkpoint.json").exists():
+        raise InputError("no checkpoint in the run folder", run)
+    cfg = TrainConfig.from_json(json.loads((run / "config.json").read_text()))
+    net = DescriptorNet(cfg.net)
+    meta = load_checkpoint(run, net, None, torch.device("cpu"))
+    step = int(meta["step"])
+    segs = load_npz(run / "segmentations.npz")["labels"]
+    rows = [json.loads(ln) for ln in (run / "metrics.jsonl").read_text().splitlines() if ln.strip()] \
+        if (run / "metrics.jsonl").exists() else []
+    val = next((r["val"] for r in reversed(rows) if r["step"] <= step), {})
+    info = {"steps": step, "train_seconds": float(meta.get("train_seconds", 0.0)), "partial": True,
+            "planned_steps": cfg.steps, "validation": val, "device": "cpu", **init_history(cfg)}
+    path = Path(out) if out is not None else run / f"model_step{step}.safetensors"
+    return export_model(run, net, cfg, cfg.views, cfg.size, info, segs, out=path)
+
+
 def train(cache_path: str | os.PathLike[str] | list, run_dir: str | os.PathLike[str], cfg: TrainConfig | None = None,
           device: str = "auto", resume: bool = False, progress: bool = True, segmentations: np.ndarray | None = None,
           max_steps: int | None = None) -> dict:
