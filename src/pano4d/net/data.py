@@ -23,8 +23,7 @@ from tqdm import tqdm
 from pano4d._atomic import load_npz, save_npz
 from pano4d.errors import InputError
 from pano4d.net.inputs import input_of
-from pano4d.pdm.camera import DEFAULT_LATITUDES
-from pano4d.pdm.render import PDMStack, render_pdms
+from pano4d.pdm.render import PDMStack
 from pano4d.pdm.views import render_views
 
 
@@ -160,12 +159,10 @@ def build_cache(samples: str | os.PathLike[str], kind: str = "pdm", size: int = 
         z = load_npz(p)
         k = int(p.stem.split("_")[1])
         rng = np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=(k,)))
-        if kind == "pdm" and (jitter_cm > 0 or jitter_deg > 0):
-            v, centre = jitter_pose(z["vertices"], rng, jitter_cm, jitter_deg)
-            stack = render_pdms(v, z["faces"], DEFAULT_LATITUDES, width=size, height=size, backend="raster",
-                                center=centre)
-        else:
-            stack = render_views(z["vertices"], z["faces"], kind, size, n_views, rng)
+        v, centre = z["vertices"], None
+        if kind == "pdm":
+            v, centre = jitter_pose(v, rng, jitter_cm, jitter_deg)
+        stack = render_views(v, z["faces"], kind, size, n_views, rng, center=centre)
         inputs[i] = input_of(stack)
         tv[i] = pixel_template_vertices(stack, scan_template_vertices(z["gt_face"], z["gt_bary"], template_faces))
         subject[i] = k // per_subject

@@ -17,7 +17,8 @@ VIEW_KINDS: tuple[str, ...] = ("pdm", "perspective")
 
 
 def render_views(vertices: np.ndarray, faces: np.ndarray, kind: str = "pdm", size: int = 96,
-                 n_views: int = 6, rng: np.random.Generator | None = None, up: str = "z") -> PDMStack:
+                 n_views: int = 6, rng: np.random.Generator | None = None, up: str = "z",
+                 center: np.ndarray | None = None) -> PDMStack:
     """The views the network sees for one mesh.
 
     Parameters
@@ -27,9 +28,12 @@ def render_views(vertices: np.ndarray, faces: np.ndarray, kind: str = "pdm", siz
         viewpoints of the 144-view grid when ``rng`` is given, else all 144.
     size
         Image side, pixels.
+    center
+        ``(3,)`` PDM centre (``"pdm"`` only); the bounding-box centre by default.
     """
     if kind == "pdm":
-        return render_pdms(vertices, faces, DEFAULT_LATITUDES, width=size, height=size, backend="raster", up=up)
+        return render_pdms(vertices, faces, DEFAULT_LATITUDES, width=size, height=size, backend="raster", up=up,
+                           center=center)
     if kind == "perspective":
         az, el = viewpoints()
         if rng is not None:
