@@ -36,7 +36,7 @@ point), the floor any vertex-to-vertex map has on these tessellations.
 Also the end-to-end time of a 25k x 25k-vertex pair with the shipped model.
 
 Writes ``docs/benchmarks/correspondence.json``, ``correspondence.md`` and
-``docs/img/correspondence_curves.png``.
+``docs/img/correspondence_curves.png`` (``docs/img/<out>_curves.png`` with ``--out``).
 
 Usage::
 
@@ -67,6 +67,8 @@ from pano4d.synth import (
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "benchmarks"
 IMG = ROOT / "docs" / "img"
+#: the rows of ``--candidate``: the first two methods with the candidate model
+CANDIDATE = ("pano4d@new", "pano4d-zoomout@new")
 ALL = ("oracle", "pano4d", "pano4d-refine", "pano4d-zoomout", "pano4d-zoomout-local", "pano4d-zoomout-full",
        "pano4d-avg", "perspective", "zoomout", "nricp")
 FULL = ZoomOutSettings(k=80, resolution=None, fine_from=None, local_from=None)  # the session-3 setting
@@ -168,7 +170,7 @@ def summarise(errors: list[np.ndarray]) -> dict:
             "curve": [float((e <= x).mean()) for x in THRESH], "pairs": len(errors)}
 
 
-def speed_pair(seed: int = 0, model: str = "pdm") -> dict:
+def speed_pair(seed: int = 0, model: str = "pdm", keys: tuple[str, ...] | None = None) -> dict:
     """End-to-end time of one 25k x 25k pair with a model (the shipped one by default; model
     load excluded, reported apart)."""
     from pano4d.match import Matcher
@@ -181,12 +183,12 @@ def speed_pair(seed: int = 0, model: str = "pdm") -> dict:
         simulate_scan,
     )
 
-    model = get_body_model()
-    subs = sample_subjects(2, seed=seed, namespace="eval", model=model)
-    bodies = [pose_bodies(subs[0], get_pose("a_pose").vector, ground=True, model=model)[0],
-              pose_bodies(subs[1], get_pose("squat").vector, ground=True, model=model)[0]]
+    body = get_body_model()
+    subs = sample_subjects(2, seed=seed, namespace="eval", model=body)
+    bodies = [pose_bodies(subs[0], get_pose("a_pose").vector, ground=True, model=body)[0],
+              pose_bodies(subs[1], get_pose("squat").vector, ground=True, model=body)[0]]
     opts = ScanOptions(method="fast", vertices=(25_000, 25_000))
-    scans = [simulate_scan(b, model.faces, opts, np.random.default_rng(k)) for k, b in enumerate(bodies)]
+    scans = [simulate_scan(b, body.faces, opts, np.random.default_rng(k)) for k, b in enumerate(bodies)]
     t = time.perf_counter()
     m = Matcher(model, device="auto")
     load = time.perf_counter() - t
@@ -195,6 +197,8 @@ def speed_pair(seed: int = 0, model: str = "pdm") -> dict:
     for key, refine, zoomout in (("voting", False, False), ("voting+refine", True, False),
                                  ("voting+zoomout", False, ZoomOutSettings()), ("voting+zoomout-local", False, LOCAL),
                                  ("voting+zoomout-full", False, FULL)):
+        if keys is not None and key not in keys:
+            continue
         times = []
         for _ in range(3):
             m.timings.clear()
@@ -226,19 +230,20 @@ def run(args) -> dict:
     methods = [m for m in args.methods.split(",") if m]
     cand = args.candidate
     if cand:
-        methods += [m for m in ("pano4d@new", "pano4d-zoomout@new") if m not in methods]
-    bad = set(methods) - set(ALL) - {"pano4d@new", "pano4d-zoomout@new"}
+        methods += [m for m in CANDIDATE if m not in methods]
+    bad = set(methods) - set(ALL) - set(CANDIDATE)
     if bad:
         raise SystemExit(f"unknown methods {bad}; known {ALL}")
     pairs = {k: sample_pairs(gt.meta, k, args.pairs, args.seed) for k in ("intra", "inter")}
     impl = Methods()
+    base = args.baseline  # the model of the pano4d rows: the shipped PDM model by default
     fns = {"oracle": lambda s, t, a, b: ground_truth_map(gt, a, b, t.vertices),
-           "pano4d": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm"),
-           "pano4d-refine": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", refine=True),
-           "pano4d-zoomout": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=ZoomOutSettings()),
-           "pano4d-zoomout-local": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=LOCAL),
-           "pano4d-zoomout-full": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", "pdm", zoomout=FULL),
-           "pano4d-avg": lambda s, t, a, b: impl.pano4d(s, t, a, b, "vertex", "pdm"),
+           "pano4d": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", base),
+           "pano4d-refine": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", base, refine=True),
+           "pano4d-zoomout": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", base, zoomout=ZoomOutSettings()),
+           "pano4d-zoomout-local": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", base, zoomout=LOCAL),
+           "pano4d-zoomout-full": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", base, zoomout=FULL),
+           "pano4d-avg": lambda s, t, a, b: impl.pano4d(s, t, a, b, "vertex", base),
            "pano4d@new": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", str(cand)),
            "pano4d-zoomout@new": lambda s, t, a, b: impl.pano4d(s, t, a, b, "voting", str(cand),
                                                                 zoomout=ZoomOutSettings()),
@@ -250,7 +255,7 @@ def run(args) -> dict:
                           "vertices": [len(s.vertices) for s in scans]},
                  "platform": {"python": platform.python_version(), "torch": torch.__version__,
                               "threads": torch.get_num_threads()}, "methods": {},
-                 "candidate": str(cand) if cand else None}
+                 "candidate": str(cand) if cand else None, "baseline": base}
     limbs = scan_limbs(gt)
     for name in methods:
         out = {}
@@ -276,11 +281,14 @@ def run(args) -> dict:
             print(f"{name:12s} {kind}: mean {out[kind]['mean_cm']:.2f} cm over {n} pairs, "
                   f"{out[kind]['seconds_per_pair']:.1f} s/pair", flush=True)
         res["methods"][name] = out
+        write_text(args.out, json.dumps(res, indent=1))  # so far (a later failure keeps it)
     if args.speed:
-        res["speed_25k"] = speed_pair()
+        # with a candidate, both models on the default matcher and voting alone only
+        keys = ("voting", "voting+zoomout") if cand else None
+        res["speed_25k"] = speed_pair(model=args.baseline, keys=keys)
         print("25k x 25k:", res["speed_25k"])
         if cand:
-            res["speed_25k_new"] = speed_pair(model=str(cand))
+            res["speed_25k_new"] = speed_pair(model=str(cand), keys=keys)
             print("25k x 25k, candidate:", res["speed_25k_new"])
     return res
 
@@ -313,10 +321,11 @@ def table(res: dict) -> str:
     L.append("Flipped pair: more than 30 % of a limb's vertices mapped onto the opposite limb (left/right arm or leg; "
              "`pano4d.eval.limb_swaps`, limbs from the body model's skinning).")
     if res.get("candidate"):
-        L.append(f"`@new`: the candidate model `{res['candidate']}`, same pairs, same run.")
+        L.append(f"`@new`: the candidate model `{res['candidate']}`, same pairs, same run; the other pano4d rows: "
+                 f"`{res.get('baseline', 'pdm')}`.")
     if res.get("note"):
         L += ["", f"Note: {res['note']}"]
-    for field, who in (("speed_25k", "shipped PDM model"), ("speed_25k_new", "candidate model")):
+    for field, who in (("speed_25k", f"model `{res.get('baseline', 'pdm')}`"), ("speed_25k_new", "candidate model")):
         if field not in res:
             continue
         s = res[field]
@@ -332,7 +341,7 @@ def table(res: dict) -> str:
     return "\n".join(L) + "\n"
 
 
-def plot(res: dict) -> None:
+def plot(res: dict, path: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -351,7 +360,7 @@ def plot(res: dict) -> None:
     ax[0].set_ylabel("% correspondences within threshold")
     fig.tight_layout()
     IMG.mkdir(parents=True, exist_ok=True)
-    with atomic_path(IMG / "correspondence_curves.png") as tmp:
+    with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=110)
     plt.close(fig)
 
@@ -365,6 +374,8 @@ def main() -> None:
     ap.add_argument("--methods", default=",".join(ALL))
     ap.add_argument("--candidate", type=Path, default=None,
                     help="a second model (.safetensors or run folder): adds pano4d@new and pano4d-zoomout@new")
+    ap.add_argument("--baseline", default="pdm",
+                    help="model of the pano4d rows: 'pdm' (shipped, default), 'pdm_v1' (shipped before) or a path")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--no-speed", dest="speed", action="store_false")
     ap.add_argument("--out", type=Path, default=OUT / "correspondence.json")
@@ -381,13 +392,12 @@ def main() -> None:
         for name, r in old["methods"].items():
             if name not in res["methods"]:
                 res["methods"][name] = {**r, "reused_from": str(args.reuse), "reused_platform": old["platform"]}
-        res["methods"] = {k: res["methods"][k] for k in (*ALL, "pano4d@new", "pano4d-zoomout@new") if k in res["methods"]}
+        res["methods"] = {k: res["methods"][k] for k in (*ALL, *CANDIDATE) if k in res["methods"]}
         if "speed_25k" not in res and "speed_25k" in old:
             res["speed_25k"] = {**old["speed_25k"], "reused_from": str(args.reuse)}
     write_text(args.out, json.dumps(res, indent=1))
     write_text(args.out.with_suffix(".md"), table(res))
-    if args.out == OUT / "correspondence.json":
-        plot(res)
+    plot(res, IMG / f"{args.out.stem}_curves.png")  # correspondence_curves.png by default
     print(table(res))
 
 

@@ -13,8 +13,9 @@ poses from the training pose split), for each model:
   pixel's true point (ground truth interpolated over the hit triangle), in cm:
   mean, median, fraction under 5 cm.
 
-Models: the shipped PDM model (lambda = 0: the ``descriptor_pdm_lambda0`` run continued
-for 2,000 more steps), the 1,000-step runs with lambda = 0 and lambda = 1
+Models: the shipped PDM model (v2: v1 continued for 2,000 steps on varied data with coarse
+heads), the previous one (``pdm_v1``, lambda = 0: the ``descriptor_pdm_lambda0`` run
+continued for 2,000 more steps), the 1,000-step runs with lambda = 0 and lambda = 1
 (``bench/models/descriptor_pdm_lambda0``, ``descriptor_pdm_lambda1``) and the shipped
 perspective model (lambda = 1, the same network, data and 1,000-step budget as
 ``descriptor_pdm_lambda1`` on perspective depth maps: the like-for-like comparison). Writes
@@ -46,7 +47,8 @@ from pano4d.synth import load_ground_truth, make_faust
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "benchmarks"
 MODELS = {
-    "pdm (lambda=0, continued, shipped)": "pdm",
+    "pdm v2 (shipped default: v1 continued on varied data, coarse heads)": "pdm",
+    "pdm v1 (lambda=0, continued; the default before v2)": "pdm_v1",
     "pdm (lambda=0)": str(ROOT / "bench" / "models" / "descriptor_pdm_lambda0.safetensors"),
     "pdm (lambda=1)": str(ROOT / "bench" / "models" / "descriptor_pdm_lambda1.safetensors"),
     "perspective (lambda=1, shipped)": "perspective",

@@ -165,3 +165,38 @@ def test_export_checkpoint_of_an_unfinished_run(tmp_path):
     assert d.meta["partial"] and d.meta["steps"] == 4 and d.meta["planned_steps"] == 6
     with pytest.raises(InputError):
         export_checkpoint(tmp_path / "nothing")
+
+
+def test_pack_renders_like_the_training_folder_and_keeps_sets_and_subjects(tmp_path, body_model):
+    """A carried pack (Draco scans + template vertex per vertex) renders the cache the
+    folder would give, up to the position quantisation, in one or several processes."""
+    from pano4d.net.data import build_cache
+    from pano4d.net.pack import cache_from_pack, load_pack, make_pack
+
+    opts = [ScanOptions(method="fast", vertices=(4000, 6000), noise_mm=1.0, holes=1)]
+    sets = []
+    for k in range(2):
+        make_training_set(tmp_path / f"s{k}", subjects=3, poses_per_subject=2, options=opts, seed=10 + k,
+                          progress=False)
+        sets.append(tmp_path / f"s{k}")
+    segs = np.stack([np.arange(body_model.n_vertices) % 7, np.arange(body_model.n_vertices) % 5]).astype(np.int16)
+    summary = make_pack(sets, tmp_path / "pack.npz", segs, max_mb=50, progress=False)
+    assert summary["samples_per_set"] == [6, 6] and summary["subjects"] == 6
+    pack = load_pack(tmp_path / "pack.npz")
+    np.testing.assert_array_equal(pack.segmentations, segs)
+    caches = cache_from_pack(pack, "pdm", 32, seed=3, jitter_cm=1.0, jitter_deg=2.0, workers=1, progress=False)
+    assert [len(c.subject) for c in caches] == [6, 6]
+    assert set(caches[0].subject.tolist()).isdisjoint(caches[1].subject.tolist())
+    again = cache_from_pack(pack, "pdm", 32, seed=3, jitter_cm=1.0, jitter_deg=2.0, workers=2, progress=False)
+    for a, b in zip(caches, again):  # the same in parallel
+        np.testing.assert_array_equal(a.inputs, b.inputs)
+        np.testing.assert_array_equal(a.template_vertex, b.template_vertex)
+    for k, c in enumerate(caches):
+        ref = build_cache(sets[k], "pdm", 32, seed=3, progress=False, jitter_cm=1.0, jitter_deg=2.0)
+        fg = ref.template_vertex >= 0
+        assert ((c.template_vertex >= 0) == fg).mean() > 0.99
+        assert (c.template_vertex[fg] == ref.template_vertex[fg]).mean() > 0.97
+        assert np.abs(c.inputs[:, :, 0][fg].astype(np.float32) - ref.inputs[:, :, 0][fg]).mean() < 0.01
+    # a budget too small for one subject says so
+    with pytest.raises(InputError, match="not one subject fits"):
+        make_pack(sets, tmp_path / "tiny.npz", segs, max_mb=0.01, progress=False)

@@ -11,8 +11,9 @@ from pano4d.net.model import SHIPPED, load_descriptor
 @pytest.mark.parametrize("views", SHIPPED)
 def test_shipped_models_load(views):
     m = load_descriptor(views, device="cpu")
-    assert m.views == views and m.dim == 16 and m.size % 16 == 0
-    assert m.segmentations.shape == (8, 13348)
+    assert m.views == views.split("_")[0] and m.dim == 16 and m.size % 16 == 0
+    net = m.meta["net"]
+    assert m.segmentations.shape == (net["n_segmentations"] + net.get("n_coarse", 0), 13348)
     assert m.meta["train"]["net"]["n_labels"] == 500 and m.meta["steps"] == m.meta["train"]["steps"]
 
 
@@ -41,9 +42,9 @@ def test_shipped_model_matches_two_subjects(posed, body_model):
     assert np.mean(tgt[z.target_vertex[left], 0] > 0) > 0.95 and np.mean(tgt[z.target_vertex[right], 0] < 0) > 0.95
 
 
-# Regression guards for the shipped model (measured when it shipped, lambda = 0 after
-# 3,000 steps: median 2.85 cm, left/right 94.5 % / 98.1 % on the right side; refined
-# median 2.15 cm, 100 % / 100 %; ZoomOut median 1.42 cm, 100 % / 100 %).
-MEDIAN_CM = 5.0
-MEDIAN_REFINED_CM = 3.5
-MEDIAN_ZOOMOUT_CM = 2.5
+# Regression guards for the shipped model (measured when v2 shipped: voting median
+# 2.68 cm, left/right 94.9 % / 99.8 % on the right side; refined median 2.04 cm,
+# 100 % / 100 %; ZoomOut median 0.87 cm, 100 % / 100 %; v1 read 2.85, 2.15 and 0.87 cm).
+MEDIAN_CM = 4.0
+MEDIAN_REFINED_CM = 3.0
+MEDIAN_ZOOMOUT_CM = 1.5

@@ -255,7 +255,7 @@ def match_cmd(
     src: Annotated[Path, typer.Argument(help="Source mesh.")],
     tgt: Annotated[Path, typer.Argument(help="Target mesh.")],
     out: Annotated[Path, typer.Option("--out", help="Output .npz: target_vertex (V_src,) int64, confidence (V_src,) float32, voted (V_src,) bool.")],
-    model: Annotated[Optional[str], typer.Option("--model", help="Model .safetensors or run folder; 'pdm' (default) or 'perspective' for the shipped ones.")] = None,
+    model: Annotated[Optional[str], typer.Option("--model", help="Model .safetensors or run folder; 'pdm' (default), 'pdm_v1' (the previous default) or 'perspective' for the shipped ones.")] = None,
     method: Annotated[MatchMethod, typer.Option("--method", help="voting (Algorithm 1) or vertex (averaged per-vertex features, the ablation).")] = MatchMethod.voting,
     up: Annotated[Up, typer.Option("--up", help="The meshes' up axis.")] = Up.z,
     refine: Annotated[bool, typer.Option("--refine/--no-refine", help="Geodesic-consistency refinement after voting (docs/match.md).")] = False,

@@ -68,9 +68,9 @@ class Cache:
     size: int
     group: np.ndarray | None = None
 
-    def save(self, path: str | os.PathLike[str]) -> None:
-        save_npz(path, inputs=self.inputs, template_vertex=self.template_vertex, subject=self.subject,
-                 meta=np.array(json.dumps({"kind": self.kind, "size": self.size})))
+    def save(self, path: str | os.PathLike[str], compressed: bool = True) -> None:
+        save_npz(path, compressed=compressed, inputs=self.inputs, template_vertex=self.template_vertex,
+                 subject=self.subject, meta=np.array(json.dumps({"kind": self.kind, "size": self.size})))
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> Cache:
@@ -158,12 +158,44 @@ def build_cache(samples: str | os.PathLike[str], kind: str = "pdm", size: int = 
     for i, p in enumerate(tqdm(paths, desc=f"rendering {kind} views", unit="sample", disable=not progress)):
         z = load_npz(p)
         k = int(p.stem.split("_")[1])
-        rng = np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=(k,)))
-        v, centre = z["vertices"], None
-        if kind == "pdm":
-            v, centre = jitter_pose(v, rng, jitter_cm, jitter_deg)
-        stack = render_views(v, z["faces"], kind, size, n_views, rng, center=centre)
-        inputs[i] = input_of(stack)
-        tv[i] = pixel_template_vertices(stack, scan_template_vertices(z["gt_face"], z["gt_bary"], template_faces))
+        inputs[i], tv[i] = render_sample(z["vertices"], z["faces"],
+                                         scan_template_vertices(z["gt_face"], z["gt_bary"], template_faces),
+                                         kind, size, n_views, sample_rng(seed, k), jitter_cm, jitter_deg)
         subject[i] = k // per_subject
     return Cache(inputs, tv, subject, kind, size)
+
+
+def sample_rng(seed: int, k: int) -> np.random.Generator:
+    """The generator of training sample ``k``'s views and jitter (its own stream of ``seed``)."""
+    return np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=(k,)))
+
+
+def render_sample(vertices: np.ndarray, faces: np.ndarray, scan_template: np.ndarray, kind: str, size: int,
+                  n_views: int, rng: np.random.Generator, jitter_cm: float = 0.0, jitter_deg: float = 0.0
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """One training sample's cache rows.
+
+    Parameters
+    ----------
+    vertices, faces
+        ``(V, 3)`` metres and ``(F, 3)``: the scan.
+    scan_template
+        ``(V,)`` template vertex of each scan vertex (:func:`scan_template_vertices`).
+    kind, size, n_views
+        See :func:`render_views`.
+    rng
+        Draws the jitter (PDMs) or the viewpoints (perspective); :func:`sample_rng`.
+    jitter_cm, jitter_deg
+        See :func:`jitter_pose`.
+
+    Returns
+    -------
+    inputs : ``(P, 2, size, size) float16`` network inputs.
+    template_vertex : ``(P, size, size) int16`` template vertex per pixel, -1 background.
+    """
+    v, centre = vertices, None
+    if kind == "pdm":
+        v, centre = jitter_pose(v, rng, jitter_cm, jitter_deg)
+    stack = render_views(v, faces, kind, size, n_views, rng, center=centre)
+    return (input_of(stack).astype(np.float16),
+            pixel_template_vertices(stack, scan_template).astype(np.int16))

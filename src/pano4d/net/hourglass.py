@@ -64,6 +64,11 @@ class NetConfig:
     def to_json(self) -> dict:
         return asdict(self)
 
+    def backbone(self) -> dict:
+        """The fields that shape the network and its fine classifiers (all but the coarse
+        heads): two configs with the same backbone share every weight but those heads."""
+        return {k: v for k, v in asdict(self).items() if k not in ("n_coarse", "coarse_labels")}
+
 
 class Residual(nn.Module):
     """Pre-activation bottleneck residual module: BN-ReLU-1x1, BN-ReLU-3x3, BN-ReLU-1x1."""

@@ -1,8 +1,9 @@
 """Loading a trained descriptor network and computing descriptors of a mesh.
 
-The package ships two trained models in ``pano4d/models/``: ``descriptor_pdm`` (the
-default, on the 6 PDMs) and ``descriptor_perspective`` (the same network on perspective
-depth maps from 144 views, for the paper's self-evaluation). See ``docs/model.md``.
+The package ships three trained models in ``pano4d/models/``: ``descriptor_pdm`` (the
+default, on the 6 PDMs), ``descriptor_pdm_v1`` (the default before it, kept for
+comparison) and ``descriptor_perspective`` (the first network on perspective depth maps
+from 144 views, for the paper's self-evaluation). See ``docs/model.md``.
 """
 
 from __future__ import annotations
@@ -21,11 +22,12 @@ from pano4d.errors import InputError
 from pano4d.net.hourglass import DescriptorNet, NetConfig
 from pano4d.net.inputs import input_of
 
-SHIPPED: tuple[str, ...] = ("pdm", "perspective")
+#: the shipped models by name: ``descriptor_<name>.safetensors`` in ``pano4d/models/``
+SHIPPED: tuple[str, ...] = ("pdm", "pdm_v1", "perspective")
 
 
 def shipped_model_path(views: str = "pdm") -> Path:
-    """Path of a model shipped in the package (``"pdm"`` or ``"perspective"``)."""
+    """Path of a model shipped in the package (``"pdm"``, ``"pdm_v1"`` or ``"perspective"``)."""
     if views not in SHIPPED:
         raise InputError(f"no shipped model for views {views!r}; shipped: {', '.join(SHIPPED)}")
     return Path(str(resources.files("pano4d") / "models" / f"descriptor_{views}.safetensors"))
@@ -112,7 +114,7 @@ def load_descriptor(path: str | os.PathLike[str] | None = None, device: str = "a
     ----------
     path
         The ``.safetensors`` file, a run folder holding ``model.safetensors``, or one of
-        ``"pdm"`` / ``"perspective"`` for the shipped models.
+        ``"pdm"`` / ``"pdm_v1"`` / ``"perspective"`` for the shipped models.
     device
         ``"auto"``, ``"cpu"``, ``"cuda"``.
     """

@@ -413,11 +413,9 @@ def _init_weights(cfg: TrainConfig) -> dict[str, torch.Tensor]:
     if not p.is_file() or not js.is_file():
         raise InputError("init model needs a .safetensors file with its .json beside it", p)
     meta = json.loads(js.read_text())
-    coarse = ("n_coarse", "coarse_labels")
-    mine = {k: v for k, v in cfg.net.to_json().items() if k not in coarse}
     init_net = NetConfig(**meta.get("net", {}))
-    if ({k: v for k, v in init_net.to_json().items() if k not in coarse} != mine
-            or (init_net.n_coarse and init_net.to_json() != cfg.net.to_json())):
+    # an init without coarse heads may gain them; one with heads must match them
+    if init_net.backbone() != cfg.net.backbone() or (init_net.n_coarse and init_net != cfg.net):
         raise InputError(f"init model's network {meta.get('net')} differs from the config's {cfg.net.to_json()}", p)
     if meta.get("views") != cfg.views or int(meta.get("size", -1)) != cfg.size:
         raise InputError(f"init model is for {meta.get('views')} at {meta.get('size')} px, the config asks for "

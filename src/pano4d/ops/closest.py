@@ -228,8 +228,9 @@ class ClosestPoint:
                 continue
             width = int(sizes[grp].max()) + 1
             cand = -np.ones((len(grp), width), np.int64)
-            for r, i in enumerate(grp):
-                cand[r, : sizes[i]] = balls[i]
+            lens = sizes[grp]
+            flat = np.concatenate([np.asarray(balls[i], np.int64) for i in grp])
+            cand[np.repeat(np.arange(len(grp)), lens), np.arange(len(flat)) - np.repeat(np.cumsum(lens) - lens, lens)] = flat
             cand[:, -1] = face[grp]  # the first answer stays a candidate: never worse
             f_out, b_out = np.empty(len(grp), np.int64), np.empty((len(grp), 3))
             _closest_on_candidates(np.ascontiguousarray(q[grp]), self.vertices, self.faces, cand, f_out, b_out)
