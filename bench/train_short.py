@@ -40,6 +40,7 @@ def main() -> None:
     ap.add_argument("--minutes", type=float, default=12.0, help="one-thread CPU minutes per configuration")
     ap.add_argument("--parallel", type=int, default=2)
     ap.add_argument("--work", default=str(ROOT / "bench/work/short"))
+    ap.add_argument("--note", default="", help="a remark kept with the table (e.g. what else ran)")
     args = ap.parse_args()
     budget = json.loads((OUT / "train_budget.json").read_text())
     work = Path(args.work)
@@ -91,7 +92,8 @@ def main() -> None:
                      "val_accuracy": meta["validation"]["mean_accuracy"],
                      "val_coarse_accuracy": meta["validation"].get("coarse_accuracy"),
                      "curve": [(r["step"], r["val"]["mean_accuracy"]) for r in curve]})
-    res = {"minutes_per_config": args.minutes, "parallel": args.parallel, "data": args.data, "rows": rows}
+    res = {"minutes_per_config": args.minutes, "parallel": args.parallel, "data": args.data, "rows": rows,
+           "note": args.note}
     from pano4d._atomic import write_text
 
     write_text(OUT / "train_short.json", json.dumps(res, indent=1))
@@ -105,6 +107,8 @@ def main() -> None:
         ca = f"{100 * r['val_coarse_accuracy']:.1f} %" if r["val_coarse_accuracy"] is not None else "-"
         lines.append(f"| {r['size']} | {r['width']} | {r['steps']} | {r['images']} | {r['train_seconds']:.0f} | "
                      f"{100 * r['val_accuracy']:.1f} % | {ca} |")
+    if args.note:
+        lines += ["", f"Note: {args.note}"]
     write_text(OUT / "train_short.md", "\n".join(lines) + "\n")
     print("\n".join(lines))
 
