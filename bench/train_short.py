@@ -19,6 +19,7 @@ import json
 import subprocess
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -57,32 +58,25 @@ def main() -> None:
         (work / f"{name}.json").write_text(json.dumps(cfg, indent=1))
         jobs.append((name, size, width, rate, steps))
     exe = Path(sys.executable).with_name("pano4d")
-    results = []
-    pending = list(jobs)
-    running: list[tuple] = []
-    while pending or running:
-        while pending and len(running) < args.parallel:
-            name, size, width, rate, steps = pending.pop(0)
-            run = work / name
-            if (run / "model.json").exists():
-                results.append((name, size, width, rate, steps, 0.0))
-                continue
-            cmd = [str(exe), "train", "--config", str(work / f"{name}.json"), "--out", str(run), "--threads", "1",
-                   "--device", "cpu", *sum((["--data", d] for d in args.data), [])]
-            if (run / "checkpoint.json").exists():
-                cmd.append("--resume")
-            log = open(work / f"{name}.log", "w")
-            running.append((subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT), time.time(),
-                            (name, size, width, rate, steps), log))
-        time.sleep(5)
-        for item in list(running):
-            proc, t0, job, log = item
-            if proc.poll() is not None:
-                log.close()
-                if proc.returncode != 0:
-                    raise SystemExit(f"{job[0]} failed; see {work / (job[0] + '.log')}")
-                results.append((*job, time.time() - t0))
-                running.remove(item)
+
+    def run_one(job: tuple) -> tuple:
+        """Train one configuration (resumed if a checkpoint is there); its wall seconds."""
+        name = job[0]
+        run = work / name
+        if (run / "model.json").exists():
+            return (*job, 0.0)
+        cmd = [str(exe), "train", "--config", str(work / f"{name}.json"), "--out", str(run), "--threads", "1",
+               "--device", "cpu", *sum((["--data", d] for d in args.data), [])]
+        if (run / "checkpoint.json").exists():
+            cmd.append("--resume")
+        t0 = time.time()
+        with open(work / f"{name}.log", "w") as log:
+            if subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT).returncode != 0:
+                raise SystemExit(f"{name} failed; see {work / (name + '.log')}")
+        return (*job, time.time() - t0)
+
+    with ThreadPoolExecutor(args.parallel) as ex:  # --parallel runs at a time, in the order above
+        results = list(ex.map(run_one, jobs))
     rows = []
     for name, size, width, rate, steps, wall in sorted(results, key=lambda r: (r[1], r[2])):
         meta = json.loads((work / name / "model.json").read_text())
