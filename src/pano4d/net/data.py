@@ -139,30 +139,36 @@ def build_cache(samples: str | os.PathLike[str], kind: str = "pdm", size: int = 
     jitter_cm, jitter_deg
         Per-sample centre and tilt jitter (:func:`jitter_pose`; PDMs only).
     """
-    folder = Path(samples)
-    paths = sorted(folder.glob("sample_*.npz"))
-    if not paths:
-        raise InputError(f"{folder}: no sample_*.npz files (make them with `pano4d synth train`)")
+    listed = training_samples(samples)
     if limit is not None:
-        paths = paths[:limit]
-    meta_path = folder / "meta.json"
-    per_subject = json.loads(meta_path.read_text())["poses_per_subject"] if meta_path.exists() else 1
+        listed = listed[:limit]
     if template_faces is None:
         from pano4d.synth import get_body_model
 
         template_faces = get_body_model().faces
     P = 6 if kind == "pdm" else n_views
-    inputs = np.zeros((len(paths), P, 2, size, size), np.float16)
-    tv = np.full((len(paths), P, size, size), -1, np.int16)
-    subject = np.zeros(len(paths), np.int32)
-    for i, p in enumerate(tqdm(paths, desc=f"rendering {kind} views", unit="sample", disable=not progress)):
+    inputs = np.zeros((len(listed), P, 2, size, size), np.float16)
+    tv = np.full((len(listed), P, size, size), -1, np.int16)
+    subject = np.array([subj for _, subj, _ in listed], np.int32)
+    for i, (k, _, p) in enumerate(tqdm(listed, desc=f"rendering {kind} views", unit="sample", disable=not progress)):
         z = load_npz(p)
-        k = int(p.stem.split("_")[1])
         inputs[i], tv[i] = render_sample(z["vertices"], z["faces"],
                                          scan_template_vertices(z["gt_face"], z["gt_bary"], template_faces),
                                          kind, size, n_views, sample_rng(seed, k), jitter_cm, jitter_deg)
-        subject[i] = k // per_subject
     return Cache(inputs, tv, subject, kind, size)
+
+
+def training_samples(samples: str | os.PathLike[str]) -> list[tuple[int, int, Path]]:
+    """The samples of a training set (a folder of ``pano4d synth train``), in order:
+    ``(number, subject, path)``, the subject from ``meta.json``'s poses per subject."""
+    folder = Path(samples)
+    paths = sorted(folder.glob("sample_*.npz"))
+    if not paths:
+        raise InputError(f"{folder}: no sample_*.npz files (make them with `pano4d synth train`)")
+    meta_path = folder / "meta.json"
+    per_subject = json.loads(meta_path.read_text())["poses_per_subject"] if meta_path.exists() else 1
+    numbers = [int(p.stem.split("_")[1]) for p in paths]
+    return [(k, k // per_subject, p) for k, p in zip(numbers, paths)]
 
 
 def sample_rng(seed: int, k: int) -> np.random.Generator:

@@ -16,6 +16,7 @@ number in its training set, ``subject (S,) int32`` and ``group (S,) int32`` (whi
 
 from __future__ import annotations
 
+import contextlib
 import json
 import multiprocessing
 import os
@@ -28,7 +29,7 @@ from tqdm import tqdm
 
 from pano4d._atomic import load_npz, save_npz
 from pano4d.errors import InputError
-from pano4d.net.data import Cache, render_sample, sample_rng, scan_template_vertices
+from pano4d.net.data import Cache, render_sample, sample_rng, scan_template_vertices, training_samples
 
 #: The Draco attribute id that carries the template vertex of each scan vertex.
 TEMPLATE_ATTRIBUTE = 0
@@ -49,10 +50,14 @@ class Pack:
     def __len__(self) -> int:
         return len(self.sample)
 
+    def stream(self, i: int) -> bytes:
+        """Scan ``i``'s Draco stream."""
+        return self.meshes[self.offsets[i]:self.offsets[i + 1]].tobytes()
+
     def mesh(self, i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Scan ``i``: vertices ``(V, 3) float32`` metres, faces ``(F, 3) int64`` and the
         template vertex of each scan vertex ``(V,) int64``."""
-        return decode_scan(self.meshes[self.offsets[i]:self.offsets[i + 1]].tobytes())
+        return decode_scan(self.stream(i))
 
 
 def encode_scan(vertices: np.ndarray, faces: np.ndarray, scan_template: np.ndarray,
@@ -116,15 +121,9 @@ def make_pack(folders: list[str | os.PathLike[str]], out: str | os.PathLike[str]
         template_faces = get_body_model().faces
     sets = []
     for f in folders:
-        d = Path(f)
-        paths = sorted(d.glob("sample_*.npz"))
-        if not paths:
-            raise InputError("no sample_*.npz files (make them with `pano4d synth train`)", d)
-        meta_path = d / "meta.json"
-        per = json.loads(meta_path.read_text())["poses_per_subject"] if meta_path.exists() else 1
-        by_subject: dict[int, list[Path]] = {}
-        for p in paths:
-            by_subject.setdefault(int(p.stem.split("_")[1]) // per, []).append(p)
+        by_subject: dict[int, list[tuple[int, Path]]] = {}
+        for k, subj, p in training_samples(f):
+            by_subject.setdefault(subj, []).append((k, p))
         sets.append(sorted(by_subject.items()))
     segs = np.ascontiguousarray(segmentations, np.int16)
     budget = int(max_mb * 1e6) - segs.nbytes - 4096
@@ -137,12 +136,12 @@ def make_pack(folders: list[str | os.PathLike[str]], out: str | os.PathLike[str]
         for g, subjects in enumerate(sets):
             if turn >= len(subjects):
                 continue
-            subj, paths = subjects[turn]
+            subj, samples = subjects[turn]
             enc = []
-            for p in paths:
+            for k, p in samples:
                 z = load_npz(p)
                 st = scan_template_vertices(z["gt_face"], z["gt_bary"], template_faces)
-                enc.append((int(p.stem.split("_")[1]), encode_scan(z["vertices"], z["faces"], st, quantization_bits)))
+                enc.append((k, encode_scan(z["vertices"], z["faces"], st, quantization_bits)))
             size = sum(len(b) for _, b in enc) + 16 * len(enc)
             if used + size > budget:
                 full = True
@@ -151,7 +150,7 @@ def make_pack(folders: list[str | os.PathLike[str]], out: str | os.PathLike[str]
             for k, b in enc:
                 blobs.append(b)
                 rows.append((k, subj, g))
-            bar.update(len(paths))
+            bar.update(len(samples))
         if full:
             break
     bar.close()
@@ -214,23 +213,19 @@ def cache_from_pack(pack: Pack, kind: str = "pdm", size: int = 96, n_views: int 
     One cache per set, in the pack's set order (for :func:`pano4d.net.train.train`).
     """
     workers = workers or os.cpu_count() or 1
-    jobs = [(pack.meshes[pack.offsets[i]:pack.offsets[i + 1]].tobytes(), int(pack.sample[i]), kind, size,
-             n_views, seed, jitter_cm, jitter_deg) for i in range(len(pack))]
+    jobs = [(pack.stream(i), int(pack.sample[i]), kind, size, n_views, seed, jitter_cm, jitter_deg)
+            for i in range(len(pack))]
     P = 6 if kind == "pdm" else n_views
     inputs = np.zeros((len(pack), P, 2, size, size), np.float16)
     tv = np.full((len(pack), P, size, size), -1, np.int16)
     bar = tqdm(total=len(jobs), desc=f"rendering {kind} views at {size}px", unit="scan", disable=not progress)
-    if workers == 1:
-        results = map(_render_one, jobs)
+    # spawned, not forked: a process that has run torch's OpenMP must not fork
+    with (ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) if workers > 1
+          else contextlib.nullcontext()) as ex:
+        results = ex.map(_render_one, jobs, chunksize=4) if ex is not None else map(_render_one, jobs)
         for i, (x, t) in enumerate(results):
             inputs[i], tv[i] = x, t
             bar.update()
-    else:
-        # spawned, not forked: a process that has run torch's OpenMP must not fork
-        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as ex:
-            for i, (x, t) in enumerate(ex.map(_render_one, jobs, chunksize=4)):
-                inputs[i], tv[i] = x, t
-                bar.update()
     bar.close()
     caches = []
     for g in np.unique(pack.group):
