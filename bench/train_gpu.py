@@ -23,6 +23,7 @@ to check the path end to end.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import shutil
@@ -79,7 +80,7 @@ def cmd_train(a: argparse.Namespace) -> None:
     segs = pack.segmentations
     # time the steps (two short runs, so loading and the final validation cancel), then
     # size the run to what is left of the budget
-    probe = cfg.__class__.from_json({**cfg.to_json(), "steps": 10 ** 6, "val_every": 10 ** 6, "warmup": 1})
+    probe = dataclasses.replace(cfg, steps=10 ** 6, val_every=10 ** 6, warmup=1)
     short = train(paths, work / "probe_a", probe, device=a.device, segmentations=segs, max_steps=5,
                   progress=False)["train_seconds"]
     long_ = train(paths, work / "probe_b", probe, device=a.device, segmentations=segs,
