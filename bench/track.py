@@ -1,30 +1,40 @@
-"""Tracking benchmark: pano4d track against three baselines on synthetic motions with ground truth.
+"""Tracking benchmark: pano4d track against baselines on synthetic motions with ground truth,
+measured as a person sees them (torn and crumpled limbs, uncovered scan) beside the accuracy.
 
 For every motion (``pano4d synth motion``, ``mc`` scans: merged contacts and genus changes;
-one with holes and noise), in one run:
+one with holes; the 10-fps demo of ``make demo``; a turn + kick + hand-on-thigh contact), in
+one run:
 
 - ``pano4d track``: the whole tracker (``pano4d.track.track``), timed end to end from a
-  fresh matcher (model loading, reference set-up, every frame, refinement);
-- ``per-frame stage``: the same run's points before the sequence refinement (surface
-  points from the robust fit of the reference -> frame map);
+  fresh matcher (model loading, reference set-up, every frame, refinement, registration);
+- ``per-frame stage``: the same run's points before the sequence stages (surface points
+  from the robust fit of the reference -> frame map);
 - ``(a) match --zoomout``: the reference -> frame map of the matcher alone, vertex snapped
   (what ``pano4d match --zoomout`` gives), no refinement;
 - ``(b) chained``: the same matcher frame to frame (n-1 -> n, n+1 -> n from the reference
   outwards), maps composed;
 - ``(c) nricp``: ``trimesh.registration.nricp_amberg`` frame to frame from the reference
   outwards, each frame seeded by the previous result, on a 2,000-vertex decimation of the
-  reference (the full reference is out of reach: minutes per frame), points projected to
-  each frame's surface.
+  reference, points projected to each frame's surface;
+- ``ground truth``: the reference's vertices where they truly are on every frame (error 0
+  by definition): the floor of the visible measures, since even a perfect correspondence
+  leaves the reference's own re-meshing (fingers, face) off the frame's scan and the body's
+  skin squashed at the armpits;
+- with ``--before REV``: the tracker of an earlier commit (run from a git worktree of REV
+  through its own ``pano4d track``), and ``docs/img/track_before_after.png``, the worst
+  frames of both.
 
-Errors: every tracked point of every frame against where the reference vertex's
-anatomical point truly is on that frame's body (ground truth), cm; jitter: mean
-``||D2 A - D2 A_true||`` over vertices and interior frames, mm. Writes
-``docs/benchmarks/track.{json,md}`` and ``docs/img/track_error.png``.
+Accuracy: every tracked point of every frame against where the reference vertex's
+anatomical point truly is on that frame's body, cm; jitter ``mean ||D2 A - D2 A_true||``,
+mm. Visible failures per frame (``pano4d.eval.visible``): crumpled triangles (area outside
+``[1/3, 3]`` of the reference's or folded), the scan's farthest point from the tracked
+surface and the shares of the scan beyond 5 mm and 1 cm (exact distances); the tables give
+the worst frame. Writes ``docs/benchmarks/track.{json,md}`` and ``docs/img/track_error.png``.
 
 Usage::
 
-    python bench/track.py                       # the four benchmark motions, all methods
-    python bench/track.py --motions kick --no-nricp
+    python bench/track.py                       # every motion, all methods
+    python bench/track.py --motions demo,kick --no-nricp --before 55bd23a
 """
 
 from __future__ import annotations
@@ -44,24 +54,28 @@ ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "benchmarks"
 IMG = ROOT / "docs" / "img"
 
-#: name -> (motion, seed, holes, noise_mm); subjects differ by seed. The tracker's settings
-#: were chosen on another motion (march, seed 3; docs/track.md), not on these.
+#: name -> (motion, seed, holes, noise_mm, frames, fps); subjects differ by seed. The
+#: tracker's settings were chosen on other motions (march, run, yoga, a 10-fps jumping
+#: jacks of another subject; docs/track.md), not on these. ``demo`` is exactly the sequence
+#: ``make demo`` tracks.
 MOTIONS = {
-    "boxing": ("boxing", 11, 0, 0.0),
-    "kick": ("kick", 12, 0, 0.0),
-    "dance": ("dance", 13, 0, 0.0),
-    "jumping_jacks_holes": ("jumping_jacks", 14, 3, 0.0),
+    "demo": ("jumping_jacks", 0, 0, 0.0, 8, 10.0),
+    "boxing": ("boxing", 11, 0, 0.0, 40, 30.0),
+    "kick": ("kick", 12, 0, 0.0, 40, 30.0),
+    "dance": ("dance", 13, 0, 0.0, 40, 30.0),
+    "jumping_jacks_holes": ("jumping_jacks", 14, 3, 0.0, 40, 30.0),
+    "spin_kick": ("spin_kick", 15, 0, 0.0, 40, 25.0),
 }
 
 
-def ensure_motion(folder: Path, motion: str, seed: int, holes: int, noise: float, frames: int) -> None:
+def ensure_motion(folder: Path, motion: str, seed: int, holes: int, noise: float, frames: int, fps: float) -> None:
     from pano4d.synth import make_motion
     from pano4d.synth.scan import ScanOptions
 
     if (folder / "groundtruth.npz").exists():
         return
-    make_motion(folder, motion, frames, 30.0, options=ScanOptions(method="mc", vertices=(10_000, 20_000),
-                                                                   holes=holes, noise_mm=noise), seed=seed)
+    make_motion(folder, motion, frames, fps, options=ScanOptions(method="mc", vertices=(10_000, 20_000),
+                                                                  holes=holes, noise_mm=noise), seed=seed)
 
 
 def true_trajectories(gt, ref: int, face=None, bary=None) -> np.ndarray:
@@ -71,15 +85,29 @@ def true_trajectories(gt, ref: int, face=None, bary=None) -> np.ndarray:
     return np.stack([gt.points_on(n, face, bary) for n in range(len(gt))]).astype(np.float64)
 
 
-def metrics(P: np.ndarray, T: np.ndarray) -> dict:
+def metrics(P: np.ndarray, T: np.ndarray, faces: np.ndarray, ref: int, surfaces) -> dict:
+    """Accuracy against the truth ``T`` and the visible failures of ``P (N, V, 3)`` (a mesh with
+    ``faces``, rest shape frame ``ref``) on every frame's scan."""
+    from pano4d.eval.visible import CrumpleMeter, visible_failures
+
     e = 100.0 * np.linalg.norm(P - T, axis=2)  # (N, V) cm
     d2p = P[2:] - 2 * P[1:-1] + P[:-2]
     d2t = T[2:] - 2 * T[1:-1] + T[:-2]
     per_frame = e.mean(1)
+    meter = CrumpleMeter(P[ref], faces)
+    vis = [visible_failures(meter, P[n], s.vertices, s.faces) for n, s in enumerate(surfaces)]
+    for s in surfaces:
+        s.drop_caches()
+    others = [r for n, r in enumerate(vis) if n != ref] or vis
     return {"mean_cm": float(e.mean()), "median_cm": float(np.median(e)), "p95_cm": float(np.percentile(e, 95)),
             "share_over_5cm": float((e > 5).mean()), "worst_frame_cm": float(per_frame.max()),
-            "jitter_mm": float(1000 * np.linalg.norm(d2p - d2t, axis=2).mean()),
-            "per_frame_cm": [float(x) for x in per_frame]}
+            "jitter_mm": float(1000 * np.linalg.norm(d2p - d2t, axis=2).mean()) if len(P) > 2 else 0.0,
+            "per_frame_cm": [float(x) for x in per_frame],
+            "crumpled_max": max(r["crumpled"] for r in others),
+            "scan_farthest_mm_max": max(r["scan_farthest_mm"] for r in others),
+            "uncovered_5mm_max": max(r["uncovered_5mm"] for r in others),
+            "uncovered_10mm_max": max(r["uncovered_10mm"] for r in others),
+            "per_frame_visible": vis}
 
 
 def chained(matcher, surfaces, ref: int, zoomout) -> np.ndarray:
@@ -97,8 +125,9 @@ def chained(matcher, surfaces, ref: int, zoomout) -> np.ndarray:
     return idx
 
 
-def nricp_track(surfaces, ref: int, gt, n_vertices: int = 2000) -> tuple[np.ndarray, np.ndarray, float]:
-    """Baseline (c): ``(N, S, 3)`` points of a decimated reference, their true trajectories, seconds."""
+def nricp_track(surfaces, ref: int, gt, n_vertices: int = 2000) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """Baseline (c): ``(N, S, 3)`` points of a decimated reference, their true trajectories,
+    the decimation's faces, seconds."""
     import fast_simplification
     import trimesh
 
@@ -125,16 +154,36 @@ def nricp_track(surfaces, ref: int, gt, n_vertices: int = 2000) -> tuple[np.ndar
                 warnings.simplefilter("ignore")
                 cur = np.asarray(trimesh.registration.nricp_amberg(src, tgt, steps=steps), np.float64)
             P[n] = S.closest.query(cur)[2]
-    return P, T, time.perf_counter() - t
+    return P, T, df, time.perf_counter() - t
+
+
+def run_before(rev: str, folder: Path, fps: float, work: Path) -> np.ndarray:
+    """The tracker of commit ``rev`` on one motion (its own ``pano4d track`` from a git
+    worktree of ``rev``, cached in ``work``); ``(N, V, 3)`` tracked vertices."""
+    import os
+    import subprocess
+
+    tree = work / f"before_{rev}"
+    if not (tree / "src" / "pano4d").is_dir():
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "--force", str(tree), rev], check=True,
+                       capture_output=True)
+    out = work / f"before_{rev}_{folder.name}.npz"
+    if not out.exists():
+        env = dict(os.environ, PYTHONPATH=str(tree / "src"))
+        subprocess.run([sys.executable, "-c", "from pano4d.cli import main; main()", "track", str(folder), "--out",
+                        str(out), "--fps", str(fps), "--work", str(out.with_suffix(".work")), "--device", "cpu"],
+                       check=True, env=env, cwd=str(tree))
+    z = np.load(out, allow_pickle=False)
+    return z["vertices"].astype(np.float64)
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--data", type=Path, default=ROOT / "bench" / "work" / "track")
     ap.add_argument("--motions", default=",".join(MOTIONS))
-    ap.add_argument("--frames", type=int, default=40)
     ap.add_argument("--no-chained", action="store_true")
     ap.add_argument("--no-nricp", action="store_true")
+    ap.add_argument("--before", default=None, help="an earlier commit whose tracker runs beside this one")
     ap.add_argument("--out", type=Path, default=OUT)
     args = ap.parse_args()
 
@@ -146,51 +195,64 @@ def main() -> int:
 
     res: dict = {"platform": {"python": platform.python_version(), "torch": torch.__version__,
                               "threads": torch.get_num_threads()},
-                 "settings": TrackSettings().to_json(), "motions": {}}
+                 "settings": TrackSettings().to_json(), "before": args.before, "motions": {}}
+    worst_pairs = {}
     for name in args.motions.split(","):
-        motion, seed, holes, noise = MOTIONS[name]
+        motion, seed, holes, noise, frames, fps = MOTIONS[name]
         folder = args.data / name
-        ensure_motion(folder, motion, seed, holes, noise, args.frames)
+        ensure_motion(folder, motion, seed, holes, noise, frames, fps)
         gt = load_ground_truth(folder)
         seq = load_sequence(folder, check_units=False)
-        print(f"== {name}: {len(seq)} frames, {min(m.n_vertices for m in seq)}-{max(m.n_vertices for m in seq)} "
-              "vertices", flush=True)
+        print(f"== {name}: {len(seq)} frames at {fps:g} fps, "
+              f"{min(m.n_vertices for m in seq)}-{max(m.n_vertices for m in seq)} vertices", flush=True)
         t0 = time.perf_counter()
         matcher = Matcher(None, device="auto")
         surfaces = [Surface(m.vertices, m.faces, m.name, validate=False) for m in seq]
-        tr = track(surfaces, matcher, names=seq.names, progress=True)
+        tr = track(surfaces, matcher, names=seq.names, progress=True, fps=fps)
         sec_track = time.perf_counter() - t0
         ref = tr.reference
         T = true_trajectories(gt, ref)
+        faces = tr.faces
+
+        def row(P):
+            return metrics(np.asarray(P, np.float64), T, faces, ref, surfaces)
+
         rows = {
-            "pano4d track": {**metrics(tr.vertices.astype(np.float64), T), "s_per_frame": sec_track / len(seq)},
-            "per-frame stage (no sequence refinement)": metrics(tr.raw.astype(np.float64), T),
-            "(a) match --zoomout, vertex-snapped": metrics(
-                np.stack([surfaces[n].vertices[tr.matched[n]] for n in range(len(seq))]), T),
+            "pano4d track": {**row(tr.vertices), "s_per_frame": sec_track / len(seq)},
+            "per-frame stage (no sequence stages)": row(tr.raw),
+            "(a) match --zoomout, vertex-snapped": row(np.stack([surfaces[n].vertices[tr.matched[n]]
+                                                                 for n in range(len(seq))])),
         }
         rows["pano4d track"]["seconds"] = tr.stats["seconds"]
         rows["(a) match --zoomout, vertex-snapped"]["s_per_frame"] = (
             sum(f["seconds"].get("match", 0.0) for f in tr.stats["frames"]) / max(len(seq) - 1, 1))
+        if args.before:
+            Pb = run_before(args.before, folder, fps, args.data)
+            rows[f"before ({args.before})"] = row(Pb)
         if not args.no_chained:
             t = time.perf_counter()
             idx = chained(matcher, surfaces, ref, matcher.zoomout)
             P = np.stack([surfaces[n].vertices[idx[n]] for n in range(len(seq))])
-            rows["(b) chained n-1 -> n (same matcher)"] = {**metrics(P, T),
-                                                           "s_per_frame": (time.perf_counter() - t) / len(seq)}
+            rows["(b) chained n-1 -> n (same matcher)"] = {**row(P), "s_per_frame": (time.perf_counter() - t) / len(seq)}
         if not args.no_nricp:
-            P, Tn, sec = nricp_track(surfaces, ref, gt)
-            rows["(c) nricp frame to frame (2k-vertex reference)"] = {**metrics(P, Tn), "s_per_frame": sec / len(seq)}
+            P, Tn, df, sec = nricp_track(surfaces, ref, gt)
+            rows["(c) nricp frame to frame (2k-vertex reference)"] = {**metrics(P, Tn, df, ref, surfaces),
+                                                                      "s_per_frame": sec / len(seq)}
+        rows["ground truth (the floor of the visible measures)"] = row(T)
         topo = [t.to_json() for t in tr.topology]
-        res["motions"][name] = {"motion": motion, "seed": seed, "holes": holes, "noise_mm": noise,
+        res["motions"][name] = {"motion": motion, "seed": seed, "holes": holes, "noise_mm": noise, "fps": fps,
                                 "frames": len(seq), "reference": ref, "topology": topo,
                                 "vertices": [m.n_vertices for m in seq],
                                 "true_acceleration_mm": float(1000 * np.linalg.norm(T[2:] - 2 * T[1:-1] + T[:-2],
                                                                                      axis=2).mean()),
                                 "methods": rows}
         for k, r in rows.items():
-            print(f"  {k:48s} mean {r['mean_cm']:.2f} med {r['median_cm']:.2f} p95 {r['p95_cm']:.2f} "
-                  f"worst {r['worst_frame_cm']:.2f} cm, jitter {r['jitter_mm']:.1f} mm, "
-                  f"{r.get('s_per_frame', float('nan')):.2f} s/frame", flush=True)
+            print(f"  {k:50s} mean {r['mean_cm']:.2f} p95 {r['p95_cm']:.2f} worst {r['worst_frame_cm']:.2f} cm, "
+                  f"jitter {r['jitter_mm']:.1f} mm | crumpled {100 * r['crumpled_max']:.2f} %, scan farthest "
+                  f"{r['scan_farthest_mm_max']:.1f} mm, uncovered {100 * r['uncovered_5mm_max']:.2f} / "
+                  f"{100 * r['uncovered_10mm_max']:.2f} %, {r.get('s_per_frame', float('nan')):.2f} s/frame", flush=True)
+        if args.before:
+            worst_pairs[name] = (rows[f"before ({args.before})"], tr, surfaces, Pb)
         if name == args.motions.split(",")[0]:
             from pano4d.viz.track import reference_texture, track_strip
 
@@ -199,50 +261,98 @@ def main() -> int:
             res["strip_motion"] = name
             strip_img = strip
     # overall: every point of every motion
-    methods = sorted({k for m in res["motions"].values() for k in m["methods"]})
+    methods = list(dict.fromkeys(k for m in res["motions"].values() for k in m["methods"]))
     res["overall"] = {}
     for k in methods:
         ms = [m["methods"][k] for m in res["motions"].values() if k in m["methods"]]
         res["overall"][k] = {q: float(np.mean([r[q] for r in ms])) for q in
                              ("mean_cm", "median_cm", "p95_cm", "share_over_5cm", "jitter_mm")}
-        res["overall"][k]["worst_frame_cm"] = float(max(r["worst_frame_cm"] for r in ms))
+        for q in ("worst_frame_cm", "crumpled_max", "scan_farthest_mm_max", "uncovered_5mm_max", "uncovered_10mm_max"):
+            res["overall"][k][q] = float(max(r[q] for r in ms))
         if all("s_per_frame" in r for r in ms):
             res["overall"][k]["s_per_frame"] = float(np.mean([r["s_per_frame"] for r in ms]))
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "track.json").write_text(json.dumps(res, indent=1))
     write_table(res, args.out / "track.md")
     figure(res, strip_img if "strip_motion" in res else None, IMG / "track_error.png")
+    if worst_pairs:
+        before_after(worst_pairs, args.before, IMG / "track_before_after.png")
     print(f"wrote {args.out / 'track.json'}, {args.out / 'track.md'}, {IMG / 'track_error.png'}")
     return 0
 
 
+def _worst(vis: list[dict], ref: int) -> int:
+    from pano4d.pipeline import worst_visible_frame
+
+    v = [dict(r) for r in vis]
+    v[ref] = {k: -1.0 for k in v[ref]}
+    return worst_visible_frame(v)
+
+
+def before_after(pairs: dict, rev: str, path: Path) -> None:
+    """Per motion, the earlier tracker's worst frame (by the visible measures) and the same
+    frame tracked now, each beside its scan coloured by the distance to the tracked surface."""
+    from PIL import Image, ImageDraw
+
+    from pano4d.viz.failures import failure_views
+
+    tiles = []
+    for name, (before, tr, surfaces, Pb) in pairs.items():
+        ref = tr.reference
+        n = _worst(before["per_frame_visible"], ref)
+        s = surfaces[n]
+        a = failure_views(Pb[n], tr.faces, Pb[ref], s.vertices, s.faces, size=150, label=f"{name} {n} before")
+        b = failure_views(tr.vertices[n], tr.faces, tr.vertices[ref], s.vertices, s.faces, size=150,
+                          label=f"{name} {n} now")
+        tiles.append((name, n, a, b))
+        s.drop_caches()
+    W = max(t[2].width for t in tiles) * 2 + 12
+    H = sum(max(t[2].height, t[3].height) + 22 for t in tiles)
+    im = Image.new("RGB", (W, H), "white")
+    d = ImageDraw.Draw(im)
+    y = 0
+    for name, n, a, b in tiles:
+        d.text((4, y + 4), f"{name}, frame {n}: before ({rev}) | now", fill=(0, 0, 0))
+        im.paste(a, (0, y + 20))
+        im.paste(b, (a.width + 12, y + 20))
+        y += max(a.height, b.height) + 22
+    path.parent.mkdir(parents=True, exist_ok=True)
+    im.save(path)
+
+
+HEADER = ("| method | mean | p95 | > 5 cm | worst frame | jitter (mm) | crumpled | scan farthest (mm) | "
+          "scan > 5 mm | scan > 1 cm | s / frame |")
+
+
 def _row(name: str, r: dict) -> str:
-    """One method's line of the Markdown tables."""
+    """One method's line of the Markdown tables (visible measures: the worst frame)."""
     sp = r.get("s_per_frame")
-    return (f"| {name} | {r['mean_cm']:.2f} | {r['median_cm']:.2f} | {r['p95_cm']:.2f} | "
+    return (f"| {name} | {r['mean_cm']:.2f} | {r['p95_cm']:.2f} | "
             f"{100 * r['share_over_5cm']:.1f} % | {r['worst_frame_cm']:.2f} | {r['jitter_mm']:.1f} | "
-            f"{'' if sp is None else f'{sp:.2f}'} |")
+            f"{100 * r['crumpled_max']:.2f} % | {r['scan_farthest_mm_max']:.1f} | {100 * r['uncovered_5mm_max']:.2f} % | "
+            f"{100 * r['uncovered_10mm_max']:.2f} % | {'' if sp is None else f'{sp:.2f}'} |")
 
 
 def write_table(res: dict, path: Path) -> None:
     intro = ("Errors of every tracked point in every frame against the ground truth (cm), jitter "
-             "`mean ||D2 A - D2 A_true||` (mm), seconds per frame on this machine "
-             f"({res['platform']['threads']} torch threads). Averages over motions in the last table.")
+             "`mean ||D2 A - D2 A_true||` (mm); visible failures in the worst frame (the reference frame left out): "
+             "crumpled triangles, the scan's farthest point from the tracked surface and the shares of the scan "
+             "farther than 5 mm and 1 cm; seconds per frame on this machine "
+             f"({res['platform']['threads']} torch threads). Goals: crumpled and scan > 5 mm at most 0.1 %, scan "
+             "farthest at most 10 mm, on every frame. Averages over motions in the last table (visible measures and "
+             "worst frame: the worst of all).")
     lines = ["# Tracking benchmark (`bench/track.py`)", "", intro, ""]
     for name, m in res["motions"].items():
         g = [t["genus"] for t in m["topology"]]
-        head = (f"## {name} ({m['motion']}, seed {m['seed']}, holes {m['holes']}, {m['frames']} frames, "
+        head = (f"## {name} ({m['motion']}, seed {m['seed']}, holes {m['holes']}, {m['frames']} frames at {m['fps']:g} fps, "
                 f"{min(m['vertices'])}-{max(m['vertices'])} vertices, genus {min(g)}-{max(g)}, "
                 f"reference {m['reference']}, true acceleration {m['true_acceleration_mm']:.1f} mm)")
-        lines += [head, "",
-                  "| method | mean | median | p95 | > 5 cm | worst frame | jitter (mm) | s / frame |",
-                  "|---|---|---|---|---|---|---|---|"]
+        lines += [head, "", HEADER, "|---" * 11 + "|"]
         for k, r in m["methods"].items():
             lines.append(_row(k, r))
         lines.append("")
-    lines += ["## Overall (mean over motions; worst frame: the worst of all)", "",
-              "| method | mean | median | p95 | > 5 cm | worst frame | jitter (mm) | s / frame |",
-              "|---|---|---|---|---|---|---|---|"]
+    lines += ["## Overall (mean over motions; worst frame and visible measures: the worst of all)", "",
+              HEADER, "|---" * 11 + "|"]
     for k, r in res["overall"].items():
         lines.append(_row(k, r))
     path.write_text("\n".join(lines) + "\n")
@@ -262,6 +372,8 @@ def figure(res: dict, strip, path: Path) -> None:
         ax = fig.add_subplot(gs[0, j])
         m = res["motions"][name]
         for k, r in m["methods"].items():
+            if k.startswith("ground truth"):
+                continue
             ax.plot(r["per_frame_cm"], label=k, lw=2.0 if k == "pano4d track" else 1.0)
         ax.axvline(m["reference"], color="k", lw=0.5, ls=":")
         ax.set_title(name)

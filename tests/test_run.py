@@ -35,15 +35,17 @@ def test_glb_morph_targets_give_back_every_frame(tmp_path):
     from pano4d.io.export import save_glb
 
     a = _wobble()
-    p = save_glb(tmp_path / "s.glb", a, base=2, names=[f"f{n}" for n in range(5)])
+    p = save_glb(tmp_path / "s.glb", a, base=2, names=[f"f{n}" for n in range(5)], up="z")
     g = pygltflib.GLTF2().load(str(p))
     blob = g.binary_blob()
     prim = g.meshes[0].primitives[0]
     base = _accessor(g, blob, prim.attributes.POSITION)
-    np.testing.assert_array_equal(base, a.vertices[2])
+    # glTF is +Y up: a Z-up animation's (x, y, z) is written (x, z, -y)
+    y_up = np.stack([a.vertices[..., 0], a.vertices[..., 2], -a.vertices[..., 1]], axis=-1)
+    np.testing.assert_array_equal(base, y_up[2])
     assert len(prim.targets) == 5 and g.meshes[0].extras["targetNames"] == ["f0", "f1", "f2", "f3", "f4"]
     for n, t in enumerate(prim.targets):  # base + target n is frame n
-        np.testing.assert_allclose(base + _accessor(g, blob, t["POSITION"]), a.vertices[n], atol=1e-6)
+        np.testing.assert_allclose(base + _accessor(g, blob, t["POSITION"]), y_up[n], atol=1e-6)
         acc = g.accessors[t["POSITION"]]
         assert acc.min is not None and acc.max is not None  # glTF requires bounds on morph positions
     np.testing.assert_array_equal(_accessor(g, blob, prim.indices).reshape(-1, 3), a.faces)
@@ -52,6 +54,15 @@ def test_glb_morph_targets_give_back_every_frame(tmp_path):
     np.testing.assert_allclose(_accessor(g, blob, s.input).ravel(), np.arange(5) / 12.0, rtol=1e-6)
     np.testing.assert_array_equal(_accessor(g, blob, s.output).reshape(5, 5), np.eye(5))
     assert g.meshes[0].weights == [1.0, 0, 0, 0, 0]
+    # a Y-up animation is written as it is, and a standing body stands (its height along +Y)
+    g2 = pygltflib.GLTF2().load(str(save_glb(tmp_path / "y.glb", a, up="y")))
+    np.testing.assert_array_equal(_accessor(g2, g2.binary_blob(), g2.meshes[0].primitives[0].attributes.POSITION),
+                                  a.vertices[0])
+    tall = Animation(a.faces, (a.vertices * [0.3, 0.2, 1.7]).astype(np.float32), a.fps)  # a Z-up "body"
+    g3 = pygltflib.GLTF2().load(str(save_glb(tmp_path / "t.glb", tall)))
+    acc = g3.accessors[g3.meshes[0].primitives[0].attributes.POSITION]
+    extent = np.subtract(acc.max, acc.min)
+    assert np.argmax(extent) == 1  # height along glTF's +Y
 
 
 def test_pc2_round_trip_and_mesh_beside_it(tmp_path):

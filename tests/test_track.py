@@ -10,9 +10,13 @@ from scipy.spatial.transform import Rotation
 from pano4d.ops.closest import barycentric_to_points
 from pano4d.surface import Surface, Topology, mesh_topology
 from pano4d.track import (
-    TrackSettings,
+    RefineSettings,
+    RegisterSettings,
+    build_graph,
+    carry_points,
     choose_reference,
-    smoothing_matrix,
+    register_frame,
+    resolve_outliers,
     temporal_outliers,
 )
 
@@ -70,29 +74,217 @@ def test_surface_caches_derived_structures():
         surf.vertices[0, 0] = 1.0  # read-only: the caches stay valid
 
 
-def test_smoother_keeps_constant_velocity_and_the_reference():
-    N = 9
-    S = smoothing_matrix(N, 5.0, reference=3)
-    t = np.arange(N, dtype=float)
-    lin = np.stack([0.1 * t + 1, -0.05 * t, np.zeros(N)], 1)
-    np.testing.assert_allclose(S @ lin, lin, atol=1e-9)
-    noisy = lin + np.random.default_rng(0).normal(0, 0.01, lin.shape)
-    out = S @ noisy
-    assert np.allclose(out[3], noisy[3], atol=1e-6)  # the reference frame does not move
-
-    def d2(x: np.ndarray) -> float:
-        return float(np.abs(x[2:] - 2 * x[1:-1] + x[:-2]).mean())
-
-    assert d2(out) < 0.5 * d2(noisy)
-
-
 def test_temporal_outlier_finds_a_spike():
     rng = np.random.default_rng(1)
     N, V = 12, 50
     P = np.cumsum(rng.normal(0, 0.002, (N, V, 3)), axis=0)
     P[7, 13] += 0.1
-    out = temporal_outliers(P, 0, TrackSettings())
+    out = temporal_outliers(P, 0, RefineSettings())
     assert out[7, 13] and out.sum() <= 3  # the spike (its neighbours in time may follow it)
+
+
+# ----------------------------------------------------------------------------- the refinement's parts
+
+
+def _tube(max_edge: float = 0.02, sections: int = 24) -> tuple[np.ndarray, np.ndarray]:
+    """A closed 60 cm tube of radius 5 cm along z (an arm), triangles of about ``max_edge``."""
+    m = trimesh.creation.cylinder(radius=0.05, height=0.6, sections=sections)
+    v, f = trimesh.remesh.subdivide_to_size(m.vertices, m.faces, max_edge=max_edge)
+    return np.asarray(v, np.float64), np.asarray(f, np.int64)
+
+
+def _bend(v: np.ndarray, degrees: float = 90.0) -> np.ndarray:
+    """Bend the tube about the x axis at its middle, smoothly over 20 cm (an elbow)."""
+    s = np.clip((v[:, 2] + 0.1) / 0.2, 0, 1)
+    th = np.deg2rad(degrees) * s * s * (3 - 2 * s)
+    out = v.copy()
+    c, sn = np.cos(th), np.sin(th)
+    out[:, 1] = c * v[:, 1] - sn * v[:, 2]
+    out[:, 2] = sn * v[:, 1] + c * v[:, 2]
+    return out
+
+
+def test_graph_nodes_neighbours_and_skinning_follow_the_surface():
+    # two tubes 1 cm apart (an arm resting against the torso): no node, edge or vertex weight
+    # may couple them, though they are closer in space than the node spacing
+    v, f = _tube()
+    w = v + [0.11, 0, 0]
+    G = build_graph(np.concatenate([v, w]), np.concatenate([f, f + len(v)]), spacing=0.05)
+    side = np.concatenate([np.zeros(len(v), bool), np.ones(len(w), bool)])
+    node_side = side[G.node_vertex]
+    assert node_side.any() and (~node_side).any()
+    assert (node_side[G.edges[:, 0]] == node_side[G.edges[:, 1]]).all()
+    skin_side = node_side[G.skin]
+    assert ((skin_side == side[:, None]) | (G.weights == 0)).all()
+    np.testing.assert_allclose(G.weights.sum(1), 1.0)
+    R, t = G.identity()
+    np.testing.assert_allclose(G.apply(R, t), G.rest, atol=1e-12)
+
+
+def test_graph_fit_reproduces_a_rigid_motion():
+    from pano4d.track.deform import PointTerm, gauss_newton_step
+
+    v, f = _tube(0.03)
+    G = build_graph(v, f, spacing=0.06)
+    Q = Rotation.from_euler("xyz", [40, -20, 70], degrees=True).as_matrix()
+    target = v @ Q.T + [0.2, -0.1, 0.05]
+    R, t = G.identity()
+    idx = np.arange(len(v))
+    for _ in range(8):
+        term = PointTerm(idx, target, None, np.full(len(v), 1.0 / len(v)))
+        R, t, _ = gauss_newton_step(G, R, t, [term], reg_weight=1.0)
+    np.testing.assert_allclose(G.apply(R, t), target, atol=2e-4)
+    np.testing.assert_allclose(R, np.broadcast_to(Q, R.shape), atol=1e-3)  # every node turned like the whole
+
+
+def test_registration_bends_with_outliers_in_the_map_and_does_not_tear():
+    from pano4d.eval.visible import CrumpleMeter, coverage
+    from pano4d.surface import Surface
+    from pano4d.track.register import ScanSide, boundary_faces
+
+    v, f = _tube()
+    sv, sf = _tube(0.017, 40)  # the frame: the same arm, tessellated on its own, bent
+    scan = Surface(_bend(sv), sf)
+    truth = _bend(v)
+    rng = np.random.default_rng(0)
+    prior = truth + rng.normal(0, 0.003, truth.shape)
+    wrong = rng.random(len(v)) < 0.1  # a tenth of the map points somewhere else on the arm
+    prior[wrong] = scan.vertices[rng.integers(0, scan.n_vertices, wrong.sum())]
+    G = build_graph(v, f, spacing=0.05)
+    st = RegisterSettings()
+    R, t = G.identity()
+    R, t, _ = register_frame(G, f, R, t, ScanSide(scan, 3000, 0), [(prior, np.ones(len(v)), 1.0)],
+                             np.arange(len(v)), st, boundary_faces(f, len(v)))
+    x = G.apply(R, t)
+    err = np.linalg.norm(x - truth, axis=1)
+    raw = np.linalg.norm(prior - truth, axis=1)
+    assert err.mean() < 0.004 and np.percentile(err, 99) < 0.012, (err.mean(), np.percentile(err, 99))
+    assert err.mean() < 0.2 * raw.mean()
+    assert CrumpleMeter(v, f)(x).share < 0.005
+    cov = coverage(x, f, scan.vertices, scan.faces)
+    assert cov.farthest < 0.006 and cov.share_over(0.005) < 0.002
+    # the map's points alone, snapped to the surface as the old tracker did, fold the arm
+    snapped = scan.closest.query(prior)[2]
+    assert CrumpleMeter(v, f)(snapped).share > 10 * max(CrumpleMeter(v, f)(x).share, 1e-3)
+
+
+def test_carry_points_moves_points_with_a_vertex_map():
+    from pano4d.surface import Surface
+
+    v, f = _tube(0.03)
+    a = Surface(v, f)
+    shift = np.array([0.01, -0.02, 0.03])
+    perm = np.random.default_rng(1).permutation(len(v))
+    inv = np.argsort(perm)
+    b = Surface((v + shift)[perm], inv[f])  # the same mesh moved, vertices renumbered
+    pts = a.closest.query(v[::7] + [0.001, 0, 0])[2]  # points on (near) the first scan
+    carried, conf = carry_points(pts, a, inv, b)  # map: vertex j of a is vertex inv[j] of b
+    np.testing.assert_allclose(carried, pts + shift, atol=1e-9)
+    assert (conf > 0.9).all()
+
+
+def _moving_strip_frames(N: int = 7):
+    """A U-shaped strip (two 30 cm arms 4 cm apart, joined at the bottom) sliding along x:
+    trajectories as exact surface points, every frame re-meshed the same way."""
+    u = np.linspace(0, 1, 61)
+    w = np.linspace(0, 0.03, 4)
+    # the U's centre line: up one arm, round the bottom, up the other (length ~0.66 m)
+    s = u * (0.3 + np.pi * 0.02 + 0.3)
+    x = np.where(s < 0.3, -0.02, np.where(s < 0.3 + np.pi * 0.02, -0.02 * np.cos((s - 0.3) / 0.02), 0.02))
+    z = np.where(s < 0.3, 0.3 - s, np.where(s < 0.3 + np.pi * 0.02, -0.02 * np.sin((s - 0.3) / 0.02),
+                                          s - 0.3 - np.pi * 0.02))
+    V = np.stack([np.repeat(x, len(w)), np.tile(w, len(u)), np.repeat(z, len(w))], 1)
+    F = []
+    for i in range(len(u) - 1):
+        for j in range(len(w) - 1):
+            a, b = i * len(w) + j, (i + 1) * len(w) + j
+            F += [(a, b, a + 1), (a + 1, b, b + 1)]
+    F = np.asarray(F, np.int64)
+    frames = [V + [0.01 * n, 0, 0] for n in range(N)]
+    return V, F, frames
+
+
+def test_resolve_outliers_restores_spikes_and_rejects_the_limb_swap_by_geodesics():
+    from pano4d.surface import Surface
+
+    V, F, frames = _moving_strip_frames()
+    N = len(frames)
+    surfaces = [Surface(v, F) for v in frames]
+    anchors = np.array([0, 120, 240])  # down the first arm, the bottom, up the second
+    fg = [s.geodesics(anchors) for s in surfaces]  # (V, A) per frame
+    truth = np.stack(frames)
+    P = truth.copy()
+    face = np.zeros((N, len(V)), np.int64)
+    bary = np.zeros((N, len(V), 3))
+    for n in range(N):
+        face[n], bary[n] = surfaces[n].closest.query(P[n])[:2]
+    geo = np.stack(fg).astype(np.float64)
+    ref_geo = fg[0].copy()
+    # spikes: frame 3 of vertex 30 (first arm, 15 cm up) is put on the other arm, facing it 4 cm away
+    i = 30
+    mirror = int(np.argmin(np.linalg.norm(V - (V[i] * [-1, 1, 1]), axis=1)))
+    P[3, i] = truth[3, mirror]
+    out = np.zeros((N, len(V)), bool)
+    out[3, i] = True
+    moved = resolve_outliers(surfaces, P, face, bary, out, geo, fg, ref_geo, RefineSettings())
+    assert moved == 1
+    # geodesics from the anchors tell the arms apart where positions alone (4 cm) barely do
+    assert np.linalg.norm(P[3, i] - truth[3, i]) < 0.01
+    # the same without the geodesic term may take either arm: the term is what decides
+    P2 = truth.copy()
+    P2[3, i] = truth[3, mirror] + [0.019, 0, 0]  # nearly half-way: the prediction is not used
+    moved = resolve_outliers(surfaces, P2, face.copy(), bary.copy(), out, geo.copy(), fg, ref_geo, RefineSettings())
+    assert moved == 1 and np.linalg.norm(P2[3, i] - truth[3, i]) < 0.01
+    # temporal spikes (11 cm, one frame each) are found and restored on a moving surface
+    V, F, frames = _moving_strip_frames(15)
+    surfaces = [Surface(v, F) for v in frames]
+    fg = [s.geodesics(anchors) for s in surfaces]
+    truth = np.stack(frames)
+    P3 = truth.copy()
+    spikes = [(4, 50), (7, 200), (10, 120)]
+    for n, k in spikes:
+        P3[n, k] = truth[n, (k + 40) % len(V)]
+    tout = temporal_outliers(P3, 0, RefineSettings())
+    assert all(tout[n, k] for n, k in spikes) and tout.sum() <= 3 * len(spikes)
+    face3 = np.stack([s.closest.query(p)[0] for s, p in zip(surfaces, P3)])
+    bary3 = np.stack([s.closest.query(p)[1] for s, p in zip(surfaces, P3)])
+    resolve_outliers(surfaces, P3, face3, bary3, tout, np.stack(fg), fg, ref_geo, RefineSettings())
+    for n, k in spikes:
+        assert np.linalg.norm(P3[n, k] - truth[n, k]) < 0.01, (n, k)
+    assert np.abs(P3 - truth).max() < 0.01  # nothing else was moved far
+
+
+def test_fit_displacement_outvotes_map_outliers_and_geodesic_check_flags_a_swap():
+    from types import SimpleNamespace
+
+    from pano4d.surface import Surface
+    from pano4d.track import FrameSettings, fit_displacement, geodesic_check
+    v, f = _tube(0.025)
+    ref = Surface(v, f)
+    basis = ref.basis(40)
+    ctx = SimpleNamespace(surface=ref, settings=FrameSettings(fit_k=40), phi=basis.vectors,
+                          eigenvalues=np.asarray(basis.values))
+    truth = _bend(v, 40.0)
+    rng = np.random.default_rng(2)
+    targets = truth.copy()
+    bad = rng.random(len(v)) < 0.08
+    targets[bad] += rng.normal(0, 0.15, (bad.sum(), 3))
+    fitted, w = fit_displacement(ctx, targets)
+    err = np.linalg.norm(fitted - truth, axis=1)
+    assert np.median(err) < 0.005 and np.median(w[bad]) < 0.1 * np.median(w[~bad])
+    # geodesic consistency: the top end's points put on the bottom end (a limb swap) break their
+    # distances to the anchors, the rest keep theirs
+    frame = Surface(truth, f)
+    ctx.anchors = np.linspace(0, len(v) - 1, 12).astype(np.int64)
+    ctx.geodesic = ref.geodesics(ctx.anchors).astype(np.float32)
+    top, bottom = v[:, 2] > 0.25, v[:, 2] < -0.25
+    swap = np.flatnonzero(top)
+    partner = np.flatnonzero(bottom)[np.argmin(np.linalg.norm(v[swap, None, :2] - v[None, bottom, :2], axis=2), 1)]
+    pts = truth.copy()
+    pts[swap] = truth[partner]
+    fc, bc, pc, _ = frame.closest.query(pts)
+    _, flagged, kept, _ = geodesic_check(ctx, frame, fc, bc, pc)
+    assert flagged[swap].mean() > 0.9 and flagged[~top & ~bottom].mean() < 0.05 and kept >= 3
 
 
 # ----------------------------------------------------------------------------- whole sequences
@@ -116,9 +308,13 @@ def test_rigid_motion_is_tracked_to_the_surface(small_body):
     truth = np.stack([_rigid(v, k) for k in range(5)])
     err = np.linalg.norm(tr.vertices - truth, axis=2)
     assert err.mean() < 0.002 and np.median(err) < 0.001, (err.mean(), np.median(err))
-    for n in range(5):  # the points lie on each frame, and face + barycentrics name them
+    for n in range(5):  # face + barycentrics name each vertex's closest point on the frame, within a millimetre
         p = barycentric_to_points(frames[n][0], f, tr.frame_face[n], tr.frame_bary[n])
-        np.testing.assert_allclose(p, tr.vertices[n], atol=1e-5)
+        d = np.linalg.norm(p - tr.vertices[n], axis=1)
+        assert np.median(d) < 5e-4 and d.max() < 3e-3, (np.median(d), d.max())
+    vis = tr.stats["visible"]
+    assert len(vis) == 5 and max(r["crumpled"] for r in vis) < 0.002
+    assert max(r["scan_farthest_mm"] for r in vis) < 5.0
 
 
 @pytest.mark.slow
@@ -151,6 +347,41 @@ def test_permuted_remesh_with_a_hole_is_tracked(small_body):
 
 
 @pytest.mark.slow
+def test_nonrigid_motion_registration_beats_the_maps_it_starts_from(body_model, subjects):
+    """Jumping jacks at 10 fps (arms from overhead to the sides in three frames), each frame
+    re-meshed on its own: the tracked mesh is closer to the truth than the per-frame maps,
+    does not crumple and covers the scans."""
+    from pano4d.eval.visible import CrumpleMeter
+    from pano4d.match import Matcher
+    from pano4d.synth import motion_poses, pose_bodies
+    from pano4d.synth.groundtruth import scan_ground_truth
+    from pano4d.synth.scan import ScanOptions, simulate_scan
+    from pano4d.track import track
+
+    poses, heights = motion_poses("jumping_jacks", 5, fps=10.0, seed=4)
+    trans = np.zeros((5, 3))
+    trans[:, 2] = heights
+    bodies = pose_bodies(subjects[2], poses, translation=trans, ground=True, model=body_model)
+    scans = [simulate_scan(b, body_model.faces, ScanOptions(method="mc", vertices=(4000, 6000)), rng=k)
+             for k, b in enumerate(bodies)]
+    tr = track([(s.vertices, s.faces) for s in scans], Matcher(None, device="cpu"), fps=10.0)
+    ref = tr.reference
+    f, b, _ = scan_ground_truth(scans[ref].vertices, bodies[ref], body_model.faces)
+    tri = body_model.faces[f]
+    truth = np.stack([np.einsum("vc,vca->va", b, body[tri]) for body in bodies])
+    err = np.linalg.norm(tr.vertices - truth, axis=2)
+    raw = np.linalg.norm(tr.raw - truth, axis=2)
+    others = [n for n in range(5) if n != ref]
+    assert err[others].mean() < 0.9 * raw[others].mean(), (err[others].mean(), raw[others].mean())
+    assert np.percentile(err[others], 95) < np.percentile(raw[others], 95)
+    vis = tr.stats["visible"]
+    meter = CrumpleMeter(tr.vertices[ref], tr.faces)
+    raw_crumpled = max(meter(tr.raw[n]).share for n in others)
+    assert max(vis[n]["crumpled"] for n in others) < min(0.01, 0.2 * raw_crumpled), raw_crumpled
+    assert max(vis[n]["uncovered_10mm"] for n in others) < 0.02
+
+
+@pytest.mark.slow
 def test_tracking_resumes_from_its_work_folder(small_body, tmp_path, monkeypatch):
     from pano4d.match import Matcher
     from pano4d.track import track, tracker
@@ -165,9 +396,9 @@ def test_tracking_resumes_from_its_work_folder(small_body, tmp_path, monkeypatch
     calls = []
     real = tracker.match_frame
 
-    def counting(ctx, surface, index=-1):
+    def counting(ctx, surface, index=-1, *args):
         calls.append(index)
-        return real(ctx, surface, index)
+        return real(ctx, surface, index, *args)
 
     monkeypatch.setattr(tracker, "match_frame", counting)
     again = track(frames, m, reference=0, work=work)

@@ -301,6 +301,15 @@ def match_cmd(
                f"median confidence {float(np.median(corr.confidence)):.2f}, {sec:.1f} s")
 
 
+TrackSettingsFile = Annotated[Optional[Path], typer.Option("--track-settings", help="JSON file of tracking settings (any subset of TrackSettings: frame, refine, register; docs/track.md).")]
+
+
+def _track_settings(path: Path | None):
+    from pano4d.track import TrackSettings
+
+    return TrackSettings() if path is None else TrackSettings.load(path)
+
+
 @app.command("track")
 def track_cmd(
     frames: Annotated[list[Path], typer.Argument(help="A folder of per-frame meshes (natural sort) or the mesh files in order.")],
@@ -311,9 +320,10 @@ def track_cmd(
     png: Annotated[Optional[Path], typer.Option("--png", help="Also draw a strip of tracked frames coloured by a fixed texture on the reference.")] = None,
     work: Annotated[Optional[Path], typer.Option("--work", help="Folder for per-frame results (resumable; default: OUT's name + '.work').")] = None,
     model: Annotated[Optional[str], typer.Option("--model", help="Descriptor model (default: the shipped PDM model).")] = None,
-    refine: Annotated[bool, typer.Option("--refine/--no-refine", help="Sequence refinement (outliers, registration, smoothing).")] = True,
-    fps: Annotated[float, typer.Option("--fps", min=0.001, help="Frame rate of the sequence (metadata).")] = 30.0,
+    refine: Annotated[bool, typer.Option("--refine/--no-refine", help="Sequence stages (outlier re-solve, deformation-graph registration); --no-refine gives the per-frame maps' points.")] = True,
+    fps: Annotated[float, typer.Option("--fps", min=0.001, help="Frame rate of the sequence (scales the temporal thresholds).")] = 30.0,
     device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
+    track_settings: TrackSettingsFile = None,
 ) -> None:
     """Track a sequence of uncorrelated scans: one mesh (the reference frame) moving through every frame."""
     from pano4d.io.mesh import list_mesh_files, load_mesh
@@ -341,10 +351,11 @@ def track_cmd(
             meshes.append(load_mesh(p, check_units=False))
     if reference is not None and not 0 <= reference < len(meshes):
         raise InputError(f"--reference {reference} out of range: {len(meshes)} frames (0..{len(meshes) - 1})")
+    settings = _track_settings(track_settings)
     m = Matcher(model, device=device.value, up=up.value)
     wdir = work if work is not None else out.with_name(out.stem + ".work")
-    tr = track(meshes, m, reference=reference, names=[p.name for p in files], work=wdir, progress=True,
-               refine=refine, fps=fps)
+    tr = track(meshes, m, reference=reference, settings=settings, names=[p.name for p in files], work=wdir,
+               progress=True, refine=refine, fps=fps)
     tr.save(out)
     if png is not None:
         from pano4d.viz.track import save_track_strip
@@ -472,14 +483,16 @@ def run_cmd(
     model: Annotated[Optional[str], typer.Option("--model", help="Descriptor model (default: the shipped PDM model).")] = None,
     seed: Seed = 0,
     device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
+    track_settings: TrackSettingsFile = None,
 ) -> None:
     """The main job: scans -> tracked animation -> stream -> evaluation, report, viewer and exports."""
     from pano4d.parallel import scheduler_client
     from pano4d.pipeline import run_sequence
 
+    settings = _track_settings(track_settings)
     with scheduler_client(scheduler, workers) as client:
         r = run_sequence(scans, out, bpvf=bpvf, reference=reference, up=up.value, fps=fps, client=client,
-                         model=model, device=device.value, force=force, seed=seed)
+                         model=model, device=device.value, force=force, seed=seed, track_settings=settings)
     _echo_run(r)
 
 
@@ -495,11 +508,13 @@ def batch_cmd(
     force: Annotated[bool, typer.Option("--force", help="Redo finished sequences too.")] = False,
     model: Annotated[Optional[str], typer.Option("--model", help="Descriptor model.")] = None,
     device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
+    track_settings: TrackSettingsFile = None,
 ) -> None:
     """Run many sequences on one scheduler, skipping those already finished (their run.json exists)."""
     from pano4d.parallel import scheduler_client
     from pano4d.pipeline import batch_folders, run_sequence
 
+    settings = _track_settings(track_settings)
     jobs = batch_folders(listing, out)
     done = skipped = 0
     with scheduler_client(scheduler, workers) as client:
@@ -510,7 +525,7 @@ def batch_cmd(
                 continue
             typer.echo(f"run {src} -> {dst}")
             r = run_sequence(src, dst, bpvf=bpvf, up=up.value, fps=fps, client=client, model=model,
-                             device=device.value, force=force)
+                             device=device.value, force=force, track_settings=settings)
             _echo_run(r)
             done += 1
     typer.echo(f"{done} sequences run, {skipped} skipped, into {out}")
@@ -527,6 +542,7 @@ def export_cmd(
     source: Annotated[Path, typer.Argument(help="An animation (.npz from pano4d track / run, or decoded.npz) or a stream (.p4d).")],
     to: Annotated[ExportFormat, typer.Option("--to", help="glb (glTF 2.0, morph targets), pc2 (Blender Point Cache 2, with an .obj beside it) or obj-seq (a folder of OBJ frames).")],
     out: Annotated[Path, typer.Option("--out", help="Output file (glb, pc2) or folder (obj-seq).")],
+    up: Annotated[Up, typer.Option("--up", help="The animation's up axis (glb is written +Y up, as glTF requires).")] = Up.z,
 ) -> None:
     """Export an animation or a stream for other tools."""
     from pano4d.codec import decode, load_animation
@@ -547,7 +563,7 @@ def export_cmd(
                 base = int(z["reference"])
             if "frames" in z:
                 names = [str(x) for x in z["frames"]]
-    p = export_animation(anim, to.value, out, base=base, names=names)
+    p = export_animation(anim, to.value, out, base=base, names=names, up=up.value)
     typer.echo(f"wrote {p}: {anim.n_frames} frames x {anim.n_vertices} vertices ({to.value})")
 
 

@@ -176,7 +176,7 @@ def load_scans(folder: str | os.PathLike[str], progress: bool = False) -> tuple[
 def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpvf: float = 1.0,
                  reference: int | None = None, up: str = "z", fps: float = 30.0, client=None,
                  model: str | None = None, device: str = "auto", force: bool = False, seed: int = 0,
-                 progress: bool = True, iterations: int | None = None) -> dict:
+                 progress: bool = True, iterations: int | None = None, track_settings=None) -> dict:
     """The main job: a folder of uncorrelated scans -> tracked animation, stream, evaluation,
     report, viewer and exports.
 
@@ -211,27 +211,20 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
         Progress bars per stage.
     iterations
         Codec training iterations (default: the codec's).
+    track_settings
+        :class:`~pano4d.track.TrackSettings` (default: the defaults).
 
     Returns
     -------
     The ``run.json`` content (figures, per-frame table, settings, versions, seconds per stage).
     """
-    import dataclasses
     import json
     import shutil
     import time
 
-    from pano4d._atomic import atomic_path, save_npz
-    from pano4d.codec import EncodeOptions, decode, encode
+    from pano4d._atomic import atomic_path
     from pano4d.errors import InputError
-    from pano4d.eval import bpvf as bpvf_of
-    from pano4d.eval import kg_error, scan_distances
-    from pano4d.io.export import save_glb, save_pc2
-    from pano4d.match import Matcher
-    from pano4d.track import load_tracked, track
-    from pano4d.viz.report import write_report
-    from pano4d.viz.track import reference_texture
-    from pano4d.viz.viewer import write_viewer
+    from pano4d.track import TrackSettings
 
     t_all = time.perf_counter()
     src, out = Path(scans), Path(out)
@@ -246,20 +239,64 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     if reference is not None and not 0 <= reference < len(surfaces):
         raise InputError(f"--reference {reference} out of range: {len(surfaces)} frames (0..{len(surfaces) - 1})")
     stages = _Stages(out / "work" / "stages.json")
+    track_settings = track_settings if track_settings is not None else TrackSettings()
     seconds: dict[str, float] = {}
 
-    # 1. track (per-frame results resume from out/work/track)
     t = time.perf_counter()
-    matcher = Matcher(model, device=device, up=up)
-    tr = track(surfaces, matcher, reference=reference, names=names, work=out / "work" / "track", progress=progress,
-               fps=fps, client=client)
-    tr.save(out / "anim.npz")
-    tr = load_tracked(out / "anim.npz")  # what the file holds (float32), as the codec will read it
+    tr = _track_stage(surfaces, names, out, reference, up, fps, client, model, device, progress, track_settings)
     seconds["track"] = time.perf_counter() - t
     anim = tr.animation()
 
-    # 2. compress (skipped when the tracked animation and the options are unchanged)
     t = time.perf_counter()
+    stream, enc = _compress_stage(anim, out, stages, bpvf, seed, device, progress, iterations, force)
+    seconds["compress"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    dec = _decode_stage(stream, out / "sequence.p4d", out / "decoded.npz", fps)
+    seconds["decode"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    per_frame, figures = _evaluate_stage(src, surfaces, names, tr, anim, dec, stream, bpvf, progress)
+    seconds["evaluate"] = time.perf_counter() - t
+
+    info = {"input": str(src), "output": str(out), "figures": figures, "per_frame": per_frame,
+            "encode": enc, "settings": {"track": tr.stats.get("settings", {}), "bpvf": bpvf, "up": up, "fps": fps,
+                                        "model": model or "descriptor_pdm", "device": device, "seed": seed,
+                                        "scheduler": _scheduler_name(client)},
+            "tracking_seconds": tr.stats.get("seconds", {}), "versions": _versions(),
+            "outputs": {k: str(out / k) for k in RUN_OUTPUTS}}
+    seconds.update(_write_outputs(out, src, names, surfaces, tr, anim, dec, info, up, fps))
+    seconds["total"] = time.perf_counter() - t_all
+    info["seconds"] = seconds
+    info["seconds_per_frame"] = {k: v / len(surfaces) for k, v in seconds.items()}
+    with atomic_path(out / "run.json") as tmp:
+        tmp.write_text(json.dumps(info, indent=1, default=float))
+    return info
+
+
+def _track_stage(surfaces, names, out: Path, reference, up, fps, client, model, device, progress, settings):
+    """Track (per-frame results resume from ``out/work/track``) and write ``anim.npz``;
+    returns the :class:`~pano4d.track.Tracked` as the file holds it (float32)."""
+    from pano4d.match import Matcher
+    from pano4d.track import load_tracked, track
+
+    matcher = Matcher(model, device=device, up=up)
+    tr = track(surfaces, matcher, reference=reference, settings=settings, names=names, work=out / "work" / "track",
+               progress=progress, fps=fps, client=client)
+    tr.save(out / "anim.npz")
+    return load_tracked(out / "anim.npz")  # what the file holds (float32), as the codec will read it
+
+
+def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progress, iterations, force
+                    ) -> tuple[bytes, dict]:
+    """Encode ``sequence.p4d`` at ``bpvf``, skipped when the tracked animation and the
+    options are unchanged; returns the stream and the encoder's report."""
+    import dataclasses
+    import json
+
+    from pano4d._atomic import atomic_path
+    from pano4d.codec import EncodeOptions, encode
+
     opts = EncodeOptions(bpvf=bpvf, seed=seed, device=device, progress=progress)
     if iterations is not None:
         opts.iterations = iterations
@@ -267,50 +304,66 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
         {k: v for k, v in vars(opts).items() if k != "progress"}, sort_keys=True, default=str)
     stream_path = out / "sequence.p4d"
     if not force and stages.fresh("compress", key, stream_path):
-        enc = stages.keys["compress"]["report"]
-        stream = stream_path.read_bytes()
-    else:
-        stream, rep = encode(anim, opts)
-        with atomic_path(stream_path) as tmp:
-            tmp.write_bytes(stream)
-        enc = dataclasses.asdict(rep)
-        stages.done("compress", key, report=enc)
-    seconds["compress"] = time.perf_counter() - t
+        return stream_path.read_bytes(), stages.keys["compress"]["report"]
+    stream, rep = encode(anim, opts)
+    with atomic_path(stream_path) as tmp:
+        tmp.write_bytes(stream)
+    enc = dataclasses.asdict(rep)
+    stages.done("compress", key, report=enc)
+    return stream, enc
 
-    # 3. decode
-    t = time.perf_counter()
+
+def _decode_stage(stream: bytes, stream_path: Path, decoded_path: Path, fps: float):
+    """Decode the stream as a user would and write ``decoded.npz``; returns the animation."""
+    from pano4d._atomic import save_npz
+    from pano4d.codec import decode
+
     dec = decode(stream, source=str(stream_path)).animation
-    save_npz(out / "decoded.npz", faces=dec.faces.astype(np.int64), vertices=dec.vertices.astype(np.float32),
+    save_npz(decoded_path, faces=dec.faces.astype(np.int64), vertices=dec.vertices.astype(np.float32),
              fps=np.float64(fps))
-    seconds["decode"] = time.perf_counter() - t
+    return dec
 
-    # 4. evaluate against the input scans (and the ground truth where there is one)
-    t = time.perf_counter()
-    it2 = range(len(surfaces))
+
+#: per-frame visible-failure figures copied from the tracker into ``run.json``
+VISIBLE_KEYS: tuple[str, ...] = ("crumpled", "flipped", "scan_farthest_mm", "uncovered_5mm", "uncovered_10mm")
+
+
+def _evaluate_stage(src: Path, surfaces, names, tr, anim, dec, stream: bytes, bpvf: float, progress: bool
+                    ) -> tuple[list[dict], dict]:
+    """Per-frame table and sequence figures: the decoded and the tracked frames against the
+    input scans (exact distances), the tracker's visible-failure figures, the ground truth
+    where ``pano4d synth`` left one."""
+    from pano4d.eval import bpvf as bpvf_of
+    from pano4d.eval import kg_error, scan_distances
+
+    N = len(surfaces)
+    it = range(N)
     if progress:
         from tqdm import tqdm
 
-        it2 = tqdm(it2, desc="evaluating frames", unit="frame")
-    dist_dec = [scan_distances(dec.vertices[n], dec.faces, surfaces[n]) for n in it2]
-    dist_trk = [scan_distances(anim.vertices[n], anim.faces, surfaces[n]) for n in range(len(surfaces))]
+        it = tqdm(it, desc="evaluating frames", unit="frame")
+    dist_dec, dist_trk = [], []
+    for n in it:
+        dist_dec.append(scan_distances(dec.vertices[n], dec.faces, surfaces[n]))
+        dist_trk.append(scan_distances(anim.vertices[n], anim.faces, surfaces[n]))
+        surfaces[n].drop_caches()  # one frame's closest-point index at a time
     gt_err = gt_dec = None
     gt_file = src / "groundtruth.npz"
     if gt_file.exists():
         from pano4d.synth.groundtruth import GroundTruth
 
         gt = GroundTruth.load(gt_file)
-        if len(gt) == len(surfaces) and list(gt.names) == names:
+        if len(gt) == N and list(gt.names) == names:
             f, b = gt.scan(tr.reference)
-            truth = np.stack([gt.points_on(n, f, b) for n in range(len(gt))])
-            gt_err = 100.0 * np.linalg.norm(anim.vertices - truth, axis=2).mean(1)
-            gt_dec = 100.0 * np.linalg.norm(dec.vertices - truth, axis=2).mean(1)
-    kg = kg_error(anim.vertices, dec.vertices)
-    rate = bpvf_of(len(stream), anim.n_vertices, anim.n_frames)
-    draco = _draco_bpvf(surfaces)
-    seconds["evaluate"] = time.perf_counter() - t
-
+            gt_err = np.empty(N)
+            gt_dec = np.empty(N)
+            for n in range(N):
+                truth = gt.points_on(n, f, b)
+                gt_err[n] = 100.0 * np.linalg.norm(anim.vertices[n] - truth, axis=1).mean()
+                gt_dec[n] = 100.0 * np.linalg.norm(dec.vertices[n] - truth, axis=1).mean()
+    visible = tr.stats.get("visible") or [{} for _ in range(N)]
     per_frame = []
-    for n in range(len(surfaces)):
+    for n in range(N):
         tp = tr.topology[n]
         row = {"frame": n, "name": names[n], "vertices": surfaces[n].n_vertices, "genus": tp.genus,
                "boundaries": tp.boundaries, "components": tp.components,
@@ -318,29 +371,58 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
                "to_scan_mean_mm": 1000 * dist_dec[n]["to_scan_mean"],
                "from_scan_mean_mm": 1000 * dist_dec[n]["from_scan_mean"],
                "tracked_hausdorff_mm": 1000 * dist_trk[n]["hausdorff"], "tracked_mean_mm": 1000 * dist_trk[n]["mean"],
-               "confidence": float(tr.confidence[n].mean()), "outlier_share": float(tr.outlier[n].mean())}
+               "confidence": float(tr.confidence[n].mean()), "outlier_share": float(tr.outlier[n].mean()),
+               **{k: float(visible[n][k]) for k in VISIBLE_KEYS if k in visible[n]}}
         if gt_err is not None:
             row["gt_error_cm"] = float(gt_err[n])
             row["gt_error_decoded_cm"] = float(gt_dec[n])
         per_frame.append(row)
     worst = int(np.argmax([r["hausdorff_mm"] for r in per_frame]))
-    figures = {"frames": len(surfaces), "vertices": anim.n_vertices, "reference": tr.reference,
-               "reference_name": names[tr.reference], "bpvf": rate, "target_bpvf": bpvf, "stream_bytes": len(stream),
-               "kg": kg, "hausdorff_mm_mean": float(np.mean([r["hausdorff_mm"] for r in per_frame])),
+    figures = {"frames": N, "vertices": anim.n_vertices, "reference": tr.reference,
+               "reference_name": names[tr.reference], "bpvf": bpvf_of(len(stream), anim.n_vertices, anim.n_frames),
+               "target_bpvf": bpvf, "stream_bytes": len(stream), "kg": kg_error(anim.vertices, dec.vertices),
+               "hausdorff_mm_mean": float(np.mean([r["hausdorff_mm"] for r in per_frame])),
                "hausdorff_mm_max": float(np.max([r["hausdorff_mm"] for r in per_frame])),
                "mean_mm": float(np.mean([r["mean_mm"] for r in per_frame])),
                "tracked_mean_mm": float(np.mean([r["tracked_mean_mm"] for r in per_frame])),
                "tracked_hausdorff_mm_mean": float(np.mean([r["tracked_hausdorff_mm"] for r in per_frame])),
                "confidence_mean": float(tr.confidence.mean()), "outlier_share": float(tr.outlier.mean()),
-               "worst_frame": worst, "worst_frame_name": names[worst], "draco11_bpvf_of_scans": draco,
+               "worst_frame": worst, "worst_frame_name": names[worst], "draco11_bpvf_of_scans": _draco_bpvf(surfaces),
                "input_vertices_mean": float(np.mean([s.n_vertices for s in surfaces]))}
+    if "crumpled" in per_frame[0]:
+        figures.update({"crumpled_max": max(r["crumpled"] for r in per_frame),
+                        "scan_farthest_mm_max": max(r["scan_farthest_mm"] for r in per_frame),
+                        "uncovered_5mm_max": max(r["uncovered_5mm"] for r in per_frame),
+                        "uncovered_10mm_max": max(r["uncovered_10mm"] for r in per_frame),
+                        "worst_visible_frame": worst_visible_frame(per_frame)})
     if gt_err is not None:
         figures["gt_error_cm"] = float(gt_err.mean())
         figures["gt_error_decoded_cm"] = float(gt_dec.mean())
+    return per_frame, figures
 
-    # 5. exports, viewer, report
+
+def worst_visible_frame(per_frame: list[dict]) -> int:
+    """The frame a person would look at first: the largest share of crumpled triangles or of
+    uncovered scan (beyond 1 cm), whichever is worse, in units of the goals (0.1 % each),
+    ties broken by the scan's farthest point."""
+    return int(max(range(len(per_frame)),
+                   key=lambda n: (max(per_frame[n].get("crumpled", 0.0), per_frame[n].get("uncovered_10mm", 0.0)),
+                                  per_frame[n].get("scan_farthest_mm", 0.0))))
+
+
+def _write_outputs(out: Path, src: Path, names, surfaces, tr, anim, dec, info: dict, up: str, fps: float
+                   ) -> dict[str, float]:
+    """Exports, viewer and report; returns the seconds each took."""
+    import time
+
+    from pano4d.io.export import save_glb, save_pc2
+    from pano4d.viz.report import write_report
+    from pano4d.viz.track import reference_texture
+    from pano4d.viz.viewer import write_viewer
+
+    seconds = {}
     t = time.perf_counter()
-    save_glb(out / "sequence.glb", anim, base=tr.reference, names=names)
+    save_glb(out / "sequence.glb", anim, base=tr.reference, names=names, up=up)
     save_pc2(out / "sequence.pc2", anim, mesh_frame=tr.reference)  # + sequence.obj, the Mesh Cache modifier's mesh
     seconds["export"] = time.perf_counter() - t
     t = time.perf_counter()
@@ -348,21 +430,10 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     write_viewer(out / "viewer.html", dec.faces, dec.vertices, colors, fps=fps, names=names,
                  scans=[(s.vertices, s.faces) for s in surfaces], up=up, title=f"pano4d: {src.name} (decoded)")
     seconds["viewer"] = time.perf_counter() - t
-    info = {"input": str(src), "output": str(out), "figures": figures, "per_frame": per_frame,
-            "encode": enc, "settings": {"track": tr.stats.get("settings", {}), "bpvf": bpvf, "up": up, "fps": fps,
-                                        "model": model or "descriptor_pdm", "device": device, "seed": seed,
-                                        "scheduler": _scheduler_name(client)},
-            "tracking_seconds": tr.stats.get("seconds", {}), "versions": _versions(),
-            "outputs": {k: str(out / k) for k in RUN_OUTPUTS}}
     t = time.perf_counter()
     write_report(out / "report.html", info, anim, dec, surfaces, colors, up=up)
     seconds["report"] = time.perf_counter() - t
-    seconds["total"] = time.perf_counter() - t_all
-    info["seconds"] = seconds
-    info["seconds_per_frame"] = {k: v / len(surfaces) for k, v in seconds.items()}
-    with atomic_path(out / "run.json") as tmp:
-        tmp.write_text(json.dumps(info, indent=1, default=float))
-    return info
+    return seconds
 
 
 def _scheduler_name(client) -> str:

@@ -327,3 +327,16 @@ class Surface:
     def drop_described(self) -> None:
         """Forget the kept views and descriptors (the largest cached item)."""
         self._described.clear()
+
+    #: small summaries :meth:`drop_caches` keeps
+    _SMALL = ("topology", "diagonal", "used", "components", "_compact")
+
+    def drop_caches(self) -> None:
+        """Forget every derived structure but the small summaries (:attr:`topology`,
+        :attr:`diagonal`, :attr:`used`, :attr:`components`): a long sequence keeps its frames'
+        arrays, not their indices, solvers, bases and descriptors (rebuilt on next use)."""
+        for name, value in list(vars(type(self)).items()):
+            if isinstance(value, cached_property) and name not in self._SMALL:
+                self.__dict__.pop(name, None)
+        self._bases.clear()
+        self._described.clear()

@@ -22,7 +22,19 @@ PC2_MAGIC = b"POINTCACHE2\0"
 EXPORT_FORMATS: tuple[str, ...] = ("glb", "pc2", "obj-seq")
 
 
-def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None) -> bytes:
+def to_y_up(points: np.ndarray, up: str = "z") -> np.ndarray:
+    """``(..., 3)`` positions in glTF's frame (+Y up, right-handed) from a frame whose up axis
+    is ``up``: Z-up ``(x, y, z) -> (x, z, -y)`` (a rotation about X, the inverse of what
+    Blender's glTF importer applies), Y-up unchanged."""
+    p = np.asarray(points)
+    if up == "y":
+        return p
+    if up != "z":
+        raise ValueError(f"up must be 'z' or 'y', got {up!r}")
+    return np.stack([p[..., 0], p[..., 2], -p[..., 1]], axis=-1)
+
+
+def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None, up: str = "z") -> bytes:
     """glTF 2.0 binary of an animation: one mesh, one morph target per frame and a linear
     weights animation that plays them at ``anim.fps``.
 
@@ -36,6 +48,9 @@ def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None) ->
     names
         Frame names, written as the targets' names (``mesh.extras.targetNames``, which
         three.js and Blender read).
+    up
+        The animation's up axis; positions are written in glTF's +Y-up frame
+        (:func:`to_y_up`), metres, so the body stands in every glTF viewer and in Blender.
 
     Returns
     -------
@@ -47,7 +62,7 @@ def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None) ->
 
     if not 0 <= base < anim.n_frames:
         raise InputError(f"base frame {base} out of range (0..{anim.n_frames - 1})")
-    V = anim.vertices.astype(np.float32)
+    V = np.ascontiguousarray(to_y_up(anim.vertices, up), np.float32)
     N, nv, _ = V.shape
     ref = np.ascontiguousarray(V[base])
     faces = np.ascontiguousarray(anim.faces, np.uint32)
@@ -95,10 +110,11 @@ def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None) ->
     return b"".join(gltf.save_to_bytes())
 
 
-def save_glb(path: str | os.PathLike[str], anim: Animation, base: int = 0, names: list[str] | None = None) -> Path:
+def save_glb(path: str | os.PathLike[str], anim: Animation, base: int = 0, names: list[str] | None = None,
+             up: str = "z") -> Path:
     """Write :func:`glb_bytes` to ``path`` atomically."""
     p = Path(path)
-    data = glb_bytes(anim, base, names)
+    data = glb_bytes(anim, base, names, up)
     with atomic_path(p) as tmp:
         tmp.write_bytes(data)
     return p
@@ -148,10 +164,10 @@ def save_obj_sequence(folder: str | os.PathLike[str], anim: Animation, pattern: 
 
 
 def export_animation(anim: Animation, to: str, out: str | os.PathLike[str], base: int = 0,
-                     names: list[str] | None = None) -> Path:
-    """Write ``anim`` as ``to`` (one of :data:`EXPORT_FORMATS`) to ``out``."""
+                     names: list[str] | None = None, up: str = "z") -> Path:
+    """Write ``anim`` (up axis ``up``) as ``to`` (one of :data:`EXPORT_FORMATS`) to ``out``."""
     if to == "glb":
-        return save_glb(out, anim, base, names)
+        return save_glb(out, anim, base, names, up)
     if to == "pc2":
         return save_pc2(out, anim)
     if to == "obj-seq":

@@ -151,6 +151,15 @@ def _make() -> dict[str, Motion]:
     stance = _p(shoulder_flex=50, shoulder_abduct=-15, elbow_flex=120, knee_flex=15)
     add("kick", "front kicks with the right leg: chamber, snap, retract (1.6 s)",
         _keys(1.6, (0.0, stance), (0.3, chamber), (0.45, kick), (0.6, chamber)))
+    guard = _p(shoulder_flex=50, shoulder_abduct=-15, elbow_flex=110, knee_flex=15)
+    chamber_t = dict(guard, **{"hip_r.flex": 90, "knee_r.flex": 110, "ankle_r.flex": -20, "spine.bend": -5})
+    kick_t = dict(guard, **{"hip_r.flex": 95, "knee_r.flex": 5, "ankle_r.flex": -35, "spine.bend": -12})
+    slap = _p({"hip_r.flex": 35, "knee_r.flex": 40, "shoulder_l.flex": 15, "shoulder_l.swing": 50,
+               "shoulder_l.abduct": -30, "elbow_l.flex": 20, "spine.bend": 15, "spine.twist": -15,
+               "shoulder_r.flex": 50, "shoulder_r.abduct": -15, "elbow_r.flex": 110}, knee_flex=15)
+    add("spin_kick", "a quarter turn with a front kick, then the left hand slaps the right thigh (1.6 s)",
+        _keys(1.6, (0.0, guard), (0.24, chamber_t), (0.36, kick_t), (0.48, chamber_t), (0.66, slap), (0.84, slap)),
+        spin=90.0)
     w1 = _p({"shoulder_r.abduct": 125, "elbow_r.flex": 25, "neck.side": -8, "shoulder_l.abduct": -5})
     w2 = _p({"shoulder_r.abduct": 120, "shoulder_r.swing": 20, "elbow_r.flex": 75, "neck.side": -8,
              "shoulder_l.abduct": -5})

@@ -3,25 +3,25 @@
 The paper's correspondence refinement: a reference frame of lowest genus, the map from
 it to every frame (not chained, which drifts), the trajectory matrix ``A`` as surface
 points, outliers by geodesic and temporal consistency re-solved with
-``E_temporal + E_geodesic``, and temporal smoothing (``docs/track.md``).
+``E_temporal + E_geodesic``; then every frame registered from its tracked neighbour with a
+deformation graph that cannot tear (``docs/track.md``).
 """
 
+from pano4d.track.deform import DeformationGraph, build_graph
 from pano4d.track.frame import (
            FrameResult,
            ReferenceContext,
            fit_displacement,
+           geodesic_check,
            match_frame,
 )
 from pano4d.track.reference import choose_reference
-from pano4d.track.settings import TrackSettings
-from pano4d.track.temporal import (
-           resolve_outliers,
-           smooth_and_project,
-           smoothing_matrix,
-           temporal_outliers,
-)
+from pano4d.track.register import RegisterSettings, carry_points, register_frame, register_sequence
+from pano4d.track.settings import FrameSettings, RefineSettings, TrackSettings
+from pano4d.track.temporal import resolve_outliers, temporal_outliers
 from pano4d.track.tracker import TRACKED_KEYS, Tracked, check_units, load_tracked, track
 
-__all__ = ["TRACKED_KEYS", "FrameResult", "ReferenceContext", "TrackSettings", "Tracked", "check_units",
-           "choose_reference", "fit_displacement", "load_tracked", "match_frame", "register_frames", "resolve_outliers",
-           "smooth_and_project", "smoothing_matrix", "temporal_outliers", "track"]
+__all__ = ["TRACKED_KEYS", "DeformationGraph", "FrameResult", "FrameSettings", "ReferenceContext", "RefineSettings",
+           "RegisterSettings", "TrackSettings", "Tracked", "build_graph", "carry_points", "check_units",
+           "choose_reference", "fit_displacement", "geodesic_check", "load_tracked", "match_frame", "register_frame",
+           "register_sequence", "resolve_outliers", "temporal_outliers", "track"]

@@ -29,15 +29,16 @@ For frame ``n`` (a :class:`~pano4d.surface.Surface`):
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
 
 from pano4d.match.matcher import Matcher
+from pano4d.ops.device import numpy_blas_single_thread
 from pano4d.ops.sampling import farthest_points
 from pano4d.surface import Surface
-from pano4d.track.settings import TrackSettings
+from pano4d.track.settings import FrameSettings
 
 
 @dataclass
@@ -66,6 +67,10 @@ class FrameResult:
         (the re-solve of outliers evaluates ``E_geodesic`` at candidate vertices).
     stats
         JSON-able per-frame figures (outlier shares, seconds per step).
+    neighbour
+        The neighbouring frame matched to this one (-1: none).
+    neighbour_map
+        ``(V_nb,) int64`` this frame's vertex for each vertex of the neighbour (empty: none).
     """
 
     face: np.ndarray
@@ -77,11 +82,14 @@ class FrameResult:
     matched: np.ndarray
     frame_geodesic: np.ndarray
     stats: dict
+    neighbour: int = -1
+    neighbour_map: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
 
     def arrays(self) -> dict[str, np.ndarray]:
         return {"face": self.face, "bary": self.bary, "points": self.points, "confidence": self.confidence,
                 "outlier": self.outlier, "geodesic": self.geodesic, "matched": self.matched,
-                "frame_geodesic": self.frame_geodesic}
+                "frame_geodesic": self.frame_geodesic, "neighbour": np.int64(self.neighbour),
+                "neighbour_map": self.neighbour_map.astype(np.int64)}
 
 
 class ReferenceContext:
@@ -94,10 +102,10 @@ class ReferenceContext:
     matcher
         The matcher (its model describes the reference once).
     settings
-        :class:`~pano4d.track.settings.TrackSettings`.
+        :class:`~pano4d.track.settings.FrameSettings`.
     """
 
-    def __init__(self, surface: Surface, matcher: Matcher, settings: TrackSettings) -> None:
+    def __init__(self, surface: Surface, matcher: Matcher, settings: FrameSettings) -> None:
         self.surface = surface
         self.matcher = matcher
         self.settings = settings
@@ -182,7 +190,8 @@ def fit_displacement(ctx: ReferenceContext, targets: np.ndarray, weights: np.nda
     return ctx.surface.vertices + phi @ alpha, w
 
 
-def match_frame(ctx: ReferenceContext, surface: Surface, index: int = -1) -> FrameResult:
+def match_frame(ctx: ReferenceContext, surface: Surface, index: int = -1, neighbour: Surface | None = None,
+                neighbour_index: int = -1) -> FrameResult:
     """The per-frame stage for one frame (see the module docstring).
 
     Parameters
@@ -193,6 +202,11 @@ def match_frame(ctx: ReferenceContext, surface: Surface, index: int = -1) -> Fra
         The frame.
     index
         Frame index (for the stats only).
+    neighbour
+        The neighbouring frame on the reference's side, also matched to this one
+        (:attr:`FrameSettings.neighbour_map`), or ``None``.
+    neighbour_index
+        Its index.
     """
     import time
 
@@ -202,7 +216,11 @@ def match_frame(ctx: ReferenceContext, surface: Surface, index: int = -1) -> Fra
     corr = ctx.matcher.match(ref, surface, zoomout=st.zoomout)
     t1 = time.perf_counter()
     y = surface.vertices[corr.target_vertex]
-    fitted, _ = fit_displacement(ctx, y, None)
+    # BLAS on one thread: the same sums in the same order whatever the worker's thread count,
+    # so a Dask run gives the serial run's points to the last bit (the registration after
+    # this stage amplifies a 1e-16 difference into micrometres)
+    with numpy_blas_single_thread():
+        fitted, _ = fit_displacement(ctx, y, None)
     resid = y - fitted
     r = np.linalg.norm(resid, axis=1)
     scale = 1.4826 * float(np.median(r))
@@ -219,11 +237,15 @@ def match_frame(ctx: ReferenceContext, surface: Surface, index: int = -1) -> Fra
     outlier = map_out | geo_out
     conf = (np.exp(-(dist / max(st.far_cm / 100.0, 1e-6)) ** 2)
             * np.where(map_out, 0.25, 1.0) * np.where(geo_out, 0.25, 1.0)).astype(np.float32)
+    nb_map = np.zeros(0, np.int64)
+    if neighbour is not None:
+        nb_map = ctx.matcher.match(neighbour, surface, zoomout=st.zoomout).target_vertex.astype(np.int64)
+    t4 = time.perf_counter()
     stats = {"frame": int(index), "map_outliers": float(map_out.mean()), "geodesic_outliers": float(geo_out.mean()),
              "far": float(far.mean()), "anchors_kept": int(kept), "mean_fit_residual_cm": float(100 * r.mean()),
-             "seconds": {"match": t1 - t0, "fit": t2 - t1, "geodesic": t3 - t2}}
+             "seconds": {"match": t1 - t0, "fit": t2 - t1, "geodesic": t3 - t2, "neighbour_match": t4 - t3}}
     return FrameResult(face, bary, points, conf, outlier, geo, corr.target_vertex.astype(np.int64),
-                       D.astype(np.float32), stats)
+                       D.astype(np.float32), stats, int(neighbour_index) if neighbour is not None else -1, nb_map)
 
 
 def geodesic_check(ctx: ReferenceContext, surface: Surface, face: np.ndarray, bary: np.ndarray,

@@ -1,24 +1,41 @@
-"""Parameters of the tracker (one frozen value, saved with every run)."""
+"""Parameters of the tracker, nested by sub-stage (one frozen value, saved with every run).
+
+``TrackSettings.frame`` is the per-frame stage (it keys the resumable work files),
+``refine`` the paper's outlier re-solve, ``register`` the deformation-graph registration.
+Temporal figures are given at 30 fps; :func:`per_frame_scale` is the one place where the
+sequence's frame rate scales them.
+"""
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+import json
+import os
+from dataclasses import asdict, dataclass, field, fields, is_dataclass, replace
 
 from pano4d.match.zoomout import ZoomOutSettings
+from pano4d.track.register import RegisterSettings
+
+
+def per_frame_scale(fps: float) -> float:
+    """``(30 / fps)^2``: how a per-frame acceleration set at 30 fps scales at ``fps`` (a true
+    acceleration moves a point ``a / fps^2`` per frame)."""
+    return (30.0 / float(fps)) ** 2
 
 
 @dataclass(frozen=True)
-class TrackSettings:
-    """How :func:`pano4d.track.track` turns per-frame maps into trajectories.
-
-    The defaults were chosen on a synthetic motion outside the benchmark (``march``,
-    seed 3, 40 frames at 30 fps); ``docs/track.md`` lists what was tried. Temporal
-    figures are given at 30 fps and scaled with the sequence's frame rate.
+class FrameSettings:
+    """The per-frame stage (:func:`pano4d.track.frame.match_frame`; independent frames).
 
     Attributes
     ----------
     zoomout
-        The per-frame matcher's ZoomOut refinement (reference -> frame).
+        The matcher's ZoomOut refinement (reference -> frame, and neighbour -> frame).
+    neighbour_map
+        Also match the neighbouring frame on the reference's side (``n - 1`` after the
+        reference, ``n + 1`` before it) to this frame: a map between close poses, which the
+        registration carries the previous tracked frame through. On the demo's 10-fps
+        jumping jacks it was 0.76 cm off (0.1 % beyond 5 cm) where the reference's map was
+        2.67 cm off (7.6 %).
     fit_k
         Laplace–Beltrami functions of the reference in which the displacement field
         ``frame point - reference vertex`` is fitted (a robust, smooth summary of the
@@ -28,62 +45,22 @@ class TrackSettings:
     fit_iterations
         Reweighted least-squares passes (Cauchy weights on the residuals).
     detail_iterations
-        Averaging passes over the reference's edges that bring the fit's residual back in
-        (recovers what ``fit_k`` functions cannot represent, while averaging the map's
-        per-vertex snapping noise; about ``sqrt(passes)`` edges of support).
+        Averaging passes over the reference's edges that bring the fit's residual back in.
     map_outlier_cm
         A vertex whose matched point is farther than this from the fitted field is an
         outlier of the map (also: ``4`` robust standard deviations of the residuals).
     anchors
-        Reference vertices (farthest-point sample) whose geodesic distances to every
-        vertex test geodesic consistency on each frame.
+        Reference vertices (farthest-point sample) whose geodesic distances test geodesic
+        consistency on each frame.
     geodesic_outlier
         Median relative geodesic distortion above which a vertex is an outlier.
     far_cm
         A point farther than this from the frame's surface before projection has no
         counterpart there (a merged or missing region): low confidence.
-    temporal_outlier
-        A point whose jump from the midpoint of its neighbours in time exceeds this many
-        times the vertex's median jump (and ``temporal_floor_cm``) is a temporal outlier.
-    temporal_floor_cm
-        Jumps below this are never outliers (at 30 fps; scaled by ``(30 / fps)^2``).
-    candidates
-        Candidate surface points searched per outlier (nearest frame vertices around the
-        prediction), paper's *K*.
-    candidate_radius_cm
-        Candidates lie within this distance of the prediction.
-    geodesic_weight
-        Weight of ``E_geodesic`` against ``E_temporal`` (both in m^2; E_geodesic is
-        averaged over the anchors).
-    refine_iterations
-        Outlier detection + re-solve passes.
-    smooth
-        Weight ``mu`` of the temporal smoother ``sum w ||z - p||^2 + mu ||D2 z||^2`` (per
-        vertex) at 30 fps, scaled by ``(fps / 30)^4`` (the same cut-off in Hz); 0
-        disables it.
-    smooth_iterations
-        Smooth + re-project passes.
-    coherent
-        Frame-to-frame registration anchored by the per-frame maps
-        (:func:`~pano4d.track.temporal.register_frames`) before smoothing.
-    icp_iterations
-        Closest-point passes per frame in that registration.
-    icp_k
-        Laplace–Beltrami functions of its smooth motion field.
-    icp_robust_cm
-        Cauchy scale of its closest-point distances.
-    prior_pull
-        Weight of the per-frame map's point against the closest point (1) at every pass.
-    registration
-        ``"arap"`` (as-rigid-as-possible solves) or ``"smooth"`` (smooth-field moves).
-    stiffness
-        Weight of the as-rigid-as-possible energy.
-    prior_motion
-        Share of the maps' frame-to-frame motion used to start each frame (0: start from
-        the previous frame).
     """
 
     zoomout: ZoomOutSettings = field(default_factory=ZoomOutSettings)
+    neighbour_map: bool = True
     fit_k: int = 160
     fit_ridge: float = 1e-4
     fit_iterations: int = 3
@@ -92,37 +69,117 @@ class TrackSettings:
     anchors: int = 32
     geodesic_outlier: float = 0.25
     far_cm: float = 2.0
+
+    def __post_init__(self) -> None:
+        if self.fit_k < 2 or self.anchors < 3:
+            raise ValueError(f"invalid frame settings {self}")
+        if self.fit_ridge < 0:
+            raise ValueError("fit_ridge must be >= 0")
+
+
+@dataclass(frozen=True)
+class RefineSettings:
+    """The paper's outlier re-solve on the reference map's trajectories (``pano4d.track.temporal``).
+
+    Attributes
+    ----------
+    temporal_outlier
+        A point whose jump from the midpoint of its neighbours in time exceeds this many
+        times the vertex's median jump (and ``temporal_floor_cm``) is a temporal outlier.
+    temporal_floor_cm
+        Jumps below this are never outliers (at 30 fps; scaled by :func:`per_frame_scale`).
+    candidates
+        Candidate surface points searched per outlier (nearest frame vertices around the
+        prediction), the paper's *K*.
+    candidate_radius_cm
+        Candidates lie within this distance of the prediction.
+    geodesic_weight
+        Weight of ``E_geodesic`` against ``E_temporal`` (both in m^2; E_geodesic is
+        averaged over the anchors).
+    iterations
+        Outlier detection + re-solve passes (0: the maps as they are).
+    """
+
     temporal_outlier: float = 4.0
     temporal_floor_cm: float = 1.5
     candidates: int = 24
     candidate_radius_cm: float = 5.0
     geodesic_weight: float = 1.0
-    refine_iterations: int = 2
-    smooth: float = 0.5
-    smooth_iterations: int = 2
-    coherent: bool = True
-    icp_iterations: int = 4
-    icp_k: int = 60
-    icp_robust_cm: float = 2.0
-    prior_pull: float = 0.05
-    registration: str = "arap"
-    stiffness: float = 2.0
-    prior_motion: float = 1.0
+    iterations: int = 2
 
     def __post_init__(self) -> None:
-        if self.fit_k < 2 or self.anchors < 3 or self.candidates < 1:
-            raise ValueError(f"invalid track settings {self}")
-        if self.registration not in ("arap", "smooth"):
-            raise ValueError(f"registration must be 'arap' or 'smooth', got {self.registration!r}")
-        if self.smooth < 0 or self.fit_ridge < 0 or self.geodesic_weight < 0:
-            raise ValueError("smooth, fit_ridge and geodesic_weight must be >= 0")
+        if self.candidates < 1 or self.geodesic_weight < 0 or self.iterations < 0:
+            raise ValueError(f"invalid refine settings {self}")
+
+
+@dataclass(frozen=True)
+class TrackSettings:
+    """How :func:`pano4d.track.track` turns uncorrelated frames into one moving mesh.
+
+    Attributes
+    ----------
+    frame
+        :class:`FrameSettings`: the per-frame maps.
+    refine
+        :class:`RefineSettings`: the paper's outlier re-solve of the reference's maps.
+    register
+        :class:`~pano4d.track.register.RegisterSettings`: the deformation-graph
+        registration of every frame from its tracked neighbour.
+    """
+
+    frame: FrameSettings = field(default_factory=FrameSettings)
+    refine: RefineSettings = field(default_factory=RefineSettings)
+    register: RegisterSettings = field(default_factory=RegisterSettings)
 
     def to_json(self) -> dict:
         return asdict(self)
 
     @staticmethod
-    def from_json(d: dict) -> TrackSettings:
-        d = dict(d)
-        if isinstance(d.get("zoomout"), dict):
-            d["zoomout"] = ZoomOutSettings(**d["zoomout"])
-        return TrackSettings(**d)
+    def from_json(d: dict, base: TrackSettings | None = None) -> TrackSettings:
+        """Settings from a (possibly partial) JSON object, over ``base`` (default: the defaults).
+
+        Unknown keys raise ``ValueError`` naming them (a typo must not be silently ignored).
+        """
+        return _merge(base if base is not None else TrackSettings(), d, "")
+
+    @staticmethod
+    def load(path: str | os.PathLike[str]) -> TrackSettings:
+        """Settings from a JSON file (partial: the rest are the defaults).
+
+        Raises
+        ------
+        InputError
+            The file is missing, not JSON, or names a setting that does not exist.
+        """
+        from pano4d.errors import InputError
+
+        try:
+            d = json.loads(open(path, encoding="utf-8").read())
+        except FileNotFoundError:
+            raise InputError("no such settings file", path) from None
+        except (OSError, ValueError) as e:
+            raise InputError(f"not a JSON settings file ({e})", path) from None
+        if not isinstance(d, dict):
+            raise InputError("a settings file holds one JSON object", path)
+        try:
+            return TrackSettings.from_json(d)
+        except (TypeError, ValueError) as e:
+            raise InputError(str(e), path) from None
+
+
+def _merge(obj, d: dict, where: str):
+    """``obj`` (a frozen dataclass) with the values of ``d`` replaced, recursively."""
+    known = {f.name: f for f in fields(obj)}
+    bad = [k for k in d if k not in known]
+    if bad:
+        raise ValueError(f"unknown setting{'s' if len(bad) > 1 else ''} {', '.join(where + k for k in bad)}")
+    new = {}
+    for k, v in d.items():
+        cur = getattr(obj, k)
+        if is_dataclass(cur) and isinstance(v, dict):
+            new[k] = _merge(cur, v, f"{where}{k}.")
+        elif isinstance(cur, tuple) and isinstance(v, list):
+            new[k] = tuple(v)
+        else:
+            new[k] = v
+    return replace(obj, **new)

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -19,13 +20,9 @@ from pano4d.io.mesh import Mesh
 from pano4d.surface import Surface, Topology
 from pano4d.track.frame import FrameResult, ReferenceContext, match_frame
 from pano4d.track.reference import choose_reference
-from pano4d.track.settings import TrackSettings
-from pano4d.track.temporal import (
-    register_frames,
-    resolve_outliers,
-    smooth_and_project,
-    temporal_outliers,
-)
+from pano4d.track.register import register_sequence
+from pano4d.track.settings import FrameSettings, RefineSettings, TrackSettings
+from pano4d.track.temporal import resolve_outliers, temporal_outliers
 
 #: Keys of a tracked ``.npz`` (``pano4d track --out``).
 TRACKED_KEYS: tuple[str, ...] = ("faces", "vertices", "reference", "frame_face", "frame_bary", "confidence",
@@ -41,24 +38,30 @@ class Tracked:
     faces
         ``(F, 3) int64`` the reference frame's triangles.
     vertices
-        ``(N, V, 3) float32`` metres; ``vertices[reference]`` is the reference scan.
+        ``(N, V, 3) float32`` metres: the reference mesh deformed onto each frame (it hugs
+        the frame's surface, but is not projected onto it); ``vertices[reference]`` is the
+        reference scan.
     reference
         Index of the reference frame.
     frame_face
-        ``(N, V) int64`` face of frame ``n`` holding reference vertex ``i``'s point.
+        ``(N, V) int64`` face of frame ``n`` holding the closest point of tracked vertex ``i``
+        on that frame's surface.
     frame_bary
         ``(N, V, 3) float32`` its barycentric coordinates in that face.
     confidence
-        ``(N, V) float32`` in ``[0, 1]``: low where the map was doubtful (outlier, far from
-        the frame's surface, moved by the refinement).
+        ``(N, V) float32`` in ``[0, 1]``: low where the tracked vertex is far from the
+        frame's surface (a part the frame lacks, or a part the tracking lost), where one of
+        its triangles is crumpled, and where the maps flagged an outlier.
     outlier
-        ``(N, V) bool`` points flagged as outliers (re-solved by the refinement).
+        ``(N, V) bool`` points the maps or the refinement flagged as outliers.
     frames
         ``N`` frame names (file names).
     topology
         Per frame :class:`~pano4d.surface.Topology`.
     stats
-        Per-frame figures and timings (JSON-able).
+        Per-frame figures and timings (JSON-able); ``stats["visible"][n]`` holds frame ``n``'s
+        visible-failure figures (:func:`pano4d.eval.visible.visible_failures`: ``crumpled``,
+        ``flipped``, ``scan_farthest_mm``, ``uncovered_5mm``, ``uncovered_10mm``).
     raw
         ``(N, V, 3) float32`` the per-frame stage's points before the sequence refinement
         (for comparisons), or ``None``.
@@ -141,8 +144,10 @@ def check_units(surfaces: Sequence[Surface], names: Sequence[str]) -> None:
                              f"{d:.4g} vs median {med:.4g}): frames in different units?", name)
 
 
-def _settings_key(settings: TrackSettings, reference: int, ref_name: str, model_id: str) -> str:
-    blob = json.dumps({"settings": settings.to_json(), "reference": reference, "ref": ref_name, "model": model_id},
+def _frame_key(settings: FrameSettings, reference: int, ref_name: str, model_id: str) -> str:
+    """Key of the per-frame work files: what the per-frame stage depends on (its settings,
+    the reference, the model), not the sequence stages after it."""
+    blob = json.dumps({"frame": asdict(settings), "reference": reference, "ref": ref_name, "model": model_id},
                       sort_keys=True, default=str)
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
@@ -155,9 +160,60 @@ def _digest(surface: Surface) -> str:
     return h.hexdigest()
 
 
-def _work_file(work: Path, key: str, n: int, name: str, digest: str) -> Path:
-    safe = "".join(c if c.isalnum() or c in "._-" else "_" for c in name)
-    return work / f"frame_{n:05d}_{safe}_{key}_{digest}.npz"
+class FrameStore:
+    """The per-frame results on disk, one atomically written ``.npz`` per frame, read back
+    on demand: a sequence of any length holds one or two frames' results in memory at a
+    time, an interrupted run resumes, a rerun skips the frames already done.
+
+    A file's name carries the frame's index and name, the key of everything the per-frame
+    stage depends on, and the content hash of the frame (and of its neighbour, whose map
+    it holds), so an edited scan is recomputed.
+    """
+
+    def __init__(self, folder: Path, key: str, names: Sequence[str], digests: Sequence[str],
+                 neighbours: Sequence[int]) -> None:
+        self.folder = folder
+        folder.mkdir(parents=True, exist_ok=True)
+        self.key = key
+        self.names = list(names)
+        self.digests = list(digests)
+        self.neighbours = list(neighbours)
+
+    def path(self, n: int) -> Path:
+        safe = "".join(c if c.isalnum() or c in "._-" else "_" for c in self.names[n])
+        nb = self.neighbours[n]
+        tag = self.digests[n] + ("" if nb < 0 else "-" + self.digests[nb])
+        return self.folder / f"frame_{n:05d}_{safe}_{self.key}_{tag}.npz"
+
+    def get(self, n: int, n_vertices: int | None = None) -> FrameResult | None:
+        """Frame ``n``'s result, or ``None`` when it is missing, damaged or of another reference size."""
+        path = self.path(n)
+        if not path.exists():
+            return None
+        r = _load_frame(path)
+        if r is None or (n_vertices is not None and len(r.face) != n_vertices):
+            return None
+        return r
+
+    def put(self, n: int, r: FrameResult) -> None:
+        save_npz(self.path(n), stats=np.array(json.dumps(r.stats)), **r.arrays())
+
+    def frame_geodesic(self) -> _LazyField:
+        """A sequence whose item ``n`` reads frame ``n``'s distance fields from its file."""
+        return _LazyField(self, "frame_geodesic")
+
+
+class _LazyField:
+    """``store_field[n]``: one array of frame ``n``'s file, read when asked for."""
+
+    def __init__(self, store: FrameStore, name: str) -> None:
+        self.store, self.name = store, name
+
+    def __len__(self) -> int:
+        return len(self.store.names)
+
+    def __getitem__(self, n: int) -> np.ndarray:
+        return load_npz(self.store.path(n))[self.name]
 
 
 def _load_frame(path: Path) -> FrameResult | None:
@@ -165,13 +221,10 @@ def _load_frame(path: Path) -> FrameResult | None:
         z = load_npz(path)
         return FrameResult(z["face"].astype(np.int64), z["bary"].astype(np.float64), z["points"].astype(np.float64),
                            z["confidence"], z["outlier"].astype(bool), z["geodesic"], z["matched"].astype(np.int64),
-                           z["frame_geodesic"], json.loads(str(z["stats"])))
+                           z["frame_geodesic"], json.loads(str(z["stats"])), int(z["neighbour"]),
+                           z["neighbour_map"].astype(np.int64))
     except (InputError, KeyError):
         return None
-
-
-def _save_frame(path: Path, r: FrameResult) -> None:
-    save_npz(path, stats=np.array(json.dumps(r.stats)), **r.arrays())
 
 
 def _identity_result(ctx: ReferenceContext, n: int) -> FrameResult:
@@ -195,7 +248,8 @@ def _identity_result(ctx: ReferenceContext, n: int) -> FrameResult:
                        geo, {"frame": n, "reference": True, "seconds": {}})
 
 
-def _frame_task(ctx: ReferenceContext, vertices: np.ndarray, faces: np.ndarray, name: str, n: int) -> FrameResult:
+def _frame_task(ctx: ReferenceContext, vertices: np.ndarray, faces: np.ndarray, name: str, n: int,
+                neighbour: tuple[np.ndarray, np.ndarray, str, int] | None = None) -> FrameResult:
     """One frame on a Dask worker, with as many threads as the worker has."""
     import torch
     from threadpoolctl import threadpool_limits
@@ -210,14 +264,138 @@ def _frame_task(ctx: ReferenceContext, vertices: np.ndarray, faces: np.ndarray, 
 
     torch.set_num_threads(threads)
     numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    nb = None if neighbour is None else Surface(neighbour[0], neighbour[1], neighbour[2], validate=False)
     with threadpool_limits(threads):
-        return match_frame(ctx, Surface(vertices, faces, name, validate=False), n)
+        return match_frame(ctx, Surface(vertices, faces, name, validate=False), n, nb,
+                           -1 if neighbour is None else neighbour[3])
+
+
+def neighbour_of(n: int, reference: int) -> int:
+    """The frame a frame is registered from: the one next to it on the reference's side."""
+    return n - 1 if n > reference else (n + 1 if n < reference else -1)
+
+
+def _match_frames(ctx: ReferenceContext, surfaces: list[Surface], store: FrameStore, reference: int,
+                  ident: FrameResult, client, progress: bool) -> None:
+    """The per-frame stage for every frame not in ``store`` yet (in order here, or as Dask
+    tasks on ``client``); each result goes to its file as soon as it is done and every
+    frame's caches are dropped, so memory stays flat in the number of frames."""
+    N = len(surfaces)
+    V = ctx.n_vertices
+    use_nb = ctx.settings.neighbour_map
+    todo = [n for n in range(N) if store.get(n, V) is None]
+    if reference in todo:
+        store.put(reference, ident)
+        todo.remove(reference)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=N, initial=N - len(todo), desc="tracking frames", unit="frame")
+
+    def done(n: int, r: FrameResult) -> None:
+        store.put(n, r)
+        surfaces[n].drop_caches()
+        if bar is not None:
+            bar.update()
+
+    if client is None:
+        # from the reference outwards: each frame's neighbour is the frame just matched, whose
+        # descriptors and basis are still there (kept one frame longer, then dropped)
+        order = sorted(todo, key=lambda n: (n < reference, abs(n - reference)))
+        kept = -1
+        for n in order:
+            nb = neighbour_of(n, reference) if use_nb else -1
+            store.put(n, match_frame(ctx, surfaces[n], n, surfaces[nb] if nb >= 0 else None, nb))
+            if kept >= 0 and kept != reference:
+                surfaces[kept].drop_caches()
+            kept = n
+            if bar is not None:
+                bar.update()
+        if kept >= 0 and kept != reference:
+            surfaces[kept].drop_caches()
+    else:
+        from distributed import as_completed
+
+        shared = client.scatter(ctx, broadcast=True, hash=False)
+
+        def arrays(n: int):
+            nb = neighbour_of(n, reference) if use_nb else -1
+            if nb < 0:
+                return None
+            return surfaces[nb].vertices, surfaces[nb].faces, surfaces[nb].name, nb
+
+        futures = {client.submit(_frame_task, shared, surfaces[n].vertices, surfaces[n].faces, store.names[n], n,
+                                 arrays(n), pure=False): n for n in todo}
+        for fut in as_completed(futures):
+            done(futures[fut], fut.result())
+            fut.release()
+    if bar is not None:
+        bar.close()
+
+
+@dataclass
+class _Maps:
+    """The per-frame stage's results of a whole sequence (``N`` frames, ``V`` reference
+    vertices), gathered from the store: ``points``, ``bary`` ``(N, V, 3)``, ``face``,
+    ``matched`` ``(N, V)``, ``confidence``, ``outlier`` ``(N, V)``, ``geodesic`` ``(N, V, A)
+    float16`` and the per-frame stats."""
+
+    points: np.ndarray
+    face: np.ndarray
+    bary: np.ndarray
+    confidence: np.ndarray
+    outlier: np.ndarray
+    geodesic: np.ndarray | None
+    matched: np.ndarray
+    stats: list[dict]
+
+
+def _gather(store: FrameStore, N: int, V: int) -> _Maps:
+    first = store.get(0, V)
+    assert first is not None
+    A = first.geodesic.shape[1]
+    m = _Maps(np.empty((N, V, 3)), np.empty((N, V), np.int64), np.empty((N, V, 3)), np.empty((N, V), np.float32),
+              np.empty((N, V), bool), np.empty((N, V, A), np.float16), np.empty((N, V), np.int64), [])
+    for n in range(N):
+        r = first if n == 0 else store.get(n, V)
+        assert r is not None
+        m.points[n], m.face[n], m.bary[n] = r.points, r.face, r.bary
+        m.confidence[n], m.outlier[n], m.geodesic[n], m.matched[n] = r.confidence, r.outlier, r.geodesic, r.matched
+        m.stats.append(r.stats)
+    return m
+
+
+def _refine_maps(surfaces: list[Surface], maps: _Maps, store: FrameStore, ctx: ReferenceContext, reference: int,
+                 st: RefineSettings, fps: float) -> tuple[np.ndarray, dict]:
+    """The paper's refinement of the reference maps in place (temporal outliers, re-solve);
+    returns every point flagged on the way ``(N, V) bool`` and per-pass figures."""
+    flagged = maps.outlier.copy()
+    info: dict = {}
+    fg = store.frame_geodesic()
+    for it in range(st.iterations):
+        tout = temporal_outliers(maps.points, reference, st, fps=fps)
+        out = (maps.outlier if it == 0 else np.zeros_like(maps.outlier)) | tout
+        out[reference] = False
+        flagged |= out
+        moved = resolve_outliers(surfaces, maps.points, maps.face, maps.bary, out, maps.geodesic, fg,
+                                 ctx.geodesic.astype(np.float64), st)
+        info[f"pass_{it}"] = {"temporal_outliers": float(tout.mean()), "resolved": int(moved)}
+        for n in np.flatnonzero(out.any(axis=1)):
+            surfaces[n].drop_caches()
+    return flagged, info
 
 
 def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matcher=None, reference: int | None = None,
           settings: TrackSettings | None = None, names: Sequence[str] | None = None, work: str | os.PathLike[str] | None = None,
           progress: bool = False, refine: bool = True, fps: float = 30.0, client=None) -> Tracked:
-    """Track a sequence of uncorrelated meshes: reference frame -> every frame.
+    """Track a sequence of uncorrelated meshes: the reference frame moving through every frame.
+
+    Three stages (``docs/track.md``): per frame, the reference's map and the neighbouring
+    frame's map (independent frames: in parallel on ``client``); the paper's outlier
+    re-solve of the reference maps; then, from the reference outwards, a deformation-graph
+    registration of each frame from its tracked neighbour (:mod:`pano4d.track.register`),
+    which cannot tear the surface.
 
     Parameters
     ----------
@@ -235,19 +413,20 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
         Frame names (file names), for messages and the output.
     work
         Folder for per-frame results, written atomically: an interrupted run resumes, a
-        rerun skips the frames already done (keyed by settings, reference and model).
+        rerun skips the frames already done (keyed by the per-frame settings, the reference
+        and the model). ``None``: a temporary folder, removed at the end.
     progress
-        Progress bar over frames.
+        Progress bars.
     refine
-        Run the sequence refinement (temporal outliers, re-solve, smoothing); ``False``
-        gives the per-frame stage's points (for comparisons).
+        Run the sequence stages (outlier re-solve, registration); ``False`` gives the
+        per-frame stage's surface points (for comparisons).
     fps
-        Frame rate (metadata of the output).
+        Frame rate (scales the temporal thresholds; metadata of the output).
     client
-        A ``distributed.Client``: the frames are matched on its workers (the reference
-        context is broadcast once, each task gets one frame's arrays; work files are read
-        and written here, so the workers need no shared disk). ``None``: in order, in this
-        process. Both give the same result.
+        A ``distributed.Client``: the per-frame stage runs on its workers (the reference
+        context is broadcast once, each task gets one frame's arrays and its neighbour's;
+        work files are read and written here, so the workers need no shared disk).
+        ``None``: in order, in this process. Both give the same result.
 
     Returns
     -------
@@ -259,6 +438,8 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
         No frames, a frame without triangles, frames in different units, ``reference`` out
         of range.
     """
+    import tempfile
+
     from pano4d.match import Matcher
 
     st = settings if settings is not None else TrackSettings()
@@ -274,102 +455,51 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
         raise InputError(f"reference frame {reference} out of range (0..{len(surfaces) - 1})")
     matcher = matcher if matcher is not None else Matcher(None)
     t0 = time.perf_counter()
-    ctx = ReferenceContext(surfaces[reference], matcher, st)
+    ctx = ReferenceContext(surfaces[reference], matcher, st.frame)
     t_ref = time.perf_counter() - t0
-    wdir = Path(work) if work is not None else None
-    key = _settings_key(st, reference, nm[reference] + _digest(surfaces[reference]),
-                        str(matcher.descriptor.meta.get("trained", "")) + str(matcher.descriptor.meta.get("net", "")))
-    if wdir is not None:
-        wdir.mkdir(parents=True, exist_ok=True)
+    N, V = len(surfaces), ctx.n_vertices
+    digests = [_digest(s) for s in surfaces]
+    key = _frame_key(st.frame, reference, nm[reference] + digests[reference],
+                     str(matcher.descriptor.meta.get("trained", "")) + str(matcher.descriptor.meta.get("net", "")))
+    neighbours = [neighbour_of(n, reference) if st.frame.neighbour_map else -1 for n in range(N)]
+    ident = _identity_result(ctx, reference)
+    with contextlib.ExitStack() as stack:
+        folder = Path(work) if work is not None else Path(stack.enter_context(tempfile.TemporaryDirectory()))
+        store = FrameStore(folder, key, nm, digests, neighbours)
+        _match_frames(ctx, surfaces, store, reference, ident, client, progress)
+        t_frames = time.perf_counter() - t0 - t_ref
+        maps = _gather(store, N, V)
+        raw = maps.points.astype(np.float32)
+        t1 = time.perf_counter()
+        refine_stats: dict = {}
+        outlier = maps.outlier.copy()
+        if refine and N >= 3:
+            outlier, refine_stats = _refine_maps(surfaces, maps, store, ctx, reference, st.refine, fps)
+        t_refine = time.perf_counter() - t1
+        P, face, bary, conf = maps.points, maps.face, maps.bary, maps.confidence
+        visible: list[dict] = []
+        t2 = time.perf_counter()
+        if refine and N >= 2:
+            def nb_map(n: int) -> np.ndarray | None:
+                r = store.get(n, V) if neighbours[n] >= 0 else None
+                return r.neighbour_map if r is not None and r.neighbour == neighbours[n] else None
 
-    def work_path(n: int) -> Path | None:
-        return _work_file(wdir, key, n, nm[n], _digest(surfaces[n])) if wdir is not None else None
-
-    def done(n: int) -> FrameResult | None:
-        path = work_path(n)
-        if path is not None and path.exists():
-            r = _load_frame(path)
-            if r is not None and len(r.face) == ctx.n_vertices:
-                return r
-        return None
-
-    def keep(n: int, r: FrameResult) -> FrameResult:
-        path = work_path(n)
-        if path is not None:
-            _save_frame(path, r)
-        if n != reference:
-            surfaces[n].drop_described()
-        return r
-
-    found: dict[int, FrameResult] = {}
-    for n in range(len(surfaces)):
-        r = done(n)
-        if r is not None:
-            found[n] = r
-    if reference not in found:
-        found[reference] = keep(reference, _identity_result(ctx, reference))
-    todo = [n for n in range(len(surfaces)) if n not in found]
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=len(surfaces), initial=len(surfaces) - len(todo), desc="tracking frames", unit="frame")
-    if client is None:
-        for n in todo:
-            found[n] = keep(n, match_frame(ctx, surfaces[n], n))
-            if bar is not None:
-                bar.update()
-    else:
-        from distributed import as_completed
-
-        shared = client.scatter(ctx, broadcast=True, hash=False)
-        futures = {client.submit(_frame_task, shared, surfaces[n].vertices, surfaces[n].faces, nm[n], n,
-                                 pure=False): n for n in todo}
-        for fut in as_completed(futures):
-            n = futures[fut]
-            found[n] = keep(n, fut.result())
-            if bar is not None:
-                bar.update()
-    if bar is not None:
-        bar.close()
-    results = [found[n] for n in range(len(surfaces))]
-    t_frames = time.perf_counter() - t0 - t_ref
-    N = len(results)
-    P = np.stack([r.points for r in results])
-    face = np.stack([r.face for r in results])
-    bary = np.stack([r.bary for r in results])
-    conf = np.stack([r.confidence for r in results]).astype(np.float32)
-    outlier = np.stack([r.outlier for r in results])
-    geo = np.stack([r.geodesic for r in results]).astype(np.float64)
-    raw = P.astype(np.float32)
-    matched = np.stack([r.matched for r in results])
-    t1 = time.perf_counter()
-    refine_stats: dict = {}
-    if refine and N >= 3:
-        flagged = outlier.copy()
-        for it_ in range(st.refine_iterations):
-            tout = temporal_outliers(P, reference, st, fps=fps)
-            out = (outlier if it_ == 0 else np.zeros_like(outlier)) | tout
-            out[reference] = False
-            flagged |= out
-            moved = resolve_outliers(surfaces, P, face, bary, out, geo, [r.frame_geodesic for r in results],
-                                     ctx.geodesic.astype(np.float64), st)
-            refine_stats[f"pass_{it_}"] = {"temporal_outliers": float(tout.mean()), "resolved": int(moved)}
-        if st.coherent:
-            P, face, bary, _ = register_frames(ctx, surfaces, P, reference, st)
-        for _ in range(st.smooth_iterations if st.smooth > 0 else 0):
-            # mu is set for 30 fps: the same cut-off in Hz at another rate is mu (fps / 30)^4
-            P, face, bary, _ = smooth_and_project(surfaces, P, reference, st.smooth * (fps / 30.0) ** 4)
-        conf = np.where(flagged & ~outlier, 0.5 * conf, conf).astype(np.float32)
-        outlier = flagged
-    t_refine = time.perf_counter() - t1
+            maps.geodesic = None  # the largest per-frame array; the registration does not read it
+            weights = maps.confidence * ~outlier
+            visible = [{} for _ in range(N)]
+            # each frame's map row is read before that frame is yielded: the result takes its place
+            for n, fit in register_sequence(surfaces, reference, P, weights, nb_map, st.register, progress):
+                P[n], face[n], bary[n] = fit.vertices, fit.face, fit.bary
+                conf[n] = fit.confidence * np.where(outlier[n], 0.75, 1.0)
+                visible[n] = fit.stats
+        t_register = time.perf_counter() - t2
     # the reference frame is the reference scan itself
-    ident = results[reference]  # _identity_result, as computed (or read back) above
     P[reference], face[reference], bary[reference] = ident.points, ident.face, ident.bary
     conf[reference], outlier[reference] = ident.confidence, False
-    stats = {"reference": int(reference), "frames": [r.stats for r in results],
-             "seconds": {"reference": t_ref, "frames": t_frames, "refine": t_refine,
+    stats = {"reference": int(reference), "frames": maps.stats, "visible": visible,
+             "seconds": {"reference": t_ref, "frames": t_frames, "refine": t_refine, "register": t_register,
                          "total": time.perf_counter() - t_start},
              "refine": refine_stats, "settings": st.to_json()}
     return Tracked(np.asarray(ctx.surface.faces, np.int64), P.astype(np.float32), int(reference), face,
-                   bary.astype(np.float32), conf, outlier, list(nm), topo, stats, raw, matched, fps)
+                   bary.astype(np.float32), conf.astype(np.float32), outlier, list(nm), topo, stats, raw,
+                   maps.matched, fps)

@@ -95,6 +95,36 @@ def confidence_plot(per_frame: list[dict]) -> bytes:
     return _fig_png(fig)
 
 
+def visible_plot(per_frame: list[dict]) -> bytes:
+    """What a person sees per frame: crumpled triangles and uncovered scan (% , left) and the
+    scan's farthest point from the tracked surface (mm, right), with the goals dashed. PNG bytes."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    n = np.arange(len(per_frame))
+    fig, ax = plt.subplots(figsize=(8, 3.0))
+    ax.plot(n, [100 * r["crumpled"] for r in per_frame], "-o", ms=3, color="#c0392b", label="crumpled triangles")
+    ax.plot(n, [100 * r["uncovered_5mm"] for r in per_frame], "-", color="#e67e22", label="scan > 5 mm from tracked")
+    ax.plot(n, [100 * r["uncovered_10mm"] for r in per_frame], "--", color="#e67e22", label="scan > 1 cm from tracked")
+    ax.axhline(0.1, color="#c0392b", lw=0.8, ls=":")
+    ax.set_xlabel("frame")
+    ax.set_ylabel("% (goal 0.1)")
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax2 = ax.twinx()
+    ax2.plot(n, [r["scan_farthest_mm"] for r in per_frame], "-", color="#2471a3", label="scan's farthest point")
+    ax2.axhline(10.0, color="#2471a3", lw=0.8, ls=":")
+    ax2.set_ylabel("mm (goal 10)")
+    ax2.set_ylim(bottom=0)
+    l1, b1 = ax.get_legend_handles_labels()
+    l2, b2 = ax2.get_legend_handles_labels()
+    ax.legend(l1 + l2, b1 + b2, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=4, frameon=False)
+    ax.set_title("visible failures of the tracked mesh per frame")
+    return _fig_png(fig)
+
+
 def rate_plot(encode: dict, bpvf: float, draco_bpvf: float) -> bytes:
     """The stream's bytes by section and its rate beside Draco's on the input scans. PNG bytes."""
     import matplotlib
@@ -197,17 +227,41 @@ def write_report(path: str | os.PathLike[str], info: dict, tracked, decoded, sca
             ("tracked vs input scans: mean distance", f"{f['tracked_mean_mm']:.3f} mm"),
             ("KG error of the stream", f"{f['kg']:.3f} % against the tracked animation"),
             ("tracking confidence", f"{f['confidence_mean']:.3f} mean; outliers {100 * f['outlier_share']:.2f} %")]
+    if "crumpled_max" in f:
+        rows.append(("visible failures (worst frame)", f"{100 * f['crumpled_max']:.2f} % crumpled, "
+                                                        f"{100 * f['uncovered_5mm_max']:.2f} % of the scan beyond 5 mm, "
+                                                        f"farthest {f['scan_farthest_mm_max']:.1f} mm"))
     if "gt_error_cm" in f:
         rows.append(("correspondence error vs ground truth", f"{f['gt_error_cm']:.3f} cm tracked, "
                                                              f"{f['gt_error_decoded_cm']:.3f} cm decoded"))
     if "seconds" in info:
         rows.append(("time", f"{info['seconds']['total']:.1f} s"))
     cols = ["frame", "name", "vertices", "genus", "boundaries", "components", "hausdorff_mm", "mean_mm", "confidence",
-            "outlier_share"] + (["gt_error_cm"] if "gt_error_cm" in pf[0] else [])
+            "outlier_share"] + [k for k in ("crumpled", "uncovered_5mm", "scan_farthest_mm") if k in pf[0]] + (
+            ["gt_error_cm"] if "gt_error_cm" in pf[0] else [])
 
     def cell(v) -> str:
         return f"{v:.3f}" if isinstance(v, float) else html.escape(str(v))
 
+    visible = ""
+    if "crumpled" in pf[0]:
+        from pano4d.viz.failures import failure_views
+
+        wv = f.get("worst_visible_frame", 0)
+        scan = scans[wv]
+        sv, sf = (scan.vertices, scan.faces) if hasattr(scan, "vertices") else scan
+        views = failure_views(tracked.vertices[wv], tracked.faces, tracked.vertices[f["reference"]], sv, sf, up=up,
+                              label=f"frame {wv}")
+        r = pf[wv]
+        visible = f"""<h2>Visible failures</h2>
+<img alt="visible failures per frame" src="{_uri(visible_plot(pf))}">
+<p>Worst frame for a viewer: {wv} ({html.escape(r['name'])}): {100 * r['crumpled']:.2f} % of the tracked triangles
+crumpled, {100 * r['uncovered_5mm']:.2f} % of the scan farther than 5 mm from the tracked surface
+({100 * r['uncovered_10mm']:.2f} % farther than 1 cm), the scan's farthest point {r['scan_farthest_mm']:.1f} mm away.</p>
+<img alt="worst frame: tracked mesh beside its scan" src="{_uri(_pil_png(views))}">
+<p class="note">Left of each pair, the tracked mesh with its crumpled triangles in red (area outside 1/3 to 3 times the
+reference's, or folded over); right, the input scan coloured by each vertex's exact distance to the tracked surface
+(grey 0, orange 1 cm, red 2 cm and beyond): a red part is one the tracked mesh does not cover.</p>"""
     frame_table = ("<table><tr>" + "".join(f"<th>{c}</th>" for c in cols) + "</tr>"
                    + "".join("<tr>" + "".join(f'<td class="n">{cell(r[c])}</td>' for c in cols) + "</tr>" for r in pf)
                    + "</table>")
@@ -222,6 +276,7 @@ decoded animation.</p>
 <img alt="per-frame error" src="{_uri(error_plot(pf))}">
 <p class="note">Hausdorff: the largest distance between the decoded frame and the scan of that frame, both ways
 (vertices to surface). Mean: the average of the two directions' mean distances.</p>
+{visible}
 <h2>Tracking confidence</h2>
 <img alt="confidence" src="{_uri(confidence_plot(pf))}">
 <h2>Rate</h2>

@@ -1,0 +1,393 @@
+"""Frame registration on the deformation graph: the maps give the pose, the scan the surface.
+
+For one frame, from the node transforms of the nearest frame already tracked:
+
+1. *Pose*: Gauss-Newton on the graph towards the per-frame map's points (robust Cauchy
+   weights whose scale shrinks over the passes, so a map outlier - a patch sent to the
+   wrong limb - is outvoted by its neighbours instead of tearing the surface).
+2. *Surface*: iterative closest points in both directions, point-to-plane, with
+   compatible normals only (a vertex of the inner arm never takes the torso facing it),
+   never onto a hole's rim, plus the map's points with a smaller weight (they keep the
+   surface from sliding tangentially).
+
+   - model -> scan: each sampled tracked vertex to its closest point on the scan;
+   - scan -> model: each sampled scan vertex to its closest point on the tracked mesh:
+     the term that brings a limb left behind back into the scan (coverage).
+
+The tracked frame is the graph's deformation of the reference itself, not a projection
+onto the scan: projecting every vertex onto its closest scan point is what tore limbs
+(neighbouring vertices landing on an arm and on the torso beside it). A per-vertex detail
+pass after the graph (as-rigid-as-possible, or a smooth offset along the normals) was
+tried and dropped: on marching-cubes scans, whose triangles include slivers, every
+per-vertex move flipped or squashed some of them (2.7 % and 1 % of the triangles on the
+demo, against 0.14 % for the graph alone; ``docs/track.md``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import asdict, dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from pano4d.surface import Surface
+from pano4d.track.deform import DeformationGraph, PointTerm, gauss_newton_step
+
+
+@dataclass(frozen=True)
+class RegisterSettings:
+    """Parameters of :func:`register_frame` (distances in cm, weights relative).
+
+    Attributes
+    ----------
+    reference_weight
+        Weight of the reference's map (after the paper's outlier re-solve): the anchor that
+        keeps a long sequence from drifting.
+    neighbour_weight
+        Weight of the previous tracked frame carried through the neighbour map (the map
+        between close poses; 0 ignores it).
+    spacing_cm
+        Node spacing of the deformation graph.
+    per_vertex
+        Nodes each vertex follows.
+    samples
+        Tracked and scan vertices sampled for the data terms (each side).
+    pose_iterations
+        Gauss-Newton passes towards the map's points alone.
+    icp_iterations
+        Passes with the closest-point terms.
+    reg_weight
+        Weight of the graph regulariser (mean squared residual, like the data terms) in the
+        pose passes and the first surface pass.
+    reg_final
+        Its weight at the last surface pass (geometric decrease in between: the graph
+        loosens once the pose is found, as in non-rigid ICP's stiffness schedule).
+    map_weight
+        Weight of the map's points in the surface passes (1 in the pose passes).
+    fit_weight, cover_weight
+        Weights of the model -> scan and scan -> model point-to-plane terms.
+    robust_cm
+        Cauchy scale of the map term at the first / last pose pass.
+    icp_robust_cm
+        Cauchy scale of the closest-point terms.
+    gate_cm
+        Closest points farther than this are ignored (first / last surface pass).
+    normal_cos
+        Closest points whose normals disagree by more than ``acos(normal_cos)`` are ignored.
+    """
+
+    reference_weight: float = 0.3
+    neighbour_weight: float = 1.0
+    spacing_cm: float = 5.0
+    per_vertex: int = 4
+    samples: int = 6000
+    pose_iterations: int = 6
+    icp_iterations: int = 8
+    reg_weight: float = 1.0
+    reg_final: float = 0.3
+    map_weight: float = 0.05
+    fit_weight: float = 1.0
+    cover_weight: float = 1.0
+    robust_cm: tuple[float, float] = (8.0, 2.0)
+    icp_robust_cm: float = 1.0
+    gate_cm: tuple[float, float] = (8.0, 3.0)
+    normal_cos: float = 0.5
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+
+def _cauchy(r: np.ndarray, c: float) -> np.ndarray:
+    return 1.0 / (1.0 + (r / c) ** 2)
+
+
+def mesh_normals(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(F, 3)`` unit face normals and ``(V, 3)`` area-weighted unit vertex normals."""
+    tri = vertices[faces]
+    c = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    vn = np.zeros_like(vertices)
+    for j in range(3):
+        np.add.at(vn, faces[:, j], c)
+    fn = c / np.maximum(np.linalg.norm(c, axis=1, keepdims=True), 1e-300)
+    return fn, vn / np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-300)
+
+
+def boundary_faces(faces: np.ndarray, n_vertices: int) -> np.ndarray:
+    """``(F,) bool`` triangles with an edge no other triangle shares (a hole's rim)."""
+    f = np.asarray(faces, np.int64)
+    e = np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
+    key = e[:, 0] * n_vertices + e[:, 1]
+    _, inv, cnt = np.unique(key, return_inverse=True, return_counts=True)
+    lone = (cnt[inv] == 1).reshape(3, -1)
+    return lone.any(axis=0)
+
+
+class ScanSide:
+    """What the registration reads of one frame: closest points, normals, rims, a sample."""
+
+    def __init__(self, surface: Surface, samples: int, seed: int) -> None:
+        self.surface = surface
+        self.face_normals = surface.face_normals
+        self.vertex_normals = surface.vertex_normals
+        self.rim = boundary_faces(surface.faces, surface.n_vertices)
+        used = np.flatnonzero(surface.used)
+        rng = np.random.default_rng(seed)
+        self.sample = np.sort(rng.choice(used, size=min(samples, len(used)), replace=False))
+
+
+def register_frame(graph: DeformationGraph, faces: np.ndarray, R: np.ndarray, t: np.ndarray, scan: ScanSide,
+                   priors: list[tuple[np.ndarray, np.ndarray, float]], sample: np.ndarray, st: RegisterSettings,
+                   rim: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, dict]:
+    """Register the graph onto one frame (module docstring, steps 1-2).
+
+    Parameters
+    ----------
+    graph
+        The reference's deformation graph.
+    faces
+        ``(F, 3)`` the reference's triangles.
+    R, t
+        ``(K, 3, 3)``, ``(K, 3)`` the start (the nearest tracked frame's transforms).
+    scan
+        The frame (:class:`ScanSide`).
+    priors
+        ``(points (V, 3), confidence (V,), weight)`` per map: where each reference vertex
+        goes on this frame by that map (the reference's, the previous frame's), metres; 0
+        confidence ignores a vertex; ``weight`` scales the whole map.
+    sample
+        ``(S,)`` reference vertices used by the data terms.
+    rim
+        ``(F,) bool`` the reference's hole-rim triangles (:func:`boundary_faces`): their
+        vertices take no scan point (the scan beyond a hole is not theirs).
+
+    Returns
+    -------
+    R, t : the node transforms; info : per-pass figures.
+    """
+    S = scan.surface
+    rim_vertex = np.zeros(len(graph.rest), bool)
+    if rim is not None:
+        rim_vertex[faces[rim].ravel()] = True
+    info: dict = {"pose_energy": [], "icp_energy": []}
+    c0, c1 = (x / 100.0 for x in st.robust_cm)
+
+    def map_terms(x: np.ndarray, c: float, scale: float) -> list[PointTerm]:
+        out = []
+        for pts, conf, weight in priors:
+            w = np.asarray(conf, np.float64)[sample] * _cauchy(np.linalg.norm(x[sample] - pts[sample], axis=1), c)
+            out.append(PointTerm(sample, pts[sample], None, scale * weight * w / max(w.sum(), 1e-12)))
+        return out
+
+    for it in range(st.pose_iterations):
+        x = graph.apply(R, t)
+        c = c0 * (c1 / c0) ** (it / max(st.pose_iterations - 1, 1))
+        R, t, e = gauss_newton_step(graph, R, t, map_terms(x, c, 1.0), st.reg_weight)
+        info["pose_energy"].append(e)
+    g0, g1 = (x / 100.0 for x in st.gate_cm)
+    ci = st.icp_robust_cm / 100.0
+    sp_pts = S.vertices[scan.sample]
+    sp_nrm = scan.vertex_normals[scan.sample]
+    for it in range(st.icp_iterations):
+        x = graph.apply(R, t)
+        _, vn = mesh_normals(x, faces)
+        gate = g0 * (g1 / g0) ** (it / max(st.icp_iterations - 1, 1))
+        terms = []
+        # model -> scan
+        f, _, p, d = S.closest.query(x[sample])
+        ok = (d < gate) & (np.einsum("ia,ia->i", vn[sample], scan.face_normals[f]) > st.normal_cos) & ~scan.rim[f]
+        w = _cauchy(d[ok], ci)
+        terms.append(PointTerm(sample[ok], p[ok], scan.face_normals[f[ok]], st.fit_weight * w / max(len(sample), 1)))
+        # scan -> model: each scan point pulls its nearest tracked vertex along the scan's normal
+        # (point-to-plane: the vertex need not be the closest point itself; a KD-tree on the
+        # vertices cost a tenth of exact closest points on a mesh rebuilt every pass)
+        d2, j = cKDTree(x).query(sp_pts, workers=-1)
+        ok2 = (d2 < gate) & (np.einsum("ia,ia->i", vn[j], sp_nrm) > st.normal_cos) & ~rim_vertex[j]
+        w2 = _cauchy(d2[ok2], ci)
+        terms.append(PointTerm(j[ok2], sp_pts[ok2], sp_nrm[ok2], st.cover_weight * w2 / max(len(sp_pts), 1)))
+        terms += map_terms(x, c1, st.map_weight)  # the maps, weaker
+        reg = st.reg_weight * (st.reg_final / st.reg_weight) ** (it / max(st.icp_iterations - 1, 1))
+        R, t, e = gauss_newton_step(graph, R, t, terms, reg)
+        info["icp_energy"].append(e)
+        info["fit_share"] = float(ok.mean())
+        info["cover_share"] = float(ok2.mean())
+    return R, t, info
+
+
+def carry_points(points: np.ndarray, scan_prev: Surface, scan_map: np.ndarray, scan_next: Surface,
+                 far: float = 0.01) -> tuple[np.ndarray, np.ndarray]:
+    """Points near one scan carried to the next scan through a vertex-to-vertex map.
+
+    Each point takes its closest point on ``scan_prev`` and moves by the barycentric blend
+    of its triangle's corners' motions ``scan_next[map[j]] - scan_prev[j]``.
+
+    Parameters
+    ----------
+    points
+        ``(V, 3)`` points on or near ``scan_prev`` (the previous frame's tracked mesh), metres.
+    scan_map
+        ``(V_prev,) int64`` the map ``scan_prev -> scan_next``.
+
+    Returns
+    -------
+    carried : ``(V, 3)``; confidence : ``(V,)`` in ``[0, 1]``, low where the point was far
+    from ``scan_prev`` or its corners moved apart (a map torn there).
+    """
+    f, b, p, d = scan_prev.closest.query(points)
+    motion = scan_next.vertices[scan_map] - scan_prev.vertices  # (V_prev, 3)
+    corners = motion[scan_prev.faces[f]]  # (V, 3, 3)
+    m = np.einsum("vc,vca->va", b, corners)
+    spread = np.linalg.norm(corners - m[:, None, :], axis=2).max(1)
+    conf = _cauchy(d, far) * _cauchy(spread, 0.02)
+    return points + m, conf
+
+
+
+@dataclass
+class FrameFit:
+    """One registered frame.
+
+    Attributes
+    ----------
+    vertices
+        ``(V, 3)`` the tracked mesh, metres.
+    face, bary
+        ``(V,)``, ``(V, 3)`` each vertex's closest point on the frame's surface.
+    distance
+        ``(V,)`` distance of each vertex to that point, metres.
+    confidence
+        ``(V,)`` in ``[0, 1]``: low where the tracked surface left the scan or crumpled.
+    stats
+        The frame's visible-failure figures (:func:`pano4d.eval.visible.visible_failures`)
+        and the registration's own.
+    """
+
+    vertices: np.ndarray
+    face: np.ndarray
+    bary: np.ndarray
+    distance: np.ndarray
+    confidence: np.ndarray
+    stats: dict
+
+
+class Registration:
+    """The reference's deformation graph, samples and rims, registering frames one by one.
+
+    Parameters
+    ----------
+    reference
+        The reference frame.
+    settings
+        :class:`RegisterSettings`.
+    """
+
+    def __init__(self, reference: Surface, settings: RegisterSettings) -> None:
+        from pano4d.eval.visible import CrumpleMeter
+        from pano4d.track.deform import build_graph
+
+        self.reference = reference
+        self.settings = settings
+        self.faces = np.asarray(reference.faces, np.int64)
+        self.graph = build_graph(reference.vertices, self.faces, settings.spacing_cm / 100.0, settings.per_vertex)
+        self.rim = boundary_faces(self.faces, reference.n_vertices)
+        used = np.flatnonzero(reference.used)
+        rng = np.random.default_rng(0)
+        self.sample = np.sort(rng.choice(used, size=min(settings.samples, len(used)), replace=False))
+        self.meter = CrumpleMeter(reference.vertices, self.faces)
+
+    def fit(self, state: tuple[np.ndarray, np.ndarray], scan: Surface, priors: list, index: int
+            ) -> tuple[tuple[np.ndarray, np.ndarray], FrameFit]:
+        """Register one frame from ``state`` (the nearest tracked frame's node transforms)
+        and measure what a person sees (:func:`finish`)."""
+        import time
+
+        t0 = time.perf_counter()
+        R, t, info = register_frame(self.graph, self.faces, *state, ScanSide(scan, self.settings.samples, index),
+                                    priors, self.sample, self.settings, self.rim)
+        x = self.graph.apply(R, t)
+        t1 = time.perf_counter()
+        out = finish(x, self.faces, scan, self.meter)
+        out.stats.update({"seconds_register": t1 - t0, "seconds_measure": time.perf_counter() - t1,
+                          "fit_share": info.get("fit_share", 0.0), "cover_share": info.get("cover_share", 0.0)})
+        return (R, t), out
+
+
+def finish(x: np.ndarray, faces: np.ndarray, scan: Surface, meter, far: float = 0.01) -> FrameFit:
+    """Surface points, confidence and visible-failure figures of one tracked frame.
+
+    The confidence of a vertex is ``exp(-(d / far)^2)`` for its distance ``d`` to the scan,
+    times 0.25 where one of its triangles is crumpled (:class:`~pano4d.eval.visible.CrumpleMeter`).
+    """
+    from pano4d.eval.visible import coverage
+
+    f, b, _, d = scan.closest.query(x)
+    c = meter(x)
+    crumpled = c.vertex_flags(faces, len(x))
+    conf = (np.exp(-(d / far) ** 2) * np.where(crumpled, 0.25, 1.0)).astype(np.float32)
+    cov = coverage(x, faces, scan.vertices, scan.faces)
+    valid = np.isfinite(c.area_ratio)
+    stats = {"crumpled": c.share, "flipped": float(c.flipped[valid].mean()) if valid.any() else 0.0,
+             **cov.summary(), "to_scan_mean_mm": float(1000 * d.mean())}
+    return FrameFit(x, f, b, d, conf, stats)
+
+
+def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: np.ndarray,
+                      neighbour_map, settings: RegisterSettings, progress: bool = False
+                      ) -> Iterator[tuple[int, FrameFit]]:
+    """Register every frame, from the reference outwards in both directions.
+
+    Frame ``n`` starts from the node transforms of frame ``n -/+ 1`` (already tracked) and
+    follows two maps (:func:`register_frame`): the reference's (``points[n]``, weight
+    ``reference_weight``) and the previous tracked frame carried to frame ``n`` through the
+    neighbour map (:func:`carry_points`, weight ``neighbour_weight``) where there is one.
+
+    Parameters
+    ----------
+    surfaces
+        ``N`` frames (:class:`~pano4d.surface.Surface`); each frame's caches are dropped once
+        the next frame no longer needs them, so memory does not grow with ``N``.
+    reference
+        The reference frame.
+    points, confidence
+        ``(N, V, 3)``, ``(N, V)`` the reference's map per frame; row ``n`` is read before frame
+        ``n`` is yielded and never again (the caller may overwrite it with the result).
+    neighbour_map
+        ``n -> (V_prev,) int64 | None``: the map from frame ``n -/+ 1`` to frame ``n``.
+    settings
+        :class:`RegisterSettings`.
+
+    Yields
+    ------
+    ``(n, FrameFit)``: the reference first (the reference itself), then the frames after it
+    in order, then those before it backwards.
+    """
+    N = len(surfaces)
+    ref = surfaces[reference]
+    reg = Registration(ref, settings)
+    first = finish(ref.vertices.copy(), reg.faces, ref, reg.meter)
+    yield reference, first
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=N - 1, desc="registering frames", unit="frame")
+    for step in (1, -1):
+        prev, prev_fit, state = reference, first, reg.graph.identity()
+        for n in range(reference + step, N if step > 0 else -1, step):
+            priors = [(np.asarray(points[n], np.float64), np.asarray(confidence[n], np.float64),
+                       settings.reference_weight)]
+            m = neighbour_map(n)
+            if m is not None and settings.neighbour_weight > 0:
+                pts, conf = carry_points(prev_fit.vertices, surfaces[prev], m, surfaces[n])
+                priors.append((pts, conf, settings.neighbour_weight))
+            state, prev_fit = reg.fit(state, surfaces[n], priors, n)
+            if prev != reference:
+                surfaces[prev].drop_caches()
+            prev = n
+            if bar is not None:
+                bar.update()
+            yield n, prev_fit
+        if prev != reference:
+            surfaces[prev].drop_caches()
+    if bar is not None:
+        bar.close()
