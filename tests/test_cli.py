@@ -24,9 +24,19 @@ def test_bad_input_is_one_line(tmp_path):
     assert "Traceback" not in r.stderr
 
 
-def test_demo_writes_picture(tmp_path):
-    r = run("demo", "--out", str(tmp_path), "--frames", "2")
+def test_demo_writes_its_outputs_and_shows_no_broken_limb(tmp_path):
+    """``make demo`` as it is: 8 frames of jumping jacks at 10 fps, arms from overhead (the
+    reference) to the sides. Before the deformation-graph registration its arms-down frames
+    had 6 % of the triangles crumpled and the scan's hands 147 mm from the tracked surface."""
+    import json
+
+    r = run("demo", "--out", str(tmp_path))
     assert r.returncode == 0, r.stderr
+    fig = json.loads((tmp_path / "run.json").read_text())["figures"]
+    assert fig["crumpled_max"] < 0.005, fig["crumpled_max"]  # 0.21 % measured (the truth itself: 0.79 %)
+    assert fig["uncovered_10mm_max"] < 0.005, fig["uncovered_10mm_max"]  # 0.28 % measured
+    assert fig["scan_farthest_mm_max"] < 45.0, fig["scan_farthest_mm_max"]  # 32 mm: fingertips (truth: 30 mm)
+    assert fig["gt_error_cm"] < 0.8, fig["gt_error_cm"]
     assert (tmp_path / "sequence.png").stat().st_size > 1000
     assert (tmp_path / "sequence" / "groundtruth.npz").exists()
     for name in ("anim.npz", "track.png", "sequence.p4d", "decoded.npz", "report.html", "viewer.html", "sequence.glb",

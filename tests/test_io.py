@@ -90,3 +90,17 @@ def test_atomic_write_leaves_nothing_on_failure(tmp_path, sphere):
     with pytest.raises(InputError):
         save_mesh(tmp_path / "bad.ply", sphere.vertices, np.array([[0, 1, 10**9]]))
     assert list(tmp_path.iterdir()) == []
+
+
+def test_outputs_get_the_permissions_of_the_users_umask(tmp_path, sphere):
+    import os
+    import stat
+
+    from pano4d import _atomic
+
+    save_mesh(tmp_path / "a.ply", sphere.vertices, sphere.faces)
+    _atomic.write_text(tmp_path / "b.txt", "x")
+    for name in ("a.ply", "b.txt"):
+        mode = stat.S_IMODE(os.stat(tmp_path / name).st_mode)
+        assert mode == 0o666 & ~_atomic._umask(), oct(mode)  # not mkstemp's 0600
+        assert mode & stat.S_IRGRP or _atomic._umask() & stat.S_IRGRP  # readable by others unless umask says no

@@ -139,3 +139,26 @@ def test_exact_closest_point_equals_brute_force(which, posed, body_model):
     d_fast = cp.query(q)[3]
     np.testing.assert_allclose(d_fast[:n], ref[:n], rtol=0, atol=1e-12)  # near the surface: exact
     assert np.all(d_fast >= ref - 1e-12)  # never below the truth anywhere
+
+
+def test_exact_pass_far_from_the_mesh_is_exact_and_bounded_in_memory():
+    """A frame 10 m from its scan (a teleported frame): every triangle lies in every query's
+    ball; the exact pass tests them in bounded groups instead of listing the mesh per query."""
+    import tracemalloc
+
+    m = trimesh.creation.icosphere(subdivisions=5, radius=0.5)  # 20k triangles
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    cp = ClosestPoint(v, f)
+    rng = np.random.default_rng(3)
+    q = rng.normal(size=(8000, 3))
+    q = 10.0 * q / np.linalg.norm(q, axis=1, keepdims=True) + [10.0, 0, 0]
+    tracemalloc.start()
+    face, bary, _, d = cp.query(q, exact=True)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert peak < 300e6, peak  # listing every ball would hold 8000 lists of 20,480 triangles
+    tri = v[f]
+    for i in rng.choice(len(q), 24, replace=False):  # brute force over every triangle
+        b = closest_point_triangles(np.repeat(q[i][None], len(f), 0), tri[:, 0], tri[:, 1], tri[:, 2])
+        best = np.linalg.norm(np.einsum("fc,fca->fa", b, tri) - q[i], axis=1).min()
+        assert d[i] == pytest.approx(best, abs=1e-12)

@@ -15,12 +15,25 @@ from typing import Any
 import numpy as np
 
 
+def _umask() -> int:
+    """The process's umask (read by setting it and setting it back)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+#: permissions of every output: what ``open()`` would give under the user's umask (a
+#: temporary file from ``mkstemp`` is ``0600``, which a web server or a colleague cannot read)
+_MODE = 0o666 & ~_umask()
+
+
 @contextlib.contextmanager
 def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     """Yield a temporary path next to ``path``; rename it onto ``path`` on success.
 
     The temporary name keeps the final suffix so that suffix-driven writers
-    (trimesh, numpy, PIL) pick the right format.
+    (trimesh, numpy, PIL) pick the right format; the file gets the permissions the user's
+    umask gives a new file.
     """
     final = Path(path)
     final.parent.mkdir(parents=True, exist_ok=True)
@@ -29,6 +42,7 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     tmp_path = Path(tmp)
     try:
         yield tmp_path
+        os.chmod(tmp_path, _MODE)
         os.replace(tmp_path, final)
     except BaseException:
         with contextlib.suppress(FileNotFoundError):

@@ -135,7 +135,7 @@ class Matcher:
             from pano4d.match.refine import geodesic_refine
 
             t = time.perf_counter()
-            c, _ = geodesic_refine(s.vertices, s.faces, g.vertices, g.faces, c, device=dev)
+            c, _ = geodesic_refine(s, None, g, None, c, device=dev)
             self.timings["refine"] = self.timings.get("refine", 0.0) + time.perf_counter() - t
         if zoomout:
             t = time.perf_counter()

@@ -18,7 +18,8 @@ consistent and re-derives the rest intrinsically:
    exponential weights near anchors most: with raw distances, the few-per-cent
    non-isometry of far anchors dominates (``docs/design-notes.md``, geodesic-coordinates).
 
-Geodesics by the heat method (``potpourri3d``), one solve per anchor and mesh.
+Geodesics by the heat method (``potpourri3d``) through :meth:`pano4d.surface.Surface.geodesics`,
+one solve per anchor and mesh.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ import torch
 
 from pano4d.match.voting import Correspondence, nearest_features
 from pano4d.ops.sampling import farthest_points
+from pano4d.surface import Surface
 
 
 @dataclass(frozen=True)
@@ -42,15 +44,31 @@ class RefineReport:
     candidates: int
 
 
-def geodesic_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertices: np.ndarray, tgt_faces: np.ndarray,
-                    corr: Correspondence, n_anchors: int = 48, max_distortion: float = 0.08, min_anchors: int = 12,
-                    sigma: float = 0.25, device: str | torch.device = "cpu") -> tuple[Correspondence, RefineReport]:
+def _distortion(Gs: np.ndarray, Gt: np.ndarray, scale: float) -> np.ndarray:
+    """``(n, n)`` relative distortion of anchor distances. A pair unreachable on one mesh and
+    not the other (an anchor mapped onto another component) is maximally distorted (1); a
+    pair unreachable on both (two shells, mapped shell to shell) is consistent (0)."""
+    with np.errstate(invalid="ignore"):
+        rel = np.abs(Gs * scale - Gt) / np.maximum(np.maximum(Gs * scale, Gt), 1e-9)
+    both = ~np.isfinite(Gs) & ~np.isfinite(Gt)
+    rel[~np.isfinite(rel)] = 1.0
+    rel[both] = 0.0
+    np.fill_diagonal(rel, 0.0)
+    return rel
+
+
+def geodesic_refine(src_vertices: np.ndarray | Surface, src_faces: np.ndarray | None, tgt_vertices: np.ndarray | Surface,
+                    tgt_faces: np.ndarray | None, corr: Correspondence, n_anchors: int = 48, max_distortion: float = 0.08,
+                    min_anchors: int = 12, sigma: float = 0.25, device: str | torch.device = "cpu"
+                    ) -> tuple[Correspondence, RefineReport]:
     """Refine a correspondence by geodesic consistency; see the module docstring.
 
     Parameters
     ----------
     src_vertices, src_faces, tgt_vertices, tgt_faces
-        The two meshes, ``(V, 3)`` metres (any unit) and ``(F, 3)``.
+        The two meshes, ``(V, 3)`` metres (any unit) and ``(F, 3)``, or each a
+        :class:`~pano4d.surface.Surface` (its faces ``None``), whose geodesic solver is then
+        shared with everything else that reads that surface.
     corr
         The map to refine (``target_vertex``, ``confidence``, ``voted``).
     n_anchors
@@ -68,30 +86,26 @@ def geodesic_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertice
     The refined :class:`Correspondence` (confidence: the original one, scaled by how
     well the vertex's geodesic coordinates agree, in ``[0, 1]``) and a report.
     """
-    import potpourri3d as pp3d
-
-    sv = np.asarray(src_vertices, np.float64)
-    tv = np.asarray(tgt_vertices, np.float64)
+    S = src_vertices if isinstance(src_vertices, Surface) else Surface(src_vertices, src_faces, validate=False)
+    T = tgt_vertices if isinstance(tgt_vertices, Surface) else Surface(tgt_vertices, tgt_faces, validate=False)
+    sv = S.vertices
     voted = np.flatnonzero(corr.voted)
     if len(voted) < min_anchors:
         return corr, RefineReport(np.zeros(0, np.int64), np.zeros(0, np.int64), 1.0, len(voted))
     conf = corr.confidence[voted]
     cand = voted[conf >= np.quantile(conf, 0.5)]
     pick = cand[farthest_points(sv[cand], n_anchors, int(np.argmax(corr.confidence[cand])))]
-    s_solver = pp3d.MeshHeatMethodDistanceSolver(sv, np.asarray(src_faces, np.int64))
-    t_solver = pp3d.MeshHeatMethodDistanceSolver(tv, np.asarray(tgt_faces, np.int64))
-    Ds = np.stack([s_solver.compute_distance(int(a)) for a in pick], 1)  # (V_s, n)
+    # one geodesic path for the project: Surface.geodesics (heat method on the referenced
+    # vertices, inf across components and for unreferenced vertices, cached solver)
+    Ds = S.geodesics(pick)  # (V_s, n)
     tgt = corr.target_vertex[pick]
-    Dt = np.stack([t_solver.compute_distance(int(b)) for b in tgt], 1)  # (V_t, n)
+    Dt = T.geodesics(tgt)  # (V_t, n)
     Gs, Gt = Ds[pick], Dt[tgt]  # (n, n)
     iu = np.triu_indices(len(pick), 1)
-    ok_pairs = Gs[iu] > 1e-9
+    ok_pairs = (Gs[iu] > 1e-9) & np.isfinite(Gs[iu]) & np.isfinite(Gt[iu])
     scale = float(np.median(Gt[iu][ok_pairs] / Gs[iu][ok_pairs])) if ok_pairs.any() else 1.0
     keep = np.ones(len(pick), bool)
-    # Unreachable targets (other components) get infinite distances: treat as maximal distortion.
-    rel = np.abs(Gs * scale - Gt) / np.maximum(np.maximum(Gs * scale, Gt), 1e-9)
-    rel[~np.isfinite(rel)] = 1.0
-    np.fill_diagonal(rel, 0.0)
+    rel = _distortion(Gs, Gt, scale)
     while keep.sum() > min_anchors:
         k = np.flatnonzero(keep)
         score = np.median(rel[np.ix_(k, k)], axis=1)
@@ -105,12 +119,11 @@ def geodesic_refine(src_vertices: np.ndarray, src_faces: np.ndarray, tgt_vertice
         good = (gs > 1e-9) & np.isfinite(gt)
         if good.any():
             scale = float(np.median(gt[good] / gs[good]))
-            rel = np.abs(Gs * scale - Gt) / np.maximum(np.maximum(Gs * scale, Gt), 1e-9)
-            rel[~np.isfinite(rel)] = 1.0
-            np.fill_diagonal(rel, 0.0)
+            rel = _distortion(Gs, Gt, scale)
     k = np.flatnonzero(keep)
     gs_k = Gs[np.ix_(k, k)][np.triu_indices(len(k), 1)]
-    sig = sigma * float(np.median(gs_k[np.isfinite(gs_k)])) * scale
+    finite = gs_k[np.isfinite(gs_k)]
+    sig = sigma * (float(np.median(finite)) if finite.size else 1.0) * scale
     xs = np.exp(-np.nan_to_num(Ds[:, k] * scale, nan=np.inf, posinf=np.inf) / sig)  # unreachable -> 0
     xt = np.exp(-np.nan_to_num(Dt[:, k], nan=np.inf, posinf=np.inf) / sig)
     dev = torch.device(device)

@@ -214,24 +214,44 @@ class ClosestPoint:
         return face, bary, point, np.linalg.norm(point - q, axis=1)
 
 
+    #: candidate (query, triangle) pairs one group of the exact pass may hold (32 MB of indices)
+    EXACT_BUDGET = 4_000_000
+
     def _exact_pass(self, q: np.ndarray, face: np.ndarray, bary: np.ndarray) -> None:
-        """Re-solve each query over all triangles that could beat its current answer."""
+        """Re-solve each query over all triangles that could beat its current answer.
+
+        Memory is bounded whatever the distances: the balls' sizes are counted first
+        (``return_length``, no lists), and queries are re-solved in groups of at most
+        :attr:`EXACT_BUDGET` candidate pairs. A query far from the mesh (a frame 10 m from its
+        scan) has every triangle in its ball; it is then tested against all of them, a few
+        hundred queries at a time, instead of listing the whole mesh for every query.
+        """
         cur = np.einsum("ij,ijk->ik", bary, self.vertices[self.faces[face]])
         radius = np.linalg.norm(cur - q, axis=1) * (1 + 1e-9) + self._reach + 1e-12
-        balls = self._ctree.query_ball_point(q, radius, workers=-1)
-        sizes = np.fromiter((len(b) for b in balls), np.int64, len(balls))
+        sizes = np.asarray(self._ctree.query_ball_point(q, radius, workers=-1, return_length=True), np.int64)
         # most queries need no more than their first answer: only those with other
         # triangles in reach are re-solved, grouped by ball size to bound the padding
         todo = np.flatnonzero(sizes > 1)
-        for grp in np.array_split(todo[np.argsort(sizes[todo])], max(1, len(todo) // 4096)):
-            if not len(grp):
-                continue
+        if not len(todo):
+            return
+        F = len(self.faces)
+        todo = todo[np.argsort(sizes[todo], kind="stable")]
+        start = 0
+        while start < len(todo):
+            width = int(sizes[todo[min(len(todo) - 1, start + 4095)]]) + 1
+            n = max(1, min(4096, self.EXACT_BUDGET // width, len(todo) - start))
+            grp = todo[start:start + n]
+            start += n
             width = int(sizes[grp].max()) + 1
-            cand = -np.ones((len(grp), width), np.int64)
-            lens = sizes[grp]
-            flat = np.concatenate([np.asarray(balls[i], np.int64) for i in grp])
-            cand[np.repeat(np.arange(len(grp)), lens), np.arange(len(flat)) - np.repeat(np.cumsum(lens) - lens, lens)] = flat
-            cand[:, -1] = face[grp]  # the first answer stays a candidate: never worse
+            if width > F // 2:  # nearly every triangle: test them all, without listing balls
+                cand = np.broadcast_to(np.arange(F, dtype=np.int64), (len(grp), F)).copy()
+            else:
+                balls = self._ctree.query_ball_point(q[grp], radius[grp], workers=-1)
+                lens = np.fromiter((len(b) for b in balls), np.int64, len(balls))
+                cand = -np.ones((len(grp), width), np.int64)
+                flat = np.concatenate([np.asarray(b, np.int64) for b in balls])
+                cand[np.repeat(np.arange(len(grp)), lens), np.arange(len(flat)) - np.repeat(np.cumsum(lens) - lens, lens)] = flat
+                cand[:, -1] = face[grp]  # the first answer stays a candidate: never worse
             f_out, b_out = np.empty(len(grp), np.int64), np.empty((len(grp), 3))
             _closest_on_candidates(np.ascontiguousarray(q[grp]), self.vertices, self.faces, cand, f_out, b_out)
             face[grp], bary[grp] = f_out, b_out
