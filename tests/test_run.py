@@ -66,7 +66,9 @@ def test_glb_morph_targets_give_back_every_frame(tmp_path):
 
 
 def test_pc2_round_trip_and_mesh_beside_it(tmp_path):
-    from pano4d.io.export import load_pc2, save_pc2
+    """pc2 and its OBJ are written +Y up (OBJ's convention; tests/test_clients.py opens them in
+    Blender), from a Z-up animation by default and unchanged from a Y-up one."""
+    from pano4d.io.export import load_pc2, save_obj_sequence, save_pc2, to_y_up
     from pano4d.io.mesh import load_mesh
 
     a = _wobble()
@@ -74,10 +76,17 @@ def test_pc2_round_trip_and_mesh_beside_it(tmp_path):
     raw = p.read_bytes()
     assert raw[:12] == b"POINTCACHE2\0" and len(raw) == 32 + 5 * a.n_vertices * 12
     pts, start, rate = load_pc2(p)
-    np.testing.assert_array_equal(pts, a.vertices)
+    np.testing.assert_array_equal(pts, to_y_up(a.vertices, "z"))
     assert (start, rate) == (0.0, 1.0)
     m = load_mesh(tmp_path / "s.obj", check_units=False)  # the Mesh Cache modifier's mesh: same vertex order
-    np.testing.assert_allclose(m.vertices, a.vertices[0], atol=1e-6)
+    np.testing.assert_allclose(m.vertices, to_y_up(a.vertices[0], "z"), atol=1e-6)
+    pts, _, _ = load_pc2(save_pc2(tmp_path / "y.pc2", a, mesh_frame=2, up="y"))
+    np.testing.assert_array_equal(pts, a.vertices)
+    m = load_mesh(tmp_path / "y.obj", check_units=False)
+    np.testing.assert_allclose(m.vertices, a.vertices[2], atol=1e-6)
+    seq = save_obj_sequence(tmp_path / "objs", a)
+    m = load_mesh(seq / "frame_0003.obj", check_units=False)
+    np.testing.assert_allclose(m.vertices, to_y_up(a.vertices[3], "z"), atol=1e-6)
     bad = tmp_path / "bad.pc2"
     bad.write_bytes(raw[:40])
     from pano4d.errors import InputError
@@ -89,7 +98,7 @@ def test_pc2_round_trip_and_mesh_beside_it(tmp_path):
 def test_export_command_reads_animations_and_streams(tmp_path, capsys):
     from pano4d.codec import EncodeOptions, encode
     from pano4d.io.animation import save_animation
-    from pano4d.io.export import load_pc2
+    from pano4d.io.export import load_pc2, to_y_up
 
     a = _wobble(6)
     save_animation(tmp_path / "a.npz", a)
@@ -97,7 +106,11 @@ def test_export_command_reads_animations_and_streams(tmp_path, capsys):
     (tmp_path / "a.p4d").write_bytes(stream)
     code, _ = _main(["export", str(tmp_path / "a.npz"), "--to", "pc2", "--out", str(tmp_path / "x.pc2")], capsys)
     assert code == 0
-    np.testing.assert_array_equal(load_pc2(tmp_path / "x.pc2")[0], a.vertices)
+    np.testing.assert_array_equal(load_pc2(tmp_path / "x.pc2")[0], to_y_up(a.vertices, "z"))
+    code, _ = _main(["export", str(tmp_path / "a.npz"), "--to", "pc2", "--up", "y", "--out", str(tmp_path / "y.pc2")],
+                    capsys)
+    assert code == 0
+    np.testing.assert_array_equal(load_pc2(tmp_path / "y.pc2")[0], a.vertices)
     code, _ = _main(["export", str(tmp_path / "a.p4d"), "--to", "glb", "--out", str(tmp_path / "x.glb")], capsys)
     assert code == 0 and (tmp_path / "x.glb").read_bytes()[:4] == b"glTF"
     code, _ = _main(["export", str(tmp_path / "a.npz"), "--to", "obj-seq", "--out", str(tmp_path / "objs")], capsys)

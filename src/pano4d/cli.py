@@ -472,7 +472,7 @@ def _echo_run(r: dict) -> None:
 @app.command("run")
 def run_cmd(
     scans: Annotated[Path, typer.Argument(help="Folder of per-frame scans (natural sort), metres.")],
-    out: Annotated[Path, typer.Option("--out", help="Output folder (anim.npz, sequence.p4d, decoded.npz, report.html, viewer.html, sequence.glb, sequence.pc2, run.json; work/ to resume).")],
+    out: Annotated[Path, typer.Option("--out", help="Output folder (anim.npz, sequence.p4d, decoded.npz, report.html, viewer.html, sequence.glb, sequence.pc2 + sequence.obj, sequence.usdc, run.json; work/ to resume).")],
     bpvf: Annotated[float, typer.Option("--bpvf", min=0.01, help="Target rate of the stream, bits per vertex per frame.")] = 1.0,
     reference: Annotated[Optional[int], typer.Option("--reference", help="Reference frame index (default: lowest genus).")] = None,
     up: Annotated[Up, typer.Option("--up", help="The scans' up axis.")] = Up.z,
@@ -535,13 +535,14 @@ class ExportFormat(str, Enum):
     glb = "glb"
     pc2 = "pc2"
     obj_seq = "obj-seq"
+    usd = "usd"
 
 
 @app.command("export")
 def export_cmd(
     source: Annotated[Path, typer.Argument(help="An animation (.npz from pano4d track / run, or decoded.npz) or a stream (.p4d).")],
-    to: Annotated[ExportFormat, typer.Option("--to", help="glb (glTF 2.0, morph targets), pc2 (Blender Point Cache 2, with an .obj beside it) or obj-seq (a folder of OBJ frames).")],
-    out: Annotated[Path, typer.Option("--out", help="Output file (glb, pc2) or folder (obj-seq).")],
+    to: Annotated[ExportFormat, typer.Option("--to", help="glb (glTF 2.0, morph targets, +Y up), pc2 (Blender Point Cache 2, with an .obj beside it, +Y up), obj-seq (a folder of OBJ frames, +Y up) or usd (.usdc/.usda, time-sampled points, upAxis as --up).")],
+    out: Annotated[Path, typer.Option("--out", help="Output file (glb, pc2, usd) or folder (obj-seq).")],
     up: Annotated[Up, typer.Option("--up", help="The animation's up axis (glb is written +Y up, as glTF requires).")] = Up.z,
 ) -> None:
     """Export an animation or a stream for other tools."""

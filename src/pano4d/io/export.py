@@ -1,5 +1,6 @@
 """Exports of an animation for the tools a studio opens: glTF 2.0 with morph targets, Blender's
-Point Cache 2 and a sequence of OBJ files.
+Point Cache 2 and a sequence of OBJ files, and USD (``.usdc``, time-sampled points) for
+Omniverse, Houdini, Maya and Blender.
 
 All take an :class:`~pano4d.io.animation.Animation` (one connectivity, ``(N, V, 3)`` metres) and
 write atomically.
@@ -19,7 +20,7 @@ from pano4d.io.animation import Animation
 from pano4d.io.mesh import save_mesh
 
 PC2_MAGIC = b"POINTCACHE2\0"
-EXPORT_FORMATS: tuple[str, ...] = ("glb", "pc2", "obj-seq")
+EXPORT_FORMATS: tuple[str, ...] = ("glb", "pc2", "obj-seq", "usd")
 
 
 def to_y_up(points: np.ndarray, up: str = "z") -> np.ndarray:
@@ -121,16 +122,22 @@ def save_glb(path: str | os.PathLike[str], anim: Animation, base: int = 0, names
 
 
 def save_pc2(path: str | os.PathLike[str], anim: Animation, start_frame: float = 0.0,
-             mesh_suffix: str | None = ".obj", mesh_frame: int = 0) -> Path:
+             mesh_suffix: str | None = ".obj", mesh_frame: int = 0, up: str = "z") -> Path:
     """Write Blender's Point Cache 2 (``.pc2``, for the Mesh Cache modifier) and, beside it,
     frame ``mesh_frame`` as a mesh with the same vertex order (``mesh_suffix``; ``None``: no mesh).
+
+    Both are written +Y up (:func:`to_y_up` from the animation's ``up``), OBJ's convention:
+    Blender's OBJ importer (defaults: forward -Z, up Y) turns the object upright with its
+    transform, and the Mesh Cache modifier (defaults: forward +Y, up +Z, i.e. no conversion)
+    then moves the vertices in the same object frame, so the body stands with no flag set;
+    Maya (Y up) imports the OBJ as it is.
 
     Layout (little endian): ``b"POINTCACHE2\\0"``, int32 version 1, int32 points, float32
     start frame, float32 sample rate (1 = every frame), int32 samples, then
     ``samples * points * 3`` float32 positions.
     """
     p = Path(path)
-    V = np.ascontiguousarray(anim.vertices, "<f4")
+    V = np.ascontiguousarray(to_y_up(anim.vertices, up), "<f4")
     N, nv, _ = V.shape
     header = PC2_MAGIC + struct.pack("<iiffi", 1, nv, float(start_frame), 1.0, N)
     with atomic_path(p) as tmp:
@@ -138,7 +145,7 @@ def save_pc2(path: str | os.PathLike[str], anim: Animation, start_frame: float =
             fh.write(header)
             fh.write(V.tobytes())
     if mesh_suffix is not None:
-        save_mesh(p.with_suffix(mesh_suffix), anim.vertices[mesh_frame], anim.faces)
+        save_mesh(p.with_suffix(mesh_suffix), V[mesh_frame], anim.faces)
     return p
 
 
@@ -154,13 +161,94 @@ def load_pc2(path: str | os.PathLike[str]) -> tuple[np.ndarray, float, float]:
     return np.frombuffer(raw, "<f4", offset=32).reshape(n, nv, 3).copy(), float(start), float(rate)
 
 
-def save_obj_sequence(folder: str | os.PathLike[str], anim: Animation, pattern: str = "frame_{:04d}.obj") -> Path:
-    """One OBJ per frame (same vertex order and faces in each) into ``folder``."""
+def save_obj_sequence(folder: str | os.PathLike[str], anim: Animation, pattern: str = "frame_{:04d}.obj",
+                      up: str = "z") -> Path:
+    """One OBJ per frame (same vertex order and faces in each) into ``folder``, +Y up as OBJ
+    readers expect (:func:`to_y_up` from the animation's ``up``; see :func:`save_pc2`)."""
     d = Path(folder)
     d.mkdir(parents=True, exist_ok=True)
     for n in range(anim.n_frames):
-        save_mesh(d / pattern.format(n), anim.vertices[n], anim.faces)
+        save_mesh(d / pattern.format(n), to_y_up(anim.vertices[n], up), anim.faces)
     return d
+
+
+def save_usd(path: str | os.PathLike[str], anim: Animation, up: str = "z", name: str = "sequence") -> Path:
+    """Write ``anim`` as USD (``usd-core``): one ``UsdGeom.Mesh`` whose ``points`` (and
+    ``extent``) carry one time sample per frame, time code ``n`` = frame ``n``.
+
+    The stage states what a reader needs to place it: ``upAxis`` = ``up`` (USD supports Y
+    and Z up, so positions are written as they are), ``metersPerUnit`` = 1,
+    ``timeCodesPerSecond`` = ``framesPerSecond`` = ``anim.fps``, start and end time codes
+    ``0`` and ``N - 1``. The mesh is ``/pano4d/<name>`` (the stage's default prim is
+    ``/pano4d``), triangles, no subdivision, right-handed.
+
+    Parameters
+    ----------
+    path
+        Output file; ``.usdc`` (crate, binary) or ``.usda`` (text) by its suffix.
+    anim
+        ``N`` frames of ``V`` vertices, metres.
+    up
+        The animation's up axis, ``"z"`` or ``"y"``.
+    """
+    from pxr import Sdf, Usd, UsdGeom, Vt
+
+    if up not in ("y", "z"):
+        raise ValueError(f"up must be 'z' or 'y', got {up!r}")
+    p = Path(path)
+    if p.suffix.lower() not in (".usdc", ".usda", ".usd"):
+        raise InputError("a USD file must end in .usdc, .usda or .usd", p)
+    V = np.ascontiguousarray(anim.vertices, np.float32)
+    N = len(V)
+    fps = float(anim.fps if anim.fps > 0 else 30.0)
+    layer = Sdf.Layer.CreateAnonymous("pano4d" + (".usdc" if p.suffix.lower() == ".usd" else p.suffix.lower()))
+    stage = Usd.Stage.Open(layer)
+    UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.z if up == "z" else UsdGeom.Tokens.y)
+    UsdGeom.SetStageMetersPerUnit(stage, 1.0)
+    stage.SetTimeCodesPerSecond(fps)
+    stage.SetFramesPerSecond(fps)
+    stage.SetStartTimeCode(0)
+    stage.SetEndTimeCode(max(N - 1, 0))
+    root = UsdGeom.Xform.Define(stage, "/pano4d")
+    stage.SetDefaultPrim(root.GetPrim())
+    mesh = UsdGeom.Mesh.Define(stage, f"/pano4d/{name}")
+    faces = np.ascontiguousarray(anim.faces, np.int32)
+    mesh.CreateFaceVertexCountsAttr(Vt.IntArray.FromNumpy(np.full(len(faces), 3, np.int32)))
+    mesh.CreateFaceVertexIndicesAttr(Vt.IntArray.FromNumpy(faces.ravel()))
+    mesh.CreateSubdivisionSchemeAttr(UsdGeom.Tokens.none)
+    mesh.CreateOrientationAttr(UsdGeom.Tokens.rightHanded)
+    points, extent = mesh.CreatePointsAttr(), mesh.CreateExtentAttr()
+    for n in range(N):
+        t = Usd.TimeCode(float(n))
+        points.Set(Vt.Vec3fArray.FromNumpy(V[n]), t)
+        extent.Set(Vt.Vec3fArray.FromNumpy(np.stack([V[n].min(0), V[n].max(0)])), t)
+    with atomic_path(p) as tmp:
+        if not layer.Export(str(tmp)):
+            raise OSError(f"{p}: USD could not write the file")
+    return p
+
+
+def load_usd(path: str | os.PathLike[str]) -> tuple[Animation, str]:
+    """Read back what :func:`save_usd` writes: ``(Animation, up axis)`` from the first
+    ``UsdGeom.Mesh`` of the stage, one frame per time code from start to end."""
+    from pxr import Usd, UsdGeom
+
+    p = Path(path)
+    stage = Usd.Stage.Open(str(p))
+    if stage is None:
+        raise InputError("not a USD stage", p)
+    mesh = next((UsdGeom.Mesh(q) for q in stage.Traverse() if q.IsA(UsdGeom.Mesh)), None)
+    if mesh is None:
+        raise InputError("no UsdGeom.Mesh in the stage", p)
+    counts = np.asarray(mesh.GetFaceVertexCountsAttr().Get())
+    if not (counts == 3).all():
+        raise InputError("the mesh has faces other than triangles", p)
+    faces = np.asarray(mesh.GetFaceVertexIndicesAttr().Get(), np.int64).reshape(-1, 3)
+    start, end = int(stage.GetStartTimeCode()), int(stage.GetEndTimeCode())
+    attr = mesh.GetPointsAttr()
+    V = np.stack([np.asarray(attr.Get(Usd.TimeCode(float(n))), np.float32) for n in range(start, end + 1)])
+    up = "z" if UsdGeom.GetStageUpAxis(stage) == UsdGeom.Tokens.z else "y"
+    return Animation(faces, V, float(stage.GetTimeCodesPerSecond())), up
 
 
 def export_animation(anim: Animation, to: str, out: str | os.PathLike[str], base: int = 0,
@@ -169,7 +257,9 @@ def export_animation(anim: Animation, to: str, out: str | os.PathLike[str], base
     if to == "glb":
         return save_glb(out, anim, base, names, up)
     if to == "pc2":
-        return save_pc2(out, anim)
+        return save_pc2(out, anim, mesh_frame=base, up=up)
     if to == "obj-seq":
-        return save_obj_sequence(out, anim)
+        return save_obj_sequence(out, anim, up=up)
+    if to == "usd":
+        return save_usd(out, anim, up)
     raise InputError(f"unknown export format {to!r} (one of {', '.join(EXPORT_FORMATS)})")
