@@ -310,6 +310,13 @@ def _track_settings(path: Path | None):
     return TrackSettings() if path is None else TrackSettings.load(path)
 
 
+def _echo_flags(names: list[str], details: list[list[str]]) -> None:
+    """One line on stderr per flagged frame (pano4d.track.checks)."""
+    for name, d in zip(names, details, strict=False):
+        if d:
+            typer.echo(f"flagged {name}: {'; '.join(d)}", err=True)
+
+
 @app.command("track")
 def track_cmd(
     frames: Annotated[list[Path], typer.Argument(help="A folder of per-frame meshes (natural sort) or the mesh files in order.")],
@@ -362,6 +369,7 @@ def track_cmd(
 
         save_track_strip(png, tr.vertices, tr.faces, tr.reference, up=up.value, labels=tr.frames,
                          title=f"tracked from {tr.frames[tr.reference]} (fixed texture on the reference)")
+    _echo_flags(tr.frames, tr.stats.get("flag_details") or [])
     t = tr.topology
     genus = ", ".join(f"{n}:{x.genus}/{x.boundaries}/{x.components}" for n, x in enumerate(t))
     sec = tr.stats["seconds"]["total"]
@@ -457,6 +465,8 @@ Workers = Annotated[Optional[int], typer.Option("--workers", min=1, help="Worker
 
 def _echo_run(r: dict) -> None:
     f = r["figures"]
+    pf = r.get("per_frame", [])
+    _echo_flags([x["name"] for x in pf], [x.get("flag_details", []) for x in pf])
     typer.echo(f"tracked {f['frames']} frames from {f['reference_name']} ({f['vertices']} vertices); "
                f"stream {f['bpvf']:.2f} bpvf (Draco 11-bit of the scans: {f['draco11_bpvf_of_scans']:.2f}), "
                f"KG {f['kg']:.2f}")

@@ -362,6 +362,8 @@ def _evaluate_stage(src: Path, surfaces, names, tr, anim, dec, stream: bytes, bp
                 gt_err[n] = 100.0 * np.linalg.norm(anim.vertices[n] - truth, axis=1).mean()
                 gt_dec[n] = 100.0 * np.linalg.norm(dec.vertices[n] - truth, axis=1).mean()
     visible = tr.stats.get("visible") or [{} for _ in range(N)]
+    flags = tr.stats.get("flags") or [[] for _ in range(N)]
+    details = tr.stats.get("flag_details") or [[] for _ in range(N)]
     per_frame = []
     for n in range(N):
         tp = tr.topology[n]
@@ -372,7 +374,8 @@ def _evaluate_stage(src: Path, surfaces, names, tr, anim, dec, stream: bytes, bp
                "from_scan_mean_mm": 1000 * dist_dec[n]["from_scan_mean"],
                "tracked_hausdorff_mm": 1000 * dist_trk[n]["hausdorff"], "tracked_mean_mm": 1000 * dist_trk[n]["mean"],
                "confidence": float(tr.confidence[n].mean()), "outlier_share": float(tr.outlier[n].mean()),
-               **{k: float(visible[n][k]) for k in VISIBLE_KEYS if k in visible[n]}}
+               **{k: float(visible[n][k]) for k in VISIBLE_KEYS if k in visible[n]},
+               "flags": list(flags[n]), "flag_details": list(details[n])}
         if gt_err is not None:
             row["gt_error_cm"] = float(gt_err[n])
             row["gt_error_decoded_cm"] = float(gt_dec[n])
@@ -388,7 +391,8 @@ def _evaluate_stage(src: Path, surfaces, names, tr, anim, dec, stream: bytes, bp
                "tracked_hausdorff_mm_mean": float(np.mean([r["tracked_hausdorff_mm"] for r in per_frame])),
                "confidence_mean": float(tr.confidence.mean()), "outlier_share": float(tr.outlier.mean()),
                "worst_frame": worst, "worst_frame_name": names[worst], "draco11_bpvf_of_scans": _draco_bpvf(surfaces),
-               "input_vertices_mean": float(np.mean([s.n_vertices for s in surfaces]))}
+               "input_vertices_mean": float(np.mean([s.n_vertices for s in surfaces])),
+               "flagged_frames": [n for n in range(N) if flags[n]]}
     if "crumpled" in per_frame[0]:
         figures.update({"crumpled_max": max(r["crumpled"] for r in per_frame),
                         "scan_farthest_mm_max": max(r["scan_farthest_mm"] for r in per_frame),

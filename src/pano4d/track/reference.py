@@ -7,7 +7,7 @@ from collections.abc import Sequence
 from pano4d.surface import Topology
 
 
-def choose_reference(topologies: Sequence[Topology]) -> int:
+def choose_reference(topologies: Sequence[Topology], exclude: Sequence[int] = ()) -> int:
     """Index of the reference frame.
 
     Lowest genus of the largest component first (the paper: fewest handles, so no
@@ -18,9 +18,14 @@ def choose_reference(topologies: Sequence[Topology]) -> int:
     ----------
     topologies
         One :class:`~pano4d.surface.Topology` per frame.
+    exclude
+        Frames not to choose (content that does not belong: :data:`pano4d.track.checks.FOREIGN`),
+        unless every frame is excluded.
     """
     if not topologies:
         raise ValueError("no frames")
-    return min(range(len(topologies)),
+    skip = set(int(n) for n in exclude)
+    candidates = [n for n in range(len(topologies)) if n not in skip] or list(range(len(topologies)))
+    return min(candidates,
                key=lambda n: (topologies[n].genus, topologies[n].boundaries, topologies[n].components,
                               -topologies[n].vertices, n))

@@ -18,6 +18,7 @@ from pano4d.errors import InputError
 from pano4d.io.animation import Animation
 from pano4d.io.mesh import Mesh
 from pano4d.surface import Surface, Topology
+from pano4d.track.checks import check_frames, limit_size
 from pano4d.track.frame import FrameResult, ReferenceContext, match_frame
 from pano4d.track.reference import choose_reference
 from pano4d.track.register import register_sequence
@@ -447,13 +448,15 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
         raise InputError("no frames to track")
     surfaces, nm = _as_surfaces(frames, names)
     check_units(surfaces, nm)
+    matcher = matcher if matcher is not None else Matcher(None)
     t_start = time.perf_counter()
+    surfaces, simplified = limit_size(surfaces)
+    checks = check_frames(surfaces, nm, fps, getattr(matcher, "up", "z"), simplified)
     topo = [s.topology for s in surfaces]
     if reference is None:
-        reference = choose_reference(topo)
+        reference = choose_reference(topo, exclude=[n for n, c in enumerate(checks) if c.foreign])
     if not 0 <= reference < len(surfaces):
         raise InputError(f"reference frame {reference} out of range (0..{len(surfaces) - 1})")
-    matcher = matcher if matcher is not None else Matcher(None)
     t0 = time.perf_counter()
     ctx = ReferenceContext(surfaces[reference], matcher, st.frame)
     t_ref = time.perf_counter() - t0
@@ -497,6 +500,7 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     P[reference], face[reference], bary[reference] = ident.points, ident.face, ident.bary
     conf[reference], outlier[reference] = ident.confidence, False
     stats = {"reference": int(reference), "frames": maps.stats, "visible": visible,
+             "flags": [c.flags for c in checks], "flag_details": [c.details for c in checks],
              "seconds": {"reference": t_ref, "frames": t_frames, "refine": t_refine, "register": t_register,
                          "total": time.perf_counter() - t_start},
              "refine": refine_stats, "settings": st.to_json()}

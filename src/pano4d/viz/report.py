@@ -36,6 +36,17 @@ def _pil_png(im) -> bytes:
     return buf.getvalue()
 
 
+def _flag_section(flagged: list[dict]) -> str:
+    """The frames whose content does not belong or whose mesh has defects
+    (:mod:`pano4d.track.checks`), one line each."""
+    if not flagged:
+        return ""
+    items = "".join(f"<li>frame {r['frame']} ({html.escape(r['name'])}): "
+                    + "; ".join(html.escape(d) for d in (r.get("flag_details") or r["flags"])) + "</li>" for r in flagged)
+    return (f"<h2>Flagged frames</h2><p>{len(flagged)} frame(s) read fine but hold something the sequence does not: "
+            f"they are tracked, and listed here so nothing is silently wrong.</p><ul>{items}</ul>")
+
+
 def error_plot(per_frame: list[dict]) -> bytes:
     """Per-frame distances of the decoded and tracked frames to the input scans (mm), and the
     ground-truth correspondence error (cm) where there is one. PNG bytes."""
@@ -234,13 +245,18 @@ def write_report(path: str | os.PathLike[str], info: dict, tracked, decoded, sca
     if "gt_error_cm" in f:
         rows.append(("correspondence error vs ground truth", f"{f['gt_error_cm']:.3f} cm tracked, "
                                                              f"{f['gt_error_decoded_cm']:.3f} cm decoded"))
+    flagged = [r for r in pf if r.get("flags")]
+    rows.append(("flagged frames", ", ".join(f"{r['frame']} ({', '.join(r['flags'])})" for r in flagged)
+                 if flagged else "none"))
     if "seconds" in info:
         rows.append(("time", f"{info['seconds']['total']:.1f} s"))
     cols = ["frame", "name", "vertices", "genus", "boundaries", "components", "hausdorff_mm", "mean_mm", "confidence",
             "outlier_share"] + [k for k in ("crumpled", "uncovered_5mm", "scan_farthest_mm") if k in pf[0]] + (
-            ["gt_error_cm"] if "gt_error_cm" in pf[0] else [])
+            ["gt_error_cm"] if "gt_error_cm" in pf[0] else []) + ["flags"]
 
     def cell(v) -> str:
+        if isinstance(v, list):
+            return html.escape(", ".join(str(x) for x in v))
         return f"{v:.3f}" if isinstance(v, float) else html.escape(str(v))
 
     visible = ""
@@ -263,7 +279,7 @@ crumpled, {100 * r['uncovered_5mm']:.2f} % of the scan farther than 5 mm from th
 reference's, or folded over); right, the input scan coloured by each vertex's exact distance to the tracked surface
 (grey 0, orange 1 cm, red 2 cm and beyond): a red part is one the tracked mesh does not cover.</p>"""
     frame_table = ("<table><tr>" + "".join(f"<th>{c}</th>" for c in cols) + "</tr>"
-                   + "".join("<tr>" + "".join(f'<td class="n">{cell(r[c])}</td>' for c in cols) + "</tr>" for r in pf)
+                   + "".join("<tr>" + "".join(f'<td class="n">{cell(r.get(c, []))}</td>' for c in cols) + "</tr>" for r in pf)
                    + "</table>")
     settings = json.dumps({"settings": info.get("settings"), "encode": info.get("encode"),
                            "versions": info.get("versions")}, indent=1, default=str)
@@ -277,6 +293,7 @@ decoded animation.</p>
 <p class="note">Hausdorff: the largest distance between the decoded frame and the scan of that frame, both ways
 (vertices to surface). Mean: the average of the two directions' mean distances.</p>
 {visible}
+{_flag_section(flagged)}
 <h2>Tracking confidence</h2>
 <img alt="confidence" src="{_uri(confidence_plot(pf))}">
 <h2>Rate</h2>

@@ -1,0 +1,251 @@
+"""Frames that read fine but do not belong: checks of a sequence before it is tracked.
+
+A studio's folder can hold a valid mesh with the wrong content: another person's scan, a
+frame exported in another place or orientation, a missing frame number, two people, a
+frame a hundred times finer than the others, or the usual mesh defects. None of these is
+an error (the frame is tracked), but each is *flagged*: ``Tracked.stats["flags"]``,
+``run.json`` ``per_frame[i].flags`` and the report list short names per frame, so nothing
+is silently wrong.
+
+Every test is relative to the sequence itself (its median, or the frame's neighbours), so
+it holds for any body, clothing and tessellation; the thresholds are wide enough that
+ordinary motion never reaches them (measured on the synthetic motions of
+``bench/hardening.py``, and stated below).
+
+=====================  =========================================================================
+flag                   when
+=====================  =========================================================================
+``numbering_gap``      the file's frame number is more than one after the previous file's
+``teleported``         its centroid is farther from the median centroid of its neighbours (3 each
+                       side) than a body moves in that time (5 m/s) plus 0.25 m
+``rotated``            its long axis (largest variance) is over 60° from up where its neighbours'
+                       is within 37°, or the share of its variance along up is below half its
+                       neighbours' median (lying down, tipped over)
+``other_body``         its surface area is more than 25 % off the sequence's median (another
+                       person, a part added or missing)
+``several_bodies``     it has more large pieces (each over 15 % of its area) than the sequence's
+                       median frame
+``decimated``          it had more than :data:`MAX_FRAME_VERTICES` vertices and was simplified
+``zero_area_faces``, ``duplicate_vertices``, ``non_manifold_edges``, ``unreferenced_vertices``,
+``inconsistent_winding``: mesh defects (counts in the details)
+=====================  =========================================================================
+
+Frames flagged ``teleported``, ``rotated``, ``other_body`` or ``several_bodies`` are not
+chosen as the reference (:data:`FOREIGN`).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from pano4d.surface import Surface
+
+#: Frames above this many vertices are simplified before tracking (flag ``decimated``):
+#: the per-frame stage's spectral basis and geodesics grow faster than linearly with the
+#: vertex count (a 1.2M-vertex frame took a 24 GB machine down).
+MAX_FRAME_VERTICES = 250_000
+#: Flags that say the frame's content does not belong to the sequence's actor and pose.
+FOREIGN: frozenset[str] = frozenset({"teleported", "rotated", "other_body", "several_bodies"})
+#: Everything :func:`check_frames` may report, in the order it reports them.
+FLAGS: tuple[str, ...] = ("numbering_gap", "teleported", "rotated", "other_body", "several_bodies", "decimated",
+                          "zero_area_faces", "duplicate_vertices", "non_manifold_edges", "unreferenced_vertices",
+                          "inconsistent_winding")
+
+_WINDOW = 3  # neighbours on each side for the temporal tests
+_SPEED_MPS = 5.0  # faster than a body's centroid moves (a sprint is ~9 m/s for the legs, the centroid less)
+_JUMP_M = 0.25
+_AREA_TOL = 0.25
+_PIECE_SHARE = 0.15
+
+
+@dataclass
+class FrameCheck:
+    """What :func:`check_frames` found in one frame.
+
+    Attributes
+    ----------
+    flags
+        Short names (:data:`FLAGS`), empty when nothing is wrong.
+    details
+        One human-readable line per flag (same order).
+    """
+
+    flags: list[str] = field(default_factory=list)
+    details: list[str] = field(default_factory=list)
+
+    def add(self, flag: str, detail: str) -> None:
+        self.flags.append(flag)
+        self.details.append(detail)
+
+    @property
+    def foreign(self) -> bool:
+        """The frame's content does not belong (:data:`FOREIGN`)."""
+        return any(f in FOREIGN for f in self.flags)
+
+
+def frame_number(name: str) -> int | None:
+    """The last integer in a file name's stem (``frame_0012.ply`` -> 12), or ``None``."""
+    stem = name.rsplit("/", 1)[-1].split(".", 1)[0]
+    m = re.findall(r"\d+", stem)
+    return int(m[-1]) if m else None
+
+
+def mesh_defects(vertices: np.ndarray, faces: np.ndarray) -> dict[str, int]:
+    """Counts of the usual mesh defects: ``zero_area_faces`` (a repeated index, or corners
+    on one line or one point: area at most 1e-9 of its longest edge squared; a tiny but
+    well-shaped triangle, as marching cubes makes, is not one), ``duplicate_vertices`` (vertices at exactly the position of another),
+    ``non_manifold_edges`` (shared by more than two faces), ``unreferenced_vertices`` and
+    ``inconsistent_winding`` (manifold edges that both faces traverse in the same direction).
+
+    Parameters
+    ----------
+    vertices, faces
+        ``(V, 3)`` metres, ``(F, 3)`` indices.
+    """
+    v = np.asarray(vertices, np.float64)
+    f = np.asarray(faces, np.int64)
+    tri = v[f]
+    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    longest = np.max([((tri[:, i] - tri[:, (i + 1) % 3]) ** 2).sum(1) for i in range(3)], axis=0)
+    degenerate = (area <= 1e-9 * longest) | (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])
+    _, first = np.unique(v, axis=0, return_index=True)
+    used = np.zeros(len(v), bool)
+    used[f.ravel()] = True
+    # directed half-edges; an undirected edge is manifold when it has exactly two
+    he = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
+    und = np.sort(he, axis=1)
+    key = und[:, 0] * np.int64(len(v)) + und[:, 1]
+    uk, inv, cnt = np.unique(key, return_inverse=True, return_counts=True)
+    forward = he[:, 0] < he[:, 1]
+    fwd = np.bincount(inv, weights=forward, minlength=len(uk))
+    two = cnt == 2
+    return {"zero_area_faces": int(degenerate.sum()), "duplicate_vertices": int(len(v) - len(first)),
+            "non_manifold_edges": int((cnt > 2).sum()), "unreferenced_vertices": int((~used).sum()),
+            "inconsistent_winding": int((two & (fwd != 1)).sum())}
+
+
+def _shape(s: Surface, up: int) -> tuple[np.ndarray, float, float, int, float]:
+    """Area-weighted centroid, area, share of the variance along up, large pieces, and
+    ``|cos|`` of the principal axis (largest variance) with the up axis. Computed
+    here rather than through the surface's cached properties, so checking a long sequence
+    leaves nothing behind in memory."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    v, f = s.vertices, s.faces
+    tri = v[f]
+    a = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    total = float(a.sum())
+    c = tri.mean(axis=1)
+    w = a / max(total, 1e-300)
+    mu = (w[:, None] * c).sum(0)
+    d = c - mu
+    cov = (w[:, None] * d).T @ d
+    var = np.diag(cov)
+    share = float(var[up] / max(var.sum(), 1e-300))
+    axis_cos = float(abs(np.linalg.eigh(cov)[1][up, -1]))
+    nv = len(v)
+    g = coo_matrix((np.ones(2 * len(f)), (np.concatenate([f[:, 0], f[:, 1]]), np.concatenate([f[:, 1], f[:, 2]]))),
+                   shape=(nv, nv))
+    n, label = connected_components(g, directed=False)
+    pieces = 1
+    if n > 1:
+        per = np.bincount(label[f[:, 0]], weights=a, minlength=n)
+        pieces = max(1, int((per > _PIECE_SHARE * total).sum()))
+    return mu, total, share, pieces, axis_cos
+
+
+def _neighbours(n: int, N: int) -> np.ndarray:
+    return np.array([m for m in range(max(0, n - _WINDOW), min(N, n + _WINDOW + 1)) if m != n], np.int64)
+
+
+def check_frames(surfaces: Sequence[Surface], names: Sequence[str], fps: float = 30.0, up: str = "z",
+                 decimated: Sequence[int] = ()) -> list[FrameCheck]:
+    """Flag the frames of a sequence whose content does not belong (module docstring).
+
+    Parameters
+    ----------
+    surfaces
+        ``N`` frames (metres).
+    names
+        Their file names (frame numbers are read from them for ``numbering_gap``).
+    fps
+        Frame rate (the ``teleported`` test allows what a body moves in the time between).
+    up
+        The up axis, ``"x"``, ``"y"`` or ``"z"``.
+    decimated
+        Frames already simplified by :func:`limit_size` (flag ``decimated``).
+
+    Returns
+    -------
+    ``N`` :class:`FrameCheck`.
+    """
+    N = len(surfaces)
+    ax = "xyz".index(up)
+    out = [FrameCheck() for _ in range(N)]
+    nums = [frame_number(x) for x in names]
+    if all(x is not None for x in nums):
+        for n in range(1, N):
+            gap = nums[n] - nums[n - 1]
+            if gap > 1:
+                out[n].add("numbering_gap", f"frame number {nums[n]} follows {nums[n - 1]}: {gap - 1} missing")
+    shapes = [_shape(s, ax) for s in surfaces]
+    mu = np.array([x[0] for x in shapes])
+    area = np.array([x[1] for x in shapes])
+    share = np.array([x[2] for x in shapes])
+    pieces = np.array([x[3] for x in shapes])
+    axis = np.array([x[4] for x in shapes])
+    med_area = float(np.median(area))
+    med_pieces = float(np.median(pieces))
+    if N >= 2:
+        for n in range(N):
+            nb = _neighbours(n, N)
+            span = float(np.abs(nb - n).max())
+            centre = np.median(mu[nb], axis=0)
+            jump = float(np.linalg.norm(mu[n] - centre))
+            allowed = _JUMP_M + _SPEED_MPS * span / max(fps, 1e-6)
+            if jump > allowed:
+                out[n].add("teleported", f"centroid {jump:.2f} m from its neighbours' (allowed {allowed:.2f} m)")
+            s_nb, a_nb = float(np.median(share[nb])), float(np.median(axis[nb]))
+            if share[n] < 0.5 * s_nb or (a_nb > 0.8 and axis[n] < 0.5):
+                tilt = float(np.degrees(np.arccos(np.clip(axis[n], 0, 1))))
+                out[n].add("rotated", f"lying down or tipped over: its long axis {tilt:.0f}° from {up}, "
+                                      f"{100 * share[n]:.0f} % of its spread along {up} (its neighbours "
+                                      f"{float(np.degrees(np.arccos(np.clip(a_nb, 0, 1)))):.0f}°, {100 * s_nb:.0f} %)")
+    for n in range(N):
+        r = area[n] / med_area if med_area > 0 else 1.0
+        if abs(r - 1.0) > _AREA_TOL:
+            out[n].add("other_body", f"surface area {area[n]:.2f} m², {100 * (r - 1):+.0f} % off the sequence's "
+                                     f"median {med_area:.2f} m² (another person, or a part added or missing)")
+        if pieces[n] > max(med_pieces, 1.0):
+            out[n].add("several_bodies", f"{pieces[n]} large separate pieces (the sequence's frames have "
+                                         f"{med_pieces:.0f})")
+    for n in decimated:
+        out[n].add("decimated", f"more than {MAX_FRAME_VERTICES:,} vertices: simplified to "
+                                f"{surfaces[n].n_vertices:,} before tracking")
+    for n, s in enumerate(surfaces):
+        for k, c in mesh_defects(s.vertices, s.faces).items():
+            if c:
+                out[n].add(k, f"{c} {k.replace('_', ' ')}")
+    return out
+
+
+def limit_size(surfaces: Sequence[Surface], max_vertices: int = MAX_FRAME_VERTICES
+               ) -> tuple[list[Surface], list[int]]:
+    """Simplify frames with more than ``max_vertices`` vertices to about that many
+    (``fast_simplification``, quadric decimation); returns the frames and the indices of
+    those simplified. Memory then stays bounded whatever one file holds."""
+    import fast_simplification
+
+    out, done = list(surfaces), []
+    for n, s in enumerate(surfaces):
+        if s.n_vertices > max_vertices:
+            v, f = fast_simplification.simplify(np.asarray(s.vertices, np.float32), np.asarray(s.faces, np.int32),
+                                                target_reduction=1.0 - 0.95 * max_vertices / s.n_vertices)
+            out[n] = Surface(np.asarray(v, np.float64), np.asarray(f, np.int64), s.name)
+            done.append(n)
+    return out, done
