@@ -461,6 +461,7 @@ def info_cmd(stream: Annotated[Path, typer.Argument(help=".p4d file.")]) -> None
 
 Scheduler = Annotated[str, typer.Option("--scheduler", help="Where the per-frame work runs: local (a Dask local cluster sized to this machine), serial (this process) or a scheduler address, e.g. tcp://host:8786.")]
 Workers = Annotated[Optional[int], typer.Option("--workers", min=1, help="Workers of the local cluster (default: one per core).")]
+CodecIterations = Annotated[Optional[int], typer.Option("--iterations", min=1, help="Codec training iterations (default: the codec's; fewer: faster, larger error at the same rate).")]
 
 
 def _echo_run(r: dict) -> None:
@@ -494,6 +495,7 @@ def run_cmd(
     seed: Seed = 0,
     device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
     track_settings: TrackSettingsFile = None,
+    iterations: CodecIterations = None,
 ) -> None:
     """The main job: scans -> tracked animation -> stream -> evaluation, report, viewer and exports."""
     from pano4d.parallel import scheduler_client
@@ -502,7 +504,8 @@ def run_cmd(
     settings = _track_settings(track_settings)
     with scheduler_client(scheduler, workers) as client:
         r = run_sequence(scans, out, bpvf=bpvf, reference=reference, up=up.value, fps=fps, client=client,
-                         model=model, device=device.value, force=force, seed=seed, track_settings=settings)
+                         model=model, device=device.value, force=force, seed=seed, track_settings=settings,
+                         iterations=iterations)
     _echo_run(r)
 
 
@@ -519,6 +522,7 @@ def batch_cmd(
     model: Annotated[Optional[str], typer.Option("--model", help="Descriptor model.")] = None,
     device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
     track_settings: TrackSettingsFile = None,
+    iterations: CodecIterations = None,
 ) -> None:
     """Run many sequences on one scheduler, skipping those already finished (their run.json exists)."""
     from pano4d.parallel import scheduler_client
@@ -535,7 +539,7 @@ def batch_cmd(
                 continue
             typer.echo(f"run {src} -> {dst}")
             r = run_sequence(src, dst, bpvf=bpvf, up=up.value, fps=fps, client=client, model=model,
-                             device=device.value, force=force, track_settings=settings)
+                             device=device.value, force=force, track_settings=settings, iterations=iterations)
             _echo_run(r)
             done += 1
     typer.echo(f"{done} sequences run, {skipped} skipped, into {out}")
@@ -618,6 +622,15 @@ def main() -> None:
     except KeyboardInterrupt:
         typer.echo("pano4d: interrupted", err=True)
         sys.exit(130)
+    except OSError as exc:
+        import errno
+
+        if exc.errno not in (errno.ENOSPC, errno.EDQUOT):
+            raise
+        where = f"{exc.filename}: " if exc.filename else ""
+        typer.echo(f"pano4d: error: {where}no space left on the device (every output written so far is whole; "
+                   "rerun the same command once there is space, and it resumes)", err=True)
+        sys.exit(2)
     except Exception as exc:  # click usage errors come through here in non-standalone mode
         try:  # typer >= 0.20 vendors click as typer._click
             from typer import _click as click
