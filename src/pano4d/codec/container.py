@@ -129,7 +129,11 @@ def lzma_unpack(blob: bytes, expected: int, what: str, source: str | None = None
     (size,) = struct.unpack_from("<Q", blob, 0)
     if size != expected:
         raise InputError(f"corrupt {what} section (holds {size} bytes, header implies {expected})", source)
-    dec = lzma.LZMADecompressor(format=lzma.FORMAT_RAW, filters=_FILTERS)
+    # An LZMA2 decoder needs a dictionary no larger than what it outputs: sizing it to the
+    # expected length (not preset 9's 64 MiB) keeps every allocation proportional to what the
+    # file can justify; the output is the same.
+    window = [{"id": lzma.FILTER_LZMA2, "preset": 9, "dict_size": max(4096, min(1 << 26, expected))}]
+    dec = lzma.LZMADecompressor(format=lzma.FORMAT_RAW, filters=window)
     try:
         raw = dec.decompress(blob[8:], max_length=expected + 1)
     except lzma.LZMAError as exc:
