@@ -173,6 +173,12 @@ def wrong_content_cases(base: Path, other: Path) -> dict:
             "very_large": ("frame 4 subdivided past 1.2 million vertices", huge)}
 
 
+def _messages(stderr: str, starts: tuple[str, ...] = ("pano4d:",)) -> list[str]:
+    """The program's own lines on stderr (progress bars' carriage-return segments apart)."""
+    segs = (seg.strip() for line in stderr.splitlines() for seg in line.split("\r"))
+    return [x for x in segs if x.startswith(starts)]
+
+
 def run_case(scans: Path, out: Path, extra: list[str] | None = None) -> dict:
     if out.exists():
         shutil.rmtree(out)
@@ -180,7 +186,7 @@ def run_case(scans: Path, out: Path, extra: list[str] | None = None) -> dict:
     r = subprocess.run(cmd, capture_output=True, text=True)
     info = json.loads(r.stdout.strip().splitlines()[-1])
     row = {"rc": info["rc"], "seconds": info["seconds"], "peak_mb": info["maxrss_kb"] / 1024.0,
-           "stderr_lines": [x for x in info["stderr"].splitlines() if x.startswith("pano4d:") or x.startswith("flagged")]}
+           "stderr_lines": _messages(info["stderr"], ("pano4d:", "flagged"))}
     if (out / "run.json").exists():
         run = json.loads((out / "run.json").read_text())
         pf = run["per_frame"]
@@ -228,15 +234,20 @@ def part_files(work: Path) -> dict:
         fn(d)
         return d
 
+    def raw_ply(path: Path, x: np.ndarray, g: np.ndarray) -> None:  # as another tool writes it: no checks
+        import trimesh
+
+        trimesh.Trimesh(x, g, process=False, validate=False).export(path)
+
     def nan(d):
         x = v.copy()
         x[5] = np.nan
-        save_mesh(d / "frame_0000.ply", x, f)
+        raw_ply(d / "frame_0000.ply", x, f)
 
     def inf(d):
         x = v.copy()
         x[7, 1] = np.inf
-        save_mesh(d / "frame_0000.ply", x, f)
+        raw_ply(d / "frame_0000.ply", x, f)
 
     def truncated(d):
         raw = _frames(base)[0].read_bytes()
@@ -268,7 +279,7 @@ def part_files(work: Path) -> dict:
             shutil.rmtree(out)
         r = subprocess.run([*PANO4D, "run", str(d), "--out", str(out), *RUN_ARGS, "--iterations", "100"],
                            capture_output=True, text=True)
-        lines = [x for x in r.stderr.splitlines() if x.startswith("pano4d:")]
+        lines = _messages(r.stderr)
         rows[name] = {"rc": r.returncode, "error": lines[-1] if lines else "", "traceback": "Traceback" in r.stderr,
                       "names_the_file": any("frame_0000" in x for x in lines), "finished": (out / "run.json").exists()}
         print(f"{name:28s} rc {r.returncode} {rows[name]['error'][:110]}", flush=True)
@@ -522,7 +533,7 @@ def part_disk(work: Path) -> dict:
     try:
         out = mnt / "out"
         r = subprocess.run([*PANO4D, "run", str(base), "--out", str(out), *RUN_ARGS], capture_output=True, text=True)
-        lines = [x for x in r.stderr.splitlines() if x.startswith("pano4d:")]
+        lines = _messages(r.stderr)
         row = {"rc": r.returncode, "error": lines[-1] if lines else r.stderr[-300:], "traceback": "Traceback" in r.stderr,
                "left": sorted(x.name for x in out.iterdir()) if out.exists() else [],
                "partial_final_files": _partial_final_files(out) if out.exists() else []}

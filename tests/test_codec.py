@@ -309,3 +309,38 @@ def test_planner_code_sizes_match_the_exact_entropy(small_anim):
     b20, b21 = sizes.bits(width, 20, 6), sizes.bits(width, 21, 6)
     wide = sizes.wide[(width, 20)]
     assert wide.any() and np.allclose(b21[wide] - b20[wide], v)
+
+
+def test_forged_sections_with_valid_crcs_are_refused():
+    """A section rewritten with its CRC recomputed (no checksum can tell) but holding a NaN
+    offset, a zero scale or NaN code ranges is refused, not decoded to NaN positions."""
+    import trimesh
+
+    from pano4d.codec import EncodeOptions, encode
+    from pano4d.codec.container import _HEADER, _SECTION
+
+    m = trimesh.creation.icosphere(subdivisions=2)
+    v = np.asarray(m.vertices)
+    anim = Animation(np.asarray(m.faces), np.stack([v * (1 + 0.1 * t) for t in range(4)]).astype(np.float32), 30.0)
+    stream, _ = encode(anim, EncodeOptions(code_size=4, iterations=20, finetune_iterations=5))
+    decode(stream)
+    pos = 8 + _HEADER.size + 4
+    where = {}
+    while pos < len(stream):
+        tag, length, _ = _SECTION.unpack_from(stream, pos)
+        where[tag] = pos
+        pos += _SECTION.size + length
+
+    def forge(tag: bytes, offset: int, value: bytes) -> bytes:
+        a = where[tag]
+        (length,) = struct.unpack_from("<I", stream, a + 4)
+        buf = bytearray(stream)
+        b = a + _SECTION.size
+        buf[b + offset : b + offset + len(value)] = value
+        struct.pack_into("<I", buf, a + 8, zlib.crc32(bytes(buf[b : b + length])))
+        return bytes(buf)
+
+    for bad in (forge(b"NORM", 0, struct.pack("<f", float("nan"))), forge(b"NORM", 12, struct.pack("<f", 0.0)),
+                forge(b"CODE", 0, struct.pack("<f", float("inf")))):
+        with pytest.raises(InputError, match="corrupt"):
+            decode(bad)

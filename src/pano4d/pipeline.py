@@ -162,14 +162,16 @@ def load_scans(folder: str | os.PathLike[str], progress: bool = False) -> tuple[
     from pano4d.surface import Surface
 
     files = list_mesh_files(folder)
-    it = files
-    if progress:
-        from tqdm import tqdm
+    from tqdm import tqdm
 
-        it = tqdm(files, desc="reading scans", unit="scan")
-    with warnings.catch_warnings():
+    surfaces = []
+    # the bar is closed before an error propagates, so the one-line error stands on its own line
+    with warnings.catch_warnings(), tqdm(total=len(files), desc="reading scans", unit="scan",
+                                         disable=not progress) as bar:
         warnings.simplefilter("ignore")
-        surfaces = [Surface.load(p, check_units=False) for p in it]
+        for p in files:
+            surfaces.append(Surface.load(p, check_units=False))
+            bar.update()
     return surfaces, [p.name for p in files]
 
 

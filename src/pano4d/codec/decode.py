@@ -50,7 +50,10 @@ def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: s
     a, b = _parse_frames(frames, n)
     if len(secs[b"NORM"]) != 16:
         raise InputError("corrupt NORM section", source)
-    norm = np.frombuffer(secs[b"NORM"], np.float32).astype(np.float64)
+    norm = np.frombuffer(secs[b"NORM"], np.float32)
+    if not (np.isfinite(norm).all() and norm[3] > 0):
+        raise InputError("corrupt NORM section (offset or scale not finite, or scale not positive)", source)
+    norm = norm.astype(np.float64)
     offset, scale = norm[:3], norm[3]
     faces, order = decode_connectivity(secs[b"CONN"], v, hdr.faces, source)
     code = secs[b"CODE"]
@@ -58,12 +61,17 @@ def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: s
         raise InputError("corrupt CODE section (too short)", source)
     lo = np.frombuffer(code[: 4 * k], np.float32).astype(np.float64)
     step = np.frombuffer(code[4 * k : 8 * k], np.float32).astype(np.float64)
+    if not (np.isfinite(lo).all() and np.isfinite(step).all() and (step >= 0).all()):
+        raise InputError("corrupt CODE section (code ranges not finite)", source)
     qi = unpack_codes(code[8 * k :], v, k, hdr.q_code, Predictor.in_stream_order(faces, order), source)
     if qi.min(initial=0) < 0 or qi.max(initial=0) >= 2**hdr.q_code + 1:
         raise InputError("corrupt CODE section (values out of range)", source)
     c = qi * step + lo  # (V, k) in Draco order
     layout = DecoderLayout(k, (h1, h2), n, hdr.q_weight, hdr.q_linear)
     w = unpack_weights(lzma_unpack(secs[b"DECW"], layout.raw_bytes, "DECW", source), layout)
+    for name, arr in w.items():
+        if not np.isfinite(arr).all():
+            raise InputError(f"corrupt DECW section ({name} not finite)", source)
     # Forward pass: one hidden-layer pass for every vertex, output layer for frames a:b.
     # The codes are put in input order first (the map is per vertex, so this is exact)
     # and the output layer and the linear path are one matmul per coordinate, written
