@@ -45,7 +45,10 @@ def main() -> int:
 
         make_motion(scans, args.motion, max(counts), 30.0, options=ScanOptions(method="mc", vertices=(18_000, 20_000)),
                     seed=21)
-    rows = []
+    path = args.out / "track_memory.json"
+    old = json.loads(path.read_text()) if path.exists() else {}
+    # rows measured earlier (other frame counts) are kept, so the table can be completed run by run
+    rows = [r for r in old.get("rows", []) if r["frames"] not in counts] if old.get("motion") == args.motion else []
     for n in counts:
         out = args.data / f"run_{n}"
         subprocess.run(["rm", "-rf", str(out)], check=True)
@@ -58,8 +61,14 @@ def main() -> int:
         info = json.loads(r.stdout.strip().splitlines()[-1])
         if info["rc"] != 0:
             raise SystemExit(f"pano4d track failed on {n} frames:\n{r.stderr[-2000:]}")
-        rows.append({"frames": n, "peak_mb": info["maxrss_kb"] / 1024.0, "seconds": sec, "s_per_frame": sec / n})
+        rows.append({"frames": n, "peak_mb": info["maxrss_kb"] / 1024.0, "seconds": sec, "s_per_frame": sec / n,
+                     "date": time.strftime("%Y-%m-%d")})
         print(f"{n} frames: peak {rows[-1]['peak_mb']:.0f} MB, {sec:.0f} s ({sec / n:.2f} s/frame)", flush=True)
+        write(args, sorted(rows, key=lambda x: x["frames"]))  # after every row: a stopped run keeps what it measured
+    return 0
+
+
+def write(args, rows: list[dict]) -> None:
     for a, b in zip(rows, rows[1:]):
         b["mb_per_frame_since_previous"] = (b["peak_mb"] - a["peak_mb"]) / (b["frames"] - a["frames"])
     res = {"platform": {"python": platform.python_version()}, "motion": args.motion, "vertices": "18,000-20,000",
@@ -68,14 +77,16 @@ def main() -> int:
     (args.out / "track_memory.json").write_text(json.dumps(res, indent=1))
     lines = ["# Peak memory of `pano4d track` against frames (`bench/track_memory.py`)", "",
              f"One {args.motion} take of 18k-20k-vertex `mc` scans at 30 fps, the first N frames tracked by a fresh "
-             "`pano4d track` process each (nothing resumed); peak resident memory of that process.", "",
-             "| frames | peak (MB) | MB per frame since the previous row | s / frame |", "|---|---|---|---|"]
+             "`pano4d track` process each (nothing resumed); peak resident memory of that process. Seconds per "
+             "frame are wall time on a shared 2-core machine (other jobs ran beside these), not a speed figure.",
+             "", "| frames | peak (MB) | MB per frame since the previous row | s / frame | measured |",
+             "|---|---|---|---|---|"]
     for r in rows:
         d = r.get("mb_per_frame_since_previous")
-        lines.append(f"| {r['frames']} | {r['peak_mb']:.0f} | {'' if d is None else f'{d:.2f}'} | {r['s_per_frame']:.2f} |")
+        lines.append(f"| {r['frames']} | {r['peak_mb']:.0f} | {'' if d is None else f'{d:.2f}'} | "
+                     f"{r['s_per_frame']:.2f} | {r.get('date', '')} |")
     (args.out / "track_memory.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {args.out / 'track_memory.json'}, {args.out / 'track_memory.md'}")
-    return 0
 
 
 if __name__ == "__main__":
