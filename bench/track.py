@@ -35,6 +35,12 @@ Usage::
 
     python bench/track.py                       # every motion, all methods
     python bench/track.py --motions demo,kick --no-nricp --before 55bd23a
+    python bench/track.py --motions kick --before 55bd23a   # redo one motion; the others from their caches
+    python bench/track.py --motions "" --before 55bd23a     # rebuild the tables and figures from the caches
+
+Every motion's results are cached in ``DATA/results/<motion>.json`` (with the commit and
+date that measured them) and its tracked vertices beside them, so motions can be measured
+in separate runs (or in parallel processes) and the tables rebuilt from all of them.
 """
 
 from __future__ import annotations
@@ -157,6 +163,15 @@ def nricp_track(surfaces, ref: int, gt, n_vertices: int = 2000) -> tuple[np.ndar
     return P, T, df, time.perf_counter() - t
 
 
+def _commit() -> str:
+    import subprocess
+
+    r = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+    dirty = subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no", "src"],
+                           capture_output=True, text=True).stdout.strip()
+    return r.stdout.strip() + ("+changes" if dirty else "")
+
+
 def run_before(rev: str, folder: Path, fps: float, work: Path) -> np.ndarray:
     """The tracker of commit ``rev`` on one motion (its own ``pano4d track`` from a git
     worktree of ``rev``, cached in ``work``); ``(N, V, 3)`` tracked vertices."""
@@ -185,6 +200,9 @@ def main() -> int:
     ap.add_argument("--no-nricp", action="store_true")
     ap.add_argument("--before", default=None, help="an earlier commit whose tracker runs beside this one")
     ap.add_argument("--out", type=Path, default=OUT)
+    ap.add_argument("--fresh", action="store_true",
+                    help="only the motions run now in the tables (default: motions not run now are taken from their "
+                         "cached results in DATA/results, each marked with the commit and date that measured it)")
     args = ap.parse_args()
 
     from pano4d.io import load_sequence
@@ -197,7 +215,11 @@ def main() -> int:
                               "threads": torch.get_num_threads()},
                  "settings": TrackSettings().to_json(), "before": args.before, "motions": {}}
     worst_pairs = {}
-    for name in args.motions.split(","):
+    cache = args.data / "results"
+    cache.mkdir(parents=True, exist_ok=True)
+    commit = _commit()
+    run_now = [m for m in args.motions.split(",") if m]
+    for name in run_now:
         motion, seed, holes, noise, frames, fps = MOTIONS[name]
         folder = args.data / name
         ensure_motion(folder, motion, seed, holes, noise, frames, fps)
@@ -245,7 +267,11 @@ def main() -> int:
                                 "vertices": [m.n_vertices for m in seq],
                                 "true_acceleration_mm": float(1000 * np.linalg.norm(T[2:] - 2 * T[1:-1] + T[:-2],
                                                                                      axis=2).mean()),
-                                "methods": rows}
+                                "methods": rows, "measured": {"commit": commit, "date": time.strftime("%Y-%m-%d")}}
+        # per-motion cache: a later run of other motions (or --motions "") rebuilds the tables from it
+        (cache / f"{name}.json").write_text(json.dumps({"before": args.before, **res["motions"][name]}))
+        np.savez_compressed(cache / f"{name}_tracked.npz", vertices=tr.vertices, faces=tr.faces,
+                            reference=np.int64(ref))
         for k, r in rows.items():
             print(f"  {k:50s} mean {r['mean_cm']:.2f} p95 {r['p95_cm']:.2f} worst {r['worst_frame_cm']:.2f} cm, "
                   f"jitter {r['jitter_mm']:.1f} mm | crumpled {100 * r['crumpled_max']:.2f} %, scan farthest "
@@ -253,13 +279,32 @@ def main() -> int:
                   f"{100 * r['uncovered_10mm_max']:.2f} %, {r.get('s_per_frame', float('nan')):.2f} s/frame", flush=True)
         if args.before:
             worst_pairs[name] = (rows[f"before ({args.before})"], tr, surfaces, Pb)
-        if name == args.motions.split(",")[0]:
+        if name == run_now[0]:
             from pano4d.viz.track import reference_texture, track_strip
 
             strip = track_strip(tr.vertices, tr.faces, reference_texture(tr.vertices[ref]), labels=tr.frames,
                                 title=f"{name}: pano4d track, fixed texture on the reference ({tr.frames[ref]})")
             res["strip_motion"] = name
             strip_img = strip
+    if not args.fresh:  # motions not run now: their cached results, in the table's order
+        from types import SimpleNamespace
+
+        for name in MOTIONS:
+            f = cache / f"{name}.json"
+            if name in run_now or not f.exists():
+                continue
+            m = json.loads(f.read_text())
+            before = m.pop("before", None)
+            res["motions"][name] = m
+            if args.before and before == args.before and (cache / f"{name}_tracked.npz").exists():
+                z = np.load(cache / f"{name}_tracked.npz")
+                tr = SimpleNamespace(vertices=z["vertices"], faces=z["faces"], reference=int(z["reference"]))
+                seq = load_sequence(args.data / name, check_units=False)
+                surfaces = [Surface(x.vertices, x.faces, x.name, validate=False) for x in seq]
+                Pb = run_before(args.before, args.data / name, m["fps"], args.data)
+                worst_pairs[name] = (m["methods"][f"before ({args.before})"], tr, surfaces, Pb)
+        res["motions"] = {k: res["motions"][k] for k in MOTIONS if k in res["motions"]}
+        worst_pairs = {k: worst_pairs[k] for k in MOTIONS if k in worst_pairs}
     # overall: every point of every motion
     methods = list(dict.fromkeys(k for m in res["motions"].values() for k in m["methods"]))
     res["overall"] = {}
@@ -346,7 +391,8 @@ def write_table(res: dict, path: Path) -> None:
         g = [t["genus"] for t in m["topology"]]
         head = (f"## {name} ({m['motion']}, seed {m['seed']}, holes {m['holes']}, {m['frames']} frames at {m['fps']:g} fps, "
                 f"{min(m['vertices'])}-{max(m['vertices'])} vertices, genus {min(g)}-{max(g)}, "
-                f"reference {m['reference']}, true acceleration {m['true_acceleration_mm']:.1f} mm)")
+                f"reference {m['reference']}, true acceleration {m['true_acceleration_mm']:.1f} mm"
+                + (f"; measured at {m['measured']['commit']}, {m['measured']['date']}" if "measured" in m else "") + ")")
         lines += [head, "", HEADER, "|---" * 11 + "|"]
         for k, r in m["methods"].items():
             lines.append(_row(k, r))
