@@ -80,6 +80,15 @@ def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: s
     c32 = np.empty((v, k), np.float32)
     c32[order] = c.astype(np.float32)  # stream (Draco) order -> input order
     res = np.empty((b - a, v, 3), np.float32)
+    with np.errstate(over="ignore", invalid="ignore"):  # a forged stream overflows: refused below
+        _forward(res, c32, w, a, b, offset, scale)
+    if not np.isfinite(res).all():
+        raise InputError("corrupt stream (decoded positions overflow: weights or scale out of any real range)", source)
+    return Decoded(Animation(faces, res, hdr.fps), hdr, (a, b))
+
+
+def _forward(res: np.ndarray, c32: np.ndarray, w: dict, a: int, b: int, offset: np.ndarray, scale: float) -> None:
+    """The decoder's forward pass into ``res (b - a, V, 3)``."""
     for ch in range(3):
         hid = np.maximum(c32 @ w["dec1.weight"][ch] + w["dec1.bias"][ch], 0)
         hid = np.maximum(hid @ w["dec2.weight"][ch] + w["dec2.bias"][ch], 0)
@@ -89,4 +98,3 @@ def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: s
         yt = (wout * np.float32(scale)).T @ feats.T  # (b - a, V)
         yt += bout[:, None]
         res[:, :, ch] = yt
-    return Decoded(Animation(faces, res, hdr.fps), hdr, (a, b))
