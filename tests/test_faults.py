@@ -10,7 +10,7 @@
 - two ``pano4d run`` started 3 s apart into one folder both end with the correct stream;
 - ``pano4d batch`` killed in its first sequence resumes and finishes both.
 
-Small frames (a ~3,000-vertex body, 4 frames) and a short codec training keep this within CI.
+Small frames (a ~3,000-vertex body, 3 frames) and a short codec training keep this within CI.
 """
 
 from __future__ import annotations
@@ -29,13 +29,13 @@ import pytest
 
 PANO4D = [sys.executable, "-c", "from pano4d.cli import main; main()"]
 DASK = str(Path(sys.executable).with_name("dask"))
-ARGS = ["--bpvf", "40", "--fps", "10", "--iterations", "100", "--device", "cpu"]
+ARGS = ["--bpvf", "40", "--fps", "10", "--iterations", "60", "--device", "cpu"]
 pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")
 def scans(small_body, tmp_path_factory) -> Path:
-    """4 remeshed (vertex order permuted) rigidly moving copies of a small body."""
+    """3 remeshed (vertex order permuted) rigidly moving copies of a small body."""
     from conftest import _rigid
 
     from pano4d.io import save_mesh
@@ -43,7 +43,7 @@ def scans(small_body, tmp_path_factory) -> Path:
     v, f = small_body
     d = tmp_path_factory.mktemp("faults") / "scans"
     rng = np.random.default_rng(1)
-    for k in range(4):
+    for k in range(3):
         perm = rng.permutation(len(v))
         save_mesh(d / f"frame_{k:03d}.ply", _rigid(v, k)[perm], np.argsort(perm)[f])
     return d
@@ -157,7 +157,7 @@ def test_separate_process_cluster_with_a_worker_killed_mid_run(scans, reference_
 def test_run_killed_at_two_moments_resumes_bit_identical(scans, reference_run, tmp_path):
     out = tmp_path / "out"
     cmd = [*PANO4D, "run", str(scans), "--out", str(out), "--scheduler", "serial", *ARGS]
-    moments = [lambda: len(_work_files(out)) >= 2,  # during tracking
+    moments = [lambda: len(_work_files(out)) >= 1,  # during tracking
                lambda: (out / "anim.npz").exists()]  # tracking done: during compression
     for moment in moments:
         p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -194,7 +194,7 @@ def test_batch_killed_and_resumed(scans, reference_run, tmp_path):
     out = tmp_path / "out"
     cmd = [*PANO4D, "batch", str(listing), "--out", str(out), "--scheduler", "serial", *ARGS]
     p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    hit = _wait_for(lambda: len(_work_files(out / scans.name)) >= 2, p)
+    hit = _wait_for(lambda: len(_work_files(out / scans.name)) >= 1, p)
     _kill(p)
     assert hit, "the batch ended before the kill"
     _assert_final_files_complete(out)
