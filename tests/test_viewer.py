@@ -26,21 +26,45 @@ def test_bundle_is_vendored_with_its_licence():
 
     assets = resources.files("pano4d.viz").joinpath("vendor")
     assert "MIT License" in assets.joinpath("THREE_LICENSE").read_text()
+    assert "Apache License" in assets.joinpath("DRACO_LICENSE").read_text()
+    assert "MIT License" in assets.joinpath("XZ_DECOMPRESS_LICENSE").read_text()
     js = assets.joinpath("viewer.bundle.js").read_text()
     assert len(js) > 300_000 and '"187"' in js  # three.js r187 itself, not a stub
     assert "pano4dCheckGLB" in js and "KHR_materials" in js  # the viewer and GLTFLoader are in it
+    assert "DracoDecoderModule" in js and "xz-embedded" in js and "P4DError" in js  # and the decoders
     page = resources.files("pano4d.viz").joinpath("viewer.py").read_text()
     assert "<script src=" not in page  # the page inlines the bundle: nothing to fetch
 
 
+POSITIONS = """const p = window.pano4d.positions(arguments[0]), u = new Uint8Array(p.buffer); let s = "";
+for (let i = 0; i < u.length; i += 8192) s += String.fromCharCode.apply(null, u.subarray(i, i + 8192));
+return btoa(s);"""
+
+
+def _page_positions(d, n: int, v: int) -> np.ndarray:
+    import base64
+
+    return np.frombuffer(base64.b64decode(d.execute_script(POSITIONS, n)), np.float32).reshape(v, 3)
+
+
 @pytest.mark.slow
 def test_viewer_plays_the_decoded_run_offline(finished_run):
+    from pano4d.io.animation import load_animation
+
     out, info = finished_run
     page = (out / "viewer.html").read_text()
     assert "<script src=\"http" not in page and "import(" not in page.split("pano4d-data")[0]
+    # the page carries the stream (base64), not decoded frames: stream * 4/3 + the constant bundle
+    stream = (out / "sequence.p4d").stat().st_size
+    assert len(page.encode()) < 4 / 3 * stream + 1.1e6
+    decoded = load_animation(out / "decoded.npz")
     with browser.chromium() as d:
         d.get((out / "viewer.html").resolve().as_uri())  # file://, as a user double-clicks it
         browser.wait_for(d, "window.pano4dViewer && window.pano4dViewer.drawn > 2")
+        assert d.execute_script("return window.pano4d.frames") == decoded.n_frames
+        for n in range(decoded.n_frames):  # decoded in the page == `pano4d decompress`, within 0.1 mm
+            err = np.abs(_page_positions(d, n, decoded.n_vertices) - decoded.vertices[n]).max()
+            assert err < 1e-4, (n, err)
         first = browser.canvas_pixels(d).astype(np.int32)
         bg = np.array([0xF4, 0xF4, 0xF4])
         assert (np.abs(first - bg).sum(2) > 30).mean() > 0.02, "the canvas shows no body"
@@ -63,6 +87,17 @@ def test_viewer_plays_the_decoded_run_offline(finished_run):
         browser.wait_for(d, f"window.pano4dViewer.frame !== {n - 1}", timeout=10)
         assert d.execute_script("return window.pano4dErrors") == []
         assert browser.severe_console_messages(d) == []
+
+
+@pytest.mark.slow
+def test_viewer_plays_from_a_web_server(finished_run):
+    out, info = finished_run
+    with browser.serve(out) as url, browser.chromium() as d:
+        d.get(f"{url}/viewer.html")
+        browser.wait_for(d, "window.pano4dViewer && window.pano4dViewer.drawn > 2")
+        assert d.execute_script("return window.pano4d.error") is None
+        assert d.execute_script("return window.pano4d.frames") == info["figures"]["frames"]
+        assert d.execute_script("return window.pano4dErrors") == []
 
 
 @pytest.mark.slow

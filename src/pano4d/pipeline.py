@@ -433,9 +433,10 @@ def _write_outputs(out: Path, src: Path, names, surfaces, tr, anim, dec, info: d
     save_usd(out / "sequence.usdc", anim, up=up)
     seconds["export"] = time.perf_counter() - t
     t = time.perf_counter()
+    write_viewer(out / "viewer.html", (out / "sequence.p4d").read_bytes(), names=names,
+                 scans=[(s.vertices, s.faces) for s in surfaces], up=up, title=f"pano4d: {src.name} (decoded)",
+                 reference=tr.reference)
     colors = reference_texture(anim.vertices[tr.reference])
-    write_viewer(out / "viewer.html", dec.faces, dec.vertices, colors, fps=fps, names=names,
-                 scans=[(s.vertices, s.faces) for s in surfaces], up=up, title=f"pano4d: {src.name} (decoded)")
     seconds["viewer"] = time.perf_counter() - t
     t = time.perf_counter()
     write_report(out / "report.html", info, anim, dec, surfaces, colors, up=up)

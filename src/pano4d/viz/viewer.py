@@ -1,9 +1,13 @@
-"""``viewer.html``: a page that plays an animation in the browser, offline.
+"""``viewer.html``: a page that plays a ``.p4d`` stream in the browser, decoding it in the page.
 
-The page inlines the committed bundle ``vendor/viewer.bundle.js`` (three.js 0.187.0 from the
-npm registry, MIT, licence in ``vendor/THREE_LICENSE``; rebuilt by ``viz/web/build.sh``) and
-the animation, quantised to 16 bits per coordinate over the sequence's bounding box (a step of
-about 0.03 mm for a 2 m box). The input scans, for the comparison toggle, go into
+The page inlines the committed bundle ``vendor/viewer.bundle.js`` and the stream itself
+(base64). The bundle holds three.js 0.187.0, Draco's WebAssembly decoder (from three.js'
+examples), xz-embedded's WebAssembly LZMA decoder (npm ``xz-decompress``) and pano4d's own
+decoder (``viz/web/p4d.js``: the container, the code predictor, the weights and the
+autoencoder's forward pass; the per-frame layer in WebAssembly SIMD, ``viz/web/frame.wat``);
+licences in ``vendor/``; rebuilt by ``viz/web/build.sh``. The page is therefore the stream
+(4/3 of it, base64) plus a constant of about 1 MB, whatever the number of frames
+(``docs/benchmarks/viewer.md``). The input scans, for the comparison toggle, go into
 ``viewer_scans/`` beside the page as small classic scripts, loaded on demand: browsers let a
 page opened from ``file://`` load scripts from its folder but not ``fetch`` files.
 """
@@ -64,47 +68,43 @@ PAGE = """<!doctype html>
  <label><input id="texture" type="checkbox" checked> correspondence texture</label>
  <label><input id="scan" type="checkbox"{scan_disabled}> input scan beside it</label>
 </div>
+<div id="message" role="alert" style="display:none; position:fixed; top:40px; left:12px; right:12px; padding:12px;
+ background:#fde8e8; color:#8a1c1c; border:1px solid #e0a0a0"></div>
 <script id="pano4d-data" type="application/json">{data}</script>
+<script id="pano4d-stream" type="application/octet-stream">{stream}</script>
 <script>{bundle}</script>
 </body></html>
 """
 
 
-def write_viewer(path: str | os.PathLike[str], faces: np.ndarray, frames: np.ndarray, colors: np.ndarray,
-                 fps: float = 30.0, names: Sequence[str] | None = None,
+def write_viewer(path: str | os.PathLike[str], stream: bytes, names: Sequence[str] | None = None,
                  scans: Sequence[tuple[np.ndarray, np.ndarray]] | None = None, up: str = "z",
-                 title: str = "pano4d") -> Path:
+                 title: str = "pano4d", reference: int = 0) -> Path:
     """Write ``viewer.html`` (and ``viewer_scans/`` when ``scans`` are given).
 
     Parameters
     ----------
     path
         The page to write.
-    faces
-        ``(F, 3)`` triangles of the animation.
-    frames
-        ``(N, V, 3)`` positions per frame, metres (e.g. the decoded stream).
-    colors
-        ``(V, 3)`` RGB in ``[0, 1]``: the correspondence texture (a fixed colour per
-        reference vertex, :func:`~pano4d.viz.track.reference_texture`).
-    fps
-        Playback rate (the page lets the user change it).
+    stream
+        The ``.p4d`` file's bytes (``docs/format.md``); the page decodes it.
     names
-        Frame names shown under the slider.
+        ``N`` frame names shown under the slider.
     scans
-        ``N`` input scans ``(vertices (V_n, 3), faces (F_n, 3))`` for the comparison toggle.
+        ``N`` input scans ``(vertices (V_n, 3), faces (F_n, 3))``, metres, for the comparison toggle.
     up
         ``"z"`` or ``"y"``.
     title
         Page title.
+    reference
+        The reference frame: its positions colour the correspondence texture
+        (:func:`~pano4d.viz.track.reference_texture`, computed in the page).
 
     Returns
     -------
     The page's path. Everything it needs is inline or in ``viewer_scans/`` beside it.
     """
     p = Path(path)
-    N, V, _ = frames.shape
-    q, origin, step = quantise16(frames)
     scan_files = None
     if scans is not None:
         d = p.parent / SCAN_FOLDER
@@ -117,12 +117,10 @@ def write_viewer(path: str | os.PathLike[str], faces: np.ndarray, frames: np.nda
             with atomic_path(p.parent / rel) as tmp:
                 tmp.write_text(f"window.pano4dScan({n}, {body});\n", encoding="utf-8")
             scan_files.append(rel)
-    data = {"title": title, "fps": float(fps), "up": up, "n_frames": int(N), "n_vertices": int(V),
-            "names": list(names) if names is not None else None, "faces": _b64(np.asarray(faces, "<u4")),
-            "origin": origin, "step": step, "frames": _b64(q),
-            "colors": _b64(np.clip(np.rint(np.asarray(colors) * 255), 0, 255).astype(np.uint8)),
-            "scans": scan_files}
+    data = {"title": title, "up": up, "reference": int(reference),
+            "names": list(names) if names is not None else None, "scans": scan_files}
     page = PAGE.format(title=html.escape(title), data=json.dumps(data).replace("</", "<\\/"),
+                       stream=base64.b64encode(bytes(stream)).decode("ascii"),
                        bundle=_bundle().replace("</script", "<\\/script"),
                        scan_disabled="" if scan_files else " disabled")
     with atomic_path(p) as tmp:

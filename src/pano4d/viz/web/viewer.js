@@ -1,13 +1,17 @@
-// pano4d's offline viewer: plays a decoded animation embedded in the page.
-// Built into ../vendor/viewer.bundle.js (three.js inlined) by `npm run build`; the page works
-// from file:// with no network.  Data: <script id="pano4d-data" type="application/json">
-//   {title, fps, names[T], n_frames, n_vertices, faces (base64 uint32 LE, F*3),
-//    origin[3], step[3], frames (base64 uint16 LE, T*V*3, position = origin + q*step),
-//    colors (base64 uint8, V*3), scans: ["viewer_scans/frame_0000.js", ...] | null}
-// A scan file calls window.pano4dScan(index, {vertices, faces, origin, step}) (same encodings).
+// pano4d's offline viewer: plays a .p4d stream embedded in the page, decoded in the page (p4d.js).
+// Built into ../vendor/viewer.bundle.js (three.js and the decoders inlined) by `npm run build`; the
+// page works from file:// with no network.  In the page:
+//   <script id="pano4d-stream" type="application/octet-stream">base64 of the .p4d file</script>
+//   <script id="pano4d-data" type="application/json">
+//     {title, up, reference, names[T] | null, scans: ["viewer_scans/frame_0000.js", ...] | null}
+// A scan file calls window.pano4dScan(index, {vertices, faces, origin, step}) (uint16 positions,
+// position = origin + q * step, and uint32 faces, base64).
+// For tests and for anyone embedding the page: window.pano4d = {ready, error, frames, vertices,
+// fps, positions(n) -> Float32Array (V*3, metres), decode(bytes) -> Promise of a decoded stream}.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
+import { decodeP4D, warmUp } from "./p4d.js";
 
 const errors = (window.pano4dErrors = window.pano4dErrors || []);
 window.addEventListener("error", (e) => errors.push(String(e.message || e)));
@@ -46,15 +50,61 @@ async function checkGLB(url) {
   return { meshes, morphTargets: morphs, animations: tracks, vertices };
 }
 
-function start() {
+// The correspondence texture: a fixed colour per vertex from its position on the reference frame,
+// hue from the position in the box, modulated by a 3-D checker of ``cell`` metres
+// (pano4d.viz.track.reference_texture, the same colours as the report's pictures).
+function referenceTexture(p, cell = 0.08) {
+  const V = p.length / 3, lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < p.length; i++) {
+    lo[i % 3] = Math.min(lo[i % 3], p[i]);
+    hi[i % 3] = Math.max(hi[i % 3], p[i]);
+  }
+  const out = new Float32Array(3 * V);
+  for (let i = 0; i < V; i++) {
+    let sum = 0;
+    for (let c = 0; c < 3; c++) sum += Math.floor((p[3 * i + c] - lo[c]) / cell);
+    const m = 0.55 + 0.45 * (((sum % 2) + 2) % 2);
+    for (let c = 0; c < 3; c++) {
+      const base = 0.2 + (0.7 * (p[3 * i + c] - lo[c])) / Math.max(hi[c] - lo[c], 1e-12);
+      out[3 * i + c] = Math.min(1, Math.max(0, base * m));
+    }
+  }
+  return out;
+}
+
+function showMessage(text) {
+  const el = document.getElementById("message");
+  if (el !== null) {
+    el.textContent = text;
+    el.style.display = "block";
+  }
+}
+
+async function start() {
   const el = document.getElementById("pano4d-data");
   if (el === null) return;  // a page that only uses checkGLB
   const data = JSON.parse(el.textContent);
-  const T = data.n_frames, V = data.n_vertices;
-  const frames = u16(data.frames);
-  const index = u32(data.faces);
-  const colors = new Float32Array(bytes(data.colors)).map((c) => c / 255);
+  const api = window.pano4d;
+  api.startMs = performance.now();
+  const text = document.getElementById("pano4d-stream").textContent.replace(/\s+/g, "");
+  const got = await decodeP4D(bytes(text)).then((s) => ({ s }), (e) => ({ e }));
+  if (got.e !== undefined) {
+    api.error = String(got.e.message || got.e);
+    showMessage(`cannot play this stream: ${api.error}`);
+    return;
+  }
+  const stream = got.s;
+  api.decodedMs = performance.now();
+  const T = stream.frames, V = stream.vertices;
+  Object.assign(api, { frames: T, vertices: V, fps: stream.fps, positions: (n, out) => stream.positions(n, out),
+    timings: stream.timings, simd: stream.simd });
+  const ref = Math.min(Math.max(data.reference | 0, 0), T - 1);
+  const colors = referenceTexture(stream.positions(ref));
+  data.fps = stream.fps;
 
+  // The renderer and the scene, once the stream has decoded (made while it decodes, the
+  // renderer's start and shader compilation compete with the decoder for the same cores:
+  // the first frame came later, bench/viewer.py).
   const canvas = document.getElementById("view");
   const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
@@ -64,14 +114,15 @@ function start() {
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);
   sun.position.set(2, -3, 4);
   scene.add(sun);
+  const plain = new THREE.MeshStandardMaterial({ color: 0xc8b8a8, roughness: 0.8, side: THREE.DoubleSide });
+  const textured = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.8, side: THREE.DoubleSide });
+  const camera = new THREE.PerspectiveCamera(35, 1, 0.01, 100);
 
   const positions = new Float32Array(V * 3);
   const geom = new THREE.BufferGeometry();
   geom.setAttribute("position", new THREE.BufferAttribute(positions, 3));
   geom.setAttribute("color", new THREE.BufferAttribute(colors, 3));
-  geom.setIndex(new THREE.BufferAttribute(index, 1));
-  const plain = new THREE.MeshStandardMaterial({ color: 0xc8b8a8, roughness: 0.8, side: THREE.DoubleSide });
-  const textured = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.8, side: THREE.DoubleSide });
+  geom.setIndex(new THREE.BufferAttribute(stream.faces, 1));
   const mesh = new THREE.Mesh(geom, textured);
   scene.add(mesh);
 
@@ -91,14 +142,15 @@ function start() {
     if (i === state.frame) showScan();
   };
 
-  // frame the whole sequence's box (origin + 65535 step): z (or y) up, camera in front
-  const lo = new THREE.Vector3(...data.origin);
-  const hi = new THREE.Vector3(...data.step).multiplyScalar(65535).add(lo);
-  const box = new THREE.Box3(lo, hi), centre = new THREE.Vector3(), size = new THREE.Vector3();
+  // frame the sequence's box (from its first, middle, last and reference frames): z (or y) up
+  const box = new THREE.Box3(), centre = new THREE.Vector3(), size = new THREE.Vector3();
+  for (const n of new Set([0, ref, T >> 1, T - 1])) {
+    const p = stream.positions(n);
+    for (let i = 0; i < p.length; i += 3) box.expandByPoint(centre.set(p[i], p[i + 1], p[i + 2]));
+  }
   box.getCenter(centre);
   box.getSize(size);
   const up = data.up === "y" ? new THREE.Vector3(0, 1, 0) : new THREE.Vector3(0, 0, 1);
-  const camera = new THREE.PerspectiveCamera(35, 1, 0.01, 100);
   camera.up.copy(up);
   const dist = 1.8 * Math.max(size.x, size.y, size.z);
   camera.position.copy(centre).add(data.up === "y" ? new THREE.Vector3(0, 0, dist) : new THREE.Vector3(0, -dist, 0));
@@ -144,7 +196,7 @@ function start() {
     n = Math.max(0, Math.min(T - 1, n | 0));
     if (n === state.frame) return;
     state.frame = n;
-    dequantise(frames.subarray(n * V * 3, (n + 1) * V * 3), data.origin, data.step, positions);
+    stream.positions(n, positions);
     geom.attributes.position.needsUpdate = true;
     geom.computeVertexNormals();
     slider.value = String(n);
@@ -190,7 +242,9 @@ function start() {
     renderer.render(scene, camera);
     state.drawn++;
     state.drawnFrame = state.frame;
+    if (!state.ready) api.firstFrameMs = performance.now();
     state.ready = true;
+    api.ready = true;
     requestAnimationFrame(tick);
   }
   setFrame(0);
@@ -198,5 +252,8 @@ function start() {
 }
 
 window.pano4dCheckGLB = checkGLB;
+if (document.getElementById("pano4d-stream") !== null) warmUp();
+window.pano4d = { ready: false, error: null, frames: 0, vertices: 0, fps: 0, positions: null,
+  decode: (b) => decodeP4D(b instanceof Uint8Array ? b : bytes(b)) };
 if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
 else start();
