@@ -40,7 +40,7 @@ def test_demo_writes_its_outputs_and_shows_no_broken_limb(tmp_path):
     assert (tmp_path / "sequence.png").stat().st_size > 1000
     assert (tmp_path / "sequence" / "groundtruth.npz").exists()
     for name in ("anim.npz", "track.png", "sequence.p4d", "decoded.npz", "report.html", "viewer.html", "sequence.glb",
-                 "sequence.pc2", "run.json"):  # pano4d run's outputs
+                 "sequence.meshopt.glb", "sequence.pc2", "run.json"):  # pano4d run's outputs
         assert (tmp_path / name).stat().st_size > 1000, name
     assert f"report: {tmp_path / 'report.html'}" in r.stdout and f"viewer: {tmp_path / 'viewer.html'}" in r.stdout
 

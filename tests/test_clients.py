@@ -46,19 +46,20 @@ def _tracked(out: Path):
 
 
 def test_every_glb_passes_the_khronos_validator(finished_run, tmp_path):
-    """The run's glb and the export command's (from the tracked .npz and from the stream, both
-    up axes): 0 errors, 0 warnings."""
+    """The run's glbs (plain and meshopt) and the export command's (from the tracked .npz and
+    from the stream, both up axes): 0 errors, 0 warnings."""
     from typer.testing import CliRunner
 
     from pano4d.cli import app
 
     out, _ = finished_run
-    paths = [out / "sequence.glb"]
+    paths = [out / "sequence.glb", out / "sequence.meshopt.glb"]
     for src, up in ((out / "anim.npz", "z"), (out / "sequence.p4d", "y")):
-        p = tmp_path / f"{src.stem}_{up}.glb"
-        r = CliRunner().invoke(app, ["export", str(src), "--to", "glb", "--out", str(p), "--up", up])
-        assert r.exit_code == 0, r.output
-        paths.append(p)
+        for to in ("glb", "meshopt-glb"):
+            p = tmp_path / f"{src.stem}_{up}_{to}.glb"
+            r = CliRunner().invoke(app, ["export", str(src), "--to", to, "--out", str(p), "--up", up])
+            assert r.exit_code == 0, r.output
+            paths.append(p)
     for p in paths:
         rep = validate_glb(p)
         assert (rep["errors"], rep["warnings"]) == (0, 0), (p.name, rep["messages"])

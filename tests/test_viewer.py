@@ -116,6 +116,39 @@ def test_glb_opens_in_threejs_gltfloader(finished_run):
 
 
 @pytest.mark.slow
+def test_meshopt_glb_is_smaller_and_opens_in_threejs_with_meshoptdecoder(finished_run):
+    """``sequence.meshopt.glb`` (quantised, EXT_meshopt_compression) through GLTFLoader and
+    MeshoptDecoder: the same mesh, targets and animation, every frame's positions within one
+    quantisation step of the tracked animation, and much smaller than ``sequence.glb``."""
+    import base64
+
+    from pano4d.io.animation import load_animation
+    from pano4d.io.export import MESHOPT_BITS, meshopt_vertex_order, to_y_up
+
+    out, info = finished_run
+    z = np.load(out / "anim.npz")
+    anim, ref = load_animation(out / "anim.npz"), int(z["reference"])
+    plain, small = (out / "sequence.glb").stat().st_size, (out / "sequence.meshopt.glb").stat().st_size
+    assert small * 2.5 < plain, (plain, small)  # bench/exports.py measures the ratio on a 40-frame take
+    V = to_y_up(anim.vertices, "z")
+    order = meshopt_vertex_order(V[ref])
+    step = (V.reshape(-1, 3).max(0) - V.reshape(-1, 3).min(0)).max() / (2 ** (MESHOPT_BITS - 1) - 1)
+    with browser.serve(out) as url, browser.chromium() as d:
+        d.get(f"{url}/viewer.html")
+        browser.wait_for(d, "window.pano4dCheckGLB !== undefined")
+        for n in (0, anim.n_frames - 1):
+            r = d.execute_async_script("const done = arguments[arguments.length - 1];"
+                                       f"window.pano4dCheckGLB('sequence.meshopt.glb', {n})"
+                                       ".then(done, e => done({error: String(e)}));")
+            assert "error" not in r, r
+            assert r["meshes"] == 1 and r["vertices"] == anim.n_vertices and r["morphTargets"] == anim.n_frames
+            assert r["animations"][0]["tracks"] == 1
+            p = np.frombuffer(base64.b64decode(r["positions"]), np.float32).reshape(-1, 3)
+            err = np.abs(p - V[n][order]).max()
+            assert err <= 0.6 * step + 1e-6, (n, err, step)  # half a step: positions and deltas are rounded once
+
+
+@pytest.mark.slow
 def test_report_opens_offline_with_its_pictures(finished_run):
     out, _ = finished_run
     with browser.chromium() as d:

@@ -547,6 +547,7 @@ def batch_cmd(
 
 class ExportFormat(str, Enum):
     glb = "glb"
+    meshopt_glb = "meshopt-glb"
     pc2 = "pc2"
     obj_seq = "obj-seq"
     usd = "usd"
@@ -555,8 +556,8 @@ class ExportFormat(str, Enum):
 @app.command("export")
 def export_cmd(
     source: Annotated[Path, typer.Argument(help="An animation (.npz from pano4d track / run, or decoded.npz) or a stream (.p4d).")],
-    to: Annotated[ExportFormat, typer.Option("--to", help="glb (glTF 2.0, morph targets, +Y up), pc2 (Blender Point Cache 2, with an .obj beside it, +Y up), obj-seq (a folder of OBJ frames, +Y up) or usd (.usdc/.usda, time-sampled points, upAxis as --up).")],
-    out: Annotated[Path, typer.Option("--out", help="Output file (glb, pc2, usd) or folder (obj-seq).")],
+    to: Annotated[ExportFormat, typer.Option("--to", help="glb (glTF 2.0, morph targets, +Y up), meshopt-glb (the same, 14-bit quantised and meshopt-compressed for the web: EXT_meshopt_compression, KHR_mesh_quantization), pc2 (Blender Point Cache 2, with an .obj beside it, +Y up), obj-seq (a folder of OBJ frames, +Y up) or usd (.usdc/.usda, time-sampled points, upAxis as --up).")],
+    out: Annotated[Path, typer.Option("--out", help="Output file (glb, meshopt-glb, pc2, usd) or folder (obj-seq).")],
     up: Annotated[Up, typer.Option("--up", help="The animation's up axis (glb is written +Y up, as glTF requires).")] = Up.z,
 ) -> None:
     """Export an animation or a stream for other tools."""

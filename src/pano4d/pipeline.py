@@ -95,7 +95,8 @@ def batch_folders(listing: str | os.PathLike[str], out: str | os.PathLike[str]) 
 
 #: What ``pano4d run`` writes into its output folder.
 RUN_OUTPUTS: tuple[str, ...] = ("anim.npz", "sequence.p4d", "decoded.npz", "report.html", "viewer.html",
-                                "sequence.glb", "sequence.pc2", "sequence.obj", "sequence.usdc", "run.json")
+                                "sequence.glb", "sequence.meshopt.glb", "sequence.pc2", "sequence.obj", "sequence.usdc",
+                                "run.json")
 
 
 def _versions() -> dict[str, str]:
@@ -421,7 +422,7 @@ def _write_outputs(out: Path, src: Path, names, surfaces, tr, anim, dec, info: d
     """Exports, viewer and report; returns the seconds each took."""
     import time
 
-    from pano4d.io.export import save_glb, save_pc2, save_usd
+    from pano4d.io.export import save_glb, save_meshopt_glb, save_pc2, save_usd
     from pano4d.viz.report import write_report
     from pano4d.viz.track import reference_texture
     from pano4d.viz.viewer import write_viewer
@@ -429,6 +430,7 @@ def _write_outputs(out: Path, src: Path, names, surfaces, tr, anim, dec, info: d
     seconds = {}
     t = time.perf_counter()
     save_glb(out / "sequence.glb", anim, base=tr.reference, names=names, up=up)
+    save_meshopt_glb(out / "sequence.meshopt.glb", anim, base=tr.reference, names=names, up=up)  # for the web
     save_pc2(out / "sequence.pc2", anim, mesh_frame=tr.reference, up=up)  # + sequence.obj, the Mesh Cache modifier's mesh
     save_usd(out / "sequence.usdc", anim, up=up)
     seconds["export"] = time.perf_counter() - t

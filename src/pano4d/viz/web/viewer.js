@@ -11,6 +11,7 @@
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
+import { MeshoptDecoder } from "three/examples/jsm/libs/meshopt_decoder.module.js";
 import { decodeP4D, warmUp } from "./p4d.js";
 
 const errors = (window.pano4dErrors = window.pano4dErrors || []);
@@ -35,19 +36,40 @@ function dequantise(q, origin, step, out) {
   return out;
 }
 
-// Loads sequence.glb (or any glTF) with three.js' GLTFLoader: {meshes, morphTargets, animations, vertices}.
-async function checkGLB(url) {
-  const gltf = await new GLTFLoader().loadAsync(url);
-  let meshes = 0, morphs = 0, vertices = 0;
+// Loads sequence.glb or sequence.meshopt.glb (any glTF) with three.js' GLTFLoader and its
+// MeshoptDecoder: {meshes, morphTargets, animations, vertices}; with ``frame``, also the first
+// mesh's world positions with morph target ``frame`` at weight 1 (base64 float32, V*3).
+async function checkGLB(url, frame) {
+  const gltf = await new GLTFLoader().setMeshoptDecoder(MeshoptDecoder).loadAsync(url);
+  let meshes = 0, morphs = 0, vertices = 0, first = null;
+  gltf.scene.updateMatrixWorld(true);
   gltf.scene.traverse((o) => {
     if (o.isMesh) {
       meshes++;
       vertices += o.geometry.attributes.position.count;
       morphs += (o.geometry.morphAttributes.position || []).length;
+      if (first === null) first = o;
     }
   });
   const tracks = gltf.animations.map((a) => ({ name: a.name, duration: a.duration, tracks: a.tracks.length }));
-  return { meshes, morphTargets: morphs, animations: tracks, vertices };
+  const out = { meshes, morphTargets: morphs, animations: tracks, vertices };
+  if (frame !== undefined && first !== null) {
+    const pos = first.geometry.attributes.position, d = first.geometry.morphAttributes.position[frame];
+    const rel = first.geometry.morphTargetsRelative !== false;
+    const p = new Float32Array(pos.count * 3), v = new THREE.Vector3();
+    for (let i = 0; i < pos.count; i++) {
+      v.set(pos.getX(i), pos.getY(i), pos.getZ(i));
+      if (rel) v.add(new THREE.Vector3(d.getX(i), d.getY(i), d.getZ(i)));
+      else v.set(d.getX(i), d.getY(i), d.getZ(i));
+      v.applyMatrix4(first.matrixWorld);
+      p[3 * i] = v.x; p[3 * i + 1] = v.y; p[3 * i + 2] = v.z;
+    }
+    const u = new Uint8Array(p.buffer);
+    let s = "";
+    for (let i = 0; i < u.length; i += 8192) s += String.fromCharCode.apply(null, u.subarray(i, i + 8192));
+    out.positions = btoa(s);
+  }
+  return out;
 }
 
 // The correspondence texture: a fixed colour per vertex from its position on the reference frame,
