@@ -139,6 +139,22 @@ def _crc_fixed(stream: bytes, pos: int, new: bytes) -> bytes:
     return bytes(b)
 
 
+def _payload_offset(stream: bytes, tag: bytes) -> int:
+    hl = struct.unpack_from("<H", stream, 6)[0]
+    p = 8 + hl + 4
+    while p < len(stream):
+        t, length, _ = struct.unpack_from("<4sII", stream, p)
+        if t == tag:
+            return p + 12
+        p += 12 + length
+    raise KeyError(tag)
+
+
+def _overflowing(stream: bytes) -> bytes:
+    """A well-formed stream whose scale (NORM) makes every position overflow float32."""
+    return _crc_fixed(stream, _payload_offset(stream, b"NORM") + 12, struct.pack("<f", 3e38))
+
+
 def test_old_and_damaged_streams_are_refused_never_hang(page, streams):
     """An old-version file, cut, flipped and forged streams: the page's decoder refuses each with
     its own error (P4DError, a message) or decodes it, never hangs, and refuses exactly the
@@ -147,7 +163,8 @@ def test_old_and_damaged_streams_are_refused_never_hang(page, streams):
     good = streams["coarse: 3-bit codes, 2-bit weights"]
     v1 = bytearray(good)
     v1[4:6] = struct.pack("<H", 1)
-    cases = [bytes(v1), b"", b"P4D\x1a", good[:40], good[:-1], good + b"\0", b"not a stream at all"]
+    cases = [bytes(v1), b"", b"P4D\x1a", good[:40], good[:-1], good + b"\0", b"not a stream at all",
+             _overflowing(good)]
     for _ in range(30):  # raw damage: bit flips and cuts (the CRCs catch them)
         b = bytearray(good)
         i = int(rng.integers(len(b)))
@@ -159,6 +176,7 @@ def test_old_and_damaged_streams_are_refused_never_hang(page, streams):
     res = _run(page, cases)
     assert len(res) == len(cases)
     assert "1" in res[0]["error"] and "version" in res[0]["error"]
+    assert "overflow" in res[7]["error"]
     refused_py = refused_js = 0
     for i, (c, r) in enumerate(zip(cases, res)):
         assert "hang" not in r, f"case {i} hung"
@@ -183,11 +201,15 @@ def test_damaged_stream_in_the_viewer_shows_a_message(tmp_path, streams):
 
     bad = bytearray(streams["default"])
     bad[len(bad) // 2] ^= 0x10
-    p = write_viewer(tmp_path / "viewer.html", bytes(bad), title="damaged")
-    with browser.chromium() as d:
-        d.get(p.resolve().as_uri())
-        msg = browser.wait_for(d, "window.pano4d.error", timeout=20)
-        assert "CRC" in msg
-        shown = d.execute_script("const m = document.getElementById('message');"
-                                 "return getComputedStyle(m).display !== 'none' ? m.textContent : ''")
-        assert "cannot play this stream" in shown and "CRC" in shown
+    # a cut stream is refused before any drawing; an overflowing one after its first frame (the
+    # viewer draws first and checks then)
+    for name, data, word in (("damaged", bytes(bad), "CRC"), ("overflow", _overflowing(streams["default"]), "overflow")):
+        p = write_viewer(tmp_path / f"{name}.html", data, title=name)
+        with browser.chromium() as d:
+            d.get(p.resolve().as_uri())
+            msg = browser.wait_for(d, "window.pano4d.error", timeout=20)
+            assert word in msg
+            shown = d.execute_script("const m = document.getElementById('message');"
+                                     "return getComputedStyle(m).display !== 'none' ? m.textContent : ''")
+            assert "cannot play this stream" in shown and word in shown
+            assert d.execute_script("return window.pano4d.ready") is False

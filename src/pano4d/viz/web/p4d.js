@@ -265,23 +265,23 @@ export function predictor(faces, V) {
   let nt = 0, nn = 0;
   for (let v = 0; v < V; v++) {
     const s = ptr[v], e = ptr[v + 1];
-    for (let x = s; x < e; x++) {  // each distinct edge (v, h) once, at its first corner, with its corners
-      const cx = byLo[x], h = hi[cx];
-      let first = true, count = 0, c2 = -1;
-      for (let y = s; y < e; y++) {
-        const cy = byLo[y];
-        if (hi[cy] !== h) continue;
-        if (y < x) { first = false; break; }
-        if (count === 1) c2 = cy;
-        count++;
-      }
-      if (!first) continue;
+    for (let x = s + 1; x < e; x++) {  // the bucket's corners by their edge's high end (insertion sort: a few each)
+      const c = byLo[x], h = hi[c];
+      let y = x - 1;
+      for (; y >= s && hi[byLo[y]] > h; y--) byLo[y + 1] = byLo[y];
+      byLo[y + 1] = c;
+    }
+    for (let x = s; x < e;) {  // each distinct edge (v, h) once, with its corners
+      const c1 = byLo[x], h = hi[c1];
+      let y = x + 1;
+      while (y < e && hi[byLo[y]] === h) y++;
       if (v !== h) { nbrT[nn] = h; nbrJ[nn++] = v; }
-      if (count === 2) {  // manifold interior edge: a parallelogram for either opposite vertex
-        const o1 = opp[cx], o2 = opp[c2];
+      if (y - x === 2) {  // manifold interior edge: a parallelogram for either opposite vertex
+        const o1 = opp[c1], o2 = opp[byLo[x + 1]];
         if (o1 > v && o1 > h && o1 > o2) { triT[nt] = o1; triA[nt] = v; triB[nt] = h; triM[nt++] = o2; }
         if (o2 > v && o2 > h && o2 > o1) { triT[nt] = o2; triA[nt] = v; triB[nt] = h; triM[nt++] = o1; }
       }
+      x = y;
     }
   }
   const csr = (T, n, cols) => {
@@ -399,9 +399,10 @@ async function kernel(floats) {
  * Decode a .p4d stream.  The hidden layers run once for every vertex here; each frame is then
  * one small product per vertex (positions()).
  * @param {Uint8Array} data the file's bytes
- * @returns {Promise<{header, frames, vertices, fps, faces: Uint32Array, positions: Function}>}
+ * @param {{verify?: boolean}} options verify: false leaves the overflow check to the caller (verify())
+ * @returns {Promise<{header, frames, vertices, fps, faces: Uint32Array, positions: Function, verify: Function}>}
  */
-export async function decodeP4D(data) {
+export async function decodeP4D(data, options = {}) {
   if (!(data instanceof Uint8Array)) data = new Uint8Array(data);
   const timings = {}, clock = (() => {
     let t = performance.now();
@@ -540,23 +541,27 @@ export async function decodeP4D(data) {
     }
     return out;
   }
-  // A forged stream whose output overflows float32 is refused here, not while playing: a bound
-  // on every frame's |position| from the features' largest magnitudes (O(N S)), and the frames
-  // the bound cannot clear decoded and checked.
-  const fmax = new Float64Array(S);
-  for (let i = 0; i < V * S; i += S) for (let j = 0; j < S; j++) fmax[j] = Math.max(fmax[j], Math.abs(feat[i + j]));
-  for (let n = 0; n < N; n++) {
-    frameWeights(n);
-    let bound = 0;
-    for (let ch = 0; ch < 3; ch++) {
-      let b = Math.abs(bias[ch]);
-      for (let j = 0; j < h1; j++) b += fmax[ch * hp + j] * Math.abs(wts[ch * hp + j]);
-      for (let c = 0; c < k; c++) b += fmax[3 * hp + c] * Math.abs(wts[3 * hp + ch * kp + c]);
-      bound = Math.max(bound, b);
+  // A forged stream whose output overflows float32 is refused by verify(): a bound on every
+  // frame's |position| from the features' largest magnitudes (O(V S + N S)), and the frames the
+  // bound cannot clear decoded and checked. decodeP4D runs it before returning unless told not
+  // to (the viewer draws its first frame first, then verifies).
+  function verify() {
+    const fmax = new Float64Array(S);
+    for (let i = 0; i < V * S; i += S) for (let j = 0; j < S; j++) fmax[j] = Math.max(fmax[j], Math.abs(feat[i + j]));
+    for (let n = 0; n < N; n++) {
+      frameWeights(n);
+      let bound = 0;
+      for (let ch = 0; ch < 3; ch++) {
+        let b = Math.abs(bias[ch]);
+        for (let j = 0; j < h1; j++) b += fmax[ch * hp + j] * Math.abs(wts[ch * hp + j]);
+        for (let c = 0; c < k; c++) b += fmax[3 * hp + c] * Math.abs(wts[3 * hp + ch * kp + c]);
+        bound = Math.max(bound, b);
+      }
+      if (!(bound < 1e38)) positions(n);
     }
-    if (!(bound < 1e38)) positions(n);
   }
+  if (options.verify !== false) verify();
   const simd = kern !== null;
-  clock("overflow_check");
-  return { header: h, frames: N, vertices: V, fps: h.fps, faces, positions, simd, timings };
+  if (options.verify !== false) clock("overflow_check");
+  return { header: h, frames: N, vertices: V, fps: h.fps, faces, positions, verify, simd, timings };
 }

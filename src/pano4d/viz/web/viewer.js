@@ -109,7 +109,7 @@ async function start() {
   const api = window.pano4d;
   api.startMs = performance.now();
   const text = document.getElementById("pano4d-stream").textContent.replace(/\s+/g, "");
-  const got = await decodeP4D(bytes(text)).then((s) => ({ s }), (e) => ({ e }));
+  const got = await decodeP4D(bytes(text), { verify: false }).then((s) => ({ s }), (e) => ({ e }));
   if (got.e !== undefined) {
     api.error = String(got.e.message || got.e);
     showMessage(`cannot play this stream: ${api.error}`);
@@ -117,6 +117,16 @@ async function start() {
   }
   const stream = got.s;
   api.decodedMs = performance.now();
+  try {
+    play(data, api, stream);
+  } catch (e) {  // a frame the stream cannot give (a forged stream that overflows)
+    api.error = String(e.message || e);
+    api.ready = false;
+    showMessage(`cannot play this stream: ${api.error}`);
+  }
+}
+
+function play(data, api, stream) {
   const T = stream.frames, V = stream.vertices;
   Object.assign(api, { frames: T, vertices: V, fps: stream.fps, positions: (n, out) => stream.positions(n, out),
     timings: stream.timings, simd: stream.simd });
@@ -250,6 +260,7 @@ async function start() {
 
   let last = performance.now(), acc = 0;
   function tick(now) {
+    if (api.error !== null) return;  // a stream refused after its first frame: stop
     const fps = Math.max(0.1, Number(fpsIn.value) || data.fps);
     if (state.playing) {
       acc += (now - last) / 1000;
@@ -270,7 +281,19 @@ async function start() {
     requestAnimationFrame(tick);
   }
   setFrame(0);
-  requestAnimationFrame(tick);
+  tick(performance.now());  // the first frame now, not at the next animation frame
+  // then the overflow check decodeP4D was told to leave (a forged stream): the message, no body
+  setTimeout(() => {
+    try {
+      stream.verify();
+    } catch (e) {
+      api.error = String(e.message || e);
+      api.ready = false;
+      state.playing = false;
+      mesh.visible = false;
+      showMessage(`cannot play this stream: ${api.error}`);
+    }
+  }, 0);
 }
 
 window.pano4dCheckGLB = checkGLB;
