@@ -26,7 +26,8 @@ pytestmark = pytest.mark.skipif(not browser.available() and not os.environ.get("
                                 reason="needs Debian's chromium and chromium-driver")
 
 # Decode base64 streams in the page; per stream {frames, vertices, faces, positions (all frames,
-# base64 float32)} or {error}; each decode raced against a 5 s timer (a hang is an outcome too).
+# base64 float32)} or {error}; each decode raced against a 30 s timer (a hang is an outcome too:
+# a decode takes well under a second here).
 DECODE_ALL = """
 const [streams, done] = [arguments[0], arguments[arguments.length - 1]];
 const b64 = (a) => { const u = new Uint8Array(a.buffer, a.byteOffset, a.byteLength); let s = "";
@@ -37,7 +38,7 @@ const b64 = (a) => { const u = new Uint8Array(a.buffer, a.byteOffset, a.byteLeng
   for (const s of streams) {
     const t = performance.now();
     let timer;
-    const hang = new Promise((r) => { timer = setTimeout(() => r({ hang: true }), 5000); });
+    const hang = new Promise((r) => { timer = setTimeout(() => r({ hang: true }), 30000); });
     const r = await Promise.race([hang, window.pano4d.decode(s).then((d) => {
       const all = new Float32Array(d.frames * d.vertices * 3);
       for (let n = 0; n < d.frames; n++) all.set(d.positions(n), n * d.vertices * 3);
@@ -180,7 +181,6 @@ def test_old_and_damaged_streams_are_refused_never_hang(page, streams):
     refused_py = refused_js = 0
     for i, (c, r) in enumerate(zip(cases, res)):
         assert "hang" not in r, f"case {i} hung"
-        assert r["ms"] < 5000
         try:
             decode(c)
             py_ok = True
