@@ -38,6 +38,30 @@ def to_y_up(points: np.ndarray, up: str = "z") -> np.ndarray:
     return np.stack([p[..., 0], p[..., 2], -p[..., 1]], axis=-1)
 
 
+def _morph_keys(anim: Animation) -> tuple[np.ndarray, np.ndarray]:
+    """The weights animation's keys: ``times (N,)`` s at ``anim.fps`` and ``weights (N, N)``,
+    key ``n`` one-hot on target ``n``."""
+    N = anim.n_frames
+    times = np.arange(N, dtype=np.float32) / np.float32(anim.fps if anim.fps > 0 else 30.0)
+    return times, np.eye(N, dtype=np.float32)
+
+
+def _morph_mesh(g, pos: int, idx: int, targets: list[dict], t_in: int, w_out: int, names: list[str] | None):
+    """``(mesh, animation)`` of both glb writers (``g``: pygltflib): one primitive with its morph
+    ``targets`` (frame 0's weights by default, ``extras.targetNames``) and the LINEAR weights
+    animation of node 0 from the accessors ``t_in`` (times) and ``w_out`` (weights)."""
+    N = len(targets)
+    init = [0.0] * N
+    init[0] = 1.0
+    target_names = list(names) if names is not None and len(names) == N else [f"frame_{n:04d}" for n in range(N)]
+    mesh = g.Mesh(primitives=[g.Primitive(attributes=g.Attributes(POSITION=pos), indices=idx, mode=g.TRIANGLES,
+                                          targets=targets)],
+                  weights=init, extras={"targetNames": target_names}, name="pano4d")
+    anim_g = g.Animation(name="pano4d", samplers=[g.AnimationSampler(input=t_in, output=w_out, interpolation="LINEAR")],
+                         channels=[g.AnimationChannel(sampler=0, target=g.AnimationChannelTarget(node=0, path="weights"))])
+    return mesh, anim_g
+
+
 def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None, up: str = "z") -> bytes:
     """glTF 2.0 binary of an animation: one mesh, one morph target per frame and a linear
     weights animation that plays them at ``anim.fps``.
@@ -70,8 +94,7 @@ def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None, up
     N, nv, _ = V.shape
     ref = np.ascontiguousarray(V[base])
     faces = np.ascontiguousarray(anim.faces, np.uint32)
-    times = (np.arange(N, dtype=np.float32) / np.float32(anim.fps if anim.fps > 0 else 30.0))
-    weights = np.eye(N, dtype=np.float32)  # key n -> one-hot on target n
+    times, weights = _morph_keys(anim)
     blobs: list[bytes] = []
     views: list[g.BufferView] = []
     accessors: list[g.Accessor] = []
@@ -98,14 +121,7 @@ def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None, up
     targets = [{"POSITION": add(V[n] - ref, g.FLOAT, g.VEC3, g.ARRAY_BUFFER, True)} for n in range(N)]
     t_in = add(times, g.FLOAT, g.SCALAR, None, True)
     w_out = add(weights.ravel(), g.FLOAT, g.SCALAR, None, False)
-    init = [0.0] * N
-    init[0] = 1.0
-    target_names = list(names) if names is not None and len(names) == N else [f"frame_{n:04d}" for n in range(N)]
-    mesh = g.Mesh(primitives=[g.Primitive(attributes=g.Attributes(POSITION=pos), indices=idx, mode=g.TRIANGLES,
-                                          targets=targets)],
-                  weights=init, extras={"targetNames": target_names}, name="pano4d")
-    anim_g = g.Animation(name="pano4d", samplers=[g.AnimationSampler(input=t_in, output=w_out, interpolation="LINEAR")],
-                         channels=[g.AnimationChannel(sampler=0, target=g.AnimationChannelTarget(node=0, path="weights"))])
+    mesh, anim_g = _morph_mesh(g, pos, idx, targets, t_in, w_out, names)
     blob = b"".join(blobs)
     gltf = g.GLTF2(asset=g.Asset(version="2.0", generator="pano4d"), scene=0, scenes=[g.Scene(nodes=[0])],
                    nodes=[g.Node(mesh=0, name="pano4d")], meshes=[mesh], accessors=accessors, bufferViews=views,
@@ -150,8 +166,7 @@ def glb_meshopt_bytes(anim: Animation, base: int = 0, names: list[str] | None = 
     qv = np.rint((V[:, order] - centre) / extent * B)  # (N, V, 3)
     ref = qv[base]
     faces = np.ascontiguousarray(inv[anim.faces], np.uint32 if nv > 65535 else np.uint16)
-    times = np.arange(N, dtype=np.float32) / np.float32(anim.fps if anim.fps > 0 else 30.0)
-    weights = np.eye(N, dtype=np.float32)
+    times, weights = _morph_keys(anim)
     mo.encode_vertex_version(0)
     mo.encode_index_version(1)
     comp: list[bytes] = []  # buffer 0 (the GLB's BIN chunk): compressed views, then the plain ones
@@ -202,14 +217,7 @@ def glb_meshopt_bytes(anim: Animation, base: int = 0, names: list[str] | None = 
     accessors.append(g.Accessor(bufferView=len(views) - 1, componentType=g.FLOAT, count=N, type=g.SCALAR,
                                 min=[float(times.min())], max=[float(times.max())]))
     t_in = len(accessors) - 1
-    init = [0.0] * N
-    init[0] = 1.0
-    target_names = list(names) if names is not None and len(names) == N else [f"frame_{n:04d}" for n in range(N)]
-    mesh = g.Mesh(primitives=[g.Primitive(attributes=g.Attributes(POSITION=pos), indices=idx, mode=g.TRIANGLES,
-                                          targets=targets)],
-                  weights=init, extras={"targetNames": target_names}, name="pano4d")
-    anim_g = g.Animation(name="pano4d", samplers=[g.AnimationSampler(input=t_in, output=w_out, interpolation="LINEAR")],
-                         channels=[g.AnimationChannel(sampler=0, target=g.AnimationChannelTarget(node=0, path="weights"))])
+    mesh, anim_g = _morph_mesh(g, pos, idx, targets, t_in, w_out, names)
     blob = b"".join(comp)
     exts = ["EXT_meshopt_compression", "KHR_mesh_quantization"]
     gltf = g.GLTF2(asset=g.Asset(version="2.0", generator="pano4d"), scene=0, scenes=[g.Scene(nodes=[0])],
