@@ -26,7 +26,6 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import base64
 import importlib.util
 import json
 import platform
@@ -52,9 +51,6 @@ for (let r = 0; r < reps; r++) {
 done(times);"""
 # positions(n) allocates its Float32Array; the viewer's own loop passes one (positions(n, out)):
 PER_FRAME_INTO = PER_FRAME.replace("api.positions(n);", "api.positions(n, out);")
-POSITIONS = """const p = window.pano4d.positions(arguments[0]), u = new Uint8Array(p.buffer); let s = "";
-for (let i = 0; i < u.length; i += 8192) s += String.fromCharCode.apply(null, u.subarray(i, i + 8192));
-return btoa(s);"""
 
 
 def ensure_scans(folder: Path, frames: int) -> None:
@@ -120,7 +116,7 @@ def measure_page(page: Path, reference: np.ndarray, repeats: int) -> dict:
             if not err:  # fidelity once: every frame
                 n, v = reference.shape[:2]
                 for i in range(n):
-                    p = np.frombuffer(base64.b64decode(d.execute_script(POSITIONS, i)), np.float32).reshape(v, 3)
+                    p = browser.page_positions(d, i).reshape(v, 3)
                     err = max(err, float(np.abs(p.astype(np.float64) - reference[i]).max()))
             simd = d.execute_script("return window.pano4d.simd")
             assert d.execute_script("return window.pano4dErrors") == []
@@ -175,8 +171,6 @@ def main() -> int:
         row["earlier_over_page"] = row["earlier_page_bytes"] / row["page_bytes"]
         rows.append(row)
         print(json.dumps(row, indent=1))
-    import browser  # noqa: F401
-
     chromium = subprocess.run(["/usr/bin/chromium", "--version"], capture_output=True, text=True).stdout.strip()
     result = {"bench": "viewer", "date": time.strftime("%Y-%m-%d"), "machine": platform.platform(),
               "cpus": __import__("os").cpu_count(), "browser": chromium + " (headless, SwiftShader WebGL)",

@@ -36,17 +36,6 @@ def test_bundle_is_vendored_with_its_licence():
     assert "<script src=" not in page  # the page inlines the bundle: nothing to fetch
 
 
-POSITIONS = """const p = window.pano4d.positions(arguments[0]), u = new Uint8Array(p.buffer); let s = "";
-for (let i = 0; i < u.length; i += 8192) s += String.fromCharCode.apply(null, u.subarray(i, i + 8192));
-return btoa(s);"""
-
-
-def _page_positions(d, n: int, v: int) -> np.ndarray:
-    import base64
-
-    return np.frombuffer(base64.b64decode(d.execute_script(POSITIONS, n)), np.float32).reshape(v, 3)
-
-
 @pytest.mark.slow
 def test_viewer_plays_the_decoded_run_offline(finished_run):
     from pano4d.io.animation import load_animation
@@ -63,7 +52,7 @@ def test_viewer_plays_the_decoded_run_offline(finished_run):
         browser.wait_for(d, "window.pano4dViewer && window.pano4dViewer.drawn > 2")
         assert d.execute_script("return window.pano4d.frames") == decoded.n_frames
         for n in range(decoded.n_frames):  # decoded in the page == `pano4d decompress`, within 0.1 mm
-            err = np.abs(_page_positions(d, n, decoded.n_vertices) - decoded.vertices[n]).max()
+            err = np.abs(browser.page_positions(d, n) - decoded.vertices[n]).max()
             assert err < 1e-4, (n, err)
         first = browser.canvas_pixels(d).astype(np.int32)
         bg = np.array([0xF4, 0xF4, 0xF4])
