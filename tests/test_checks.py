@@ -63,6 +63,18 @@ def test_each_kind_of_wrong_frame_is_flagged():
     assert "10.00 m" in checks[2].details[0] or "m from its neighbours" in checks[2].details[0]
 
 
+def test_a_heavier_person_of_similar_area_is_flagged_by_volume():
+    """Broader by 10 % across: the area grows ~9 % (inside the 25 % area tolerance), the
+    volume 21 %: flagged other_body, with the volume in the details."""
+    S = _sequence(8)
+    c = S[5].vertices.mean(0)
+    S[5] = Surface((S[5].vertices - c) * [1.10, 1.10, 1.0] + c, S[5].faces)
+    checks = check_frames(S, _names(8), fps=30.0)
+    assert [n for n, ch in enumerate(checks) if ch.flags] == [5]
+    assert checks[5].flags == ["other_body"] and "volume" in checks[5].details[0]
+    assert "+21 %" in checks[5].details[0]
+
+
 def test_ordinary_fast_motion_is_not_teleported():
     """A body moving at 3 m/s, at 10 fps (30 cm between frames), stays unflagged."""
     rng = np.random.default_rng(1)

@@ -62,14 +62,19 @@ def synth_motion(
     holes: Holes = 0,
     merge: Merge = True,
     seed: Seed = 0,
+    color: Annotated[bool, typer.Option("--color", help="Per-vertex colour (PLY): an albedo fixed to the body (stripes, checks, mottling) under a per-frame exposure / white-balance flicker and sensor noise.")] = False,
+    textured: Annotated[bool, typer.Option("--textured", help="Textured scans (OBJ + MTL + PNG): a fresh UV atlas per frame and an image with detail finer than the vertex spacing.")] = False,
+    texture_size: Annotated[int, typer.Option("--texture-size", min=64, max=8192, help="Side of each frame's texture image (--textured), texels.")] = 1024,
 ) -> None:
     """An uncorrelated scan sequence of a named motion, plus its ground truth."""
     from pano4d.synth import MOTIONS, make_motion
 
     if name not in MOTIONS:
         raise InputError(f"unknown motion {name!r}; known: {', '.join(MOTIONS)}")
+    if color and textured:
+        raise InputError("--color and --textured exclude each other (a textured scan has its colour in the texture)")
     gt = make_motion(out, name, frames, fps, options=_scan_options(method, min_vertices, max_vertices, noise_mm, holes, merge),
-                     seed=seed)
+                     seed=seed, color="texture" if textured else "vertex" if color else None, texture_size=texture_size)
     m = gt.meta
     typer.echo(f"wrote {frames} frames to {out} ({m['vertices']['min']:.0f}-{m['vertices']['max']:.0f} vertices, "
                f"{m['seconds_per_scan']['mean']:.2f} s/scan, scan-to-body max {m['scan_to_body_mm']['max']:.1f} mm)")

@@ -3,6 +3,7 @@
 from pano4d.io.animation import Animation, load_animation, save_animation, validate_animation
 from pano4d.io.mesh import (
     MESH_SUFFIXES,
+    ColorWarning,
     Mesh,
     Sequence,
     UnitsWarning,
@@ -11,6 +12,7 @@ from pano4d.io.mesh import (
     load_sequence,
     save_mesh,
     save_sequence,
+    save_textured_obj,
     validate_mesh,
 )
 
@@ -20,6 +22,7 @@ __all__ = [
     "save_animation",
     "validate_animation",
     "MESH_SUFFIXES",
+    "ColorWarning",
     "Mesh",
     "Sequence",
     "UnitsWarning",
@@ -28,5 +31,6 @@ __all__ = [
     "load_sequence",
     "save_mesh",
     "save_sequence",
+    "save_textured_obj",
     "validate_mesh",
 ]

@@ -6,7 +6,7 @@ The only stage that imports ``anny``. Subjects (:func:`sample_subjects`), poses
 """
 
 from pano4d.synth.body import BodyModel, get_body_model
-from pano4d.synth.datasets import make_faust, make_motion, make_training_set
+from pano4d.synth.datasets import color_truth, make_faust, make_motion, make_training_set
 from pano4d.synth.groundtruth import (
     GroundTruth,
     correspondence_error,
@@ -22,7 +22,7 @@ from pano4d.synth.scan import METHODS, Scan, ScanOptions, simulate_scan
 __all__ = [
     "DOFS", "LIMITS", "METHODS", "MOTIONS", "POSES", "POSE_LIBRARY", "BodyModel", "GroundTruth", "Motion",
     "NamedPose", "Scan", "ScanOptions", "Subject", "correspondence_error", "get_body_model", "get_motion",
-    "get_pose", "ground_truth_map", "load_ground_truth", "make_faust", "make_motion", "make_training_set",
+    "color_truth", "get_pose", "ground_truth_map", "load_ground_truth", "make_faust", "make_motion", "make_training_set",
     "motion_poses", "pose_bodies", "poses_in_split", "random_poses", "sample_subjects", "scan_ground_truth",
     "simulate_scan",
 ]

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import json
 import os
+from collections.abc import Callable
 from dataclasses import asdict, replace
 from pathlib import Path
 
@@ -33,7 +34,8 @@ import numpy as np
 from tqdm import tqdm
 
 from pano4d._atomic import save_npz, write_text
-from pano4d.io.mesh import save_mesh
+from pano4d.errors import InputError
+from pano4d.io.mesh import save_mesh, save_textured_obj
 from pano4d.synth.body import get_body_model
 from pano4d.synth.groundtruth import GroundTruth, scan_ground_truth
 from pano4d.synth.humans import Subject, pose_bodies, sample_subjects, subject_rng
@@ -48,7 +50,8 @@ def _stats(values: list[float]) -> dict:
 
 
 def _scan_all(posed: np.ndarray, faces: np.ndarray, options: ScanOptions, seed: int, names: list[str],
-              folder: Path, desc: str, progress: bool) -> tuple[list[np.ndarray], dict]:
+              folder: Path, desc: str, progress: bool, paint: Callable | None = None) -> tuple[list[np.ndarray], dict]:
+    """Scan every posed body and write it; ``paint(n, scan)`` writes a coloured scan instead."""
     scans_v, counts, secs = [], [], []
     it = range(len(posed))
     if progress:
@@ -56,7 +59,10 @@ def _scan_all(posed: np.ndarray, faces: np.ndarray, options: ScanOptions, seed: 
     for n in it:
         rng = np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=(7, n)))
         scan = simulate_scan(posed[n], faces, options, rng)
-        save_mesh(folder / names[n], scan.vertices, scan.faces)
+        if paint is None:
+            save_mesh(folder / names[n], scan.vertices, scan.faces)
+        else:
+            paint(n, scan)
         scans_v.append(scan.vertices)
         counts.append(len(scan.vertices))
         secs.append(scan.seconds)
@@ -78,9 +84,51 @@ def _write_ground_truth(folder: Path, faces: np.ndarray, posed: np.ndarray, scan
     return gt
 
 
+def _painter(folder: Path, names: list[str], posed: np.ndarray, faces: np.ndarray, rest: np.ndarray, color: str,
+             texture_size: int, seed: int) -> Callable:
+    """``paint(n, scan)``: write scan ``n`` with the subject's albedo as the camera saw it."""
+    from pano4d.synth.color import albedo, camera_response, frame_gains, texture_atlas
+
+    height = (float(rest[:, 2].min()), float(rest[:, 2].max()))
+    gains = frame_gains(len(posed), seed)
+
+    def paint(n: int, scan) -> None:
+        gf, gb, _ = scan_ground_truth(scan.vertices, posed[n], faces)
+        rest_pts = np.einsum("nk,nkj->nj", gb, rest[faces[gf]])
+        rng = np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=(47, n)))
+        if color == "texture":
+            uv, img = texture_atlas(scan.vertices, scan.faces, rest_pts, height, gains[n], rng, texture_size, seed)
+            save_textured_obj(folder / names[n], scan.vertices, scan.faces, uv, img)
+        else:
+            save_mesh(folder / names[n], scan.vertices, scan.faces,
+                      colors=camera_response(albedo(rest_pts, height, seed), gains[n], rng))
+
+    return paint
+
+
+def color_truth(gt: GroundTruth, n: int, fine: bool = False) -> np.ndarray:
+    """``(S_n, 3) float32`` ground-truth colour of scan ``n``'s vertices: the albedo at each
+    vertex's ground-truth point, without the camera's flicker or noise (a coloured
+    :func:`make_motion` sequence; ``fine``: the texture's albedo)."""
+    from pano4d.synth.color import albedo
+
+    c = gt.meta.get("color")
+    if not c:
+        raise InputError("the sequence was synthesised without colour (pano4d synth motion --color)")
+    rest = _rest_body(Subject.from_json(gt.meta["subject"]))
+    face, bary = gt.scan(n)
+    pts = np.einsum("nk,nkj->nj", bary, rest[gt.faces[face]])
+    return albedo(pts, (float(rest[:, 2].min()), float(rest[:, 2].max())), gt.meta["seed"], fine=fine)
+
+
+def _rest_body(subject: Subject) -> np.ndarray:
+    return pose_bodies(subject, {}, ground=True)[0]
+
+
 def make_motion(out: str | os.PathLike[str], motion: str = "jumping_jacks", frames: int = 20, fps: float = 30.0,
                 subject: Subject | None = None, options: ScanOptions | None = None, seed: int = 0,
-                progress: bool = True, variation: float = 1.0) -> GroundTruth:
+                progress: bool = True, variation: float = 1.0, color: str | None = None,
+                texture_size: int = 1024) -> GroundTruth:
     """Write an uncorrelated scan sequence of one subject doing a named motion.
 
     Parameters
@@ -99,6 +147,13 @@ def make_motion(out: str | os.PathLike[str], motion: str = "jumping_jacks", fram
         Seeds the subject (when not given), the motion's natural variation and every scan.
     variation
         Cycle-to-cycle variation of the motion (0 = exactly periodic).
+    color
+        ``None`` (grey PLY scans), ``"vertex"`` (PLY with per-vertex colour) or
+        ``"texture"`` (OBJ + MTL + PNG, a fresh atlas per frame): the subject's albedo under
+        a per-frame exposure / white-balance flicker and sensor noise
+        (:mod:`pano4d.synth.color`); :func:`color_truth` gives the albedo itself.
+    texture_size
+        Side of each frame's texture image, texels.
 
     Returns
     -------
@@ -115,9 +170,15 @@ def make_motion(out: str | os.PathLike[str], motion: str = "jumping_jacks", fram
     trans = np.zeros((frames, 3))
     trans[:, 2] = heights
     posed = pose_bodies(subject, poses, translation=trans, ground=True, model=model)
-    names = [f"frame_{k:04d}.ply" for k in range(frames)]
-    scans_v, stats = _scan_all(posed, model.faces, options, seed, names, folder, f"scanning {motion}", progress)
+    if color not in (None, "vertex", "texture"):
+        raise ValueError(f"color must be None, 'vertex' or 'texture', got {color!r}")
+    names = [f"frame_{k:04d}.{'obj' if color == 'texture' else 'ply'}" for k in range(frames)]
+    paint = None if color is None else _painter(folder, names, posed, np.asarray(model.faces), _rest_body(subject),
+                                                color, texture_size, seed)
+    scans_v, stats = _scan_all(posed, model.faces, options, seed, names, folder, f"scanning {motion}", progress,
+                               paint)
     meta = {"kind": "motion", "motion": motion, "frames": frames, "fps": fps, "seed": seed, "variation": variation,
+            "color": color, **({"texture_size": texture_size} if color == "texture" else {}),
             "subject": subject.to_json(), "scan_options": asdict(options), "poses": poses.tolist(),
             "dofs": list(DOFS), "root_height_m": heights.tolist()}
     return _write_ground_truth(folder, model.faces, posed, scans_v, names, meta, stats, hide=("poses",))

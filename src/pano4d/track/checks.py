@@ -21,8 +21,12 @@ flag                   when
 ``rotated``            its long axis (largest variance) is over 60° from up where its neighbours'
                        is within 37°, or the share of its variance along up is below half its
                        neighbours' median (lying down, tipped over)
-``other_body``         its surface area is more than 25 % off the sequence's median (another
-                       person, a part added or missing)
+``other_body``         its enclosed volume is more than 10 % off the sequence's median, or its
+                       surface area more than 25 % (another person, a part added or missing);
+                       over the synthetic motions (boxing, dance, kicks, jumping jacks, one
+                       actor each) a frame's volume stays within 3.1 % of the median and its
+                       area within 6 % (contacts merge skin, not volume); a heavy man among
+                       an average woman's frames is 18 % off in volume, 8 % in area
 ``several_bodies``     it has more large pieces (each over 15 % of its area) than the sequence's
                        median frame
 ``decimated``          it had more than :data:`MAX_FRAME_VERTICES` vertices and was simplified
@@ -58,6 +62,7 @@ FLAGS: tuple[str, ...] = ("numbering_gap", "teleported", "rotated", "other_body"
 _WINDOW = 3  # neighbours on each side for the temporal tests
 _SPEED_MPS = 5.0  # faster than a body's centroid moves (a sprint is ~9 m/s for the legs, the centroid less)
 _JUMP_M = 0.25
+_VOLUME_TOL = 0.10  # the module docstring gives the measured spread
 _AREA_TOL = 0.25
 _PIECE_SHARE = 0.15
 
@@ -128,9 +133,10 @@ def mesh_defects(vertices: np.ndarray, faces: np.ndarray) -> dict[str, int]:
             "inconsistent_winding": int((two & (fwd != 1)).sum())}
 
 
-def _shape(s: Surface, up: int) -> tuple[np.ndarray, float, float, int, float]:
-    """Area-weighted centroid, area, share of the variance along up, large pieces, and
-    ``|cos|`` of the principal axis (largest variance) with the up axis. Computed
+def _shape(s: Surface, up: int) -> tuple[np.ndarray, float, float, int, float, float]:
+    """Area-weighted centroid, area, share of the variance along up, large pieces,
+    ``|cos|`` of the principal axis (largest variance) with the up axis, and the enclosed
+    volume (divergence theorem about the centroid: small holes change it little). Computed
     here rather than through the surface's cached properties, so checking a long sequence
     leaves nothing behind in memory."""
     from scipy.sparse import coo_matrix
@@ -156,7 +162,9 @@ def _shape(s: Surface, up: int) -> tuple[np.ndarray, float, float, int, float]:
     if n > 1:
         per = np.bincount(label[f[:, 0]], weights=a, minlength=n)
         pieces = max(1, int((per > _PIECE_SHARE * total).sum()))
-    return mu, total, share, pieces, axis_cos
+    r = tri - mu
+    volume = abs(float(np.einsum("ij,ij->i", r[:, 0], np.cross(r[:, 1], r[:, 2])).sum()) / 6.0)
+    return mu, total, share, pieces, axis_cos, volume
 
 
 def _neighbours(n: int, N: int) -> np.ndarray:
@@ -199,7 +207,9 @@ def check_frames(surfaces: Sequence[Surface], names: Sequence[str], fps: float =
     share = np.array([x[2] for x in shapes])
     pieces = np.array([x[3] for x in shapes])
     axis = np.array([x[4] for x in shapes])
+    volume = np.array([x[5] for x in shapes])
     med_area = float(np.median(area))
+    med_volume = float(np.median(volume))
     med_pieces = float(np.median(pieces))
     if N >= 2:
         for n in range(N):
@@ -218,7 +228,12 @@ def check_frames(surfaces: Sequence[Surface], names: Sequence[str], fps: float =
                                       f"{float(np.degrees(np.arccos(np.clip(a_nb, 0, 1)))):.0f}°, {100 * s_nb:.0f} %)")
     for n in range(N):
         r = area[n] / med_area if med_area > 0 else 1.0
-        if abs(r - 1.0) > _AREA_TOL:
+        rv = volume[n] / med_volume if med_volume > 0 else 1.0
+        if abs(rv - 1.0) > _VOLUME_TOL:
+            out[n].add("other_body", f"enclosed volume {1e3 * volume[n]:.1f} L, {100 * (rv - 1):+.0f} % off the "
+                                     f"sequence's median {1e3 * med_volume:.1f} L (another person, or a part added "
+                                     "or missing)")
+        elif abs(r - 1.0) > _AREA_TOL:
             out[n].add("other_body", f"surface area {area[n]:.2f} m², {100 * (r - 1):+.0f} % off the sequence's "
                                      f"median {med_area:.2f} m² (another person, or a part added or missing)")
         if pieces[n] > max(med_pieces, 1.0):

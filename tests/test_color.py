@@ -1,0 +1,289 @@
+"""Colour: every reader (PLY colours, OBJ vertex colours, glTF COLOR_0, textured OBJ, textured
+GLB), the bad-colour cases, the synthetic colour and textures, and the tracking's colour
+transfer on a case with known colours."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+import trimesh
+
+from pano4d.io.mesh import ColorWarning, load_mesh, save_mesh, save_textured_obj
+from pano4d.ops.closest import ClosestPoint
+from pano4d.ops.color import rgb_to_ycbcr, sample_texture, surface_colors, vertex_colors, ycbcr_to_rgb, yuv_psnr
+
+
+def _sphere(level: int = 3) -> trimesh.Trimesh:
+    m = trimesh.creation.icosphere(level, radius=0.3)
+    m.apply_translation([0, 0, 1.0])
+    return m
+
+
+def _field(p: np.ndarray) -> np.ndarray:
+    """A smooth known colour at points ``(N, 3)`` (metres): ``(N, 3)`` in [0.1, 0.9]."""
+    p = np.asarray(p, np.float64)
+    return np.clip(0.5 + 0.4 * np.stack([np.sin(4 * p[:, 0]), np.cos(3 * p[:, 1]), np.sin(5 * (p[:, 2] - 1))], 1),
+                   0.1, 0.9)
+
+
+def _textured(tmp_path, name="t.obj", size=256):
+    """A textured OBJ whose texture holds _field: one chart per triangle in a grid (seams everywhere)."""
+    m = _sphere(2)
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    k = int(np.ceil(np.sqrt(len(f))))
+    cell = 1.0 / k
+    uv = np.zeros((len(f), 3, 2))
+    img = np.zeros((size, size, 3))
+    for n in range(len(f)):
+        r, c = divmod(n, k)
+        o = np.array([c * cell, r * cell]) + 0.1 * cell
+        uv[n] = o + np.array([[0, 0], [0.8 * cell, 0], [0, 0.8 * cell]])
+    # paint every texel of each cell from the barycentric point it maps to (extrapolated in the cell)
+    ys, xs = np.mgrid[0:size, 0:size]
+    tu, tv = (xs + 0.5) / size, 1.0 - (ys + 0.5) / size
+    n = np.clip((tv // cell).astype(int) * k + (tu // cell).astype(int), 0, len(f) - 1)
+    a = uv[n, 0]
+    l1 = (tu - a[..., 0]) / (0.8 * cell)
+    l2 = (tv - a[..., 1]) / (0.8 * cell)
+    pts = v[f[n, 0]] * (1 - l1 - l2)[..., None] + v[f[n, 1]] * l1[..., None] + v[f[n, 2]] * l2[..., None]
+    img = (_field(pts.reshape(-1, 3)).reshape(size, size, 3) * 255).round().astype(np.uint8)
+    path = save_textured_obj(tmp_path / name, v, f, uv, img)
+    return path, v, f, uv, img
+
+
+def test_ply_obj_glb_vertex_colours_read_back(tmp_path):
+    m = _sphere()
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    c = _field(v)
+    for suffix in (".ply", ".obj", ".glb"):
+        p = save_mesh(tmp_path / f"c{suffix}", v, f, colors=c)
+        got = load_mesh(p)
+        assert got.color_kind == "vertex", suffix
+        np.testing.assert_array_equal(got.faces, f)
+        np.testing.assert_allclose(got.vertices, v, atol=1e-6)
+        np.testing.assert_allclose(got.colors, c, atol=0.5 / 255 + 1e-6)
+        grey = load_mesh(p, color=False)
+        assert grey.color_kind is None
+        np.testing.assert_array_equal(grey.faces, got.faces)
+
+
+def test_ply_float_colours(tmp_path):
+    m = _sphere(1)
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    c = _field(v)
+    head = (f"ply\nformat ascii 1.0\nelement vertex {len(v)}\nproperty float x\nproperty float y\nproperty float z\n"
+            "property float red\nproperty float green\nproperty float blue\nproperty float alpha\n"
+            f"element face {len(f)}\nproperty list uchar int vertex_indices\nend_header\n")
+    body = "".join(f"{a:.6f} {b:.6f} {z:.6f} {r:.6f} {g:.6f} {bl:.6f} 1\n" for (a, b, z), (r, g, bl) in zip(v, c, strict=True))
+    body += "".join(f"3 {a} {b} {z}\n" for a, b, z in f)
+    (tmp_path / "f.ply").write_text(head + body)
+    got = load_mesh(tmp_path / "f.ply")
+    assert got.color_kind == "vertex"
+    np.testing.assert_allclose(got.colors, c, atol=1 / 255 + 1e-6)
+
+
+def test_textured_obj_keeps_positions_and_file_order(tmp_path):
+    path, v, f, uv, img = _textured(tmp_path)
+    m = load_mesh(path)
+    assert m.color_kind == "texture"
+    # every triangle is its own chart, so trimesh splits every vertex: they come back merged
+    assert m.n_vertices == len(v)
+    np.testing.assert_allclose(m.vertices, v, atol=1e-6)
+    np.testing.assert_array_equal(m.faces, f)
+    np.testing.assert_allclose(m.uv, uv, atol=1e-6)
+    assert m.texture.shape == img.shape
+    # colour at random surface points is the field there (texel quantisation and bilinear blur)
+    rng = np.random.default_rng(0)
+    face = rng.integers(0, len(f), 2000)
+    bary = rng.dirichlet([2, 2, 2], 2000)
+    pts = np.einsum("nk,nkj->nj", bary, v[f[face]])
+    got = surface_colors(m, face, bary)
+    assert np.abs(got - _field(pts)).max() < 0.02
+    assert yuv_psnr(got, _field(pts))["y"] > 45
+    grey = load_mesh(path, color=False)
+    np.testing.assert_array_equal(grey.faces, m.faces)
+
+
+def test_textured_glb_through_trimesh(tmp_path):
+    path, v, f, uv, img = _textured(tmp_path)
+    t = trimesh.load(path, process=False)  # split at the seams, as glTF stores it
+    t.export(tmp_path / "t.glb")
+    m = load_mesh(tmp_path / "t.glb")
+    assert m.color_kind == "texture" and m.n_vertices == len(v) and m.n_faces == len(f)
+    # the merged glb's vertices are the OBJ's (in another order): compare colour at each
+    # triangle's centroid against the field
+    pts = m.vertices[m.faces].mean(1)
+    got = surface_colors(m, np.arange(m.n_faces), np.full((m.n_faces, 3), 1 / 3))
+    assert np.abs(got - _field(pts)).max() < 0.02
+
+
+def test_missing_or_broken_texture_drops_colour_with_a_warning(tmp_path):
+    path, v, f, uv, img = _textured(tmp_path)
+    (tmp_path / "t.png").unlink()
+    with pytest.warns(ColorWarning, match="texture image missing or unreadable"):
+        m = load_mesh(path)
+    assert m.color_kind is None and m.n_vertices == len(v)
+    (tmp_path / "t.png").write_text("not an image")
+    with pytest.warns(ColorWarning, match="missing or unreadable"):
+        assert load_mesh(path).color_kind is None
+
+
+def test_uvs_out_of_range_drop_colour_with_a_warning(tmp_path):
+    m = _sphere(1)
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    uv = np.random.default_rng(0).random((len(f), 3, 2)) * 3.0
+    save_textured_obj(tmp_path / "o.obj", v, f, uv, np.zeros((8, 8, 3), np.uint8))
+    with pytest.warns(ColorWarning, match=r"out of \[0, 1\]"):
+        got = load_mesh(tmp_path / "o.obj")
+    assert got.color_kind is None and got.n_vertices == len(v)
+
+
+def test_texture_lookup_conventions():
+    img = np.zeros((4, 2, 3), np.uint8)
+    img[0] = 255  # top row white
+    top = sample_texture(img, [[0.25, 0.99]])
+    bottom = sample_texture(img, [[0.25, 0.01]])
+    assert top.min() == pytest.approx(1.0) and bottom.max() == pytest.approx(0.0)
+    rgb = np.random.default_rng(1).random((100, 3))
+    np.testing.assert_allclose(ycbcr_to_rgb(rgb_to_ycbcr(rgb)), rgb, atol=1e-12)
+    y = rgb_to_ycbcr(np.array([[1.0, 1.0, 1.0], [0.0, 0.0, 0.0]]))
+    np.testing.assert_allclose(y, [[1, 0, 0], [0, 0, 0]], atol=1e-12)
+
+
+def test_vertex_colors_of_a_textured_mesh(tmp_path):
+    path, v, f, uv, img = _textured(tmp_path)
+    m = load_mesh(path)
+    np.testing.assert_allclose(vertex_colors(m), _field(v), atol=0.02)
+
+
+# ----------------------------------------------------------------------------- synthetic colour
+
+@pytest.fixture(scope="module")
+def colored_motion(tmp_path_factory):
+    from pano4d.synth import make_motion
+    from pano4d.synth.scan import ScanOptions
+
+    d = tmp_path_factory.mktemp("colored")
+    opts = ScanOptions(method="fast", vertices=(3000, 3500))
+    gv = make_motion(d / "vertex", "wave", frames=3, fps=10, options=opts, color="vertex", progress=False)
+    gt = make_motion(d / "texture", "wave", frames=2, fps=10, options=opts, color="texture", texture_size=256,
+                     progress=False)
+    return d, gv, gt
+
+
+def test_synthetic_vertex_colour_is_the_albedo_under_the_camera(colored_motion):
+    from pano4d.synth import color_truth
+
+    d, gv, _ = colored_motion
+    ys = []
+    for n, name in enumerate(gv.names):
+        m = load_mesh(d / "vertex" / name)
+        assert m.color_kind == "vertex" and name.endswith(".ply")
+        truth = color_truth(gv, n)
+        ys.append(yuv_psnr(m.colors, truth)["y"])
+        # flicker of a few per cent and noise, not another colour: close but not equal
+        assert 25.0 < ys[-1] < 60.0
+        assert truth.std(0).max() > 0.05  # a pattern, not a flat colour
+    assert gv.meta["color"] == "vertex"
+
+
+def test_synthetic_texture_is_a_fresh_atlas_per_frame(colored_motion):
+    from pano4d.synth import color_truth
+
+    d, _, gt = colored_motion
+    ms = [load_mesh(d / "texture" / n) for n in gt.names]
+    assert all(m.color_kind == "texture" and m.texture.shape == (256, 256, 3) for m in ms)
+    assert all((d / "texture" / n).with_suffix(".png").exists() for n in gt.names)
+    for n, m in enumerate(ms):
+        assert m.n_vertices == int(gt.scan_offsets[n + 1] - gt.scan_offsets[n])
+        truth = color_truth(gt, n, fine=True)
+        got = sample_texture(m.texture, m.uv[:, 0])
+        assert yuv_psnr(got, truth[m.faces[:, 0]])["y"] > 22.0
+    assert ms[0].n_faces != ms[1].n_faces or not np.allclose(ms[0].uv, ms[1].uv)
+
+
+# ----------------------------------------------------------------------------- transfer
+
+def _tracked_on(frames: list[trimesh.Trimesh], ref: trimesh.Trimesh, offsets: list[np.ndarray]):
+    """A Tracked whose vertex i sits, in frame n, on the frame's surface at ref[i] + offset[n]."""
+    from pano4d.track.tracker import Tracked
+
+    N, V = len(frames), len(ref.vertices)
+    verts = np.stack([np.asarray(ref.vertices) + o for o in offsets]).astype(np.float32)
+    ff = np.zeros((N, V), np.int64)
+    fb = np.zeros((N, V, 3), np.float32)
+    for n, fr in enumerate(frames):
+        face, bary, _, _ = ClosestPoint(np.asarray(fr.vertices), np.asarray(fr.faces)).query(verts[n], exact=True)
+        ff[n], fb[n] = face, bary
+    return Tracked(np.asarray(ref.faces), verts, 0, ff, fb, np.ones((N, V), np.float32), np.zeros((N, V), bool),
+                   [f"f{n}" for n in range(N)])
+
+
+def test_transfer_carries_known_colours_and_fills_a_hole_from_the_neighbours():
+    """The reference is one tessellation, each frame another (moving): every tracked vertex
+    gets the frame's colour at its point. In frame 2, a patch is low-confidence and its scan
+    colour is wrong (another surface): its colour comes from frames 1 and 3."""
+    from pano4d.io.mesh import Mesh
+    from pano4d.track.color import transfer_colors
+
+    ref = _sphere(3)
+    offsets = [np.array([0.05 * n, 0.0, 0.0]) for n in range(5)]
+    frames, meshes = [], []
+    for n, o in enumerate(offsets):
+        fr = trimesh.creation.icosphere(4 if n % 2 else 3, radius=0.3)
+        fr.apply_transform(trimesh.transformations.rotation_matrix(0.3 * n, [0, 0, 1]))
+        fr.apply_translation(np.array([0, 0, 1.0]) + o)
+        frames.append(fr)
+        rest = np.asarray(fr.vertices) - o  # the colour is fixed to the body (its rest position)
+        col = _field(rest)
+        if n == 2:
+            col[rest[:, 0] > 0.2] = [1.0, 0.0, 1.0]  # wrong surface there
+        meshes.append(Mesh(np.asarray(fr.vertices), np.asarray(fr.faces), f"f{n}", colors=col.astype(np.float32)))
+    tr = _tracked_on(frames, ref, offsets)
+    patch = np.asarray(ref.vertices)[:, 0] > 0.12  # wider than the wrong area by two triangles
+    tr.confidence[2, patch] = 0.1
+    got = transfer_colors(tr, meshes)
+    truth = _field(np.asarray(ref.vertices))
+    assert got.kind == "vertex" and got.colors.shape == (5, len(ref.vertices), 3)
+    assert got.seen[2, patch].sum() == 0 and got.seen[[0, 1, 3, 4]].all()
+    for n in range(5):
+        err = np.abs(got.colors[n] - truth).max()
+        assert err < 0.03, (n, err)  # linear interpolation across each frame's own tessellation
+    # the patch in frame 2: the mean of frames 1 and 3, not magenta
+    np.testing.assert_allclose(got.colors[2, patch], 0.5 * (got.colors[1, patch] + got.colors[3, patch]), atol=1e-6)
+    assert got.filled_share == pytest.approx(patch.sum() / (5 * len(ref.vertices)))
+
+
+def test_transfer_reads_paths_one_at_a_time_and_refuses_grey_frames(tmp_path):
+    from pano4d.track.color import transfer_colors
+
+    ref = _sphere(2)
+    v, f = np.asarray(ref.vertices), np.asarray(ref.faces)
+    save_mesh(tmp_path / "a.ply", v, f, colors=_field(v))
+    save_mesh(tmp_path / "b.ply", v, f)
+    tr = _tracked_on([ref, ref], ref, [np.zeros(3), np.zeros(3)])
+    with pytest.raises(ValueError, match="b.ply: no colour"):
+        transfer_colors(tr, [tmp_path / "a.ply", tmp_path / "b.ply"])
+    got = transfer_colors(tr, [tmp_path / "a.ply", tmp_path / "a.ply"])
+    np.testing.assert_allclose(got.colors[1], _field(v), atol=1 / 255)
+
+
+def test_fill_unseen_at_the_ends_and_never_seen():
+    from pano4d.track.color import fill_unseen
+
+    c = np.zeros((4, 3, 1), np.float32)
+    c[:, 0, 0] = [9, 2, 9, 4]
+    c[:, 1, 0] = [1, 2, 3, 9]
+    seen = np.array([[0, 1, 0], [1, 1, 0], [0, 1, 0], [1, 0, 0]], bool)
+    pts = np.zeros((4, 3, 3))
+    pts[:, 2, 0] = 0.1  # vertex 2, never seen, lies nearest vertex 0 (vertex 1 is at 0.5)
+    pts[:, 1, 0] = 0.5
+    got = fill_unseen(c, seen, pts)
+    np.testing.assert_allclose(got[:, 0, 0], [2, 2, 3, 4])  # start: nearest; middle: linear
+    np.testing.assert_allclose(got[:, 1, 0], [1, 2, 3, 3])  # end: the last seen
+    np.testing.assert_allclose(got[:, 2, 0], got[:, 0, 0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fill_unseen(c, np.zeros((4, 3), bool))
