@@ -80,7 +80,7 @@ def wait_for(driver, script: str, timeout: float = 30.0):
 
 # window.pano4d.positions(n) out of the page: its Float32Array as base64 (a JSON list of 60k
 # numbers would be slower to carry through WebDriver)
-_POSITIONS = """const p = window.pano4d.positions(arguments[0]), u = new Uint8Array(p.buffer); let s = "";
+_POSITIONS = """const p = window.pano4d[arguments[1]](arguments[0]), u = new Uint8Array(p.buffer); let s = "";
 for (let i = 0; i < u.length; i += 8192) s += String.fromCharCode.apply(null, u.subarray(i, i + 8192));
 return btoa(s);"""
 
@@ -89,7 +89,17 @@ def page_positions(driver, n: int) -> np.ndarray:
     """``(V, 3) float32``: frame ``n`` as the viewer page decodes it (``window.pano4d.positions``)."""
     import base64
 
-    return np.frombuffer(base64.b64decode(driver.execute_script(_POSITIONS, n)), np.float32).reshape(-1, 3)
+    return np.frombuffer(base64.b64decode(driver.execute_script(_POSITIONS, n, "positions")), np.float32).reshape(-1, 3)
+
+
+def page_colors(driver, n: int) -> np.ndarray | None:
+    """``(V, 3) float32`` sRGB in [0, 1]: frame ``n``'s colour as the viewer page decodes it
+    (``window.pano4d.colors``), or ``None`` for a stream without colour."""
+    import base64
+
+    if driver.execute_script("return window.pano4d.colors === null"):
+        return None
+    return np.frombuffer(base64.b64decode(driver.execute_script(_POSITIONS, n, "colors")), np.float32).reshape(-1, 3)
 
 
 def canvas_pixels(driver, element_id: str = "view") -> np.ndarray:

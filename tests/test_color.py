@@ -287,3 +287,211 @@ def test_fill_unseen_at_the_ends_and_never_seen():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         fill_unseen(c, np.zeros((4, 3), bool))
+
+
+# ----------------------------------------------------------------------------- the stream
+
+@pytest.fixture(scope="module")
+def colored_anim():
+    """A small moving body (a wobbling sphere) whose colour is _field on its rest surface,
+    under a per-frame gain (exposure flicker)."""
+    from pano4d.io.animation import Animation
+
+    m = _sphere(3)
+    v = np.asarray(m.vertices)
+    N = 10
+    t = np.arange(N)[:, None, None]
+    verts = v[None] + np.stack([0.02 * np.sin(t[..., 0] * 0.5 + 4 * v[None, :, 2]), 0.01 * t[..., 0] * np.ones(len(v))[None],
+                                np.zeros((N, len(v)))], -1)
+    gain = 1 + 0.03 * np.sin(np.arange(N))[:, None, None]
+    cols = np.clip(_field(v)[None] * gain, 0, 1).astype(np.float32)
+    return Animation(np.asarray(m.faces), verts.astype(np.float32), 10.0), cols
+
+
+def _enc(anim, colors=None, **kw):
+    from pano4d.codec import EncodeOptions, encode
+
+    opts = EncodeOptions(iterations=300, finetune_iterations=40, device="cpu", **kw)
+    return encode(anim, opts, colors=colors, color_options=None if colors is None else
+                  EncodeOptions(iterations=300, finetune_iterations=40, device="cpu", code_size=4))
+
+
+def test_stream_round_trip_carries_colour_and_leaves_geometry_alone(colored_anim):
+    from pano4d.codec import decode
+
+    anim, cols = colored_anim
+    grey, _ = _enc(anim, code_size=6)
+    stream, rep = _enc(anim, cols, code_size=6)
+    assert rep.color is not None and rep.sections["COLR"] == rep.color.n_bytes
+    d = decode(stream)
+    assert d.colors is not None and d.colors.shape == cols.shape
+    assert yuv_psnr(d.colors.reshape(-1, 3), cols.reshape(-1, 3))["y"] > 35.0
+    # the geometry sections and the decoded positions are those of the stream without colour
+    np.testing.assert_array_equal(d.animation.vertices, decode(grey).animation.vertices)
+    assert decode(grey).colors is None
+    assert decode(stream, color=False).colors is None
+    # a frame range decodes the same colours
+    part = decode(stream, (3, 7))
+    np.testing.assert_allclose(part.colors, d.colors[3:7], atol=1e-6)
+
+
+def test_version_2_files_still_read_and_cannot_hold_colour(colored_anim):
+    import struct
+    import zlib
+
+    from pano4d.codec import decode
+    from pano4d.errors import InputError
+
+    anim, cols = colored_anim
+
+    def as_version(stream: bytes, version: int) -> bytes:
+        b = bytearray(stream)
+        b[4:6] = struct.pack("<H", version)
+        hl = struct.unpack_from("<H", b, 6)[0]
+        struct.pack_into("<I", b, 8 + hl, zlib.crc32(bytes(b[: 8 + hl])))
+        return bytes(b)
+
+    grey, _ = _enc(anim, code_size=6)
+    assert grey[4:6] == b"\x03\x00"
+    old = decode(as_version(grey, 2))
+    np.testing.assert_array_equal(old.animation.vertices, decode(grey).animation.vertices)
+    colored, _ = _enc(anim, cols, code_size=6)
+    with pytest.raises(InputError, match="version 2 file cannot hold a COLR"):
+        decode(as_version(colored, 2))
+
+
+def test_damaged_colour_sections_are_refused(colored_anim):
+    import struct
+    import zlib
+
+    from pano4d.codec import decode
+    from pano4d.errors import InputError
+
+    anim, cols = colored_anim
+    stream, _ = _enc(anim, cols, code_size=6)
+    hl = struct.unpack_from("<H", stream, 6)[0]
+    p = 8 + hl + 4
+    while True:
+        tag, length, _ = struct.unpack_from("<4sII", stream, p)
+        if tag == b"COLR":
+            break
+        p += 12 + length
+    start = p + 12
+
+    def forged(offset: int, new: bytes) -> bytes:
+        b = bytearray(stream)
+        b[start + offset : start + offset + len(new)] = new
+        struct.pack_into("<I", b, p + 8, zlib.crc32(bytes(b[start : start + length])))
+        return bytes(b)
+
+    cases = {"colour space": forged(9, b"\x07"), "code_size": forged(0, struct.pack("<H", 0)),
+             "scale": forged(22, struct.pack("<f", float("nan"))), "codes claim": forged(26, struct.pack("<I", 10**8)),
+             "overflow": forged(22, struct.pack("<f", 3e38))}
+    for what, bad in cases.items():
+        with pytest.raises(InputError, match="COLR") as e:
+            decode(bad)
+        assert "\n" not in str(e.value), what
+    rng = np.random.default_rng(0)
+    refused = 0
+    for _ in range(60):  # random bytes anywhere in the section, CRC recomputed: refused or decoded, no crash
+        bad = forged(int(rng.integers(0, length - 4)), rng.integers(0, 256, 3, dtype=np.uint8).tobytes())
+        try:
+            d = decode(bad)
+            assert d.colors is not None and np.isfinite(d.colors).all()
+        except InputError:
+            refused += 1
+    assert refused > 10
+
+
+def test_exports_carry_the_colour(colored_anim, tmp_path):
+    import json
+    import struct
+
+    from pano4d.codec import decode
+    from pano4d.io.export import export_animation, srgb_to_linear
+
+    anim, cols = colored_anim
+    d = decode(_enc(anim, cols, code_size=6)[0])
+    export_animation(d.animation, "ply-seq", tmp_path / "ply", colors=d.colors)
+    export_animation(d.animation, "obj-seq", tmp_path / "obj", colors=d.colors)
+    for folder, suffix in (("ply", ".ply"), ("obj", ".obj")):
+        m = load_mesh(tmp_path / folder / f"frame_0004{suffix}")
+        assert m.color_kind == "vertex" and m.n_vertices == anim.n_vertices
+        np.testing.assert_allclose(m.colors, d.colors[4], atol=0.5 / 255 + 1e-6)
+    glb = export_animation(d.animation, "glb", tmp_path / "s.glb", base=2, colors=d.colors)
+    raw = glb.read_bytes()
+    jlen = struct.unpack_from("<I", raw, 12)[0]
+    gl = json.loads(raw[20 : 20 + jlen])
+    prim = gl["meshes"][0]["primitives"][0]
+    assert "COLOR_0" in prim["attributes"]
+    acc = gl["accessors"][prim["attributes"]["COLOR_0"]]
+    view = gl["bufferViews"][acc["bufferView"]]
+    binoff = 20 + jlen + 8
+    c = np.frombuffer(raw[binoff + view["byteOffset"] : binoff + view["byteOffset"] + view["byteLength"]],
+                      np.float32).reshape(-1, 3)
+    np.testing.assert_allclose(c, srgb_to_linear(d.colors[2]), atol=1e-6)  # glTF's colours are linear
+
+
+# ----------------------------------------------------------------------------- the run
+
+@pytest.fixture(scope="module")
+def colored_run(colored_motion, tmp_path_factory):
+    from pano4d.pipeline import run_sequence
+
+    d, _, _ = colored_motion
+    out = tmp_path_factory.mktemp("colored_run") / "out"
+    info = run_sequence(d / "vertex", out, bpvf=40.0, fps=10.0, progress=False, iterations=150, color_bpvf=8.0)
+    return out, info
+
+
+def test_a_run_carries_colour_to_the_stream_the_report_and_the_exports(colored_run):
+    from pano4d._atomic import load_npz
+    from pano4d.codec import decode
+
+    out, info = colored_run
+    f = info["figures"]
+    assert f["color"] == "vertex"
+    assert f["color_bpvf"] > 0 and f["geometry_bpvf"] > 0
+    assert f["bpvf"] == pytest.approx(f["color_bpvf"] + f["geometry_bpvf"])
+    assert f["mbit_per_s"] == pytest.approx(f["bpvf"] * f["vertices"] * 10.0 / 1e6)
+    for r in info["per_frame"]:
+        assert 15.0 < r["color_y_psnr"] < 80.0 and 0.5 < r["color_seen"] <= 1.0
+    assert f["color_y_psnr_min"] == min(r["color_y_psnr"] for r in info["per_frame"])
+    z = load_npz(out / "decoded.npz")
+    d = decode((out / "sequence.p4d").read_bytes())
+    assert z["colors"].dtype == np.uint8 and z["colors"].shape == d.animation.vertices.shape
+    np.testing.assert_array_equal(z["colors"], np.rint(d.colors * 255).astype(np.uint8))
+    scan0 = (out / "viewer_scans" / "frame_0000.js").read_text()
+    assert '"colors"' in scan0
+    assert "colour" in (out / "report.html").read_text()
+
+
+def test_cli_info_decompress_and_export_with_colour(colored_run, tmp_path):
+    from typer.testing import CliRunner
+
+    from pano4d.cli import app
+
+    out, info = colored_run
+    r = CliRunner().invoke(app, ["info", str(out / "sequence.p4d")])
+    assert r.exit_code == 0 and "section COLR" in r.output and "colour" in r.output and "Mbit/s" in r.output
+    r = CliRunner().invoke(app, ["decompress", str(out / "sequence.p4d"), "--out", str(tmp_path / "frames")])
+    assert r.exit_code == 0 and "with colour" in r.output
+    assert load_mesh(tmp_path / "frames" / "frame_0001.ply").color_kind == "vertex"
+    r = CliRunner().invoke(app, ["export", str(out / "sequence.p4d"), "--to", "ply-seq", "--out", str(tmp_path / "ply")])
+    assert r.exit_code == 0, r.output
+    assert load_mesh(tmp_path / "ply" / "frame_0000.ply").color_kind == "vertex"
+
+
+def test_frames_with_and_without_colour_drop_it_with_a_note():
+    from pathlib import Path
+
+    from pano4d.pipeline import _color_stage
+    from pano4d.surface import Surface
+
+    m = _sphere(1)
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    surfaces = [Surface(v, f, f"f{n}.ply", color_kind="vertex" if n != 1 else None) for n in range(3)]
+    got, note = _color_stage(Path("."), [s.name for s in surfaces], surfaces, None, Path("."), None, False)
+    assert got is None and "colour dropped" in note and "f1.ply" in note and "1 of 3" in note
+    grey = [Surface(v, f, "g.ply") for _ in range(2)]
+    assert _color_stage(Path("."), ["a", "b"], grey, None, Path("."), None, False) == (None, None)

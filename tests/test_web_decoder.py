@@ -42,7 +42,13 @@ const b64 = (a) => { const u = new Uint8Array(a.buffer, a.byteOffset, a.byteLeng
     const r = await Promise.race([hang, window.pano4d.decode(s).then((d) => {
       const all = new Float32Array(d.frames * d.vertices * 3);
       for (let n = 0; n < d.frames; n++) all.set(d.positions(n), n * d.vertices * 3);
-      return { frames: d.frames, vertices: d.vertices, faces: b64(d.faces), positions: b64(all) };
+      let colors = null;
+      if (d.colors) {
+        const c = new Float32Array(d.frames * d.vertices * 3);
+        for (let n = 0; n < d.frames; n++) c.set(d.colors(n), n * d.vertices * 3);
+        colors = b64(c);
+      }
+      return { frames: d.frames, vertices: d.vertices, faces: b64(d.faces), positions: b64(all), colors };
     }, (e) => ({ error: String(e && e.message || e), kind: e && e.name }))]);
     clearTimeout(timer);
     r.ms = performance.now() - t;
@@ -68,8 +74,18 @@ def anims(body_model, subjects):
     return base, lonely, one
 
 
-def _enc(anim, **kw):
-    return encode(anim, EncodeOptions(iterations=80, finetune_iterations=10, device="cpu", **kw))[0]
+def _colors(anim) -> np.ndarray:
+    """A colour fixed to the body (a function of frame 0's position) under a per-frame gain."""
+    p = anim.vertices[0].astype(np.float64)
+    c = 0.5 + 0.3 * np.stack([np.sin(p[:, 2] / 0.05), np.cos(p[:, 0] / 0.04), np.sin(p[:, 1] / 0.06)], 1)
+    gain = 1 + 0.03 * np.sin(np.arange(anim.n_frames))[:, None, None]
+    return np.clip(c[None] * gain, 0, 1).astype(np.float32)
+
+
+def _enc(anim, colors=None, color_kw=None, **kw):
+    copt = None if colors is None else EncodeOptions(iterations=80, finetune_iterations=10, device="cpu", **(color_kw or {}))
+    return encode(anim, EncodeOptions(iterations=80, finetune_iterations=10, device="cpu", **kw), colors=colors,
+                  color_options=copt)[0]
 
 
 @pytest.fixture(scope="module")
@@ -83,6 +99,8 @@ def streams(anims):
         "rate-controlled 4 bpvf": _enc(base, bpvf=4.0),
         "lzma connectivity": _enc(lonely, code_size=6),
         "one frame": _enc(one, code_size=4),
+        "colour (version 3)": _enc(base, _colors(base), {"code_size": 5, "hidden": (6, 10)}, code_size=8),
+        "colour, rate-controlled": _enc(base, _colors(base), {"bpvf": 2.0}, bpvf=4.0),
     }
 
 
@@ -119,6 +137,11 @@ def test_javascript_decoder_matches_python(page, streams):
         pos = np.frombuffer(base64.b64decode(r["positions"]), np.float32).reshape(n, v, 3)
         err = np.abs(pos.astype(np.float64) - ref.vertices).max()
         assert err < 1e-4, f"{name}: {err * 1000:.4f} mm"
+        ref_c = decode(streams[name]).colors
+        assert (r["colors"] is None) == (ref_c is None), name
+        if ref_c is not None:
+            col = np.frombuffer(base64.b64decode(r["colors"]), np.float32).reshape(n, v, 3)
+            assert np.abs(col - ref_c).max() < 1e-4, name  # 1/40 of an 8-bit step
 
 
 def _crc_fixed(stream: bytes, pos: int, new: bytes) -> bytes:
@@ -174,10 +197,21 @@ def test_old_and_damaged_streams_are_refused_never_hang(page, streams):
     for _ in range(40):  # forged: random bytes at random places, CRCs recomputed
         i = int(rng.integers(8, len(good) - 4))
         cases.append(_crc_fixed(good, i, rng.integers(0, 256, int(rng.integers(1, 5)), dtype=np.uint8).tobytes()))
+    colored = streams["colour (version 3)"]
+    c0 = _payload_offset(colored, b"COLR")
+    v2 = bytearray(colored)
+    v2[4:6] = struct.pack("<H", 2)
+    cases.append(_crc_fixed(bytes(v2), 4, bytes(v2[4:6])))  # a version 2 file cannot hold colour
+    cases.append(_crc_fixed(colored, c0 + 22, struct.pack("<f", 3e38)))  # the colour overflows
+    for _ in range(30):  # forged colour sections
+        i = int(rng.integers(c0, len(colored) - 4))
+        cases.append(_crc_fixed(colored, i, rng.integers(0, 256, int(rng.integers(1, 5)), dtype=np.uint8).tobytes()))
     res = _run(page, cases)
     assert len(res) == len(cases)
     assert "1" in res[0]["error"] and "version" in res[0]["error"]
     assert "overflow" in res[7]["error"]
+    assert "version 2" in res[78]["error"] and "COLR" in res[78]["error"]
+    assert "COLR" in res[79]["error"] and "overflow" in res[79]["error"]
     refused_py = refused_js = 0
     for i, (c, r) in enumerate(zip(cases, res)):
         assert "hang" not in r, f"case {i} hung"

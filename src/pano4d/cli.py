@@ -443,8 +443,9 @@ def decompress_cmd(
         dec = decode(data, slice(*fr) if fr else None, source=str(stream))
     except InputError as exc:
         raise InputError(exc.message, stream) from None
-    save_animation(out, dec.animation, first_frame=dec.frames[0])
-    typer.echo(f"wrote {out}: frames {dec.frames[0]}:{dec.frames[1]} of {dec.header.frames}, {dec.header.vertices} vertices")
+    save_animation(out, dec.animation, first_frame=dec.frames[0], colors=dec.colors)
+    typer.echo(f"wrote {out}: frames {dec.frames[0]}:{dec.frames[1]} of {dec.header.frames}, {dec.header.vertices} vertices"
+               + (", with colour" if dec.colors is not None else ""))
 
 
 @app.command("info")
@@ -458,10 +459,22 @@ def info_cmd(stream: Annotated[Path, typer.Argument(help=".p4d file.")]) -> None
     hdr, secs = read_container(data, str(stream))
     for k, v in asdict(hdr).items():
         typer.echo(f"{k:12s} {v}")
+    from pano4d.codec.decode import color_info
+
+    version = int.from_bytes(data[4:6], "little")
+    typer.echo(f"{'version':12s} {version}")
     for tag, payload in secs.items():
         typer.echo(f"section {tag.decode():4s} {len(payload):10d} bytes")
+    vf = hdr.vertices * hdr.frames
+    col = color_info(data, str(stream))
+    cbytes = col["bytes"] if col else 0
     typer.echo(f"{'size':12s} {len(data)} bytes")
-    typer.echo(f"{'bpvf':12s} {8 * len(data) / (hdr.vertices * hdr.frames):.4f}")
+    typer.echo(f"{'bpvf':12s} {8 * len(data) / vf:.4f}")
+    typer.echo(f"{'geometry':12s} {8 * (len(data) - cbytes) / vf:.4f} bpvf")
+    if col:
+        typer.echo(f"{'colour':12s} {8 * cbytes / vf:.4f} bpvf (code size {col['code_size']}, widths "
+                   f"{col['hidden'][0]}x{col['hidden'][1]}, {col['q_code']}-bit codes, BT.709 Y'CbCr)")
+    typer.echo(f"{'Mbit/s':12s} {8 * len(data) / (hdr.frames / hdr.fps) / 1e6:.4f} at {hdr.fps:g} fps")
 
 
 Scheduler = Annotated[str, typer.Option("--scheduler", help="Where the per-frame work runs: local (a Dask local cluster sized to this machine), serial (this process) or a scheduler address, e.g. tcp://host:8786.")]
@@ -479,10 +492,20 @@ def _echo_run(r: dict) -> None:
     typer.echo(f"decoded vs input scans: mean {f['mean_mm']:.2f} mm, Hausdorff {f['hausdorff_mm_mean']:.2f} mm "
                f"(worst {f['hausdorff_mm_max']:.2f} mm, frame {f['worst_frame']})"
                + (f"; vs ground truth {f['gt_error_cm']:.2f} cm" if "gt_error_cm" in f else ""))
+    if "color_y_psnr_mean" in f:
+        typer.echo(f"colour ({f['color']}): Y-PSNR {f['color_y_psnr_mean']:.1f} dB (worst {f['color_y_psnr_min']:.1f} dB, "
+                   f"frame {f['worst_color_frame']}); geometry {f['geometry_bpvf']:.2f} + colour {f['color_bpvf']:.2f} "
+                   f"bpvf, {f['mbit_per_s']:.2f} Mbit/s")
+    if "color_dropped" in f:
+        typer.echo(f"pano4d: warning: {f['color_dropped']}", err=True)
     typer.echo(f"{r['seconds']['total']:.1f} s ({r['seconds']['total'] / f['frames']:.2f} s/frame)")
     out = Path(r["output"])
     typer.echo(f"report: {out / 'report.html'}")
     typer.echo(f"viewer: {out / 'viewer.html'}")
+
+
+ColorOpt = Annotated[bool, typer.Option("--color/--no-color", help="Carry the scans' colour (per-vertex or texture) through tracking, stream, viewer and report when every frame has one.")]
+ColorBpvf = Annotated[float, typer.Option("--color-bpvf", min=0.01, help="The colour's own rate, bits per vertex per frame (added to --bpvf's geometry).")]
 
 
 @app.command("run")
@@ -501,6 +524,8 @@ def run_cmd(
     device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
     track_settings: TrackSettingsFile = None,
     iterations: CodecIterations = None,
+    color: ColorOpt = True,
+    color_bpvf: ColorBpvf = 0.8,
 ) -> None:
     """The main job: scans -> tracked animation -> stream -> evaluation, report, viewer and exports."""
     from pano4d.parallel import scheduler_client
@@ -510,7 +535,7 @@ def run_cmd(
     with scheduler_client(scheduler, workers) as client:
         r = run_sequence(scans, out, bpvf=bpvf, reference=reference, up=up.value, fps=fps, client=client,
                          model=model, device=device.value, force=force, seed=seed, track_settings=settings,
-                         iterations=iterations)
+                         iterations=iterations, color=color, color_bpvf=color_bpvf)
     _echo_run(r)
 
 
@@ -528,6 +553,8 @@ def batch_cmd(
     device: Annotated[Device, typer.Option("--device", help="auto, cpu or cuda.")] = Device.auto,
     track_settings: TrackSettingsFile = None,
     iterations: CodecIterations = None,
+    color: ColorOpt = True,
+    color_bpvf: ColorBpvf = 0.8,
 ) -> None:
     """Run many sequences on one scheduler, skipping those already finished (their run.json exists)."""
     from pano4d.parallel import scheduler_client
@@ -544,7 +571,8 @@ def batch_cmd(
                 continue
             typer.echo(f"run {src} -> {dst}")
             r = run_sequence(src, dst, bpvf=bpvf, up=up.value, fps=fps, client=client, model=model,
-                             device=device.value, force=force, track_settings=settings, iterations=iterations)
+                             device=device.value, force=force, track_settings=settings, iterations=iterations,
+                             color=color, color_bpvf=color_bpvf)
             _echo_run(r)
             done += 1
     typer.echo(f"{done} sequences run, {skipped} skipped, into {out}")
@@ -555,25 +583,27 @@ class ExportFormat(str, Enum):
     meshopt_glb = "meshopt-glb"
     pc2 = "pc2"
     obj_seq = "obj-seq"
+    ply_seq = "ply-seq"
     usd = "usd"
 
 
 @app.command("export")
 def export_cmd(
     source: Annotated[Path, typer.Argument(help="An animation (.npz from pano4d track / run, or decoded.npz) or a stream (.p4d).")],
-    to: Annotated[ExportFormat, typer.Option("--to", help="glb (glTF 2.0, morph targets, +Y up), meshopt-glb (the same, 14-bit quantised and meshopt-compressed for the web: EXT_meshopt_compression, KHR_mesh_quantization), pc2 (Blender Point Cache 2, with an .obj beside it, +Y up), obj-seq (a folder of OBJ frames, +Y up) or usd (.usdc/.usda, time-sampled points, upAxis as --up).")],
-    out: Annotated[Path, typer.Option("--out", help="Output file (glb, meshopt-glb, pc2, usd) or folder (obj-seq).")],
+    to: Annotated[ExportFormat, typer.Option("--to", help="glb (glTF 2.0, morph targets, +Y up; the reference frame's colour as COLOR_0), meshopt-glb (the same, 14-bit quantised and meshopt-compressed for the web: EXT_meshopt_compression, KHR_mesh_quantization), pc2 (Blender Point Cache 2, with an .obj beside it, +Y up), obj-seq (a folder of OBJ frames, +Y up, v x y z r g b with colour), ply-seq (a folder of PLY frames with vertex RGB) or usd (.usdc/.usda, time-sampled points, upAxis as --up).")],
+    out: Annotated[Path, typer.Option("--out", help="Output file (glb, meshopt-glb, pc2, usd) or folder (obj-seq, ply-seq).")],
     up: Annotated[Up, typer.Option("--up", help="The animation's up axis (glb is written +Y up, as glTF requires).")] = Up.z,
 ) -> None:
     """Export an animation or a stream for other tools."""
     from pano4d.codec import decode, load_animation
     from pano4d.io.export import export_animation
 
-    base, names = 0, None
+    base, names, colors = 0, None, None
     if source.suffix.lower() == ".p4d":
         if not source.is_file():
             raise InputError("no such file", source)
-        anim = decode(source.read_bytes(), source=str(source)).animation
+        d = decode(source.read_bytes(), source=str(source))
+        anim, colors = d.animation, d.colors
     else:
         anim = load_animation(source)
         if source.suffix.lower() == ".npz":
@@ -584,7 +614,9 @@ def export_cmd(
                 base = int(z["reference"])
             if "frames" in z:
                 names = [str(x) for x in z["frames"]]
-    p = export_animation(anim, to.value, out, base=base, names=names, up=up.value)
+            if "colors" in z and z["colors"].shape == anim.vertices.shape:
+                colors = z["colors"] / 255.0 if z["colors"].dtype == np.uint8 else z["colors"]
+    p = export_animation(anim, to.value, out, base=base, names=names, up=up.value, colors=colors)
     typer.echo(f"wrote {p}: {anim.n_frames} frames x {anim.n_vertices} vertices ({to.value})")
 
 

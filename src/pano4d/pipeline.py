@@ -179,7 +179,8 @@ def load_scans(folder: str | os.PathLike[str], progress: bool = False) -> tuple[
 def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpvf: float = 1.0,
                  reference: int | None = None, up: str = "z", fps: float = 30.0, client=None,
                  model: str | None = None, device: str = "auto", force: bool = False, seed: int = 0,
-                 progress: bool = True, iterations: int | None = None, track_settings=None) -> dict:
+                 progress: bool = True, iterations: int | None = None, track_settings=None,
+                 color: bool = True, color_bpvf: float = 0.8) -> dict:
     """The main job: a folder of uncorrelated scans -> tracked animation, stream, evaluation,
     report, viewer and exports.
 
@@ -216,6 +217,12 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
         Codec training iterations (default: the codec's).
     track_settings
         :class:`~pano4d.track.TrackSettings` (default: the defaults).
+    color
+        Carry the scans' colour (per-vertex or texture) when every frame has one
+        (:mod:`pano4d.track.color`), code it in the stream and measure it; ``False``: grey.
+    color_bpvf
+        The colour's own rate, bits per vertex per frame (the stream's total is ``bpvf``
+        plus about this).
 
     Returns
     -------
@@ -251,15 +258,26 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     anim = tr.animation()
 
     t = time.perf_counter()
-    stream, enc = _compress_stage(anim, out, stages, bpvf, seed, device, progress, iterations, force)
+    colors, color_note = _color_stage(src, names, surfaces, tr, out, stages, progress) if color else (None, None)
+    if colors is not None:
+        seconds["color"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    stream, enc = _compress_stage(anim, out, stages, bpvf, seed, device, progress, iterations, force,
+                                  None if colors is None else colors.colors, color_bpvf)
     seconds["compress"] = time.perf_counter() - t
 
     t = time.perf_counter()
-    dec = _decode_stage(stream, out / "sequence.p4d", out / "decoded.npz", fps)
+    dec, dec_colors = _decode_stage(stream, out / "sequence.p4d", out / "decoded.npz", fps)
     seconds["decode"] = time.perf_counter() - t
 
     t = time.perf_counter()
     per_frame, figures = _evaluate_stage(src, surfaces, names, tr, anim, dec, stream, bpvf, progress)
+    scan_colors = None
+    if colors is not None:
+        scan_colors = _evaluate_color(src, names, dec, dec_colors, colors, stream, fps, per_frame, figures, progress)
+    if color_note:
+        figures["color_dropped"] = color_note
     seconds["evaluate"] = time.perf_counter() - t
 
     info = {"input": str(src), "output": str(out), "figures": figures, "per_frame": per_frame,
@@ -268,7 +286,7 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
                                         "scheduler": _scheduler_name(client)},
             "tracking_seconds": tr.stats.get("seconds", {}), "versions": _versions(),
             "outputs": {k: str(out / k) for k in RUN_OUTPUTS}}
-    seconds.update(_write_outputs(out, src, names, surfaces, tr, anim, dec, info, up, fps))
+    seconds.update(_write_outputs(out, src, names, surfaces, tr, anim, dec, info, up, fps, dec_colors, scan_colors))
     seconds["total"] = time.perf_counter() - t_all
     info["seconds"] = seconds
     info["seconds_per_frame"] = {k: v / len(surfaces) for k, v in seconds.items()}
@@ -290,10 +308,74 @@ def _track_stage(surfaces, names, out: Path, reference, up, fps, client, model, 
     return load_tracked(out / "anim.npz")  # what the file holds (float32), as the codec will read it
 
 
-def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progress, iterations, force
-                    ) -> tuple[bytes, dict]:
-    """Encode ``sequence.p4d`` at ``bpvf``, skipped when the tracked animation and the
-    options are unchanged; returns the stream and the encoder's report."""
+def _color_stage(src: Path, names, surfaces, tr, out: Path, stages: _Stages, progress: bool):
+    """The scans' colour carried by the tracked vertices (``out/work/colors.npz``, resumed
+    when the tracking is unchanged), or ``None`` for grey scans; and a one-line note when
+    colour was dropped (some frames coloured, some not)."""
+    from pano4d._atomic import load_npz, save_npz
+    from pano4d.track.color import TrackedColors, transfer_colors
+
+    kinds = [s.color_kind for s in surfaces]
+    if all(k is None for k in kinds):
+        return None, None
+    grey = [names[n] for n, k in enumerate(kinds) if k is None]
+    if grey:
+        note = (f"colour dropped: {len(grey)} of {len(names)} frames have none, or an unusable texture "
+                f"({', '.join(grey[:3])}{', ...' if len(grey) > 3 else ''})")
+        return None, note
+    path = out / "work" / "colors.npz"
+    key = _digest_arrays(tr.vertices, tr.frame_face, tr.frame_bary, tr.confidence) + ",".join(names)
+    if stages.fresh("color", key, path):
+        z = load_npz(path)
+        return TrackedColors(z["colors"], z["seen"], str(z["kind"])), None
+    skip = [n for n, fl in enumerate(tr.stats.get("flags") or []) if "decimated" in fl]
+    got = transfer_colors(tr, [src / x for x in names], progress=progress, skip=skip)
+    save_npz(path, colors=got.colors, seen=got.seen, kind=np.array(got.kind))
+    stages.done("color", key)
+    return got, None
+
+
+def _evaluate_color(src: Path, names, dec, dec_colors, colors, stream: bytes, fps: float, per_frame: list[dict],
+                    figures: dict, progress: bool) -> list[np.ndarray | None]:
+    """Colour figures into the per-frame table and the sequence figures (in place); returns each
+    scan's per-vertex colour (``uint8``; a texture's preview) for the viewer."""
+    from tqdm import tqdm
+
+    from pano4d.codec.container import read_container
+    from pano4d.eval.color import color_fidelity
+    from pano4d.io.mesh import load_mesh
+    from pano4d.ops.color import vertex_colors
+
+    scan_colors: list[np.ndarray | None] = []
+    for n in tqdm(range(len(names)), desc="colour fidelity", unit="frame", disable=not progress):
+        scan = load_mesh(src / names[n], check_units=False)
+        if scan.color_kind is None:
+            scan_colors.append(None)
+            continue
+        scan_colors.append(np.rint(vertex_colors(scan) * 255).astype(np.uint8))
+        q = color_fidelity(dec.vertices[n], dec.faces, dec_colors[n], scan, seed=n)
+        per_frame[n].update({"color_y_psnr": q["y"], "color_u_psnr": q["u"], "color_v_psnr": q["v"],
+                             "color_seen": float(colors.seen[n].mean())})
+    _, secs = read_container(stream)
+    vf = dec.n_vertices * dec.n_frames
+    color_bytes = len(secs.get(b"COLR", b""))
+    ys = [r["color_y_psnr"] for r in per_frame if "color_y_psnr" in r]
+    figures.update({"color": colors.kind, "color_bpvf": 8.0 * color_bytes / vf,
+                    "geometry_bpvf": 8.0 * (len(stream) - color_bytes) / vf,
+                    "mbit_per_s": 8.0 * len(stream) / (dec.n_frames / fps) / 1e6,
+                    "color_y_psnr_mean": float(np.mean(ys)), "color_y_psnr_min": float(np.min(ys)),
+                    "color_u_psnr_mean": float(np.mean([r["color_u_psnr"] for r in per_frame if "color_u_psnr" in r])),
+                    "color_v_psnr_mean": float(np.mean([r["color_v_psnr"] for r in per_frame if "color_v_psnr" in r])),
+                    "color_filled_share": colors.filled_share,
+                    "worst_color_frame": int(np.argmin([r.get("color_y_psnr", np.inf) for r in per_frame]))})
+    return scan_colors
+
+
+def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progress, iterations, force,
+                    colors: np.ndarray | None = None, color_bpvf: float = 0.8) -> tuple[bytes, dict]:
+    """Encode ``sequence.p4d`` at ``bpvf`` (and the colour at ``color_bpvf``), skipped when the
+    tracked animation, the colours and the options are unchanged; returns the stream and the
+    encoder's report."""
     import dataclasses
     import json
 
@@ -303,12 +385,14 @@ def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progre
     opts = EncodeOptions(bpvf=bpvf, seed=seed, device=device, progress=progress)
     if iterations is not None:
         opts.iterations = iterations
-    key = _digest_arrays(anim.faces, anim.vertices) + json.dumps(
-        {k: v for k, v in vars(opts).items() if k != "progress"}, sort_keys=True, default=str)
+    copts = None if colors is None else dataclasses.replace(opts, bpvf=color_bpvf)
+    key = _digest_arrays(anim.faces, anim.vertices, *(() if colors is None else (colors,))) + json.dumps(
+        {k: v for k, v in vars(opts).items() if k != "progress"}, sort_keys=True, default=str) + (
+        "" if colors is None else f"color_bpvf={color_bpvf}")
     stream_path = out / "sequence.p4d"
     if not force and stages.fresh("compress", key, stream_path):
         return stream_path.read_bytes(), stages.keys["compress"]["report"]
-    stream, rep = encode(anim, opts)
+    stream, rep = encode(anim, opts, colors=colors, color_options=copts)
     with atomic_path(stream_path) as tmp:
         tmp.write_bytes(stream)
     enc = dataclasses.asdict(rep)
@@ -317,14 +401,17 @@ def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progre
 
 
 def _decode_stage(stream: bytes, stream_path: Path, decoded_path: Path, fps: float):
-    """Decode the stream as a user would and write ``decoded.npz``; returns the animation."""
+    """Decode the stream as a user would and write ``decoded.npz`` (with ``colors (N, V, 3)
+    uint8`` when the stream has colour); returns the animation and the colours (or ``None``)."""
     from pano4d._atomic import save_npz
     from pano4d.codec import decode
 
-    dec = decode(stream, source=str(stream_path)).animation
+    d = decode(stream, source=str(stream_path))
+    dec = d.animation
+    extra = {} if d.colors is None else {"colors": np.rint(d.colors * 255).astype(np.uint8)}
     save_npz(decoded_path, faces=dec.faces.astype(np.int64), vertices=dec.vertices.astype(np.float32),
-             fps=np.float64(fps))
-    return dec
+             fps=np.float64(fps), **extra)
+    return dec, d.colors
 
 
 #: per-frame visible-failure figures copied from the tracker into ``run.json``
@@ -417,8 +504,8 @@ def worst_visible_frame(per_frame: list[dict]) -> int:
                                   per_frame[n].get("scan_farthest_mm", 0.0))))
 
 
-def _write_outputs(out: Path, src: Path, names, surfaces, tr, anim, dec, info: dict, up: str, fps: float
-                   ) -> dict[str, float]:
+def _write_outputs(out: Path, src: Path, names, surfaces, tr, anim, dec, info: dict, up: str, fps: float,
+                   dec_colors: np.ndarray | None = None, scan_colors: list | None = None) -> dict[str, float]:
     """Exports, viewer and report; returns the seconds each took."""
     import time
 
@@ -429,19 +516,24 @@ def _write_outputs(out: Path, src: Path, names, surfaces, tr, anim, dec, info: d
 
     seconds = {}
     t = time.perf_counter()
-    save_glb(out / "sequence.glb", anim, base=tr.reference, names=names, up=up)
+    # the glb's COLOR_0: the decoded colour of the reference frame (glTF animates positions, not colours)
+    ref_rgb = None if dec_colors is None else dec_colors[tr.reference]
+    save_glb(out / "sequence.glb", anim, base=tr.reference, names=names, up=up, colors=ref_rgb)
     save_meshopt_glb(out / "sequence.meshopt.glb", anim, base=tr.reference, names=names, up=up)  # for the web
     save_pc2(out / "sequence.pc2", anim, mesh_frame=tr.reference, up=up)  # + sequence.obj, the Mesh Cache modifier's mesh
     save_usd(out / "sequence.usdc", anim, up=up)
     seconds["export"] = time.perf_counter() - t
     t = time.perf_counter()
     write_viewer(out / "viewer.html", (out / "sequence.p4d").read_bytes(), names=names,
-                 scans=[(s.vertices, s.faces) for s in surfaces], up=up, title=f"pano4d: {src.name} (decoded)",
+                 scans=[(s.vertices, s.faces, None if scan_colors is None or scan_colors[n] is None
+                         or len(scan_colors[n]) != s.n_vertices else scan_colors[n] / 255.0)
+                        for n, s in enumerate(surfaces)], up=up, title=f"pano4d: {src.name} (decoded)",
                  reference=tr.reference)
     colors = reference_texture(anim.vertices[tr.reference])
     seconds["viewer"] = time.perf_counter() - t
     t = time.perf_counter()
-    write_report(out / "report.html", info, anim, dec, surfaces, colors, up=up)
+    write_report(out / "report.html", info, anim, dec, surfaces, colors, up=up, decoded_colors=dec_colors,
+                 scan_colors=scan_colors)
     seconds["report"] = time.perf_counter() - t
     return seconds
 

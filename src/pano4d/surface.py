@@ -120,6 +120,9 @@ class Surface:
     validate
         Check the arrays (:func:`~pano4d.io.mesh.validate_mesh`); pass ``False`` only for
         arrays already validated.
+    color_kind
+        What colour the file had (``"vertex"``, ``"texture"`` or ``None``): the geometry
+        stages ignore it; the colour stage reads the colour itself from the file.
 
     Attributes computed on first use: :attr:`kdtree`, :attr:`edge_graph`, :attr:`closest`,
     :attr:`heat_solver`, :attr:`face_areas`, :attr:`face_normals`, :attr:`vertex_normals`,
@@ -127,7 +130,7 @@ class Surface:
     """
 
     def __init__(self, vertices: np.ndarray, faces: np.ndarray, name: str = "",
-                 validate: bool = True) -> None:
+                 validate: bool = True, color_kind: str | None = None) -> None:
         if validate:
             v, f = validate_mesh(vertices, faces, name or None, check_units=False)
         else:
@@ -137,6 +140,7 @@ class Surface:
         self.vertices: np.ndarray = v
         self.faces: np.ndarray = f
         self.name = name
+        self.color_kind = color_kind
         self._bases: dict = {}
         self._described: dict = {}
 
@@ -161,7 +165,7 @@ class Surface:
         from pano4d.io.mesh import load_mesh
 
         m = load_mesh(path, check_units=check_units)
-        return cls(m.vertices, m.faces, m.name, validate=False)
+        return cls(m.vertices, m.faces, m.name, validate=False, color_kind=m.color_kind)
 
     @property
     def n_vertices(self) -> int:

@@ -52,12 +52,13 @@ def pack_codes(q: np.ndarray, bits: int, pred: Predictor) -> bytes:
     return struct.pack("<B", width) + lzma_pack(raw)
 
 
-def unpack_codes(blob: bytes, n: int, k: int, bits: int, pred: Predictor, source: str | None) -> np.ndarray:
+def unpack_codes(blob: bytes, n: int, k: int, bits: int, pred: Predictor, source: str | None,
+                 what: str = "CODE") -> np.ndarray:
     if len(blob) < 1:
-        raise InputError("corrupt CODE section", source)
+        raise InputError(f"corrupt {what} section", source)
     width = blob[0]
     if width not in (1, 2, 4):
-        raise InputError("corrupt CODE section (element width)", source)
-    raw = lzma_unpack(blob[1:], n * k * width, "CODE", source)
+        raise InputError(f"corrupt {what} section (element width)", source)
+    raw = lzma_unpack(blob[1:], n * k * width, what, source)
     r = unzigzag(_unplanes(raw, width, n * k)).reshape(k, n).T
     return pred.reconstruct(r, 2**bits)

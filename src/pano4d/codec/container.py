@@ -16,11 +16,19 @@ from dataclasses import dataclass, fields
 from pano4d.errors import InputError
 
 MAGIC = b"P4D\x1a"
-VERSION = 2  # 2: parallelogram-predicted codes, per-row weight scales
+VERSION = 3  # 2: parallelogram-predicted codes, per-row weight scales; 3: + per-vertex colour (COLR)
+#: Versions this reader decodes (a version 2 file is a version 3 file without colour).
+READS = (2, 3)
 #: Fixed header: frames, vertices, faces (u32), fps (f32), code_size, hidden1, hidden2 (u16),
 #: q_code, q_weight, q_linear (u8), flags (u16), n_sections (u16).
 _HEADER = struct.Struct("<IIIfHHHBBBHH")
 _SECTION = struct.Struct("<4sII")  # tag, payload length, CRC32 of the payload
+#: COLR section head (version 3): code_size, hidden1, hidden2 (u16), q_code, q_weight, q_linear,
+#: colour space (u8), offset (3 f32), scale (f32), length of the codes (u32); then the codes
+#: (laid out as CODE), then the decoder weights (as DECW).
+COLR_HEAD = struct.Struct("<HHHBBBBffffI")
+#: The only colour space so far: BT.709 Y'CbCr of sRGB values in [0, 1].
+COLOR_SPACE_BT709 = 1
 
 LIMITS = {"frames": 1_000_000, "vertices": 50_000_000, "faces": 100_000_000, "code_size": 1024,
           "hidden1": 8192, "hidden2": 8192, "n_sections": 64}
@@ -80,13 +88,15 @@ def write_container(header: Header, sections: list[tuple[bytes, bytes]]) -> byte
 
 
 def read_container(data: bytes, source: str | None = None) -> tuple[Header, dict[bytes, bytes]]:
-    """Parse and verify a container; returns the header and the sections by tag."""
+    """Parse and verify a container; returns the header and the sections by tag (a version 2
+    file with a ``COLR`` section is refused: colour came with version 3)."""
     n = len(data)
     if n < 8 or data[:4] != MAGIC:
         raise InputError("not a pano4d .p4d file (bad magic)", source)
     version, hlen = struct.unpack_from("<HH", data, 4)
-    if version != VERSION:
-        raise InputError(f"unsupported .p4d version {version} (this pano4d reads {VERSION})", source)
+    if version not in READS:
+        raise InputError(f"unsupported .p4d version {version} (this pano4d reads {', '.join(map(str, READS))})",
+                         source)
     if hlen != _HEADER.size:
         raise InputError(f"corrupt header length {hlen}", source)
     if n < 8 + hlen + 4:
@@ -114,6 +124,8 @@ def read_container(data: bytes, source: str | None = None) -> tuple[Header, dict
         sections[tag] = payload
     if pos != n:
         raise InputError(f"{n - pos} trailing bytes after the last section", source)
+    if version < 3 and b"COLR" in sections:
+        raise InputError("a version 2 file cannot hold a COLR section", source)
     return header, sections
 
 

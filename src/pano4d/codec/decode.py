@@ -8,20 +8,23 @@ import numpy as np
 
 from pano4d.codec.bitstream import unpack_codes
 from pano4d.codec.connectivity import decode_connectivity
-from pano4d.codec.container import Header, lzma_unpack, read_container
+from pano4d.codec.container import COLOR_SPACE_BT709, COLR_HEAD, LIMITS, MAX_Q_CODE, Header, lzma_unpack, read_container
 from pano4d.codec.layout import DecoderLayout, unpack_weights
 from pano4d.codec.predict import Predictor
 from pano4d.errors import InputError
 from pano4d.io.animation import Animation
+from pano4d.ops.color import ycbcr_to_rgb
 
 
 @dataclass
 class Decoded:
-    """What :func:`decode` returns: the animation, the header and the frame range."""
+    """What :func:`decode` returns: the animation, the header and the frame range, and the
+    per-vertex colour when the stream has one (``colors (b - a, V, 3) float32`` sRGB in [0, 1])."""
 
     animation: Animation
     header: Header
     frames: tuple[int, int]
+    colors: np.ndarray | None = None
 
 
 def _parse_frames(frames: slice | tuple[int, int] | None, n: int) -> tuple[int, int]:
@@ -39,9 +42,11 @@ def _parse_frames(frames: slice | tuple[int, int] | None, n: int) -> tuple[int, 
     return a, b
 
 
-def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: str | None = None) -> Decoded:
+def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: str | None = None,
+           color: bool = True) -> Decoded:
     """Decode a ``.p4d`` stream (all frames, or ``frames = (a, b)`` at the cost of one
-    hidden-layer pass for every vertex plus the output layer for those frames only)."""
+    hidden-layer pass for every vertex plus the output layer for those frames only); its
+    colour too when it has one and ``color`` is true."""
     hdr, secs = read_container(data, source)
     for tag in (b"NORM", b"CONN", b"CODE", b"DECW"):
         if tag not in secs:
@@ -54,24 +59,76 @@ def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: s
     if not (np.isfinite(norm).all() and norm[3] > 0):
         raise InputError("corrupt NORM section (offset or scale not finite, or scale not positive)", source)
     norm = norm.astype(np.float64)
-    offset, scale = norm[:3], norm[3]
     faces, order = decode_connectivity(secs[b"CONN"], v, hdr.faces, source)
-    code = secs[b"CODE"]
+    pred = Predictor.in_stream_order(faces, order)
+    res = _trajectories(secs[b"CODE"], secs[b"DECW"], "CODE", "DECW", v, n, k, (h1, h2), hdr.q_code, hdr.q_weight,
+                        hdr.q_linear, pred, order, norm[:3], norm[3], a, b, source)
+    if not np.isfinite(res).all():
+        raise InputError("corrupt stream (decoded positions overflow: weights or scale out of any real range)", source)
+    colors = _colors(secs[b"COLR"], v, n, pred, order, a, b, source) if color and b"COLR" in secs else None
+    return Decoded(Animation(faces, res, hdr.fps), hdr, (a, b), colors)
+
+
+def color_info(data: bytes, source: str | None = None) -> dict | None:
+    """The colour section's parameters (code size, widths, quantisation, bytes), or ``None``."""
+    _, secs = read_container(data, source)
+    if b"COLR" not in secs:
+        return None
+    blob = secs[b"COLR"]
+    if len(blob) < COLR_HEAD.size:
+        raise InputError("corrupt COLR section (too short)", source)
+    k, h1, h2, qc, qw, ql, space, *_, clen = COLR_HEAD.unpack_from(blob)
+    return {"code_size": k, "hidden": [h1, h2], "q_code": qc, "q_weight": qw, "q_linear": ql, "space": space,
+            "bytes": len(blob), "code_bytes": clen, "weight_bytes": len(blob) - COLR_HEAD.size - clen}
+
+
+def _colors(blob: bytes, v: int, n: int, pred: Predictor, order: np.ndarray, a: int, b: int, source: str | None
+            ) -> np.ndarray:
+    """The COLR section decoded: ``(b - a, V, 3)`` sRGB in [0, 1]."""
+    if len(blob) < COLR_HEAD.size:
+        raise InputError("corrupt COLR section (too short)", source)
+    k, h1, h2, qc, qw, ql, space, o0, o1, o2, scale, clen = COLR_HEAD.unpack_from(blob)
+    if space != COLOR_SPACE_BT709:
+        raise InputError(f"corrupt COLR section (unknown colour space {space})", source)
+    for name, val, lo, hi in (("code_size", k, 1, LIMITS["code_size"]), ("hidden1", h1, 1, LIMITS["hidden1"]),
+                              ("hidden2", h2, 1, LIMITS["hidden2"]), ("q_code", qc, 1, MAX_Q_CODE),
+                              ("q_weight", qw, 2, 16), ("q_linear", ql, 2, 16)):
+        if not lo <= val <= hi:
+            raise InputError(f"corrupt COLR section ({name} = {val} outside [{lo}, {hi}])", source)
+    off = np.array([o0, o1, o2], np.float64)
+    if not (np.isfinite(off).all() and np.isfinite(scale) and scale > 0):
+        raise InputError("corrupt COLR section (offset or scale not finite, or scale not positive)", source)
+    if clen > len(blob) - COLR_HEAD.size:
+        raise InputError(f"corrupt COLR section (codes claim {clen} bytes, "
+                         f"{len(blob) - COLR_HEAD.size} left)", source)
+    code = blob[COLR_HEAD.size : COLR_HEAD.size + clen]
+    wsec = blob[COLR_HEAD.size + clen :]
+    ycc = _trajectories(code, wsec, "COLR codes", "COLR weights", v, n, k, (h1, h2), qc, qw, ql, pred, order, off,
+                        float(scale), a, b, source)
+    if not np.isfinite(ycc).all():
+        raise InputError("corrupt COLR section (decoded colours overflow)", source)
+    return np.clip(ycbcr_to_rgb(ycc), 0.0, 1.0).astype(np.float32)
+
+
+def _trajectories(code: bytes, wsec: bytes, code_what: str, w_what: str, v: int, n: int, k: int, hidden: tuple[int, int],
+                  q_code: int, q_weight: int, q_linear: int, pred: Predictor, order: np.ndarray, offset: np.ndarray,
+                  scale: float, a: int, b: int, source: str | None) -> np.ndarray:
+    """Codes and decoder weights -> ``(b - a, V, 3) float32`` trajectories (input order)."""
     if len(code) < 8 * k:
-        raise InputError("corrupt CODE section (too short)", source)
+        raise InputError(f"corrupt {code_what} section (too short)", source)
     lo = np.frombuffer(code[: 4 * k], np.float32).astype(np.float64)
     step = np.frombuffer(code[4 * k : 8 * k], np.float32).astype(np.float64)
     if not (np.isfinite(lo).all() and np.isfinite(step).all() and (step >= 0).all()):
-        raise InputError("corrupt CODE section (code ranges not finite)", source)
-    qi = unpack_codes(code[8 * k :], v, k, hdr.q_code, Predictor.in_stream_order(faces, order), source)
-    if qi.min(initial=0) < 0 or qi.max(initial=0) >= 2**hdr.q_code + 1:
-        raise InputError("corrupt CODE section (values out of range)", source)
+        raise InputError(f"corrupt {code_what} section (code ranges not finite)", source)
+    qi = unpack_codes(code[8 * k :], v, k, q_code, pred, source, code_what)
+    if qi.min(initial=0) < 0 or qi.max(initial=0) >= 2**q_code + 1:
+        raise InputError(f"corrupt {code_what} section (values out of range)", source)
     c = qi * step + lo  # (V, k) in Draco order
-    layout = DecoderLayout(k, (h1, h2), n, hdr.q_weight, hdr.q_linear)
-    w = unpack_weights(lzma_unpack(secs[b"DECW"], layout.raw_bytes, "DECW", source), layout)
+    layout = DecoderLayout(k, hidden, n, q_weight, q_linear)
+    w = unpack_weights(lzma_unpack(wsec, layout.raw_bytes, w_what, source), layout)
     for name, arr in w.items():
         if not np.isfinite(arr).all():
-            raise InputError(f"corrupt DECW section ({name} not finite)", source)
+            raise InputError(f"corrupt {w_what} section ({name} not finite)", source)
     # Forward pass: one hidden-layer pass for every vertex, output layer for frames a:b.
     # The codes are put in input order first (the map is per vertex, so this is exact)
     # and the output layer and the linear path are one matmul per coordinate, written
@@ -80,11 +137,9 @@ def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: s
     c32 = np.empty((v, k), np.float32)
     c32[order] = c.astype(np.float32)  # stream (Draco) order -> input order
     res = np.empty((b - a, v, 3), np.float32)
-    with np.errstate(over="ignore", invalid="ignore"):  # a forged stream overflows: refused below
+    with np.errstate(over="ignore", invalid="ignore"):  # a forged stream overflows: refused by the caller
         _forward(res, c32, w, a, b, offset, scale)
-    if not np.isfinite(res).all():
-        raise InputError("corrupt stream (decoded positions overflow: weights or scale out of any real range)", source)
-    return Decoded(Animation(faces, res, hdr.fps), hdr, (a, b))
+    return res
 
 
 def _forward(res: np.ndarray, c32: np.ndarray, w: dict, a: int, b: int, offset: np.ndarray, scale: float) -> None:

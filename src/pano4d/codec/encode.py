@@ -10,6 +10,7 @@ and counts every byte the decoder reads.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 import warnings
 from dataclasses import dataclass, field
@@ -18,12 +19,13 @@ import numpy as np
 
 from pano4d.codec.bitstream import pack_codes
 from pano4d.codec.connectivity import encode_connectivity
-from pano4d.codec.container import MAX_Q_CODE, Header, lzma_pack, write_container
+from pano4d.codec.container import COLOR_SPACE_BT709, COLR_HEAD, MAX_Q_CODE, Header, lzma_pack, write_container
 from pano4d.codec.layout import DecoderLayout, pack_weights
 from pano4d.codec.predict import Predictor
 from pano4d.codec.rate import MIN_Q_NUDGE, entropy_bytes, plan_rate
 from pano4d.errors import InputError
 from pano4d.io.animation import Animation, validate_animation
+from pano4d.ops.color import rgb_to_ycbcr
 
 
 @dataclass
@@ -45,6 +47,9 @@ class EncodeOptions:
         Training schedule (the paper: batch 200, ~6,000 iterations).
     seed, device
         Determinism and ``"auto"`` / ``"cpu"`` / ``"cuda"``.
+    min_code_size
+        Rate control's smallest ``k`` (colour: 3, one per channel; below that a colour
+        cannot be told from its neighbours' in another hue).
     """
 
     code_size: int = 16
@@ -60,6 +65,7 @@ class EncodeOptions:
     seed: int = 0
     device: str = "auto"
     progress: bool = False
+    min_code_size: int = 2
 
 
 @dataclass
@@ -77,6 +83,8 @@ class EncodeReport:
     train_mse: float = 0.0
     #: ``False`` when the ``bpvf`` budget was below the smallest stream (a :class:`RateWarning` said so)
     rate_met: bool = True
+    #: the colour's own report (its ``n_bytes`` is the COLR section), when colour was coded
+    color: EncodeReport | None = None
 
 
 class RateWarning(UserWarning):
@@ -90,8 +98,9 @@ def _normalise(anim: Animation) -> tuple[np.ndarray, np.ndarray, float]:
     return ((x - offset[None, :, None]) / scale).astype(np.float32), offset, scale
 
 
-def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes, EncodeReport]:
-    """Compress an animation.
+def encode(anim: Animation, options: EncodeOptions | None = None, colors: np.ndarray | None = None,
+           color_options: EncodeOptions | None = None) -> tuple[bytes, EncodeReport]:
+    """Compress an animation, and its per-vertex colour when given.
 
     Parameters
     ----------
@@ -99,17 +108,21 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
         ``faces (F, 3)``, ``vertices (N, V, 3)`` metres.
     options
         :class:`EncodeOptions`; ``bpvf`` turns on rate control.
+    colors
+        ``(N, V, 3)`` per-vertex colour, sRGB in [0, 1] (:mod:`pano4d.track.color`): coded
+        as BT.709 Y'CbCr trajectories through their own autoencoder, in a ``COLR`` section.
+    color_options
+        The colour's settings (its ``bpvf`` is the colour's own rate: the stream's bits per
+        vertex per frame spent on colour); by default ``options`` with 1 bpvf.
 
     Returns
     -------
     stream : bytes
         The ``.p4d`` file.
     report : EncodeReport
+        ``sections`` holds every section's bytes (``COLR`` the colour's); ``color`` the
+        colour's own report.
     """
-    import torch
-
-    from pano4d.codec.autoencoder import code_step, finetune_quantised, train_autoencoder
-
     opt = options or EncodeOptions()
     anim = validate_animation(anim.faces, anim.vertices) if not isinstance(anim, Animation) else anim
     v, n = anim.n_vertices, anim.n_frames
@@ -117,10 +130,70 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
     t0 = time.perf_counter()
     conn, order = encode_connectivity(anim)
     times["connectivity"] = time.perf_counter() - t0
+    pred = Predictor.in_stream_order(anim.faces, order)
+    color_sec: bytes | None = None
+    color_rep: EncodeReport | None = None
+    if colors is not None:
+        c = np.asarray(colors, np.float64)
+        if c.shape != anim.vertices.shape:
+            raise InputError(f"colours of shape {c.shape} for an animation of shape {anim.vertices.shape}")
+        if not np.isfinite(c).all():
+            raise InputError("colours are not finite")
+        copt = color_options or dataclasses.replace(opt, bpvf=1.0 if opt.bpvf is not None else None)
+        copt = dataclasses.replace(copt, min_code_size=max(3, copt.min_code_size))
+        ycc = rgb_to_ycbcr(np.clip(c, 0.0, 1.0))
+        x, offset, scale = _normalise_values(ycc)
+
+        def color_stream(code_sec: bytes, w_sec: bytes, k: int, hidden: tuple[int, int], qc: int, qw: int, ql: int
+                         ) -> tuple[bytes, dict[str, int]]:
+            head = COLR_HEAD.pack(k, hidden[0], hidden[1], qc, qw, ql, COLOR_SPACE_BT709,
+                                   *offset.astype(np.float32), np.float32(scale), len(code_sec))
+            payload = head + code_sec + w_sec
+            return payload, {"COLR": len(payload)}
+
+        color_sec, color_rep = _fit(x[order], pred, n, v, copt, 0.0, color_stream)
     x, offset, scale = _normalise(anim)
     x = x[order]  # work in Draco's vertex order
-    pred = Predictor.in_stream_order(anim.faces, order)
     fixed = 8 * (len(conn) + 200)
+
+    def geometry_stream(code_sec: bytes, w_sec: bytes, k: int, hidden: tuple[int, int], qc: int, qw: int, ql: int
+                        ) -> tuple[bytes, dict[str, int]]:
+        norm = np.array([*offset, scale], np.float32).tobytes()
+        secs = [(b"NORM", norm), (b"CONN", conn), (b"CODE", code_sec), (b"DECW", w_sec)]
+        if color_sec is not None:
+            secs.append((b"COLR", color_sec))
+        hdr = Header(n, v, len(anim.faces), float(anim.fps), k, hidden[0], hidden[1], qc, qw, ql, 0, len(secs))
+        return write_container(hdr, secs), {t.decode(): len(p) for t, p in secs}
+
+    extra = len(color_sec) if color_sec is not None else 0
+    stream, report = _fit(x, pred, n, v, opt, fixed / 8, geometry_stream, extra)
+    report.seconds = {**times, **report.seconds}
+    report.seconds["total"] = sum(x for k_, x in report.seconds.items() if k_ != "total")
+    report.color = color_rep
+    return stream, report
+
+
+def _normalise_values(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+    """``(N, V, 3)`` values -> ``(V, 3, N)`` float32 with per-channel offset, common scale."""
+    t = np.asarray(x, np.float64).transpose(1, 2, 0)
+    offset = t.mean(axis=(0, 2))
+    scale = float((t - offset[None, :, None]).std()) or 1.0
+    return ((t - offset[None, :, None]) / scale).astype(np.float32), offset, scale
+
+
+def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fixed_bytes: float, make,
+         extra_bytes: int = 0) -> tuple[bytes, EncodeReport]:
+    """Train, quantise and rate-control one set of trajectories.
+
+    ``x (V, 3, N)`` normalised, in stream order; ``make(code_sec, w_sec, k, hidden, q_code,
+    q_weight, q_linear) -> (bytes, sections)`` builds what is written (``extra_bytes`` more
+    of the stream lie outside this fit's budget: the colour inside a geometry stream).
+    """
+    import torch
+
+    from pano4d.codec.autoencoder import code_step, finetune_quantised, train_autoencoder
+
+    times: dict[str, float] = {}
     q_code, q_weight, q_linear = opt.q_code, opt.q_weight, opt.q_linear
     if opt.bpvf is not None:
         if opt.bpvf <= 0:
@@ -128,12 +201,13 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
         # The linear path's weight precision sets a floor (~0.25 mm at 14 bits on a body):
         # worth 16 bits once the budget is generous.
         q_linear = 16 if opt.bpvf >= 1.5 else opt.q_linear
-        k, hidden, q_code, rate_met = plan_rate(x, opt.bpvf * v * n / 8, fixed / 8, q_weight, q_linear, pred)
+        k, hidden, q_code, rate_met = plan_rate(x, opt.bpvf * v * n / 8, fixed_bytes, q_weight, q_linear, pred,
+                                                opt.min_code_size)
         if not rate_met:
             warnings.warn(RateWarning(f"a {opt.bpvf:g} bpvf budget ({opt.bpvf * v * n / 8 / 1024:.1f} KiB for {n} frames x "
                                       f"{v} vertices) is below the smallest stream (connectivity and decoder alone); "
                                       "encoding the smallest plan instead: the stream will be larger than asked"),
-                          stacklevel=2)
+                          stacklevel=3)
         if opt.hidden is not None:
             hidden = opt.hidden
     else:
@@ -154,11 +228,10 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
         qi = np.round((c - lo) / step).astype(np.int64)
         code_sec = np.concatenate([lo, step]).astype(np.float32).tobytes() + pack_codes(qi, qc, pred)
         w_sec = lzma_pack(pack_weights({nm: p.detach().cpu().numpy() for nm, p in model.decoder_tensors()}, layout))
-        norm = np.array([*offset, scale], np.float32).tobytes()
-        secs = [(b"NORM", norm), (b"CONN", conn), (b"CODE", code_sec), (b"DECW", w_sec)]
-        hdr = Header(n, v, len(anim.faces), float(anim.fps), k, hidden[0], hidden[1], qc, q_weight, q_linear, 0,
-                     len(secs))
-        return write_container(hdr, secs), {t.decode(): len(p) for t, p in secs}
+        return make(code_sec, w_sec, k, tuple(hidden), qc, q_weight, q_linear)
+
+    def own(stream: bytes) -> int:
+        return len(stream) - extra_bytes
 
     t0 = time.perf_counter()
     with torch.no_grad():
@@ -170,7 +243,7 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
         target = opt.bpvf * v * n / 8
         # estimate each candidate's size from the code entropy (LZMA only for the final stream)
         c = raw_codes.cpu().numpy().astype(np.float64)
-        base = len(build(raw_codes, q_code)[0])
+        base = own(build(raw_codes, q_code)[0])
         est_q = entropy_bytes(np.round((c - c.min(0)) / code_step(c, q_code)).astype(np.int64), pred, 2**q_code)
         sizes = {}
         for qc in range(max(3, q_code - 3), min(MAX_Q_CODE, q_code + 3) + 1):
@@ -183,7 +256,7 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
     if opt.bpvf is not None and rate_met:
         target = opt.bpvf * v * n / 8
         for _ in range(4):  # final nudge within +-10 % without retraining
-            ratio = len(stream) / target
+            ratio = own(stream) / target
             if abs(ratio - 1) <= 0.1:
                 break
             nq = q_code - 1 if ratio > 1 else q_code + 1
@@ -193,6 +266,6 @@ def encode(anim: Animation, options: EncodeOptions | None = None) -> tuple[bytes
             stream, secs = build(codes, q_code)
     times["quantise_finetune"] = time.perf_counter() - t0
     times["total"] = sum(times.values())
-    report = EncodeReport(len(stream), 8 * len(stream) / (v * n), secs, k, hidden, q_code, q_weight, times,
+    report = EncodeReport(len(stream), 8 * len(stream) / (v * n), secs, k, tuple(hidden), q_code, q_weight, times,
                           log.losses[-1] if log.losses else 0.0, rate_met)
     return stream, report

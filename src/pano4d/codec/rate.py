@@ -85,7 +85,7 @@ def _column_bits(r: np.ndarray) -> np.ndarray:
 
 
 def plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int,
-               pred: Predictor) -> tuple[int, tuple[int, int], int, bool]:
+               pred: Predictor, min_k: int = 2) -> tuple[int, tuple[int, int], int, bool]:
     """Rate-distortion plan for a byte budget, using PCA codes as a proxy for the AE's.
 
     For code sizes ``k`` on a grid and code quantisations ``q``, the stream size is
@@ -94,7 +94,7 @@ def plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: 
     plus the quantisation noise ``step^2 / 12`` per entry (sizes from the entropy of the
     predicted entries' residuals, :func:`entropy_bytes`). Returns ``(k, hidden, q_code)``
     of least distortion within the budget, and whether any plan fits it (``False``: the
-    smallest plan, 2 functions at 8 bits, which the caller must report).
+    smallest plan, ``min_k`` functions at 8 bits, which the caller must report).
 
     Widths 16 or 32, ``k`` up to 512. Plans whose estimated KG error is below 0.001
     count as equal (the fit of the trained decoder, not the budget, limits them there),
@@ -117,7 +117,7 @@ def plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: 
     ranges = proj.max(0) - lo
     sizes = _CodeSizes(proj, lo, pred)
     best = None
-    for k in sorted({int(round(x_)) for x_ in np.geomspace(2, kmax, 18)}):
+    for k in sorted({max(min_k, int(round(x_))) for x_ in np.geomspace(2, kmax, 18)}):
         wbytes = DecoderLayout(k, (h, h), n, q_weight, q_linear).estimated_bytes()
         tail = float(energy[k:].sum())
         width = float(ranges[:k].max())
@@ -133,5 +133,5 @@ def plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: 
         if best is not None and best[1] < k and size > target_bytes and q == 6:
             break
     if best is None:
-        return 2, (16, 16), 8, False
+        return min_k, (16, 16), 8, False
     return best[1], best[2], best[3], True

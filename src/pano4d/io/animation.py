@@ -83,13 +83,17 @@ def load_animation(path: str | os.PathLike[str]) -> Animation:
 
 
 def save_animation(path: str | os.PathLike[str], anim: Animation, frame_pattern: str = "frame_{:04d}.ply",
-                   first_frame: int = 0) -> None:
-    """Write an ``.npz`` (``faces``, ``vertices``, ``fps``) or, for a folder path, one mesh per frame."""
+                   first_frame: int = 0, colors: np.ndarray | None = None) -> None:
+    """Write an ``.npz`` (``faces``, ``vertices``, ``fps``, and ``colors (N, V, 3) uint8`` when
+    ``colors`` (sRGB in [0, 1]) are given) or, for a folder path, one mesh per frame (PLY with
+    vertex RGB)."""
     p = Path(path)
+    c8 = None if colors is None else np.clip(np.rint(np.asarray(colors) * 255), 0, 255).astype(np.uint8)
     if p.suffix.lower() == ".npz":
         save_npz(p, faces=anim.faces.astype(np.int64), vertices=anim.vertices.astype(np.float32),
-                 fps=np.float64(anim.fps))
+                 fps=np.float64(anim.fps), **({} if c8 is None else {"colors": c8}))
         return
     p.mkdir(parents=True, exist_ok=True)
     for n in range(anim.n_frames):
-        save_mesh(p / frame_pattern.format(first_frame + n), anim.vertices[n], anim.faces)
+        save_mesh(p / frame_pattern.format(first_frame + n), anim.vertices[n], anim.faces,
+                  colors=None if c8 is None else c8[n])

@@ -21,7 +21,7 @@ from pano4d.io.animation import Animation
 from pano4d.io.mesh import save_mesh
 
 PC2_MAGIC = b"POINTCACHE2\0"
-EXPORT_FORMATS: tuple[str, ...] = ("glb", "meshopt-glb", "pc2", "obj-seq", "usd")
+EXPORT_FORMATS: tuple[str, ...] = ("glb", "meshopt-glb", "pc2", "obj-seq", "ply-seq", "usd")
 #: Position bits of ``sequence.meshopt.glb`` (gltfpack's default, ``-vp 14``).
 MESHOPT_BITS = 14
 
@@ -46,7 +46,14 @@ def _morph_keys(anim: Animation) -> tuple[np.ndarray, np.ndarray]:
     return times, np.eye(N, dtype=np.float32)
 
 
-def _morph_mesh(g, pos: int, idx: int, targets: list[dict], t_in: int, w_out: int, names: list[str] | None):
+def srgb_to_linear(c: np.ndarray) -> np.ndarray:
+    """sRGB-encoded values in [0, 1] -> linear light (glTF's ``COLOR_0`` is linear)."""
+    c = np.clip(np.asarray(c, np.float64), 0.0, 1.0)
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+def _morph_mesh(g, pos: int, idx: int, targets: list[dict], t_in: int, w_out: int, names: list[str] | None,
+                color: int | None = None):
     """``(mesh, animation)`` of both glb writers (``g``: pygltflib): one primitive with its morph
     ``targets`` (frame 0's weights by default, ``extras.targetNames``) and the LINEAR weights
     animation of node 0 from the accessors ``t_in`` (times) and ``w_out`` (weights)."""
@@ -54,15 +61,16 @@ def _morph_mesh(g, pos: int, idx: int, targets: list[dict], t_in: int, w_out: in
     init = [0.0] * N
     init[0] = 1.0
     target_names = list(names) if names is not None and len(names) == N else [f"frame_{n:04d}" for n in range(N)]
-    mesh = g.Mesh(primitives=[g.Primitive(attributes=g.Attributes(POSITION=pos), indices=idx, mode=g.TRIANGLES,
-                                          targets=targets)],
+    attrs = g.Attributes(POSITION=pos) if color is None else g.Attributes(POSITION=pos, COLOR_0=color)
+    mesh = g.Mesh(primitives=[g.Primitive(attributes=attrs, indices=idx, mode=g.TRIANGLES, targets=targets)],
                   weights=init, extras={"targetNames": target_names}, name="pano4d")
     anim_g = g.Animation(name="pano4d", samplers=[g.AnimationSampler(input=t_in, output=w_out, interpolation="LINEAR")],
                          channels=[g.AnimationChannel(sampler=0, target=g.AnimationChannelTarget(node=0, path="weights"))])
     return mesh, anim_g
 
 
-def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None, up: str = "z") -> bytes:
+def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None, up: str = "z",
+              colors: np.ndarray | None = None) -> bytes:
     """glTF 2.0 binary of an animation: one mesh, one morph target per frame and a linear
     weights animation that plays them at ``anim.fps``.
 
@@ -79,6 +87,10 @@ def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None, up
     up
         The animation's up axis; positions are written in glTF's +Y-up frame
         (:func:`to_y_up`), metres, so the body stands in every glTF viewer and in Blender.
+    colors
+        ``(V, 3)`` sRGB in [0, 1]: the mesh's vertex colour (``COLOR_0``, converted to the linear
+        values glTF stores), e.g. the decoded colour of frame ``base``. glTF morph targets
+        animate positions; a colour per frame is in ``ply-seq`` / ``obj-seq`` and the stream.
 
     Returns
     -------
@@ -118,10 +130,16 @@ def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None, up
 
     pos = add(ref, g.FLOAT, g.VEC3, g.ARRAY_BUFFER, True)
     idx = add(faces.ravel(), g.UNSIGNED_INT, g.SCALAR, g.ELEMENT_ARRAY_BUFFER, False)
+    col = None
+    if colors is not None:
+        c = np.asarray(colors)
+        if c.shape != (nv, 3):
+            raise InputError(f"expected colours of shape ({nv}, 3), got {c.shape}")
+        col = add(srgb_to_linear(c).astype(np.float32), g.FLOAT, g.VEC3, g.ARRAY_BUFFER, False)
     targets = [{"POSITION": add(V[n] - ref, g.FLOAT, g.VEC3, g.ARRAY_BUFFER, True)} for n in range(N)]
     t_in = add(times, g.FLOAT, g.SCALAR, None, True)
     w_out = add(weights.ravel(), g.FLOAT, g.SCALAR, None, False)
-    mesh, anim_g = _morph_mesh(g, pos, idx, targets, t_in, w_out, names)
+    mesh, anim_g = _morph_mesh(g, pos, idx, targets, t_in, w_out, names, col)
     blob = b"".join(blobs)
     gltf = g.GLTF2(asset=g.Asset(version="2.0", generator="pano4d"), scene=0, scenes=[g.Scene(nodes=[0])],
                    nodes=[g.Node(mesh=0, name="pano4d")], meshes=[mesh], accessors=accessors, bufferViews=views,
@@ -260,10 +278,10 @@ def save_meshopt_glb(path: str | os.PathLike[str], anim: Animation, base: int = 
 
 
 def save_glb(path: str | os.PathLike[str], anim: Animation, base: int = 0, names: list[str] | None = None,
-             up: str = "z") -> Path:
+             up: str = "z", colors: np.ndarray | None = None) -> Path:
     """Write :func:`glb_bytes` to ``path`` atomically."""
     p = Path(path)
-    data = glb_bytes(anim, base, names, up)
+    data = glb_bytes(anim, base, names, up, colors)
     with atomic_path(p) as tmp:
         tmp.write_bytes(data)
     return p
@@ -310,14 +328,23 @@ def load_pc2(path: str | os.PathLike[str]) -> tuple[np.ndarray, float, float]:
 
 
 def save_obj_sequence(folder: str | os.PathLike[str], anim: Animation, pattern: str = "frame_{:04d}.obj",
-                      up: str = "z") -> Path:
+                      up: str = "z", colors: np.ndarray | None = None) -> Path:
     """One OBJ per frame (same vertex order and faces in each) into ``folder``, +Y up as OBJ
-    readers expect (:func:`to_y_up` from the animation's ``up``; see :func:`save_pc2`)."""
+    readers expect (:func:`to_y_up` from the animation's ``up``; see :func:`save_pc2`); with
+    ``colors (N, V, 3)`` (sRGB in [0, 1]) each vertex line carries its colour (``v x y z r g b``)."""
     d = Path(folder)
     d.mkdir(parents=True, exist_ok=True)
     for n in range(anim.n_frames):
-        save_mesh(d / pattern.format(n), to_y_up(anim.vertices[n], up), anim.faces)
+        save_mesh(d / pattern.format(n), to_y_up(anim.vertices[n], up), anim.faces,
+                  colors=None if colors is None else colors[n])
     return d
+
+
+def save_ply_sequence(folder: str | os.PathLike[str], anim: Animation, pattern: str = "frame_{:04d}.ply",
+                      up: str = "z", colors: np.ndarray | None = None) -> Path:
+    """One binary PLY per frame into ``folder`` (+Y up, as :func:`save_obj_sequence`), with the
+    vertex colour (``red green blue alpha`` uchar) when ``colors (N, V, 3)`` is given."""
+    return save_obj_sequence(folder, anim, pattern, up, colors)
 
 
 def save_usd(path: str | os.PathLike[str], anim: Animation, up: str = "z", name: str = "sequence") -> Path:
@@ -400,16 +427,22 @@ def load_usd(path: str | os.PathLike[str]) -> tuple[Animation, str]:
 
 
 def export_animation(anim: Animation, to: str, out: str | os.PathLike[str], base: int = 0,
-                     names: list[str] | None = None, up: str = "z") -> Path:
-    """Write ``anim`` (up axis ``up``) as ``to`` (one of :data:`EXPORT_FORMATS`) to ``out``."""
+                     names: list[str] | None = None, up: str = "z", colors: np.ndarray | None = None) -> Path:
+    """Write ``anim`` (up axis ``up``) as ``to`` (one of :data:`EXPORT_FORMATS`) to ``out``;
+    ``colors (N, V, 3)`` (sRGB in [0, 1]) go into ``ply-seq`` and ``obj-seq`` per frame and into
+    ``glb`` as frame ``base``'s vertex colour."""
+    if colors is not None and np.asarray(colors).shape != anim.vertices.shape:
+        raise InputError(f"colours of shape {np.asarray(colors).shape} for an animation of shape {anim.vertices.shape}")
     if to == "glb":
-        return save_glb(out, anim, base, names, up)
+        return save_glb(out, anim, base, names, up, None if colors is None else colors[base])
+    if to == "ply-seq":
+        return save_ply_sequence(out, anim, up=up, colors=colors)
     if to == "meshopt-glb":
         return save_meshopt_glb(out, anim, base, names, up)
     if to == "pc2":
         return save_pc2(out, anim, mesh_frame=base, up=up)
     if to == "obj-seq":
-        return save_obj_sequence(out, anim, up=up)
+        return save_obj_sequence(out, anim, up=up, colors=colors)
     if to == "usd":
         return save_usd(out, anim, up)
     raise InputError(f"unknown export format {to!r} (one of {', '.join(EXPORT_FORMATS)})")

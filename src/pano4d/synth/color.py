@@ -33,6 +33,12 @@ WHITE_BALANCE_FLICKER = 0.015
 SENSOR_NOISE_8BIT = 1.5
 
 
+#: Pattern scales (module docstring): check cell, stripe period (metres), mottling amplitude.
+CHECK_CELL_M = 0.025
+STRIPE_PERIOD_M = 0.045
+MOTTLE = 0.12
+
+
 def _palette(rng: np.random.Generator) -> dict[str, np.ndarray]:
     skin = np.array([0.85, 0.64, 0.52]) * rng.uniform(0.45, 1.05) ** np.array([0.8, 1.0, 1.2])
     hue = rng.uniform(0, 2 * np.pi, 2)
@@ -41,8 +47,10 @@ def _palette(rng: np.random.Generator) -> dict[str, np.ndarray]:
         base = 0.5 + 0.38 * np.cos(h + np.array([0.0, 2.094, 4.189]))
         return np.clip(base * rng.uniform(lo, hi), 0.04, 0.96)
 
-    return {"skin": np.clip(skin, 0.05, 0.95), "shirt": cloth(hue[0], 0.7, 1.1), "shirt2": cloth(hue[0] + 2.4, 0.5, 0.9),
-            "trousers": cloth(hue[1], 0.35, 0.75), "trousers2": cloth(hue[1] + 0.6, 0.25, 0.55)}
+    shirt, trousers = cloth(hue[0], 0.7, 1.1), cloth(hue[1], 0.35, 0.75)
+    # the second shade of each garment: a printed pattern in a related colour
+    return {"skin": np.clip(skin, 0.05, 0.95), "shirt": shirt, "shirt2": np.clip(shirt * 0.8 + 0.05, 0, 1),
+            "trousers": trousers, "trousers2": np.clip(trousers * 0.8, 0, 1)}
 
 
 def albedo(points: np.ndarray, rest_height: tuple[float, float], seed: int = 0, fine: bool = False) -> np.ndarray:
@@ -69,24 +77,24 @@ def albedo(points: np.ndarray, rest_height: tuple[float, float], seed: int = 0, 
     z0, z1 = rest_height
     h = (p[:, 2] - z0) / max(z1 - z0, 1e-6)
     out = np.empty((len(p), 3))
-    # trousers: a 4 cm check (2 cm cells) between the ankles and the hips, with soft edges
+    # trousers: a 5 cm check (2.5 cm cells) between the ankles and the hips, with soft edges
     # (a camera's optics blur a printed edge: every pattern here is band-limited)
     legs = (h > 0.045) & (h < 0.47)
-    q = np.sin(np.pi * p / 0.02).prod(1)
-    chk = 0.5 + 0.5 * np.tanh(2.5 * q / 0.35)
+    q = np.sin(np.pi * p / CHECK_CELL_M).prod(1)
+    chk = 0.5 + 0.5 * np.tanh(q / 0.35)
     out[legs] = pal["trousers"] * chk[legs, None] + pal["trousers2"] * (1 - chk[legs, None])
-    # shirt: 3.5 cm stripes from the hips to the neck (sleeves included)
+    # shirt: 4.5 cm stripes from the hips to the neck (sleeves included)
     torso = (h >= 0.47) & (h < 0.815)
-    stripe = 0.5 + 0.5 * np.tanh(1.5 * np.sin(2 * np.pi * p[:, 2] / 0.035))
+    stripe = 0.5 + 0.5 * np.sin(2 * np.pi * p[:, 2] / STRIPE_PERIOD_M)
     out[torso] = pal["shirt"] * stripe[torso, None] + pal["shirt2"] * (1 - stripe[torso, None])
     skin = ~(legs | torso)
     out[skin] = pal["skin"]
     out[h <= 0.045] = np.array([0.12, 0.1, 0.09])  # shoes
-    # mottling: random 3-D sinusoids, wavelengths 2-5 cm
+    # mottling: random 3-D sinusoids, wavelengths 2-5 cm, a few per cent
     k = rng.normal(size=(12, 3))
     k *= (2 * np.pi / rng.uniform(0.02, 0.05, 12) / np.linalg.norm(k, axis=1))[:, None]
     ph = rng.uniform(0, 2 * np.pi, 12)
-    mott = np.sin(p @ k.T + ph).mean(1) * 0.2
+    mott = np.sin(p @ k.T + ph).mean(1) * MOTTLE
     out *= (1.0 + mott)[:, None]
     if fine:
         kf = rng.normal(size=(8, 3))

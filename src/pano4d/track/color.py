@@ -111,7 +111,7 @@ def fill_unseen(colors: np.ndarray, seen: np.ndarray, points: np.ndarray | None 
 
 def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | Mesh] | Callable[[int], Mesh],
                     min_confidence: float = MIN_CONFIDENCE, max_distance: float = MAX_DISTANCE_M,
-                    progress: bool = False) -> TrackedColors:
+                    progress: bool = False, skip: Sequence[int] = ()) -> TrackedColors:
     """The scans' colours carried by the tracked vertices (module docstring).
 
     Parameters
@@ -126,6 +126,9 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
         When a vertex counts as seen in a frame.
     progress
         A progress bar.
+    skip
+        Frames whose colour comes from their neighbours only (e.g. a frame simplified before
+        tracking, whose surface points are not on the file's triangles).
 
     Returns
     -------
@@ -150,7 +153,10 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
     colors = np.zeros((N, V, 3), np.float32)
     seen = np.zeros((N, V), bool)
     kinds = set()
+    skipped = set(int(x) for x in skip)
     for n in tqdm(range(N), desc="colour", unit="frame", disable=not progress):
+        if n in skipped:
+            continue
         m = get(n)
         if m.color_kind is None:
             raise ValueError(f"{m.name or f'frame {n}'}: no colour")

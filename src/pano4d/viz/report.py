@@ -188,6 +188,73 @@ def worst_frame_image(scan, decoded: np.ndarray, faces: np.ndarray, up: str = "z
     return image_grid(ims, labs, columns=3, title="colour: distance 0 (blue) to 5 mm (red) and beyond")
 
 
+def color_plot(per_frame: list[dict]) -> bytes:
+    """Per-frame colour fidelity: Y, U and V PSNR (dB) of the decoded colour against the scan's own. PNG bytes."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 2.6))
+    n = [r["frame"] for r in per_frame]
+    for key, lab, col in (("color_y_psnr", "Y", "#222222"), ("color_u_psnr", "U (Cb)", "#2471a3"),
+                          ("color_v_psnr", "V (Cr)", "#c0392b")):
+        ax.plot(n, [r.get(key, np.nan) for r in per_frame], "-o", ms=3, color=col, label=lab)
+    ax.set_xlabel("frame")
+    ax.set_ylabel("PSNR, dB")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    return _fig_png(fig)
+
+
+def color_frame_image(scan_v: np.ndarray, scan_f: np.ndarray, scan_rgb: np.ndarray, decoded: np.ndarray,
+                      faces: np.ndarray, decoded_rgb: np.ndarray, up: str = "z", size: int = 240):
+    """One frame's colour, front and back: the input scan in its own colours beside the decoded
+    frame in its decoded colours. A ``PIL.Image``."""
+    allv = np.concatenate([scan_v, decoded])
+    bounds = (allv.min(0), allv.max(0))
+    h = int(size * 1.4)
+    ims, labs = [], []
+    for az, side in ((0.0, "front"), (180.0, "back")):
+        ims.append(render_mesh(scan_v, scan_f, size, h, azimuth_deg=az, up=up, bounds=bounds, colors=scan_rgb))
+        labs.append(f"input scan ({side})")
+        ims.append(render_mesh(decoded, faces, size, h, azimuth_deg=az, up=up, bounds=bounds, colors=decoded_rgb))
+        labs.append(f"decoded ({side})")
+    return image_grid(ims, labs, columns=4, title="colour: the scan's own and the decoded stream's")
+
+
+def _color_section(info: dict, decoded, scans, decoded_colors, scan_colors, up: str) -> str:
+    f, pf = info["figures"], info["per_frame"]
+    if "color_y_psnr_mean" not in f:
+        note = f.get("color_dropped")
+        return f"<h2>Colour</h2><p>{html.escape(note)}</p>" if note else ""
+    w = f["worst_color_frame"]
+    img = ""
+    if decoded_colors is not None and scan_colors is not None and scan_colors[w] is not None:
+        scan = scans[w]
+        sv, sf = (scan.vertices, scan.faces) if hasattr(scan, "vertices") else scan
+        if len(scan_colors[w]) == len(sv):
+            im = color_frame_image(sv, sf, np.asarray(scan_colors[w]) / 255.0, decoded.vertices[w], decoded.faces,
+                                   decoded_colors[w], up=up)
+            img = f'<img alt="worst colour frame" src="{_uri(_pil_png(im))}">'
+    rows = [("colour of the input", "per-vertex colour" if f["color"] == "vertex" else "texture (per frame atlas)"),
+            ("Y-PSNR (BT.709, 8-bit)", f"{f['color_y_psnr_mean']:.2f} dB mean, {f['color_y_psnr_min']:.2f} dB worst "
+                                        f"(frame {w}, {pf[w]['name']})"),
+            ("U / V PSNR", f"{f['color_u_psnr_mean']:.2f} / {f['color_v_psnr_mean']:.2f} dB mean"),
+            ("bits", f"geometry {f['geometry_bpvf']:.3f} + colour {f['color_bpvf']:.3f} = {f['bpvf']:.3f} bpvf; "
+                     f"{f['mbit_per_s']:.3f} Mbit/s"),
+            ("colour filled from neighbouring frames", f"{100 * f['color_filled_share']:.2f} % of vertex-frames "
+                                                        "(holes, merged regions, low confidence)")]
+    measured = ("at every scan vertex" if f["color"] == "vertex"
+                else "at 100,000 points sampled over each scan, with their texture colour")
+    return f"""<h2>Colour</h2>{_table(rows)}
+<img alt="colour PSNR per frame" src="{_uri(color_plot(pf))}">
+<p class="note">The decoded colour at each scan point's closest point on the decoded surface against the scan's
+own colour there ({measured}), as BT.709 Y'CbCr on the 8-bit scale.</p>
+<h3>Worst colour frame: {w} ({html.escape(pf[w]['name'])})</h3>{img}"""
+
+
 def _table(rows: list[tuple[str, str]]) -> str:
     return "<table>" + "".join(f"<tr><th>{html.escape(k)}</th><td>{html.escape(v)}</td></tr>" for k, v in rows) + "</table>"
 
@@ -200,7 +267,7 @@ img{max-width:100%;border:1px solid #eee} .note{color:#666;font-size:12px} pre{b
 
 
 def write_report(path: str | os.PathLike[str], info: dict, tracked, decoded, scans, colors: np.ndarray,
-                 up: str = "z") -> Path:
+                 up: str = "z", decoded_colors: np.ndarray | None = None, scan_colors: list | None = None) -> Path:
     """Write ``report.html`` for one run.
 
     Parameters
@@ -219,6 +286,10 @@ def write_report(path: str | os.PathLike[str], info: dict, tracked, decoded, sca
         ``(V, 3)`` the fixed texture on the reference, RGB in ``[0, 1]``.
     up
         ``"z"`` or ``"y"``.
+    decoded_colors
+        ``(N, V, 3)`` the stream's decoded colour (sRGB in [0, 1]), for the colour section.
+    scan_colors
+        ``N`` per-vertex colours of the input scans (``uint8 (V_n, 3)`` or ``None``).
     """
     f = info["figures"]
     pf = info["per_frame"]
@@ -252,7 +323,8 @@ def write_report(path: str | os.PathLike[str], info: dict, tracked, decoded, sca
         rows.append(("time", f"{info['seconds']['total']:.1f} s"))
     cols = ["frame", "name", "vertices", "genus", "boundaries", "components", "hausdorff_mm", "mean_mm", "confidence",
             "outlier_share"] + [k for k in ("crumpled", "uncovered_5mm", "scan_farthest_mm") if k in pf[0]] + (
-            ["gt_error_cm"] if "gt_error_cm" in pf[0] else []) + ["flags"]
+            ["gt_error_cm"] if "gt_error_cm" in pf[0] else []) + (
+            ["color_y_psnr", "color_seen"] if "color_y_psnr" in pf[0] else []) + ["flags"]
 
     def cell(v) -> str:
         if isinstance(v, list):
@@ -293,6 +365,7 @@ decoded animation.</p>
 <p class="note">Hausdorff: the largest distance between the decoded frame and the scan of that frame, both ways
 (vertices to surface). Mean: the average of the two directions' mean distances.</p>
 {visible}
+{_color_section(info, decoded, scans, decoded_colors, scan_colors, up)}
 {_flag_section(flagged)}
 <h2>Tracking confidence</h2>
 <img alt="confidence" src="{_uri(confidence_plot(pf))}">

@@ -65,6 +65,7 @@ PAGE = """<!doctype html>
  <input id="frame" type="range" min="0" max="0" value="0" step="1" aria-label="frame">
  <span id="label"></span>
  <label>fps <input id="fps" type="number" min="1" max="120" step="1"></label>
+ <label id="captured-label" style="display:none"><input id="captured" type="checkbox" checked> captured colour</label>
  <label><input id="texture" type="checkbox" checked> correspondence texture</label>
  <label><input id="scan" type="checkbox"{scan_disabled}> input scan beside it</label>
 </div>
@@ -78,7 +79,7 @@ PAGE = """<!doctype html>
 
 
 def write_viewer(path: str | os.PathLike[str], stream: bytes, names: Sequence[str] | None = None,
-                 scans: Sequence[tuple[np.ndarray, np.ndarray]] | None = None, up: str = "z",
+                 scans: Sequence[tuple[np.ndarray, ...]] | None = None, up: str = "z",
                  title: str = "pano4d", reference: int = 0) -> Path:
     """Write ``viewer.html`` (and ``viewer_scans/`` when ``scans`` are given).
 
@@ -91,7 +92,8 @@ def write_viewer(path: str | os.PathLike[str], stream: bytes, names: Sequence[st
     names
         ``N`` frame names shown under the slider.
     scans
-        ``N`` input scans ``(vertices (V_n, 3), faces (F_n, 3))``, metres, for the comparison toggle.
+        ``N`` input scans ``(vertices (V_n, 3), faces (F_n, 3)[, colors (V_n, 3) in [0, 1]])``,
+        metres, for the comparison toggle (shown in their own colours when given).
     up
         ``"z"`` or ``"y"``.
     title
@@ -110,10 +112,14 @@ def write_viewer(path: str | os.PathLike[str], stream: bytes, names: Sequence[st
         d = p.parent / SCAN_FOLDER
         d.mkdir(parents=True, exist_ok=True)
         scan_files = []
-        for n, (sv, sf) in enumerate(scans):
+        for n, scan in enumerate(scans):
+            sv, sf = scan[0], scan[1]
             sq, so, ss = quantise16(sv)
             rel = f"{SCAN_FOLDER}/frame_{n:04d}.js"
-            body = json.dumps({"vertices": _b64(sq), "faces": _b64(np.asarray(sf, "<u4")), "origin": so, "step": ss})
+            item = {"vertices": _b64(sq), "faces": _b64(np.asarray(sf, "<u4")), "origin": so, "step": ss}
+            if len(scan) > 2 and scan[2] is not None:
+                item["colors"] = _b64(np.clip(np.rint(np.asarray(scan[2]) * 255), 0, 255).astype(np.uint8))
+            body = json.dumps(item)
             with atomic_path(p.parent / rel) as tmp:
                 tmp.write_text(f"window.pano4dScan({n}, {body});\n", encoding="utf-8")
             scan_files.append(rel)

@@ -1,9 +1,10 @@
-// pano4d's .p4d decoder in the browser: the format of docs/format.md (version 2), read the way
-// pano4d.codec.decode reads it.  Bundled into ../vendor/viewer.bundle.js by `npm run build`.
+// pano4d's .p4d decoder in the browser: the format of docs/format.md (versions 2 and 3), read the
+// way pano4d.codec.decode reads it.  Bundled into ../vendor/viewer.bundle.js by `npm run build`.
 //
 //   const s = await decodeP4D(bytes);          // Uint8Array of a whole .p4d file
 //   s.frames, s.vertices, s.fps, s.faces       // Uint32Array (F*3), input vertex order
 //   s.positions(n, out?)                       // Float32Array (V*3) of frame n, metres
+//   s.colors && s.colors(n, out?)              // Float32Array (V*3) sRGB in [0, 1] (version 3, COLR)
 //
 // Libraries, from the npm registry (licences in ../vendor/):
 // - LZMA: the stream's sections are raw LZMA2 (Python's lzma, FORMAT_RAW).  xz-decompress
@@ -19,7 +20,8 @@ import dracoWrapper from "three/examples/jsm/libs/draco/gltf/draco_wasm_wrapper.
 import dracoWasm from "three/examples/jsm/libs/draco/gltf/draco_decoder.wasm";
 import frameWasm from "./frame.wasm";  // built from frame.wat by wabt (build.sh)
 
-export const VERSION = 2;
+export const VERSION = 3;
+const READS = [2, 3];
 const MAGIC = [0x50, 0x34, 0x44, 0x1a];
 const HEADER_LENGTH = 29;
 const LIMITS = { frames: 1e6, vertices: 5e7, faces: 1e8, code_size: 1024, hidden1: 8192, hidden2: 8192,
@@ -59,7 +61,7 @@ export function readContainer(data) {
   if (n < 8 || MAGIC.some((b, i) => data[i] !== b)) fail("not a pano4d .p4d file (bad magic)");
   const dv = new DataView(data.buffer, data.byteOffset, data.byteLength);
   const version = dv.getUint16(4, true), hlen = dv.getUint16(6, true);
-  if (version !== VERSION) fail(`unsupported .p4d version ${version} (this viewer reads ${VERSION})`);
+  if (!READS.includes(version)) fail(`unsupported .p4d version ${version} (this viewer reads ${READS.join(", ")})`);
   if (hlen !== HEADER_LENGTH) fail(`corrupt header length ${hlen}`);
   if (n < 8 + hlen + 4) fail("truncated file (header)");
   if (crc32(data.subarray(0, 8 + hlen)) !== dv.getUint32(8 + hlen, true)) fail("corrupt header (CRC mismatch)");
@@ -92,6 +94,7 @@ export function readContainer(data) {
     sections.set(tag, payload);
   }
   if (pos !== n) fail(`${n - pos} trailing bytes after the last section`);
+  if (version < 3 && sections.has("COLR")) fail("a version 2 file cannot hold a COLR section");
   return { header: h, sections };
 }
 
@@ -302,7 +305,7 @@ export function predictor(faces, V) {
 
 /** Residuals ``r`` (column-major, r[c*V + i]) -> codes ``q`` (row-major, stream order), the
  * prediction of every row reading only the rows before it (pano4d.codec.predict._kernel). */
-export function reconstruct(P, r, k, hi) {
+export function reconstruct(P, r, k, hi, what = "CODE") {
   const V = P.V, q = new Int32Array(V * k);
   for (let i = 0; i < V; i++) {
     const t0 = P.triPtr[i], t1 = P.triPtr[i + 1], n0 = P.nbrPtr[i], n1 = P.nbrPtr[i + 1];
@@ -320,7 +323,7 @@ export function reconstruct(P, r, k, hi) {
       if (cnt > 1) p = Math.floor((2 * p + cnt) * (1.0 / (2.0 * cnt)));  // as Python: times the reciprocal
       p = p < 0 ? 0 : p > hi ? hi : p;
       const v = r[c * V + i] + p;
-      if (v < 0 || v > hi) fail("corrupt CODE section (values out of range)");
+      if (v < 0 || v > hi) fail(`corrupt ${what} section (values out of range)`);
       q[i * k + c] = v;
     }
   }
@@ -341,7 +344,7 @@ function layoutBytes(specs) {
   }
   return n;
 }
-function unpackWeights(raw, specs) {
+function unpackWeights(raw, specs, what = "DECW") {
   const w = {}, dv = new DataView(raw.buffer, raw.byteOffset, raw.byteLength);
   let pos = 0;
   for (const [name, shape, bits] of specs) {
@@ -359,7 +362,7 @@ function unpackWeights(raw, specs) {
       a.set(new Float32Array(raw.slice(pos, pos + 4 * count).buffer));
       pos += 4 * count;
     }
-    for (let i = 0; i < count; i++) if (!Number.isFinite(a[i])) fail(`corrupt DECW section (${name} not finite)`);
+    for (let i = 0; i < count; i++) if (!Number.isFinite(a[i])) fail(`corrupt ${what} section (${name} not finite)`);
     w[name] = a;
   }
   return w;
@@ -395,76 +398,73 @@ async function kernel(floats) {
 }
 
 // --- the whole stream -------------------------------------------------------------------------
-/**
- * Decode a .p4d stream.  The hidden layers run once for every vertex here; each frame is then
- * one small product per vertex (positions()).
- * @param {Uint8Array} data the file's bytes
- * @param {{verify?: boolean}} options verify: false leaves the overflow check to the caller (verify())
- * @returns {Promise<{header, frames, vertices, fps, faces: Uint32Array, positions: Function, verify: Function}>}
- */
-export async function decodeP4D(data, options = {}) {
-  if (!(data instanceof Uint8Array)) data = new Uint8Array(data);
-  const timings = {}, clock = (() => {
-    let t = performance.now();
-    return (name) => { const now = performance.now(); timings[name] = now - t; t = now; };
-  })();
-  const { header: h, sections } = readContainer(data);
-  clock("container");
-  for (const tag of ["NORM", "CONN", "CODE", "DECW"]) if (!sections.has(tag)) fail(`missing section ${tag}`);
-  const V = h.vertices, N = h.frames, k = h.code_size, h1 = h.hidden1, h2 = h.hidden2;
-  const normB = sections.get("NORM");
-  if (normB.length !== 16) fail("corrupt NORM section");
-  const norm = new DataView(normB.buffer, normB.byteOffset, 16);
-  const offset = [0, 1, 2].map((i) => norm.getFloat32(4 * i, true)), scale = norm.getFloat32(12, true);
-  if (!(offset.every(Number.isFinite) && Number.isFinite(scale) && scale > 0)) {
-    fail("corrupt NORM section (offset or scale not finite, or scale not positive)");
-  }
-  const code = sections.get("CODE");
-  if (code.length < 8 * k + 1) fail("corrupt CODE section (too short)");
+/** A section's codes: per-entry minimum and step (f32 each), then the element width and the
+ * LZMA-packed byte planes (pano4d.codec.bitstream). */
+function parseCodes(code, k, what) {
+  if (code.length < 8 * k + 1) fail(`corrupt ${what} section (too short)`);
   const cdv = new DataView(code.buffer, code.byteOffset, code.byteLength);
   const lo = new Float64Array(k), step = new Float64Array(k);
   for (let c = 0; c < k; c++) {
     lo[c] = cdv.getFloat32(4 * c, true);
     step[c] = cdv.getFloat32(4 * k + 4 * c, true);
     if (!(Number.isFinite(lo[c]) && Number.isFinite(step[c]) && step[c] >= 0)) {
-      fail("corrupt CODE section (code ranges not finite)");
+      fail(`corrupt ${what} section (code ranges not finite)`);
     }
   }
   const width = code[8 * k];
-  if (width !== 1 && width !== 2 && width !== 4) fail("corrupt CODE section (element width)");
-  const specs = layout(k, h1, h2, N, h.q_weight, h.q_linear);
-  // Draco and the two LZMA sections at once: the WebAssembly modules compile in the background
-  const [{ faces, order }, planes, wraw] = await Promise.all([
-    decodeConnectivity(sections.get("CONN"), V, h.faces),
-    lzmaUnpack(code.subarray(8 * k + 1), V * k * width, "CODE"),
-    lzmaUnpack(sections.get("DECW"), layoutBytes(specs), "DECW")]);
-  clock("connectivity_and_lzma");
+  if (width !== 1 && width !== 2 && width !== 4) fail(`corrupt ${what} section (element width)`);
+  return { lo, step, width, planes: code.subarray(8 * k + 1) };
+}
+
+const COLR_HEAD = 30;  // pano4d.codec.container.COLR_HEAD: <HHHBBBBffffI
+const COLOR_SPACE_BT709 = 1;
+/** The COLR section (version 3): its head, codes and weights (pano4d.codec.decode._colors). */
+function parseColr(blob, V, N) {
+  if (blob.length < COLR_HEAD) fail("corrupt COLR section (too short)");
+  const dv = new DataView(blob.buffer, blob.byteOffset, blob.byteLength);
+  const c = { k: dv.getUint16(0, true), h1: dv.getUint16(2, true), h2: dv.getUint16(4, true), qc: dv.getUint8(6),
+    qw: dv.getUint8(7), ql: dv.getUint8(8), space: dv.getUint8(9),
+    offset: [dv.getFloat32(10, true), dv.getFloat32(14, true), dv.getFloat32(18, true)],
+    scale: dv.getFloat32(22, true), clen: dv.getUint32(26, true) };
+  if (c.space !== COLOR_SPACE_BT709) fail(`corrupt COLR section (unknown colour space ${c.space})`);
+  for (const [name, val, lo, hi] of [["code_size", c.k, 1, LIMITS.code_size], ["hidden1", c.h1, 1, LIMITS.hidden1],
+    ["hidden2", c.h2, 1, LIMITS.hidden2], ["q_code", c.qc, 1, MAX_Q_CODE], ["q_weight", c.qw, 2, 16],
+    ["q_linear", c.ql, 2, 16]]) {
+    if (!(val >= lo && val <= hi)) fail(`corrupt COLR section (${name} = ${val} outside [${lo}, ${hi}])`);
+  }
+  if (!(c.offset.every(Number.isFinite) && Number.isFinite(c.scale) && c.scale > 0)) {
+    fail("corrupt COLR section (offset or scale not finite, or scale not positive)");
+  }
+  if (c.clen > blob.length - COLR_HEAD) fail(`corrupt COLR section (codes claim ${c.clen} bytes, ${blob.length - COLR_HEAD} left)`);
+  c.codes = parseCodes(blob.subarray(COLR_HEAD, COLR_HEAD + c.clen), c.k, "COLR codes");
+  c.weights = blob.subarray(COLR_HEAD + c.clen);
+  c.specs = layout(c.k, c.h1, c.h2, N, c.qw, c.ql);
+  return c;
+}
+
+/**
+ * One set of decoded trajectories (the geometry's, or the colour's): the codes reconstructed,
+ * the hidden layers run once for every vertex, and frame(n, out) one small product per vertex.
+ */
+async function trajectories(pred, order, cd, planes, wraw, specs, V, N, k, h1, h2, qc, offset, scale, whatCode,
+  whatW, overflowMsg) {
   // byte planes -> zig-zag values -> signed residuals, column-major (all vertices of entry 0 first)
-  const count = V * k, r = new Float64Array(count);
+  const width = cd.width, count = V * k, r = new Float64Array(count);
   for (let i = 0; i < count; i++) {
     let z = 0;
     for (let b = width - 1; b >= 0; b--) z = z * 256 + planes[b * count + i];
     r[i] = z % 2 ? -(z + 1) / 2 : z / 2;
   }
-  // stream order -> faces in stream indexing for the predictor
-  const inv = new Int32Array(V);
-  for (let i = 0; i < V; i++) inv[order[i]] = i;
-  const fs = new Int32Array(faces.length);
-  for (let i = 0; i < faces.length; i++) fs[i] = inv[faces[i]];
-  const pred = predictor(fs, V);
-  clock("predictor");
-  const q = reconstruct(pred, r, k, 2 ** h.q_code);
-  clock("codes");
+  const q = reconstruct(pred, r, k, 2 ** qc, whatCode);
   const C = new Float32Array(V * k);  // codes in input order
   for (let i = 0; i < V; i++) {
     const dst = order[i] * k;
-    for (let c = 0; c < k; c++) C[dst + c] = q[i * k + c] * step[c] + lo[c];
+    for (let c = 0; c < k; c++) C[dst + c] = q[i * k + c] * cd.step[c] + cd.lo[c];
   }
-  const w = unpackWeights(wraw, specs);
+  const w = unpackWeights(wraw, specs, whatW);
   // Hidden state, computed once: per vertex i a row of S = 3 hp + kp floats,
   // [h_x(i) | h_y(i) | h_z(i) | C(i)] with h_c = relu(relu(C W1_c + b1_c) W2_c + b2_c), each block
   // padded to a multiple of 4 floats for the SIMD kernel (frame.wat).
-  clock("weights");
   const hp = Math.ceil(h1 / 4) * 4, kp = Math.ceil(k / 4) * 4, h2p = Math.ceil(h2 / 4) * 4, S = 3 * hp + kp;
   // float offsets in the kernel's memory: feat, wts, res, then the hidden layers' scratch
   const oW = V * S, oR = oW + 3 * hp + 3 * kp, oT = oR + 3 * V, oW1 = oT + V * h2p, oB1 = oW1 + k * h2p;
@@ -504,8 +504,7 @@ export async function decodeP4D(data, options = {}) {
       for (let j = 0; j < h1; j++) if (feat[fi + j] < 0) feat[fi + j] = 0;
     }
   }
-  clock("hidden");
-  // per frame: the columns of W3 and L of frame n, scaled to metres, and their bias
+  // per frame: the columns of W3 and L of frame n, scaled, and their bias
   const W3 = w["dec3.weight"], L = w["lin.weight"], b3 = w["dec3.bias"], lb = w["lin.bias"];
   const bias = new Float32Array(3);
   function frameWeights(n) {
@@ -525,7 +524,7 @@ export async function decodeP4D(data, options = {}) {
       }
     }
   }
-  function positions(n, out) {
+  function frame(n, out) {
     n = n | 0;
     if (n < 0 || n >= N) throw new RangeError(`frame ${n} outside the ${N} frames of the stream`);
     if (out === undefined) out = new Float32Array(V * 3);
@@ -536,15 +535,12 @@ export async function decodeP4D(data, options = {}) {
     } else {
       scalarFrame(out);
     }
-    for (let i = 0; i < 3 * V; i++) {
-      if (!Number.isFinite(out[i])) fail("corrupt stream (decoded positions overflow: weights or scale out of any real range)");
-    }
+    for (let i = 0; i < 3 * V; i++) if (!Number.isFinite(out[i])) fail(overflowMsg);
     return out;
   }
   // A forged stream whose output overflows float32 is refused by verify(): a bound on every
-  // frame's |position| from the features' largest magnitudes (O(V S + N S)), and the frames the
-  // bound cannot clear decoded and checked. decodeP4D runs it before returning unless told not
-  // to (the viewer draws its first frame first, then verifies).
+  // frame's |value| from the features' largest magnitudes (O(V S + N S)), and the frames the
+  // bound cannot clear decoded and checked.
   function verify() {
     const fmax = new Float64Array(S);
     for (let i = 0; i < V * S; i += S) for (let j = 0; j < S; j++) fmax[j] = Math.max(fmax[j], Math.abs(feat[i + j]));
@@ -557,11 +553,84 @@ export async function decodeP4D(data, options = {}) {
         for (let c = 0; c < k; c++) b += fmax[3 * hp + c] * Math.abs(wts[3 * hp + ch * kp + c]);
         bound = Math.max(bound, b);
       }
-      if (!(bound < 1e38)) positions(n);
+      if (!(bound < 1e38)) frame(n);
     }
   }
+  return { frame, verify, simd: kern !== null };
+}
+
+// BT.709 Y'CbCr -> R'G'B' (pano4d.ops.color.ycbcr_to_rgb)
+const KR = 0.2126, KB = 0.0722, KG = 1 - KR - KB;
+function yccToRgb(ycc, out) {
+  for (let i = 0; i < ycc.length; i += 3) {
+    const y = ycc[i], cb = ycc[i + 1], cr = ycc[i + 2];
+    const r = y + 2 * (1 - KR) * cr, b = y + 2 * (1 - KB) * cb;
+    const g = (y - KR * r - KB * b) / KG;
+    out[i] = r < 0 ? 0 : r > 1 ? 1 : r;
+    out[i + 1] = g < 0 ? 0 : g > 1 ? 1 : g;
+    out[i + 2] = b < 0 ? 0 : b > 1 ? 1 : b;
+  }
+  return out;
+}
+
+/**
+ * Decode a .p4d stream.  The hidden layers run once for every vertex here; each frame is then
+ * one small product per vertex (positions(), and colors() where the stream has colour).
+ * @param {Uint8Array} data the file's bytes
+ * @param {{verify?: boolean}} options verify: false leaves the overflow check to the caller (verify())
+ * @returns {Promise<{header, frames, vertices, fps, faces: Uint32Array, positions: Function,
+ *   colors: Function|null, verify: Function}>}
+ */
+export async function decodeP4D(data, options = {}) {
+  if (!(data instanceof Uint8Array)) data = new Uint8Array(data);
+  const timings = {}, clock = (() => {
+    let t = performance.now();
+    return (name) => { const now = performance.now(); timings[name] = now - t; t = now; };
+  })();
+  const { header: h, sections } = readContainer(data);
+  clock("container");
+  for (const tag of ["NORM", "CONN", "CODE", "DECW"]) if (!sections.has(tag)) fail(`missing section ${tag}`);
+  const V = h.vertices, N = h.frames, k = h.code_size, h1 = h.hidden1, h2 = h.hidden2;
+  const normB = sections.get("NORM");
+  if (normB.length !== 16) fail("corrupt NORM section");
+  const norm = new DataView(normB.buffer, normB.byteOffset, 16);
+  const offset = [0, 1, 2].map((i) => norm.getFloat32(4 * i, true)), scale = norm.getFloat32(12, true);
+  if (!(offset.every(Number.isFinite) && Number.isFinite(scale) && scale > 0)) {
+    fail("corrupt NORM section (offset or scale not finite, or scale not positive)");
+  }
+  const cd = parseCodes(sections.get("CODE"), k, "CODE");
+  const specs = layout(k, h1, h2, N, h.q_weight, h.q_linear);
+  const col = sections.has("COLR") ? parseColr(sections.get("COLR"), V, N) : null;
+  // Draco and the LZMA sections at once: the WebAssembly modules compile in the background
+  const [{ faces, order }, planes, wraw, cplanes, cwraw] = await Promise.all([
+    decodeConnectivity(sections.get("CONN"), V, h.faces),
+    lzmaUnpack(cd.planes, V * k * cd.width, "CODE"),
+    lzmaUnpack(sections.get("DECW"), layoutBytes(specs), "DECW"),
+    col ? lzmaUnpack(col.codes.planes, V * col.k * col.codes.width, "COLR codes") : null,
+    col ? lzmaUnpack(col.weights, layoutBytes(col.specs), "COLR weights") : null]);
+  clock("connectivity_and_lzma");
+  // stream order -> faces in stream indexing for the predictor
+  const inv = new Int32Array(V);
+  for (let i = 0; i < V; i++) inv[order[i]] = i;
+  const fs = new Int32Array(faces.length);
+  for (let i = 0; i < faces.length; i++) fs[i] = inv[faces[i]];
+  const pred = predictor(fs, V);
+  clock("predictor");
+  const geo = await trajectories(pred, order, cd, planes, wraw, specs, V, N, k, h1, h2, h.q_code, offset, scale,
+    "CODE", "DECW", "corrupt stream (decoded positions overflow: weights or scale out of any real range)");
+  clock("geometry");
+  let colors = null, colorVerify = () => {};
+  if (col) {
+    const ct = await trajectories(pred, order, col.codes, cplanes, cwraw, col.specs, V, N, col.k, col.h1, col.h2,
+      col.qc, col.offset, col.scale, "COLR codes", "COLR weights", "corrupt COLR section (decoded colours overflow)");
+    const ycc = new Float32Array(3 * V);
+    colors = (n, out) => yccToRgb(ct.frame(n, ycc), out === undefined ? new Float32Array(3 * V) : out);
+    colorVerify = ct.verify;
+    clock("colour");
+  }
+  const positions = geo.frame;
+  const verify = () => { geo.verify(); colorVerify(); };
   if (options.verify !== false) verify();
-  const simd = kern !== null;
   if (options.verify !== false) clock("overflow_check");
-  return { header: h, frames: N, vertices: V, fps: h.fps, faces, positions, verify, simd, timings };
+  return { header: h, frames: N, vertices: V, fps: h.fps, faces, positions, colors, verify, simd: geo.simd, timings };
 }

@@ -4,10 +4,11 @@
 //   <script id="pano4d-stream" type="application/octet-stream">base64 of the .p4d file</script>
 //   <script id="pano4d-data" type="application/json">
 //     {title, up, reference, names[T] | null, scans: ["viewer_scans/frame_0000.js", ...] | null}
-// A scan file calls window.pano4dScan(index, {vertices, faces, origin, step}) (uint16 positions,
-// position = origin + q * step, and uint32 faces, base64).
+// A scan file calls window.pano4dScan(index, {vertices, faces, origin, step[, colors]}) (uint16
+// positions, position = origin + q * step, uint32 faces, uint8 RGB colours, base64).
 // For tests and for anyone embedding the page: window.pano4d = {ready, error, frames, vertices,
-// fps, positions(n) -> Float32Array (V*3, metres), decode(bytes) -> Promise of a decoded stream}.
+// fps, positions(n) -> Float32Array (V*3, metres), colors(n) -> Float32Array (V*3, sRGB in [0, 1])
+// or null (a stream without colour), decode(bytes) -> Promise of a decoded stream}.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
@@ -129,9 +130,10 @@ async function start() {
 function play(data, api, stream) {
   const T = stream.frames, V = stream.vertices;
   Object.assign(api, { frames: T, vertices: V, fps: stream.fps, positions: (n, out) => stream.positions(n, out),
-    timings: stream.timings, simd: stream.simd });
+    colors: stream.colors ? (n, out) => stream.colors(n, out) : null, timings: stream.timings, simd: stream.simd });
   const ref = Math.min(Math.max(data.reference | 0, 0), T - 1);
   const colors = referenceTexture(stream.positions(ref));
+  const captured = stream.colors ? new Float32Array(3 * V) : null;  // the frame's decoded colour
   data.fps = stream.fps;
 
   // The renderer and the scene, once the stream has decoded (made while it decodes, the
@@ -153,13 +155,16 @@ function play(data, api, stream) {
   const positions = new Float32Array(V * 3);
   const geom = new THREE.BufferGeometry();
   geom.setAttribute("position", new THREE.BufferAttribute(positions, 3));
-  geom.setAttribute("color", new THREE.BufferAttribute(colors, 3));
+  const colorAttr = new THREE.BufferAttribute(captured || colors, 3);
+  colorAttr.colorSpace = THREE.SRGBColorSpace;
+  geom.setAttribute("color", colorAttr);
   geom.setIndex(new THREE.BufferAttribute(stream.faces, 1));
   const mesh = new THREE.Mesh(geom, textured);
   scene.add(mesh);
 
   // the input scan stands beside the decoded frame (an overlay z-fights with it)
   const scanMat = new THREE.MeshStandardMaterial({ color: 0x8fa8c8, roughness: 0.85, side: THREE.DoubleSide });
+  const scanColored = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.85, side: THREE.DoubleSide });
   const scanMesh = new THREE.Mesh(new THREE.BufferGeometry(), scanMat);
   scanMesh.visible = false;
   scene.add(scanMesh);
@@ -169,6 +174,11 @@ function play(data, api, stream) {
     const q = u16(s.vertices);
     g.setAttribute("position", new THREE.BufferAttribute(dequantise(q, s.origin, s.step, new Float32Array(q.length)), 3));
     g.setIndex(new THREE.BufferAttribute(u32(s.faces), 1));
+    if (s.colors) {
+      const c8 = bytes(s.colors), c = new Float32Array(c8.length);
+      for (let j = 0; j < c8.length; j++) c[j] = c8[j] / 255;
+      g.setAttribute("color", new THREE.BufferAttribute(c, 3));
+    }
     g.computeVertexNormals();
     scans[i] = g;
     if (i === state.frame) showScan();
@@ -206,6 +216,8 @@ function play(data, api, stream) {
   const fpsIn = document.getElementById("fps");
   const scanBox = document.getElementById("scan");
   const texBox = document.getElementById("texture");
+  const capBox = document.getElementById("captured");
+  if (captured && capBox) document.getElementById("captured-label").style.display = "";
   slider.max = String(T - 1);
   fpsIn.value = String(data.fps);
 
@@ -215,7 +227,10 @@ function play(data, api, stream) {
   function showScan() {
     const g = scans[state.frame];
     scanMesh.visible = scanBox.checked && g !== undefined;
-    if (g !== undefined) scanMesh.geometry = g;
+    if (g !== undefined) {
+      scanMesh.geometry = g;
+      scanMesh.material = g.attributes.color ? scanColored : scanMat;
+    }
     if (scanBox.checked && g === undefined && data.scans && data.scans[state.frame]) {
       const el = document.createElement("script");  // a classic script loads from file:// too
       el.src = data.scans[state.frame];
@@ -230,6 +245,10 @@ function play(data, api, stream) {
     state.frame = n;
     stream.positions(n, positions);
     geom.attributes.position.needsUpdate = true;
+    if (captured) {
+      stream.colors(n, captured);
+      if (geom.attributes.color.array === captured) geom.attributes.color.needsUpdate = true;
+    }
     geom.computeVertexNormals();
     slider.value = String(n);
     label.textContent = `frame ${n + 1} / ${T}  ${data.names ? data.names[n] : ""}`;
@@ -251,7 +270,22 @@ function play(data, api, stream) {
     play.textContent = state.playing ? "pause" : "play";
   });
   scanBox.addEventListener("change", () => { frameView(scanBox.checked); showScan(); });
-  texBox.addEventListener("change", () => { mesh.material = texBox.checked ? textured : plain; });
+  // the mesh's colour: the captured colour (a stream with colour), else the correspondence
+  // texture, else plain; the two colour boxes exclude each other
+  function paint() {
+    const cap = captured !== null && capBox !== null && capBox.checked;
+    const src = cap ? captured : colors;
+    if (geom.attributes.color.array !== src) {
+      const a = new THREE.BufferAttribute(src, 3);
+      a.colorSpace = THREE.SRGBColorSpace;
+      geom.setAttribute("color", a);
+    }
+    mesh.material = cap || texBox.checked ? textured : plain;
+  }
+  if (captured) texBox.checked = false;
+  texBox.addEventListener("change", () => { if (texBox.checked && capBox) capBox.checked = false; paint(); });
+  if (capBox) capBox.addEventListener("change", () => { if (capBox.checked) texBox.checked = false; paint(); });
+  paint();
   window.addEventListener("keydown", (e) => {
     if (e.key === " ") play.click();
     if (e.key === "ArrowRight") setFrame(state.frame + 1);
