@@ -16,8 +16,10 @@ def run_demo(out: str | os.PathLike[str], motion: str = "jumping_jacks", frames:
 
     Writes into ``out``: ``sequence/`` (scans + ``groundtruth.npz``), ``sequence.png``,
     ``pdm_frame0.png``, ``track.png`` (the tracked strip) and everything
-    :func:`run_sequence` writes (:data:`RUN_OUTPUTS`). The stream is asked for 8 bpvf: a
-    sequence of 8 frames cannot be coded at 1 bpvf (the connectivity and the decoder alone
+    :func:`run_sequence` writes (:data:`RUN_OUTPUTS`). The scans are coloured (``synth
+    --color``: the subject's albedo under a camera's flicker and noise), so the run carries
+    colour through every stage. The stream is asked for 8 bpvf of geometry and 4 of colour: a
+    sequence of 8 frames cannot be coded at 1 bpvf (the connectivity and the decoders alone
     cost more; the codec warns when a budget cannot be met).
 
     Returns
@@ -37,17 +39,17 @@ def run_demo(out: str | os.PathLike[str], motion: str = "jumping_jacks", frames:
     out = Path(out)
     seq = out / "sequence"
     gt = make_motion(seq, motion, frames, fps=10.0, options=ScanOptions(method="mc", vertices=(10_000, 20_000)),
-                     seed=seed, progress=progress)
+                     seed=seed, progress=progress, color="vertex")
     scans = [load_mesh(seq / n) for n in gt.names]
     allv = np.concatenate([s.vertices for s in scans])
     bounds = (allv.min(0), allv.max(0))
-    ims = [render_mesh(s.vertices, s.faces, 200, 300, azimuth_deg=20, bounds=bounds) for s in scans]
+    ims = [render_mesh(s.vertices, s.faces, 200, 300, azimuth_deg=20, bounds=bounds, colors=s.colors) for s in scans]
     labels = [f"{s.name}: {s.n_vertices} v" for s in scans]
     save_png(out / "sequence.png", image_grid(ims, labels, columns=min(8, frames),
                                               title=f"pano4d demo: uncorrelated '{motion}' scans"))
     st = render_pdms(scans[0].vertices, scans[0].faces, backend="raster")
     save_pdm_figure(out / "pdm_frame0.png", st, title=f"6 PDMs of {scans[0].name}")
-    info = run_sequence(seq, out, bpvf=8.0, fps=10.0, client=client, seed=seed, progress=progress)
+    info = run_sequence(seq, out, bpvf=8.0, fps=10.0, client=client, seed=seed, progress=progress, color_bpvf=4.0)
     tr = load_tracked(out / "anim.npz")
     save_track_strip(out / "track.png", tr.vertices, tr.faces, tr.reference, labels=tr.frames,
                      title=f"tracked '{motion}': fixed texture on the reference {tr.frames[tr.reference]}")
@@ -275,7 +277,9 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     per_frame, figures = _evaluate_stage(src, surfaces, names, tr, anim, dec, stream, bpvf, progress)
     scan_colors = None
     if colors is not None:
+        tc = time.perf_counter()
         scan_colors = _evaluate_color(src, names, dec, dec_colors, colors, stream, fps, per_frame, figures, progress)
+        seconds["color_evaluate"] = time.perf_counter() - tc
     if color_note:
         figures["color_dropped"] = color_note
     seconds["evaluate"] = time.perf_counter() - t

@@ -1,0 +1,316 @@
+"""Colour benchmark: coloured and textured held-out motions through ``pano4d run``, against
+what studios store today.
+
+For each motion (``pano4d synth motion --color``: 15-20k-vertex ``mc`` scans, 30 fps, a held-out
+subject; the albedo of :mod:`pano4d.synth.color` under a per-frame flicker and sensor noise):
+
+* ``pano4d run`` at 1 bpvf for the geometry and ``--color-bpvf`` for the colour (default 0.8):
+  Y/U/V-PSNR of the decoded colour at every scan vertex's closest decoded point against the
+  scan's own colour (the worst frame too), bits by kind, Mbit/s, and the colour's share of the
+  run's time (transfer + the colour's encoding + its evaluation, against the rest of the run);
+* the rate-PSNR curve: the same tracked colours coded at several colour rates;
+* baselines, in the same run: **Draco per frame with colour** (each input scan with its
+  vertex colours, positions at 11 bits, the colours requantised to the fewest bits that reach
+  our Y-PSNR); **trajectory PCA** of the tracked colours (Y'CbCr, clustered, 12-bit
+  coefficients) at several sizes, on the same decoded geometry.
+
+For the textured motion (``--textured``, 1024² atlas per frame): the point-sampled Y-PSNR
+(100,000 points per scan with their texture colour) of the stream, whose colour is per vertex
+(the texture video of the issue is not built yet), and the studio baseline **per-frame JPEG
+texture + Draco geometry with UVs** at several JPEG qualities, point-sampled the same way.
+
+Writes ``docs/benchmarks/color.{json,md}``. Runs resume (``bench/work/color``).
+
+Usage::
+
+    python bench/color.py                                   # 3 coloured motions + 1 textured
+    python bench/color.py --motions dance --textured "" --frames 8
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import json
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "docs" / "benchmarks"
+SEEDS = {"dance": 11, "boxing": 12, "kick": 13, "wave": 14, "jumping_jacks": 15}
+
+
+def _synth(folder: Path, motion: str, frames: int, color: str) -> None:
+    from pano4d.synth import make_motion
+    from pano4d.synth.scan import ScanOptions
+
+    if (folder / "groundtruth.npz").exists():
+        return
+    make_motion(folder, motion, frames=frames, fps=30.0, options=ScanOptions(vertices=(15_000, 20_000)),
+                seed=SEEDS.get(motion, 20), color=color, progress=True)
+
+
+def _scans(folder: Path) -> list:
+    from pano4d.io.mesh import list_mesh_files, load_mesh
+
+    return [load_mesh(p, check_units=False) for p in list_mesh_files(folder)]
+
+
+def _color_overhead(run: dict) -> dict:
+    s = run["seconds"]
+    enc = run["encode"].get("color") or {}
+    col = s.get("color", 0.0) + s.get("color_evaluate", 0.0) + float(enc.get("seconds", {}).get("total", 0.0))
+    rest = s["total"] - col
+    return {"color_seconds": col, "rest_seconds": rest, "share_added": col / rest}
+
+
+def _psnr_at_scans(dec_v: np.ndarray, faces: np.ndarray, colors: np.ndarray, scans: list) -> list[float]:
+    from pano4d.eval.color import color_fidelity
+
+    return [color_fidelity(dec_v[n], faces, colors[n], scans[n], seed=n)["y"] for n in range(len(scans))]
+
+
+def draco_with_color(scans: list, target_y: float) -> dict:
+    """Each scan through Draco with its vertex colours requantised to ``b`` bits, for the
+    fewest ``b`` whose Y-PSNR (at the scan's vertices) reaches ``target_y``."""
+    import DracoPy
+
+    from pano4d.ops.color import yuv_psnr
+
+    rows = {}
+    for b in range(2, 9):
+        total, ys = 0, []
+        for s in scans:
+            c8 = np.rint(s.colors * 255).astype(np.int64)
+            q = ((c8 >> (8 - b)) << (8 - b)) + ((1 << (8 - b)) >> 1 if b < 8 else 0)
+            q = np.clip(q, 0, 255).astype(np.uint8)
+            total += len(DracoPy.encode(s.vertices, s.faces, quantization_bits=11, compression_level=10, colors=q))
+            ys.append(yuv_psnr(q / 255.0, s.colors)["y"])
+        rows[b] = {"bytes": total, "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))}
+        if rows[b]["y_psnr_mean"] >= target_y:
+            return {"bits": b, **rows[b], "tried": rows}
+    return {"bits": 8, **rows[8], "tried": rows, "note": "8 bits do not reach the target"}
+
+
+def pca_colors(colors: np.ndarray, faces: np.ndarray, components: int) -> tuple[int, np.ndarray]:
+    """Clustered trajectory PCA of ``(N, V, 3)`` colours in Y'CbCr; bytes without the
+    connectivity (the stream's geometry carries it)."""
+    from pano4d.codec.baselines import connectivity_bytes, trajectory_pca
+    from pano4d.ops.color import rgb_to_ycbcr, ycbcr_to_rgb
+
+    ycc = rgb_to_ycbcr(colors).astype(np.float32)
+    nbytes, rec = trajectory_pca(ycc, faces, components, clusters=8, bits=12)
+    nbytes -= connectivity_bytes(faces, colors.shape[1])
+    return nbytes, np.clip(ycbcr_to_rgb(rec), 0, 1).astype(np.float32)
+
+
+def rate_curve(run_dir: Path, scans: list, rates: list[float]) -> list[dict]:
+    """The run's tracked colours coded at several colour rates, measured on the run's decoded geometry."""
+    from pano4d._atomic import load_npz
+    from pano4d.codec import EncodeOptions, decode, encode
+    from pano4d.io.animation import load_animation
+
+    anim = load_animation(run_dir / "anim.npz")
+    col = load_npz(run_dir / "work" / "colors.npz")["colors"]
+    dec = load_npz(run_dir / "decoded.npz")
+    vf = anim.n_vertices * anim.n_frames
+    out = []
+    for r in rates:
+        stream, rep = encode(anim, EncodeOptions(code_size=2, iterations=20, finetune_iterations=5, device="cpu"),
+                             colors=col, color_options=EncodeOptions(bpvf=r, device="cpu"))
+        d = decode(stream)
+        ys = _psnr_at_scans(dec["vertices"], dec["faces"], d.colors, scans)
+        out.append({"target_color_bpvf": r, "color_bpvf": 8.0 * rep.sections["COLR"] / vf,
+                    "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))})
+        print(f"  colour at {r} bpvf: {out[-1]['color_bpvf']:.3f} bpvf, Y {out[-1]['y_psnr_mean']:.2f} dB", flush=True)
+    return out
+
+
+def pca_curve(run_dir: Path, scans: list, components: list[int]) -> list[dict]:
+    from pano4d._atomic import load_npz
+
+    col = load_npz(run_dir / "work" / "colors.npz")["colors"]
+    dec = load_npz(run_dir / "decoded.npz")
+    vf = col.shape[0] * col.shape[1]
+    out = []
+    for k in components:
+        nbytes, rec = pca_colors(col, dec["faces"], k)
+        ys = _psnr_at_scans(dec["vertices"], dec["faces"], rec, scans)
+        out.append({"components": k, "color_bpvf": 8.0 * nbytes / vf, "y_psnr_mean": float(np.mean(ys)),
+                    "y_psnr_min": float(np.min(ys))})
+    return out
+
+
+def jpeg_draco(scans: list, qualities: list[int], samples: int = 100_000) -> list[dict]:
+    """Per-frame JPEG atlas + Draco geometry with UVs (what studios ship), point-sampled."""
+    import DracoPy
+    from PIL import Image
+
+    from pano4d.eval.color import scan_color_points
+    from pano4d.io.mesh import Mesh
+    from pano4d.ops.color import yuv_psnr
+
+    out = []
+    geo = 0
+    for s in scans:  # Draco with per-corner UVs (its own seams: split vertices)
+        flat_v = s.vertices[s.faces].reshape(-1, 3)
+        geo += len(DracoPy.encode(flat_v, np.arange(len(flat_v)).reshape(-1, 3), quantization_bits=11,
+                                  compression_level=10, tex_coord=s.uv.reshape(-1, 2), tex_coord_quantization_bits=12))
+    for q in qualities:
+        tex, ys = 0, []
+        for n, s in enumerate(scans):
+            buf = io.BytesIO()
+            Image.fromarray(s.texture).save(buf, format="JPEG", quality=q)
+            tex += buf.tell()
+            dec_img = np.asarray(Image.open(io.BytesIO(buf.getvalue())).convert("RGB"))
+            _, truth = scan_color_points(s, samples, seed=n)
+            pts_mesh = Mesh(s.vertices, s.faces, s.name, uv=s.uv, texture=dec_img)
+            _, got = scan_color_points(pts_mesh, samples, seed=n)
+            ys.append(yuv_psnr(got, truth)["y"])
+        out.append({"quality": q, "bytes": geo + tex, "texture_bytes": tex, "geometry_bytes": geo,
+                    "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))})
+        print(f"  JPEG q{q}: {(geo + tex) / 1024:.0f} KiB, Y {out[-1]['y_psnr_mean']:.2f} dB", flush=True)
+    return out
+
+
+def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: float, curves: bool) -> dict:
+    from pano4d.pipeline import run_sequence
+
+    folder = work / f"{motion}_{color}"
+    _synth(folder / "scans", motion, frames, color)
+    run_dir = folder / "run"
+    t = time.perf_counter()
+    if (run_dir / "run.json").exists():
+        run = json.loads((run_dir / "run.json").read_text())
+    else:
+        run = run_sequence(folder / "scans", run_dir, bpvf=1.0, fps=30.0, progress=True, color_bpvf=color_bpvf,
+                           device="cpu")
+    f = run["figures"]
+    scans = _scans(folder / "scans")
+    n, v = f["frames"], f["vertices"]
+    row = {"motion": motion, "color": color, "frames": n, "vertices": v,
+           "input_vertices_mean": f["input_vertices_mean"], "bpvf": f["bpvf"], "geometry_bpvf": f["geometry_bpvf"],
+           "color_bpvf": f["color_bpvf"], "mbit_per_s": f["mbit_per_s"], "stream_bytes": f["stream_bytes"],
+           "y_psnr_mean": f["color_y_psnr_mean"], "y_psnr_min": f["color_y_psnr_min"],
+           "u_psnr_mean": f["color_u_psnr_mean"], "v_psnr_mean": f["color_v_psnr_mean"],
+           "worst_color_frame": f["worst_color_frame"], "filled_share": f["color_filled_share"],
+           "hausdorff_mm_max": f["hausdorff_mm_max"], "overhead": _color_overhead(run),
+           "run_seconds": time.perf_counter() - t}
+    print(f"{motion} ({color}): {row['bpvf']:.2f} bpvf ({row['geometry_bpvf']:.2f} + {row['color_bpvf']:.2f}), "
+          f"Y {row['y_psnr_mean']:.2f} dB (worst {row['y_psnr_min']:.2f}), {row['mbit_per_s']:.2f} Mbit/s, colour adds "
+          f"{100 * row['overhead']['share_added']:.0f} %", flush=True)
+    if color == "vertex":
+        d = draco_with_color(scans, row["y_psnr_mean"])
+        row["draco"] = d
+        row["draco_over_ours"] = d["bytes"] / row["stream_bytes"]
+        print(f"  Draco with colour at {d['bits']} bits: {d['bytes'] / 1024:.0f} KiB, Y {d['y_psnr_mean']:.2f} dB: "
+              f"{row['draco_over_ours']:.1f}x ours", flush=True)
+    else:
+        row["jpeg_draco"] = jpeg_draco(scans, [50, 75, 90])
+        row["texture_note"] = ("the stream carries per-vertex colour sampled from each frame's texture: "
+                               "the texture video (one atlas on the reference, re-filled every frame) is not built")
+    if curves:
+        row["rate_curve"] = rate_curve(run_dir, scans, [0.4, 0.8, 1.6, 3.2])
+        row["pca"] = pca_curve(run_dir, scans, [3, 6, 12])
+    return row
+
+
+def _md(res: dict) -> str:
+    lines = ["# Colour", "", f"`python bench/color.py` on {res['machine']}, {res['date']}. Held-out coloured motions "
+             "(`pano4d synth motion --color` / `--textured`), 15-20k-vertex scans at 30 fps; `pano4d run` at 1 bpvf "
+             f"for the geometry and {res['color_bpvf']} bpvf for the colour. Y-PSNR: BT.709 luma on the 8-bit scale, "
+             "the decoded colour at each scan point's closest decoded point against the scan's own colour.", "",
+             "| motion | input | frames | stream bpvf (geometry + colour) | Mbit/s | Y-PSNR mean / worst dB | "
+             "U / V dB | Draco + colour, same Y | colour adds to run time |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in res["motions"]:
+        dr = (f"{r['draco']['bits']}-bit colour, {r['draco_over_ours']:.1f}x our bytes" if "draco" in r else "—")
+        lines.append(f"| {r['motion']} | {r['color']} | {r['frames']} | {r['bpvf']:.2f} ({r['geometry_bpvf']:.2f} + "
+                     f"{r['color_bpvf']:.2f}) | {r['mbit_per_s']:.2f} | {r['y_psnr_mean']:.2f} / {r['y_psnr_min']:.2f} | "
+                     f"{r['u_psnr_mean']:.1f} / {r['v_psnr_mean']:.1f} | {dr} | "
+                     f"{100 * r['overhead']['share_added']:.0f} % |")
+    lines.append("")
+    for r in res["motions"]:
+        if "rate_curve" in r:
+            lines += [f"## Rate-PSNR, {r['motion']} ({r['color']})", "", "| coder | colour bpvf | Y-PSNR mean / worst dB |",
+                      "|---|---|---|"]
+            for c in r["rate_curve"]:
+                lines.append(f"| pano4d colour AE (target {c['target_color_bpvf']}) | {c['color_bpvf']:.3f} | "
+                             f"{c['y_psnr_mean']:.2f} / {c['y_psnr_min']:.2f} |")
+            for c in r.get("pca", []):
+                lines.append(f"| trajectory PCA, {c['components']} components | {c['color_bpvf']:.3f} | "
+                             f"{c['y_psnr_mean']:.2f} / {c['y_psnr_min']:.2f} |")
+            if "draco" in r:
+                for b, d in r["draco"]["tried"].items():
+                    vf = r["frames"] * r["input_vertices_mean"]
+                    lines.append(f"| Draco per frame, {b}-bit colour (whole file, geometry included) | "
+                                 f"{8 * d['bytes'] / vf:.3f} per input vertex | {d['y_psnr_mean']:.2f} / "
+                                 f"{d['y_psnr_min']:.2f} |")
+            lines.append("")
+        if "jpeg_draco" in r:
+            lines += [f"## Textured: {r['motion']}", "", f"Stream: {r['bpvf']:.2f} bpvf, {r['mbit_per_s']:.2f} Mbit/s, "
+                      f"point-sampled Y-PSNR {r['y_psnr_mean']:.2f} dB ({r['texture_note']}).", "",
+                      "| per-frame JPEG atlas + Draco (UVs) | Mbit/s at 30 fps | Y-PSNR mean / worst dB |", "|---|---|---|"]
+            for j in r["jpeg_draco"]:
+                lines.append(f"| JPEG quality {j['quality']} | {8 * j['bytes'] / (r['frames'] / 30.0) / 1e6:.2f} | "
+                             f"{j['y_psnr_mean']:.2f} / {j['y_psnr_min']:.2f} |")
+            lines.append("")
+    g = res.get("goals", {})
+    if g:
+        lines += ["## Goals", ""] + [f"- {k}: {v}" for k, v in g.items()] + [""]
+    return "\n".join(lines)
+
+
+def _goals(res: dict) -> dict:
+    vc = [r for r in res["motions"] if r["color"] == "vertex"]
+    tx = [r for r in res["motions"] if r["color"] == "texture"]
+    g = {}
+    if vc:
+        g["vertex colour: Y-PSNR >= 38 dB with the whole stream <= 2 bpvf"] = ", ".join(
+            f"{r['motion']} {r['y_psnr_mean']:.1f} dB (worst frame {r['y_psnr_min']:.1f}) at {r['bpvf']:.2f} bpvf" for r in vc)
+        g[">= 10x fewer bytes than Draco with colour at equal Y-PSNR"] = ", ".join(
+            f"{r['motion']} {r['draco_over_ours']:.1f}x" for r in vc)
+    if tx:
+        g["texture: <= 3 Mbit/s at point-sampled Y-PSNR >= 34 dB"] = ", ".join(
+            f"{r['motion']} {r['mbit_per_s']:.2f} Mbit/s at {r['y_psnr_mean']:.1f} dB" for r in tx)
+    g["colour adds <= 30 % to the run's time"] = ", ".join(
+        f"{r['motion']} {100 * r['overhead']['share_added']:.0f} %" for r in res["motions"])
+    return g
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--motions", default="dance,boxing,kick")
+    ap.add_argument("--textured", default="wave")
+    ap.add_argument("--frames", type=int, default=16)
+    ap.add_argument("--texture-frames", type=int, default=10)
+    ap.add_argument("--color-bpvf", type=float, default=0.8)
+    ap.add_argument("--no-curves", action="store_true")
+    ap.add_argument("--work", type=Path, default=ROOT / "bench" / "work" / "color")
+    ap.add_argument("--out", type=Path, default=OUT)
+    a = ap.parse_args()
+    a.work.mkdir(parents=True, exist_ok=True)
+    res = {"machine": f"{platform.node()} ({os.cpu_count()} cores)", "date": time.strftime("%Y-%m-%d"),
+           "color_bpvf": a.color_bpvf, "motions": []}
+    for m in [x for x in a.motions.split(",") if x]:
+        res["motions"].append(bench_motion(a.work, m, a.frames, "vertex", a.color_bpvf, not a.no_curves))
+    for m in [x for x in a.textured.split(",") if x]:
+        res["motions"].append(bench_motion(a.work, m, a.texture_frames, "texture", a.color_bpvf, False))
+    res["goals"] = _goals(res)
+    from pano4d._atomic import atomic_path
+
+    a.out.mkdir(parents=True, exist_ok=True)
+    with atomic_path(a.out / "color.json") as tmp:
+        tmp.write_text(json.dumps(res, indent=1, default=float))
+    with atomic_path(a.out / "color.md") as tmp:
+        tmp.write_text(_md(res))
+    print(_md(res))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
