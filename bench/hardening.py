@@ -460,25 +460,9 @@ def _outputs_equal(a: Path, b: Path) -> dict:
 
 
 def _partial_final_files(out: Path) -> list[str]:
-    from pano4d.codec import decode
+    from pano4d._atomic import incomplete_outputs
 
-    bad = []
-    for p in out.rglob("*"):
-        if not p.is_file() or p.name.startswith("."):
-            continue
-        try:
-            if p.suffix == ".npz":
-                with np.load(p) as z:
-                    [z[k] for k in z.files]
-            elif p.suffix == ".p4d":
-                decode(p.read_bytes())
-            elif p.suffix == ".json":
-                json.loads(p.read_text())
-            elif p.suffix == ".html" and not p.read_text().rstrip().endswith("</html>"):
-                bad.append(p.name)
-        except Exception:  # noqa: BLE001
-            bad.append(p.name)
-    return bad
+    return [Path(x).name for x in incomplete_outputs(out)]
 
 
 def part_kill(work: Path) -> dict:

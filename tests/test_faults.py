@@ -78,24 +78,9 @@ def _work_files(out: Path) -> list[Path]:
 def _assert_final_files_complete(out: Path) -> None:
     """Every file under a final name (not a dot-named temporary) is whole: archives load,
     the stream decodes, JSON parses, pages end, glb lengths match their headers."""
-    from pano4d.codec import decode
+    from pano4d._atomic import incomplete_outputs
 
-    for p in out.rglob("*"):
-        if not p.is_file() or p.name.startswith("."):
-            continue
-        if p.suffix == ".npz":
-            with np.load(p) as z:
-                for k in z.files:
-                    z[k]
-        elif p.suffix == ".p4d":
-            decode(p.read_bytes(), source=str(p))
-        elif p.suffix == ".json":
-            json.loads(p.read_text())
-        elif p.suffix == ".html":
-            assert p.read_text().rstrip().endswith("</html>"), p
-        elif p.suffix == ".glb":
-            raw = p.read_bytes()
-            assert int.from_bytes(raw[8:12], "little") == len(raw), p
+    assert incomplete_outputs(out) == []
 
 
 def _same_outputs(a: Path, b: Path) -> None:

@@ -78,3 +78,38 @@ def write_text(path: str | os.PathLike[str], text: str) -> None:
     """Write a text file atomically."""
     with atomic_path(path) as tmp:
         tmp.write_text(text)
+
+
+def incomplete_outputs(folder: str | os.PathLike[str]) -> list[str]:
+    """Files under a final name (not a dot-named temporary) in ``folder`` (recursively) that are
+    not whole: an archive that does not load, a stream that does not decode, JSON that does
+    not parse, a page that does not end, a glb whose length is not its header's. Every writer
+    of pano4d writes a temporary and renames it, so after any interruption this is empty
+    (``tests/test_faults.py`` and ``bench/hardening.py`` check it at several moments)."""
+    import json
+
+    from pano4d.codec import decode
+
+    bad = []
+    for p in sorted(Path(folder).rglob("*")):
+        if not p.is_file() or p.name.startswith("."):
+            continue
+        try:
+            if p.suffix == ".npz":
+                with np.load(p) as z:
+                    for k in z.files:
+                        z[k]
+            elif p.suffix == ".p4d":
+                decode(p.read_bytes(), source=str(p))
+            elif p.suffix == ".json":
+                json.loads(p.read_text())
+            elif p.suffix == ".html":
+                if not p.read_text().rstrip().endswith("</html>"):
+                    bad.append(str(p))
+            elif p.suffix == ".glb":
+                raw = p.read_bytes()
+                if len(raw) < 12 or int.from_bytes(raw[8:12], "little") != len(raw):
+                    bad.append(str(p))
+        except Exception:  # noqa: BLE001 - any failure to read back means the file is not whole
+            bad.append(str(p))
+    return bad

@@ -99,7 +99,7 @@ def frame_number(name: str) -> int | None:
     return int(m[-1]) if m else None
 
 
-def mesh_defects(vertices: np.ndarray, faces: np.ndarray) -> dict[str, int]:
+def mesh_defects(vertices: np.ndarray, faces: np.ndarray, area: np.ndarray | None = None) -> dict[str, int]:
     """Counts of the usual mesh defects: ``zero_area_faces`` (a repeated index, or corners
     on one line or one point: area at most 1e-9 of its longest edge squared; a tiny but
     well-shaped triangle, as marching cubes makes, is not one), ``duplicate_vertices`` (vertices at exactly the position of another),
@@ -110,11 +110,14 @@ def mesh_defects(vertices: np.ndarray, faces: np.ndarray) -> dict[str, int]:
     ----------
     vertices, faces
         ``(V, 3)`` metres, ``(F, 3)`` indices.
+    area
+        ``(F,)`` the triangles' areas, if the caller has them already (:func:`check_frames`).
     """
     v = np.asarray(vertices, np.float64)
     f = np.asarray(faces, np.int64)
     tri = v[f]
-    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    if area is None:
+        area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
     longest = np.max([((tri[:, i] - tri[:, (i + 1) % 3]) ** 2).sum(1) for i in range(3)], axis=0)
     degenerate = (area <= 1e-9 * longest) | (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])
     _, first = np.unique(v, axis=0, return_index=True)
@@ -133,10 +136,11 @@ def mesh_defects(vertices: np.ndarray, faces: np.ndarray) -> dict[str, int]:
             "inconsistent_winding": int((two & (fwd != 1)).sum())}
 
 
-def _shape(s: Surface, up: int) -> tuple[np.ndarray, float, float, int, float, float]:
+def _shape(s: Surface, up: int) -> tuple[np.ndarray, float, float, int, float, float, np.ndarray]:
     """Area-weighted centroid, area, share of the variance along up, large pieces,
-    ``|cos|`` of the principal axis (largest variance) with the up axis, and the enclosed
-    volume (divergence theorem about the centroid: small holes change it little). Computed
+    ``|cos|`` of the principal axis (largest variance) with the up axis, the enclosed
+    volume (divergence theorem about the centroid: small holes change it little), and the
+    triangles' areas (for :func:`mesh_defects`). Computed
     here rather than through the surface's cached properties, so checking a long sequence
     leaves nothing behind in memory."""
     from scipy.sparse import coo_matrix
@@ -164,7 +168,7 @@ def _shape(s: Surface, up: int) -> tuple[np.ndarray, float, float, int, float, f
         pieces = max(1, int((per > _PIECE_SHARE * total).sum()))
     r = tri - mu
     volume = abs(float(np.einsum("ij,ij->i", r[:, 0], np.cross(r[:, 1], r[:, 2])).sum()) / 6.0)
-    return mu, total, share, pieces, axis_cos, volume
+    return mu, total, share, pieces, axis_cos, volume, a
 
 
 def _neighbours(n: int, N: int) -> np.ndarray:
@@ -201,7 +205,11 @@ def check_frames(surfaces: Sequence[Surface], names: Sequence[str], fps: float =
             gap = nums[n] - nums[n - 1]
             if gap > 1:
                 out[n].add("numbering_gap", f"frame number {nums[n]} follows {nums[n - 1]}: {gap - 1} missing")
-    shapes = [_shape(s, ax) for s in surfaces]
+    shapes, defects = [], []
+    for s in surfaces:  # one frame at a time: its per-triangle areas serve both and are dropped
+        sh = _shape(s, ax)
+        defects.append(mesh_defects(s.vertices, s.faces, area=sh[6]))
+        shapes.append(sh[:6])
     mu = np.array([x[0] for x in shapes])
     area = np.array([x[1] for x in shapes])
     share = np.array([x[2] for x in shapes])
@@ -242,8 +250,8 @@ def check_frames(surfaces: Sequence[Surface], names: Sequence[str], fps: float =
     for n in decimated:
         out[n].add("decimated", f"more than {MAX_FRAME_VERTICES:,} vertices: simplified to "
                                 f"{surfaces[n].n_vertices:,} before tracking")
-    for n, s in enumerate(surfaces):
-        for k, c in mesh_defects(s.vertices, s.faces).items():
+    for n in range(N):
+        for k, c in defects[n].items():
             if c:
                 out[n].add(k, f"{c} {k.replace('_', ' ')}")
     return out
