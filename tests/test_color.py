@@ -495,3 +495,46 @@ def test_frames_with_and_without_colour_drop_it_with_a_note():
     assert got is None and "colour dropped" in note and "f1.ply" in note and "1 of 3" in note
     grey = [Surface(v, f, "g.ply") for _ in range(2)]
     assert _color_stage(Path("."), ["a", "b"], grey, None, Path("."), None, False) == (None, None)
+
+
+def test_viewer_plays_the_decoded_colour(colored_run):
+    """In headless Chromium: the page's decoded colour of every frame is the stream's (Python's)
+    within 1/40 of an 8-bit step, the captured-colour toggle shows and switches to the
+    correspondence texture and back, the canvas is coloured, and the scan beside it comes in its
+    own colours."""
+    import os
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    import browser
+
+    from pano4d.codec import decode
+
+    if not browser.available():
+        if os.environ.get("PANO4D_REQUIRE_BROWSER"):
+            raise AssertionError("Chromium is required here (PANO4D_REQUIRE_BROWSER)")
+        pytest.skip("needs Debian's chromium and chromium-driver")
+    out, info = colored_run
+    d = decode((out / "sequence.p4d").read_bytes())
+    with browser.chromium() as drv:
+        drv.get((out / "viewer.html").resolve().as_uri())
+        browser.wait_for(drv, "window.pano4dViewer && window.pano4dViewer.drawn > 2")
+        for n in range(d.animation.n_frames):
+            c = browser.page_colors(drv, n)
+            assert np.abs(c - d.colors[n]).max() < 1e-4, n
+        assert drv.execute_script("return getComputedStyle(document.getElementById('captured-label')).display") != "none"
+        assert drv.execute_script("return document.getElementById('captured').checked")
+        assert not drv.execute_script("return document.getElementById('texture').checked")
+        px = browser.canvas_pixels(drv).astype(np.int32)
+        body = np.abs(px - np.array([0xF4, 0xF4, 0xF4])).sum(2) > 30
+        assert body.mean() > 0.02
+        hue = px[body].std(axis=0).mean()
+        drv.execute_script("document.getElementById('texture').click()")  # the correspondence texture instead
+        assert not drv.execute_script("return document.getElementById('captured').checked")
+        drv.execute_script("document.getElementById('captured').click()")  # and back
+        assert not drv.execute_script("return document.getElementById('texture').checked")
+        drv.execute_script("document.getElementById('scan').click()")
+        browser.wait_for(drv, "document.querySelectorAll('script[src*=\"frame_0000\"]').length > 0")
+        assert hue > 3  # coloured, not one grey
+        assert drv.execute_script("return window.pano4dErrors") == []
