@@ -316,12 +316,20 @@ def _enc(anim, colors=None, **kw):
                   EncodeOptions(iterations=300, finetune_iterations=40, device="cpu", code_size=4))
 
 
-def test_stream_round_trip_carries_colour_and_leaves_geometry_alone(colored_anim):
-    from pano4d.codec import decode
-
+@pytest.fixture(scope="module")
+def coded(colored_anim):
+    """``(grey stream, coloured stream, its report)`` of :func:`colored_anim`, encoded once."""
     anim, cols = colored_anim
     grey, _ = _enc(anim, code_size=6)
     stream, rep = _enc(anim, cols, code_size=6)
+    return grey, stream, rep
+
+
+def test_stream_round_trip_carries_colour_and_leaves_geometry_alone(colored_anim, coded):
+    from pano4d.codec import decode
+
+    anim, cols = colored_anim
+    grey, stream, rep = coded
     assert rep.color is not None and rep.sections["COLR"] == rep.color.n_bytes
     d = decode(stream)
     assert d.colors is not None and d.colors.shape == cols.shape
@@ -335,14 +343,12 @@ def test_stream_round_trip_carries_colour_and_leaves_geometry_alone(colored_anim
     np.testing.assert_allclose(part.colors, d.colors[3:7], atol=1e-6)
 
 
-def test_version_2_files_still_read_and_cannot_hold_colour(colored_anim):
+def test_version_2_files_still_read_and_cannot_hold_colour(coded):
     import struct
     import zlib
 
     from pano4d.codec import decode
     from pano4d.errors import InputError
-
-    anim, cols = colored_anim
 
     def as_version(stream: bytes, version: int) -> bytes:
         b = bytearray(stream)
@@ -351,24 +357,22 @@ def test_version_2_files_still_read_and_cannot_hold_colour(colored_anim):
         struct.pack_into("<I", b, 8 + hl, zlib.crc32(bytes(b[: 8 + hl])))
         return bytes(b)
 
-    grey, _ = _enc(anim, code_size=6)
+    grey, colored, _ = coded
     assert grey[4:6] == b"\x03\x00"
     old = decode(as_version(grey, 2))
     np.testing.assert_array_equal(old.animation.vertices, decode(grey).animation.vertices)
-    colored, _ = _enc(anim, cols, code_size=6)
     with pytest.raises(InputError, match="version 2 file cannot hold a COLR"):
         decode(as_version(colored, 2))
 
 
-def test_damaged_colour_sections_are_refused(colored_anim):
+def test_damaged_colour_sections_are_refused(coded):
     import struct
     import zlib
 
     from pano4d.codec import decode
     from pano4d.errors import InputError
 
-    anim, cols = colored_anim
-    stream, _ = _enc(anim, cols, code_size=6)
+    _, stream, _ = coded
     hl = struct.unpack_from("<H", stream, 6)[0]
     p = 8 + hl + 4
     while True:
@@ -403,15 +407,15 @@ def test_damaged_colour_sections_are_refused(colored_anim):
     assert refused > 10
 
 
-def test_exports_carry_the_colour(colored_anim, tmp_path):
+def test_exports_carry_the_colour(colored_anim, coded, tmp_path):
     import json
     import struct
 
     from pano4d.codec import decode
     from pano4d.io.export import export_animation, srgb_to_linear
 
-    anim, cols = colored_anim
-    d = decode(_enc(anim, cols, code_size=6)[0])
+    anim, _ = colored_anim
+    d = decode(coded[1])
     export_animation(d.animation, "ply-seq", tmp_path / "ply", colors=d.colors)
     export_animation(d.animation, "obj-seq", tmp_path / "obj", colors=d.colors)
     for folder, suffix in (("ply", ".ply"), ("obj", ".obj")):
@@ -538,3 +542,15 @@ def test_viewer_plays_the_decoded_colour(colored_run):
         browser.wait_for(drv, "document.querySelectorAll('script[src*=\"frame_0000\"]').length > 0")
         assert hue > 3  # coloured, not one grey
         assert drv.execute_script("return window.pano4dErrors") == []
+
+
+def test_coloured_glb_passes_the_khronos_validator(colored_run):
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from test_clients import validate_glb
+
+    out, _ = colored_run
+    rep = validate_glb(out / "sequence.glb")
+    assert (rep["errors"], rep["warnings"]) == (0, 0), rep["messages"]
