@@ -23,7 +23,7 @@ Writes ``docs/benchmarks/color.{json,md}``. Runs resume (``bench/work/color``).
 
 Usage::
 
-    python bench/color.py                                   # 3 coloured motions + 1 textured
+    python bench/color.py        # dance (16 frames, with the rate-PSNR curve), boxing, kick (10), wave textured (10)
     python bench/color.py --motions dance --textured "" --frames 8
 """
 
@@ -215,8 +215,14 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
         row["texture_note"] = ("the stream carries per-vertex colour sampled from each frame's texture: "
                                "the texture video (one atlas on the reference, re-filled every frame) is not built")
     if curves:
-        row["rate_curve"] = rate_curve(run_dir, scans, [0.4, 0.8, 1.6, 3.2])
-        row["pca"] = pca_curve(run_dir, scans, [3, 6, 12])
+        cache = folder / "curves.json"
+        if cache.exists():
+            row.update(json.loads(cache.read_text()))
+        else:
+            cur = {"rate_curve": rate_curve(run_dir, scans, [0.4, 0.8, 1.6, 3.2]),
+                   "pca": pca_curve(run_dir, scans, [3, 6, 12])}
+            cache.write_text(json.dumps(cur))
+            row.update(cur)
     return row
 
 
@@ -286,8 +292,9 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--motions", default="dance,boxing,kick")
     ap.add_argument("--textured", default="wave")
-    ap.add_argument("--frames", type=int, default=16)
+    ap.add_argument("--frames", default="16,10,10", help="frames of each coloured motion (one number: all)")
     ap.add_argument("--texture-frames", type=int, default=10)
+    ap.add_argument("--curves", default="dance", help="motions that get the rate-PSNR curve")
     ap.add_argument("--color-bpvf", type=float, default=0.8)
     ap.add_argument("--no-curves", action="store_true")
     ap.add_argument("--work", type=Path, default=ROOT / "bench" / "work" / "color")
@@ -296,8 +303,12 @@ def main() -> int:
     a.work.mkdir(parents=True, exist_ok=True)
     res = {"machine": f"{platform.node()} ({os.cpu_count()} cores)", "date": time.strftime("%Y-%m-%d"),
            "color_bpvf": a.color_bpvf, "motions": []}
-    for m in [x for x in a.motions.split(",") if x]:
-        res["motions"].append(bench_motion(a.work, m, a.frames, "vertex", a.color_bpvf, not a.no_curves))
+    motions = [x for x in a.motions.split(",") if x]
+    fr = [int(x) for x in str(a.frames).split(",")]
+    fr = fr + [fr[-1]] * (len(motions) - len(fr))
+    for m, nf in zip(motions, fr):
+        res["motions"].append(bench_motion(a.work, m, nf, "vertex", a.color_bpvf,
+                                           not a.no_curves and m in a.curves.split(",")))
     for m in [x for x in a.textured.split(",") if x]:
         res["motions"].append(bench_motion(a.work, m, a.texture_frames, "texture", a.color_bpvf, False))
     res["goals"] = _goals(res)
