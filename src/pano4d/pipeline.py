@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import time
 from pathlib import Path
 
 import numpy as np
@@ -266,7 +267,7 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
 
     t = time.perf_counter()
     stream, enc = _compress_stage(anim, out, stages, bpvf, seed, device, progress, iterations, force,
-                                  None if colors is None else colors.colors, color_bpvf)
+                                  colors, color_bpvf, src, names, tr)
     seconds["compress"] = time.perf_counter() - t
 
     t = time.perf_counter()
@@ -274,12 +275,11 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     seconds["decode"] = time.perf_counter() - t
 
     t = time.perf_counter()
-    per_frame, figures = _evaluate_stage(src, surfaces, names, tr, anim, dec, stream, bpvf, progress)
-    scan_colors = None
+    per_frame, figures, scan_colors, color_seconds = _evaluate_stage(src, surfaces, names, tr, anim, dec, stream, bpvf,
+                                                                     progress, dec_colors)
     if colors is not None:
-        tc = time.perf_counter()
-        scan_colors = _evaluate_color(src, names, dec, dec_colors, colors, stream, fps, per_frame, figures, progress)
-        seconds["color_evaluate"] = time.perf_counter() - tc
+        _color_figures(dec, colors, stream, fps, per_frame, figures)
+        seconds["color_evaluate"] = color_seconds
     if color_note:
         figures["color_dropped"] = color_note
     seconds["evaluate"] = time.perf_counter() - t
@@ -339,30 +339,15 @@ def _color_stage(src: Path, names, surfaces, tr, out: Path, stages: _Stages, pro
     return got, None
 
 
-def _evaluate_color(src: Path, names, dec, dec_colors, colors, stream: bytes, fps: float, per_frame: list[dict],
-                    figures: dict, progress: bool) -> list[np.ndarray | None]:
-    """Colour figures into the per-frame table and the sequence figures (in place); returns each
-    scan's per-vertex colour (``uint8``; a texture's preview) for the viewer."""
-    from tqdm import tqdm
-
+def _color_figures(dec, colors, stream: bytes, fps: float, per_frame: list[dict], figures: dict) -> None:
+    """The sequence's colour figures (from the per-frame ones) into ``figures`` (in place)."""
     from pano4d.codec.container import read_container
-    from pano4d.eval.color import color_fidelity
-    from pano4d.io.mesh import load_mesh
-    from pano4d.ops.color import vertex_colors
 
-    scan_colors: list[np.ndarray | None] = []
-    for n in tqdm(range(len(names)), desc="colour fidelity", unit="frame", disable=not progress):
-        scan = load_mesh(src / names[n], check_units=False)
-        if scan.color_kind is None:
-            scan_colors.append(None)
-            continue
-        scan_colors.append(np.rint(vertex_colors(scan) * 255).astype(np.uint8))
-        q = color_fidelity(dec.vertices[n], dec.faces, dec_colors[n], scan, seed=n)
-        per_frame[n].update({"color_y_psnr": q["y"], "color_u_psnr": q["u"], "color_v_psnr": q["v"],
-                             "color_seen": float(colors.seen[n].mean())})
     _, secs = read_container(stream)
     vf = dec.n_vertices * dec.n_frames
     color_bytes = len(secs.get(b"COLR", b""))
+    for n, r in enumerate(per_frame):
+        r["color_seen"] = float(colors.seen[n].mean())
     ys = [r["color_y_psnr"] for r in per_frame if "color_y_psnr" in r]
     figures.update({"color": colors.kind, "color_bpvf": 8.0 * color_bytes / vf,
                     "geometry_bpvf": 8.0 * (len(stream) - color_bytes) / vf,
@@ -372,31 +357,69 @@ def _evaluate_color(src: Path, names, dec, dec_colors, colors, stream: bytes, fp
                     "color_v_psnr_mean": float(np.mean([r["color_v_psnr"] for r in per_frame if "color_v_psnr" in r])),
                     "color_filled_share": colors.filled_share,
                     "worst_color_frame": int(np.argmin([r.get("color_y_psnr", np.inf) for r in per_frame]))})
-    return scan_colors
+
+
+def _frame_color(src: Path, name: str, dist: dict, dec_v: np.ndarray, faces: np.ndarray, dec_rgb: np.ndarray, n: int
+                 ) -> tuple[dict, np.ndarray | None]:
+    """One frame's colour fidelity (the geometry's closest points of the scan's vertices reused
+    for per-vertex colour) and the scan's per-vertex colour (``uint8``, a texture's preview)."""
+    from pano4d.eval.color import color_fidelity
+    from pano4d.io.mesh import load_mesh
+    from pano4d.ops.color import vertex_colors, yuv_psnr
+
+    scan = load_mesh(src / name, check_units=False)
+    if scan.color_kind is None:
+        return {}, None
+    if scan.color_kind == "vertex" and len(scan.colors) == len(dist["scan_used"]):
+        got = np.einsum("nk,nkj->nj", dist["closest_bary"], dec_rgb.astype(np.float64)[faces[dist["closest_face"]]])
+        q = yuv_psnr(got, scan.colors[dist["scan_used"]])
+    else:
+        q = color_fidelity(dec_v, faces, dec_rgb, scan, seed=n)
+    return ({"color_y_psnr": q["y"], "color_u_psnr": q["u"], "color_v_psnr": q["v"]},
+            np.rint(vertex_colors(scan) * 255).astype(np.uint8))
 
 
 def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progress, iterations, force,
-                    colors: np.ndarray | None = None, color_bpvf: float = 0.8) -> tuple[bytes, dict]:
-    """Encode ``sequence.p4d`` at ``bpvf`` (and the colour at ``color_bpvf``), skipped when the
-    tracked animation, the colours and the options are unchanged; returns the stream and the
-    encoder's report."""
+                    colors=None, color_bpvf: float = 0.8, src: Path | None = None, names=None, tr=None
+                    ) -> tuple[bytes, dict]:
+    """Encode ``sequence.p4d`` at ``bpvf``, skipped when the tracked animation, the colours and
+    the options are unchanged; returns the stream and the encoder's report.
+
+    With ``colors`` (:class:`~pano4d.track.color.TrackedColors`), the geometry is coded first
+    and decoded, the scans' colour is sampled again where the *decoded* vertices lie (each
+    one's closest point on its scan; the tracked transfer's unseen points stay unseen), and
+    that colour is added at ``color_bpvf`` (:func:`~pano4d.codec.add_colors`): a player then
+    shows each colour where it puts the vertex. (Coding the tracked colour instead, the
+    geometry's coding error moved the colours: 31.7 dB against 37.0 dB on the tracked
+    geometry, held-out dance, ``bench/color.py``.)"""
     import dataclasses
     import json
 
     from pano4d._atomic import atomic_path
-    from pano4d.codec import EncodeOptions, encode
+    from pano4d.codec import EncodeOptions, add_colors, decode, encode
 
     opts = EncodeOptions(bpvf=bpvf, seed=seed, device=device, progress=progress)
     if iterations is not None:
         opts.iterations = iterations
-    copts = None if colors is None else dataclasses.replace(opts, bpvf=color_bpvf)
-    key = _digest_arrays(anim.faces, anim.vertices, *(() if colors is None else (colors,))) + json.dumps(
+    key = _digest_arrays(anim.faces, anim.vertices, *(() if colors is None else (colors.colors, colors.seen))) + json.dumps(
         {k: v for k, v in vars(opts).items() if k != "progress"}, sort_keys=True, default=str) + (
-        "" if colors is None else f"color_bpvf={color_bpvf}")
+        "" if colors is None else f"color_bpvf={color_bpvf},at-decoded")
     stream_path = out / "sequence.p4d"
     if not force and stages.fresh("compress", key, stream_path):
         return stream_path.read_bytes(), stages.keys["compress"]["report"]
-    stream, rep = encode(anim, opts, colors=colors, color_options=copts)
+    stream, rep = encode(anim, opts)
+    if colors is not None:
+        from pano4d.track.color import transfer_colors
+
+        t0 = time.perf_counter()
+        dec_v = decode(stream).animation.vertices
+        skip = [n for n, fl in enumerate(tr.stats.get("flags") or []) if "decimated" in fl]
+        at = transfer_colors(tr, [src / x for x in names], progress=progress, skip=skip, at=dec_v, seen=colors.seen)
+        stream, rep.color = add_colors(stream, at.colors, dataclasses.replace(opts, bpvf=color_bpvf))
+        rep.color.seconds["resample_at_decoded"] = time.perf_counter() - t0 - rep.color.seconds["total"]
+        rep.color.seconds["total"] = time.perf_counter() - t0
+        rep.n_bytes, rep.bpvf = len(stream), 8 * len(stream) / (anim.n_vertices * anim.n_frames)
+        rep.sections["COLR"] = rep.color.n_bytes
     with atomic_path(stream_path) as tmp:
         tmp.write_bytes(stream)
     enc = dataclasses.asdict(rep)
@@ -422,11 +445,13 @@ def _decode_stage(stream: bytes, stream_path: Path, decoded_path: Path, fps: flo
 VISIBLE_KEYS: tuple[str, ...] = ("crumpled", "flipped", "scan_farthest_mm", "uncovered_5mm", "uncovered_10mm")
 
 
-def _evaluate_stage(src: Path, surfaces, names, tr, anim, dec, stream: bytes, bpvf: float, progress: bool
-                    ) -> tuple[list[dict], dict]:
+def _evaluate_stage(src: Path, surfaces, names, tr, anim, dec, stream: bytes, bpvf: float, progress: bool,
+                    dec_colors: np.ndarray | None = None) -> tuple[list[dict], dict, list | None, float]:
     """Per-frame table and sequence figures: the decoded and the tracked frames against the
     input scans (exact distances), the tracker's visible-failure figures, the ground truth
-    where ``pano4d synth`` left one."""
+    where ``pano4d synth`` left one; with ``dec_colors``, each frame's colour fidelity in the
+    same pass (the scan vertices' closest decoded points serve both). Also returns the scans'
+    per-vertex colours (for the viewer and the report) and the seconds the colour took."""
     from pano4d.eval import bpvf as bpvf_of
     from pano4d.eval import kg_error, scan_distances
 
@@ -437,8 +462,17 @@ def _evaluate_stage(src: Path, surfaces, names, tr, anim, dec, stream: bytes, bp
 
         it = tqdm(it, desc="evaluating frames", unit="frame")
     dist_dec, dist_trk = [], []
+    color_rows: list[dict] = [{} for _ in range(N)]
+    scan_colors: list | None = None if dec_colors is None else []
+    color_seconds = 0.0
     for n in it:
-        dist_dec.append(scan_distances(dec.vertices[n], dec.faces, surfaces[n]))
+        d = scan_distances(dec.vertices[n], dec.faces, surfaces[n], keep_closest=dec_colors is not None)
+        if dec_colors is not None:
+            tc = time.perf_counter()
+            color_rows[n], sc = _frame_color(src, names[n], d, dec.vertices[n], dec.faces, dec_colors[n], n)
+            scan_colors.append(sc)
+            color_seconds += time.perf_counter() - tc
+        dist_dec.append({k: x for k, x in d.items() if not isinstance(x, np.ndarray)})
         dist_trk.append(scan_distances(anim.vertices[n], anim.faces, surfaces[n]))
         surfaces[n].drop_caches()  # one frame's closest-point index at a time
     gt_err = gt_dec = None
@@ -469,7 +503,7 @@ def _evaluate_stage(src: Path, surfaces, names, tr, anim, dec, stream: bytes, bp
                "tracked_hausdorff_mm": 1000 * dist_trk[n]["hausdorff"], "tracked_mean_mm": 1000 * dist_trk[n]["mean"],
                "confidence": float(tr.confidence[n].mean()), "outlier_share": float(tr.outlier[n].mean()),
                **{k: float(visible[n][k]) for k in VISIBLE_KEYS if k in visible[n]},
-               "flags": list(flags[n]), "flag_details": list(details[n])}
+               "flags": list(flags[n]), "flag_details": list(details[n]), **color_rows[n]}
         if gt_err is not None:
             row["gt_error_cm"] = float(gt_err[n])
             row["gt_error_decoded_cm"] = float(gt_dec[n])
@@ -496,7 +530,7 @@ def _evaluate_stage(src: Path, surfaces, names, tr, anim, dec, stream: bytes, bp
     if gt_err is not None:
         figures["gt_error_cm"] = float(gt_err.mean())
         figures["gt_error_decoded_cm"] = float(gt_dec.mean())
-    return per_frame, figures
+    return per_frame, figures, scan_colors, color_seconds
 
 
 def worst_visible_frame(per_frame: list[dict]) -> int:

@@ -8,8 +8,9 @@ stream), :mod:`~pano4d.codec.decode` (NumPy), :mod:`~pano4d.codec.rate` (plannin
 """
 
 from pano4d.codec.decode import Decoded, decode
-from pano4d.codec.encode import EncodeOptions, EncodeReport, RateWarning, encode
+from pano4d.codec.encode import EncodeOptions, EncodeReport, RateWarning, add_colors, encode
 from pano4d.io.animation import Animation, load_animation, save_animation, validate_animation
 
-__all__ = ["Animation", "Decoded", "EncodeOptions", "EncodeReport", "RateWarning", "decode", "encode", "load_animation",
+__all__ = ["Animation", "Decoded", "EncodeOptions", "EncodeReport", "RateWarning", "add_colors", "decode", "encode",
+           "load_animation",
            "save_animation", "validate_animation"]

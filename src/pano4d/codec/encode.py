@@ -110,10 +110,9 @@ def encode(anim: Animation, options: EncodeOptions | None = None, colors: np.nda
         :class:`EncodeOptions`; ``bpvf`` turns on rate control.
     colors
         ``(N, V, 3)`` per-vertex colour, sRGB in [0, 1] (:mod:`pano4d.track.color`): coded
-        as BT.709 Y'CbCr trajectories through their own autoencoder, in a ``COLR`` section.
+        by :func:`add_colors` after the geometry.
     color_options
-        The colour's settings (its ``bpvf`` is the colour's own rate: the stream's bits per
-        vertex per frame spent on colour); by default ``options`` with 1 bpvf.
+        The colour's settings (:func:`add_colors`).
 
     Returns
     -------
@@ -131,27 +130,6 @@ def encode(anim: Animation, options: EncodeOptions | None = None, colors: np.nda
     conn, order = encode_connectivity(anim)
     times["connectivity"] = time.perf_counter() - t0
     pred = Predictor.in_stream_order(anim.faces, order)
-    color_sec: bytes | None = None
-    color_rep: EncodeReport | None = None
-    if colors is not None:
-        c = np.asarray(colors, np.float64)
-        if c.shape != anim.vertices.shape:
-            raise InputError(f"colours of shape {c.shape} for an animation of shape {anim.vertices.shape}")
-        if not np.isfinite(c).all():
-            raise InputError("colours are not finite")
-        copt = color_options or dataclasses.replace(opt, bpvf=1.0 if opt.bpvf is not None else None)
-        copt = dataclasses.replace(copt, min_code_size=max(3, copt.min_code_size))
-        ycc = rgb_to_ycbcr(np.clip(c, 0.0, 1.0))
-        x, offset, scale = _normalise_values(ycc)
-
-        def color_stream(code_sec: bytes, w_sec: bytes, k: int, hidden: tuple[int, int], qc: int, qw: int, ql: int
-                         ) -> tuple[bytes, dict[str, int]]:
-            head = COLR_HEAD.pack(k, hidden[0], hidden[1], qc, qw, ql, COLOR_SPACE_BT709,
-                                   *offset.astype(np.float32), np.float32(scale), len(code_sec))
-            payload = head + code_sec + w_sec
-            return payload, {"COLR": len(payload)}
-
-        color_sec, color_rep = _fit(x[order], pred, n, v, copt, 0.0, color_stream)
     x, offset, scale = _normalise(anim)
     x = x[order]  # work in Draco's vertex order
     fixed = 8 * (len(conn) + 200)
@@ -160,17 +138,78 @@ def encode(anim: Animation, options: EncodeOptions | None = None, colors: np.nda
                         ) -> tuple[bytes, dict[str, int]]:
         norm = np.array([*offset, scale], np.float32).tobytes()
         secs = [(b"NORM", norm), (b"CONN", conn), (b"CODE", code_sec), (b"DECW", w_sec)]
-        if color_sec is not None:
-            secs.append((b"COLR", color_sec))
         hdr = Header(n, v, len(anim.faces), float(anim.fps), k, hidden[0], hidden[1], qc, qw, ql, 0, len(secs))
         return write_container(hdr, secs), {t.decode(): len(p) for t, p in secs}
 
-    extra = len(color_sec) if color_sec is not None else 0
-    stream, report = _fit(x, pred, n, v, opt, fixed / 8, geometry_stream, extra)
+    stream, report = _fit(x, pred, n, v, opt, fixed / 8, geometry_stream)
     report.seconds = {**times, **report.seconds}
     report.seconds["total"] = sum(x for k_, x in report.seconds.items() if k_ != "total")
-    report.color = color_rep
+    if colors is not None:
+        copt = color_options or dataclasses.replace(opt, bpvf=1.0 if opt.bpvf is not None else None)
+        stream, report.color = add_colors(stream, colors, copt, _pred=(pred, order))
+        report.n_bytes = len(stream)
+        report.bpvf = 8 * len(stream) / (v * n)
+        report.sections["COLR"] = report.color.n_bytes
     return stream, report
+
+
+def add_colors(stream: bytes, colors: np.ndarray, options: EncodeOptions | None = None, _pred=None
+               ) -> tuple[bytes, EncodeReport]:
+    """A stream with per-vertex colour added (or replaced): a ``COLR`` section (format version 3).
+
+    The colour is coded as BT.709 Y'CbCr trajectories through their own trajectory
+    autoencoder (three branches: Y', Cb, Cr), with their own code size, widths, quantisation
+    and rate control, sharing the stream's connectivity and code predictor. The geometry
+    sections are kept byte for byte.
+
+    Parameters
+    ----------
+    stream
+        A ``.p4d`` file (version 2 or 3).
+    colors
+        ``(N, V, 3)`` sRGB in [0, 1], one colour per vertex of the stream and frame; best
+        sampled where the *decoded* vertices lie (:func:`pano4d.track.color.transfer_colors`
+        with ``at=``), so the colour a player shows sits where the player puts it.
+    options
+        The colour's settings; ``bpvf`` is the colour's own rate (bits per vertex per frame
+        spent on colour); rate control never gives it fewer than 3 code entries.
+
+    Returns
+    -------
+    stream : bytes
+    report : EncodeReport
+        The colour's: ``n_bytes`` is the ``COLR`` section's length.
+    """
+    from pano4d.codec.connectivity import decode_connectivity
+    from pano4d.codec.container import read_container
+
+    opt = dataclasses.replace(options or EncodeOptions(bpvf=1.0))
+    opt.min_code_size = max(3, opt.min_code_size)
+    hdr, secs = read_container(stream)
+    v, n = hdr.vertices, hdr.frames
+    c = np.asarray(colors, np.float64)
+    if c.shape != (n, v, 3):
+        raise InputError(f"colours of shape {c.shape} for a stream of {n} frames x {v} vertices")
+    if not np.isfinite(c).all():
+        raise InputError("colours are not finite")
+    if _pred is None:
+        faces, order = decode_connectivity(secs[b"CONN"], v, hdr.faces, None)
+        pred = Predictor.in_stream_order(faces, order)
+    else:
+        pred, order = _pred
+    x, offset, scale = _normalise_values(rgb_to_ycbcr(np.clip(c, 0.0, 1.0)))
+
+    def color_stream(code_sec: bytes, w_sec: bytes, k: int, hidden: tuple[int, int], qc: int, qw: int, ql: int
+                     ) -> tuple[bytes, dict[str, int]]:
+        head = COLR_HEAD.pack(k, hidden[0], hidden[1], qc, qw, ql, COLOR_SPACE_BT709,
+                              *offset.astype(np.float32), np.float32(scale), len(code_sec))
+        payload = head + code_sec + w_sec
+        return payload, {"COLR": len(payload)}
+
+    payload, rep = _fit(x[order], pred, n, v, opt, 0.0, color_stream)
+    rest = [(t, p) for t, p in secs.items() if t != b"COLR"] + [(b"COLR", payload)]
+    out = write_container(dataclasses.replace(hdr, n_sections=len(rest)), rest)
+    return out, rep
 
 
 def _normalise_values(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
@@ -181,13 +220,12 @@ def _normalise_values(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
     return ((t - offset[None, :, None]) / scale).astype(np.float32), offset, scale
 
 
-def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fixed_bytes: float, make,
-         extra_bytes: int = 0) -> tuple[bytes, EncodeReport]:
+def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fixed_bytes: float, make
+         ) -> tuple[bytes, EncodeReport]:
     """Train, quantise and rate-control one set of trajectories.
 
     ``x (V, 3, N)`` normalised, in stream order; ``make(code_sec, w_sec, k, hidden, q_code,
-    q_weight, q_linear) -> (bytes, sections)`` builds what is written (``extra_bytes`` more
-    of the stream lie outside this fit's budget: the colour inside a geometry stream).
+    q_weight, q_linear) -> (bytes, sections)`` builds what is written and counted.
     """
     import torch
 
@@ -230,9 +268,6 @@ def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fix
         w_sec = lzma_pack(pack_weights({nm: p.detach().cpu().numpy() for nm, p in model.decoder_tensors()}, layout))
         return make(code_sec, w_sec, k, tuple(hidden), qc, q_weight, q_linear)
 
-    def own(stream: bytes) -> int:
-        return len(stream) - extra_bytes
-
     t0 = time.perf_counter()
     with torch.no_grad():
         dev = next(model.parameters()).device
@@ -243,7 +278,7 @@ def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fix
         target = opt.bpvf * v * n / 8
         # estimate each candidate's size from the code entropy (LZMA only for the final stream)
         c = raw_codes.cpu().numpy().astype(np.float64)
-        base = own(build(raw_codes, q_code)[0])
+        base = len(build(raw_codes, q_code)[0])
         est_q = entropy_bytes(np.round((c - c.min(0)) / code_step(c, q_code)).astype(np.int64), pred, 2**q_code)
         sizes = {}
         for qc in range(max(3, q_code - 3), min(MAX_Q_CODE, q_code + 3) + 1):
@@ -256,7 +291,7 @@ def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fix
     if opt.bpvf is not None and rate_met:
         target = opt.bpvf * v * n / 8
         for _ in range(4):  # final nudge within +-10 % without retraining
-            ratio = own(stream) / target
+            ratio = len(stream) / target
             if abs(ratio - 1) <= 0.1:
                 break
             nq = q_code - 1 if ratio > 1 else q_code + 1

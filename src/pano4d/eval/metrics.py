@@ -68,7 +68,7 @@ def bpvf(n_bytes: int, n_vertices: int, n_frames: int) -> float:
     return 8.0 * n_bytes / (n_vertices * n_frames)
 
 
-def scan_distances(vertices: np.ndarray, faces: np.ndarray, scan) -> dict[str, float]:
+def scan_distances(vertices: np.ndarray, faces: np.ndarray, scan, keep_closest: bool = False) -> dict:
     """Distances between one frame of an animation and the input scan of that frame.
 
     Parameters
@@ -86,7 +86,10 @@ def scan_distances(vertices: np.ndarray, faces: np.ndarray, scan) -> dict[str, f
     ``to_scan_mean``, ``to_scan_max`` (the frame's vertices to the scan's surface),
     ``from_scan_mean``, ``from_scan_max`` (the scan's vertices to the frame's surface), and
     ``mean`` (the average of the two means) and ``hausdorff`` (the larger maximum, the
-    symmetric Hausdorff distance); metres. Closest points are exact
+    symmetric Hausdorff distance); metres. With ``keep_closest``, also ``scan_used`` (the
+    scan's vertices a face uses, ``(V_s,) bool``) and, for those, their closest points on the
+    frame: ``closest_face (U,)``, ``closest_bary (U, 3)`` (the colour measure reuses them).
+    Closest points are exact
     (:meth:`~pano4d.ops.closest.ClosestPoint.query` with ``exact=True``): a maximum is where
     a near-optimal triangle would show.
     """
@@ -96,10 +99,13 @@ def scan_distances(vertices: np.ndarray, faces: np.ndarray, scan) -> dict[str, f
     used = np.zeros(len(vertices), bool)
     used[np.asarray(faces).ravel()] = True  # vertices no triangle uses are not on the surface
     d_to = s.closest.query(np.asarray(vertices, np.float64)[used], exact=True)[3]
-    d_from = ClosestPoint(vertices, faces).query(s.vertices[s.used], exact=True)[3]
-    return {"to_scan_mean": float(d_to.mean()), "to_scan_max": float(d_to.max()),
-            "from_scan_mean": float(d_from.mean()), "from_scan_max": float(d_from.max()),
-            "mean": float(0.5 * (d_to.mean() + d_from.mean())), "hausdorff": float(max(d_to.max(), d_from.max()))}
+    f_from, b_from, _, d_from = ClosestPoint(vertices, faces).query(s.vertices[s.used], exact=True)
+    out = {"to_scan_mean": float(d_to.mean()), "to_scan_max": float(d_to.max()),
+           "from_scan_mean": float(d_from.mean()), "from_scan_max": float(d_from.max()),
+           "mean": float(0.5 * (d_to.mean() + d_from.mean())), "hausdorff": float(max(d_to.max(), d_from.max()))}
+    if keep_closest:
+        out.update({"scan_used": s.used, "closest_face": f_from, "closest_bary": b_from})
+    return out
 
 
 #: the limb on the other side of each limb label (:data:`pano4d.synth.body.LIMBS`)

@@ -25,7 +25,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from pano4d.io.mesh import Mesh, load_mesh
-from pano4d.ops.closest import barycentric_to_points
+from pano4d.ops.closest import ClosestPoint, barycentric_to_points
 from pano4d.ops.color import surface_colors
 from pano4d.track.tracker import Tracked
 
@@ -111,7 +111,8 @@ def fill_unseen(colors: np.ndarray, seen: np.ndarray, points: np.ndarray | None 
 
 def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | Mesh] | Callable[[int], Mesh],
                     min_confidence: float = MIN_CONFIDENCE, max_distance: float = MAX_DISTANCE_M,
-                    progress: bool = False, skip: Sequence[int] = ()) -> TrackedColors:
+                    progress: bool = False, skip: Sequence[int] = (), at: np.ndarray | None = None,
+                    seen: np.ndarray | None = None) -> TrackedColors:
     """The scans' colours carried by the tracked vertices (module docstring).
 
     Parameters
@@ -129,6 +130,13 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
     skip
         Frames whose colour comes from their neighbours only (e.g. a frame simplified before
         tracking, whose surface points are not on the file's triangles).
+    at
+        ``(N, V, 3)`` where to sample instead of the tracked surface points: each point's
+        closest point on its frame's scan (the codec samples at the *decoded* vertices, so a
+        player shows each colour where it puts the vertex; the tracked and the decoded
+        positions differ by the geometry's coding error).
+    seen
+        ``(N, V) bool`` to combine with the test above (e.g. the tracked transfer's ``seen``).
 
     Returns
     -------
@@ -151,7 +159,7 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
         items = list(frames)
         get = lambda n: items[n] if isinstance(items[n], Mesh) else load_mesh(Path(items[n]), check_units=False)  # noqa: E731
     colors = np.zeros((N, V, 3), np.float32)
-    seen = np.zeros((N, V), bool)
+    ok = np.zeros((N, V), bool)
     kinds = set()
     skipped = set(int(x) for x in skip)
     for n in tqdm(range(N), desc="colour", unit="frame", disable=not progress):
@@ -164,10 +172,15 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
         if f.max(initial=-1) >= m.n_faces:
             raise ValueError(f"{m.name or f'frame {n}'}: {m.n_faces} faces, not the frame that was tracked")
         kinds.add(m.color_kind)
-        b = tracked.frame_bary[n].astype(np.float64)
+        if at is None:
+            b = tracked.frame_bary[n].astype(np.float64)
+            pts = barycentric_to_points(m.vertices, m.faces, f, b)
+            dist = np.linalg.norm(pts - tracked.vertices[n], axis=1)
+        else:
+            f, b, _, dist = ClosestPoint(m.vertices, m.faces).query(np.asarray(at[n], np.float64), exact=True)
         colors[n] = surface_colors(m, f, b)
-        pts = barycentric_to_points(m.vertices, m.faces, f, b)
-        dist = np.linalg.norm(pts - tracked.vertices[n], axis=1)
-        seen[n] = (tracked.confidence[n] >= min_confidence) & ~tracked.outlier[n] & (dist <= max_distance)
-    filled = fill_unseen(colors, seen, tracked.vertices)
-    return TrackedColors(filled, seen, "texture" if "texture" in kinds else "vertex")
+        ok[n] = (tracked.confidence[n] >= min_confidence) & ~tracked.outlier[n] & (dist <= max_distance)
+    if seen is not None:
+        ok &= np.asarray(seen, bool)
+    filled = fill_unseen(colors, ok, tracked.vertices if at is None else at)
+    return TrackedColors(filled, ok, "texture" if "texture" in kinds else "vertex")
