@@ -8,10 +8,11 @@ subject; the albedo of :mod:`pano4d.synth.color` under a per-frame flicker and s
   Y/U/V-PSNR of the decoded colour at every scan vertex's closest decoded point against the
   scan's own colour (the worst frame too), bits by kind, Mbit/s, and the colour's share of the
   run's time (transfer + the colour's encoding + its evaluation, against the rest of the run);
-* the rate-PSNR curve: the same tracked colours coded at several colour rates;
+* the rate-PSNR curve: the run's colour (sampled at the decoded vertices, as the run codes it)
+  coded at several colour rates onto the run's geometry;
 * baselines, in the same run: **Draco per frame with colour** (each input scan with its
   vertex colours, positions at 11 bits, the colours requantised to the fewest bits that reach
-  our Y-PSNR); **trajectory PCA** of the tracked colours (Y'CbCr, clustered, 12-bit
+  our Y-PSNR); **trajectory PCA** of the same colours (Y'CbCr, clustered, 12-bit
   coefficients) at several sizes, on the same decoded geometry.
 
 For the textured motion (``--textured``, 1024² atlas per frame): the point-sampled Y-PSNR
@@ -109,23 +110,34 @@ def pca_colors(colors: np.ndarray, faces: np.ndarray, components: int) -> tuple[
     return nbytes, np.clip(ycbcr_to_rgb(rec), 0, 1).astype(np.float32)
 
 
-def rate_curve(run_dir: Path, scans: list, rates: list[float]) -> list[dict]:
-    """The run's tracked colours coded at several colour rates, measured on the run's decoded geometry."""
+def _colors_at_decoded(run_dir: Path, scans: list) -> np.ndarray:
+    """The scans' colour at the run's decoded vertices (what the run codes, ``pano4d.pipeline``)."""
     from pano4d._atomic import load_npz
-    from pano4d.codec import EncodeOptions, decode, encode
-    from pano4d.io.animation import load_animation
+    from pano4d.track import load_tracked
+    from pano4d.track.color import transfer_colors
 
-    anim = load_animation(run_dir / "anim.npz")
-    col = load_npz(run_dir / "work" / "colors.npz")["colors"]
+    tr = load_tracked(run_dir / "anim.npz")
+    seen = load_npz(run_dir / "work" / "colors.npz")["seen"]
     dec = load_npz(run_dir / "decoded.npz")
-    vf = anim.n_vertices * anim.n_frames
+    return transfer_colors(tr, scans, at=dec["vertices"], seen=seen).colors
+
+
+def rate_curve(run_dir: Path, scans: list, rates: list[float]) -> list[dict]:
+    """The run's colour coded again at several colour rates onto the run's geometry sections,
+    measured on the run's decoded geometry."""
+    from pano4d._atomic import load_npz
+    from pano4d.codec import EncodeOptions, add_colors, decode
+
+    col = _colors_at_decoded(run_dir, scans)
+    base = (run_dir / "sequence.p4d").read_bytes()
+    dec = load_npz(run_dir / "decoded.npz")
+    vf = col.shape[0] * col.shape[1]
     out = []
     for r in rates:
-        stream, rep = encode(anim, EncodeOptions(code_size=2, iterations=20, finetune_iterations=5, device="cpu"),
-                             colors=col, color_options=EncodeOptions(bpvf=r, device="cpu"))
+        stream, rep = add_colors(base, col, EncodeOptions(bpvf=r, device="cpu"))
         d = decode(stream)
         ys = _psnr_at_scans(dec["vertices"], dec["faces"], d.colors, scans)
-        out.append({"target_color_bpvf": r, "color_bpvf": 8.0 * rep.sections["COLR"] / vf,
+        out.append({"target_color_bpvf": r, "color_bpvf": 8.0 * rep.n_bytes / vf,
                     "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))})
         print(f"  colour at {r} bpvf: {out[-1]['color_bpvf']:.3f} bpvf, Y {out[-1]['y_psnr_mean']:.2f} dB", flush=True)
     return out
@@ -134,7 +146,7 @@ def rate_curve(run_dir: Path, scans: list, rates: list[float]) -> list[dict]:
 def pca_curve(run_dir: Path, scans: list, components: list[int]) -> list[dict]:
     from pano4d._atomic import load_npz
 
-    col = load_npz(run_dir / "work" / "colors.npz")["colors"]
+    col = _colors_at_decoded(run_dir, scans)
     dec = load_npz(run_dir / "decoded.npz")
     vf = col.shape[0] * col.shape[1]
     out = []
