@@ -190,7 +190,8 @@ def jpeg_draco(scans: list, qualities: list[int], samples: int = 100_000) -> lis
     return out
 
 
-def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: float, curves: bool) -> dict:
+def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: float, curves: bool,
+                 bpvf: float = 3.0) -> dict:
     from pano4d.pipeline import run_sequence
 
     folder = work / f"{motion}_{color}"
@@ -200,7 +201,7 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
     if (run_dir / "run.json").exists():
         run = json.loads((run_dir / "run.json").read_text())
     else:
-        run = run_sequence(folder / "scans", run_dir, bpvf=1.0, fps=30.0, progress=True, color_bpvf=color_bpvf,
+        run = run_sequence(folder / "scans", run_dir, bpvf=bpvf, fps=30.0, progress=True, color_bpvf=color_bpvf,
                            device="cpu")
     f = run["figures"]
     scans = _scans(folder / "scans")
@@ -211,7 +212,8 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
            "y_psnr_mean": f["color_y_psnr_mean"], "y_psnr_min": f["color_y_psnr_min"],
            "u_psnr_mean": f["color_u_psnr_mean"], "v_psnr_mean": f["color_v_psnr_mean"],
            "worst_color_frame": f["worst_color_frame"], "filled_share": f["color_filled_share"],
-           "hausdorff_mm_max": f["hausdorff_mm_max"], "overhead": _color_overhead(run),
+           "hausdorff_mm_max": f["hausdorff_mm_max"], "mean_mm": f["mean_mm"], "kg": f["kg"],
+           "target_bpvf": bpvf, "overhead": _color_overhead(run),
            "run_seconds": time.perf_counter() - t}
     print(f"{motion} ({color}): {row['bpvf']:.2f} bpvf ({row['geometry_bpvf']:.2f} + {row['color_bpvf']:.2f}), "
           f"Y {row['y_psnr_mean']:.2f} dB (worst {row['y_psnr_min']:.2f}), {row['mbit_per_s']:.2f} Mbit/s, colour adds "
@@ -240,15 +242,17 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
 
 def _md(res: dict) -> str:
     lines = ["# Colour", "", f"`python bench/color.py` on {res['machine']}, {res['date']}. Held-out coloured motions "
-             "(`pano4d synth motion --color` / `--textured`), 15-20k-vertex scans at 30 fps; `pano4d run` at 1 bpvf "
-             f"for the geometry and {res['color_bpvf']} bpvf for the colour. Y-PSNR: BT.709 luma on the 8-bit scale, "
+             "(`pano4d synth motion --color` / `--textured`), 15-20k-vertex scans at 30 fps; `pano4d run` at "
+             f"{res.get('bpvf', 1.0)} bpvf for the geometry (short clips: the connectivity alone is about 1.2 bpvf at "
+             f"16 frames) and {res['color_bpvf']} bpvf for the colour. Y-PSNR: BT.709 luma on the 8-bit scale, "
              "the decoded colour at each scan point's closest decoded point against the scan's own colour.", "",
-             "| motion | input | frames | stream bpvf (geometry + colour) | Mbit/s | Y-PSNR mean / worst dB | "
-             "U / V dB | Draco + colour, same Y | colour adds to run time |", "|---|---|---|---|---|---|---|---|---|"]
+             "| motion | input | frames | stream bpvf (geometry + colour) | decoded vs scans mean mm | Mbit/s | "
+             "Y-PSNR mean / worst dB | U / V dB | Draco + colour, same Y | colour adds to run time |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for r in res["motions"]:
         dr = (f"{r['draco']['bits']}-bit colour, {r['draco_over_ours']:.1f}x our bytes" if "draco" in r else "—")
         lines.append(f"| {r['motion']} | {r['color']} | {r['frames']} | {r['bpvf']:.2f} ({r['geometry_bpvf']:.2f} + "
-                     f"{r['color_bpvf']:.2f}) | {r['mbit_per_s']:.2f} | {r['y_psnr_mean']:.2f} / {r['y_psnr_min']:.2f} | "
+                     f"{r['color_bpvf']:.2f}) | {r.get('mean_mm', float('nan')):.2f} | {r['mbit_per_s']:.2f} | {r['y_psnr_mean']:.2f} / {r['y_psnr_min']:.2f} | "
                      f"{r['u_psnr_mean']:.1f} / {r['v_psnr_mean']:.1f} | {dr} | "
                      f"{100 * r['overhead']['share_added']:.0f} % |")
     lines.append("")
@@ -308,21 +312,23 @@ def main() -> int:
     ap.add_argument("--texture-frames", type=int, default=10)
     ap.add_argument("--curves", default="dance", help="motions that get the rate-PSNR curve")
     ap.add_argument("--color-bpvf", type=float, default=0.8)
+    ap.add_argument("--bpvf", type=float, default=3.0, help="the geometry's rate: clips of 10-16 frames cannot be "
+                    "coded at 1 bpvf (the connectivity alone costs 1.2)")
     ap.add_argument("--no-curves", action="store_true")
     ap.add_argument("--work", type=Path, default=ROOT / "bench" / "work" / "color")
     ap.add_argument("--out", type=Path, default=OUT)
     a = ap.parse_args()
     a.work.mkdir(parents=True, exist_ok=True)
     res = {"machine": f"{platform.node()} ({os.cpu_count()} cores)", "date": time.strftime("%Y-%m-%d"),
-           "color_bpvf": a.color_bpvf, "motions": []}
+           "color_bpvf": a.color_bpvf, "bpvf": a.bpvf, "motions": []}
     motions = [x for x in a.motions.split(",") if x]
     fr = [int(x) for x in str(a.frames).split(",")]
     fr = fr + [fr[-1]] * (len(motions) - len(fr))
     for m, nf in zip(motions, fr):
         res["motions"].append(bench_motion(a.work, m, nf, "vertex", a.color_bpvf,
-                                           not a.no_curves and m in a.curves.split(",")))
+                                           not a.no_curves and m in a.curves.split(","), a.bpvf))
     for m in [x for x in a.textured.split(",") if x]:
-        res["motions"].append(bench_motion(a.work, m, a.texture_frames, "texture", a.color_bpvf, False))
+        res["motions"].append(bench_motion(a.work, m, a.texture_frames, "texture", a.color_bpvf, False, a.bpvf))
     res["goals"] = _goals(res)
     from pano4d._atomic import atomic_path
 

@@ -414,7 +414,10 @@ def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progre
         t0 = time.perf_counter()
         dec_v = decode(stream).animation.vertices
         skip = [n for n, fl in enumerate(tr.stats.get("flags") or []) if "decimated" in fl]
-        at = transfer_colors(tr, [src / x for x in names], progress=progress, skip=skip, at=dec_v, seen=colors.seen)
+        # the decoded vertices lie off the scan by the geometry's coding error: a wider distance
+        # test than the tracked transfer's (which decides what was seen, kept here)
+        at = transfer_colors(tr, [src / x for x in names], progress=progress, skip=skip, at=dec_v, seen=colors.seen,
+                             max_distance=DECODED_COLOR_DISTANCE_M)
         stream, rep.color = add_colors(stream, at.colors, dataclasses.replace(opts, bpvf=color_bpvf))
         rep.color.seconds["resample_at_decoded"] = time.perf_counter() - t0 - rep.color.seconds["total"]
         rep.color.seconds["total"] = time.perf_counter() - t0
@@ -440,6 +443,10 @@ def _decode_stage(stream: bytes, stream_path: Path, decoded_path: Path, fps: flo
              fps=np.float64(fps), **extra)
     return dec, d.colors
 
+
+#: a decoded vertex takes the scan's colour at its closest scan point within this distance, metres
+#: (farther, its colour comes from the neighbouring frames, as for a hole)
+DECODED_COLOR_DISTANCE_M = 0.02
 
 #: per-frame visible-failure figures copied from the tracker into ``run.json``
 VISIBLE_KEYS: tuple[str, ...] = ("crumpled", "flipped", "scan_farthest_mm", "uncovered_5mm", "uncovered_10mm")
