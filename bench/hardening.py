@@ -199,10 +199,13 @@ def run_case(scans: Path, out: Path, extra: list[str] | None = None) -> dict:
     return row
 
 
-def part_content(work: Path) -> dict:
+def part_content(work: Path, only: str = "") -> dict:
     base, other = ensure_data(work)
     rows = {}
+    keep = {x for x in only.split(",") if x}
     for name, (what, replace) in wrong_content_cases(base, other).items():
+        if keep and name not in keep:
+            continue
         scans = base if replace is None else _copy_with(base, work / "cases" / name, replace)
         t = time.perf_counter()
         row = run_case(scans, work / "runs" / name)
@@ -595,6 +598,7 @@ def main() -> int:
     ap.add_argument("--work", type=Path, default=ROOT / "bench" / "work" / "hardening")
     ap.add_argument("--parts", default="content,files,streams,kill,disk")
     ap.add_argument("--streams", type=int, default=10_000)
+    ap.add_argument("--cases", default="", help="content part: only these cases (comma-separated), the others kept")
     ap.add_argument("--out", type=Path, default=OUT)
     args = ap.parse_args()
     args.work.mkdir(parents=True, exist_ok=True)
@@ -602,23 +606,26 @@ def main() -> int:
     res = json.loads(path.read_text()) if path.exists() else {}
     res.update({"machine": f"{platform.node()} ({os.cpu_count()} cores)", "date": time.strftime("%Y-%m-%d")})
     parts = args.parts.split(",")
-    if "content" in parts:
-        res["content"] = part_content(args.work)
-    if "files" in parts:
-        res["files"] = part_files(args.work)
-    if "streams" in parts:
-        res["streams"] = part_streams(args.work, args.streams)
-    if "kill" in parts:
-        res["kill"] = part_kill(args.work)
-    if "disk" in parts:
-        res["disk"] = part_disk(args.work)
-    args.out.mkdir(parents=True, exist_ok=True)
     from pano4d._atomic import atomic_path
 
-    with atomic_path(path) as tmp:
-        tmp.write_text(json.dumps(res, indent=1, default=str))
-    with atomic_path(args.out / "hardening.md") as tmp:
-        tmp.write_text(_md(res))
+    args.out.mkdir(parents=True, exist_ok=True)
+
+    def save() -> None:  # after every part: a run stopped later keeps what it measured
+        with atomic_path(path) as tmp:
+            tmp.write_text(json.dumps(res, indent=1, default=str))
+        with atomic_path(args.out / "hardening.md") as tmp:
+            tmp.write_text(_md(res))
+
+    for name, fn in (("content", lambda: part_content(args.work, args.cases)), ("files", lambda: part_files(args.work)),
+                     ("streams", lambda: part_streams(args.work, args.streams)), ("kill", lambda: part_kill(args.work)),
+                     ("disk", lambda: part_disk(args.work))):
+        if name in parts:
+            got = fn()
+            if name == "content" and args.cases and isinstance(res.get("content"), dict):
+                res["content"].update(got)  # the other cases keep their last measurement
+            else:
+                res[name] = got
+            save()
     print(_md(res))
     return 0
 
