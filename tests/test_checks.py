@@ -109,6 +109,21 @@ def test_frames_over_the_limit_are_simplified():
     assert "decimated" in checks[1].flags and not checks[0].flags
 
 
+def test_a_frame_far_finer_than_the_others_is_simplified_to_their_size():
+    """Subdivided twice (about 16x the vertices), under the absolute cap: simplified to about
+    the other frames' vertex count, flagged; ordinary differences are left alone."""
+    S = _sequence(5)
+    big = trimesh.Trimesh(S[2].vertices, S[2].faces, process=False).subdivide().subdivide()
+    S[2] = Surface(np.asarray(big.vertices), np.asarray(big.faces))
+    mid = trimesh.Trimesh(S[3].vertices, S[3].faces, process=False).subdivide()  # about 4x: at the edge
+    S[3] = Surface(np.asarray(mid.vertices), np.asarray(mid.faces))
+    med = float(np.median([s.n_vertices for s in S]))
+    out, done = limit_size(S)
+    assert 2 in done and 0.5 * med < out[2].n_vertices <= 1.3 * med  # quadric decimation lands near its target
+    assert all(out[n] is S[n] for n in range(5) if n not in done)
+    assert S[3].n_vertices > 3 * S[0].n_vertices and (3 in done) == (S[3].n_vertices > 4 * med)
+
+
 def test_frame_numbers_from_names():
     assert frame_number("take3_frame_0012.ply") == 12
     assert frame_number("a/b/scan.obj") is None

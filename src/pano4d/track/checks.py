@@ -29,7 +29,9 @@ flag                   when
                        an average woman's frames is 18 % off in volume, 8 % in area
 ``several_bodies``     it has more large pieces (each over 15 % of its area) than the sequence's
                        median frame
-``decimated``          it had more than :data:`MAX_FRAME_VERTICES` vertices and was simplified
+``decimated``          it had more than :data:`MAX_RELATIVE_VERTICES` times the sequence's median
+                       vertex count, or more than :data:`MAX_FRAME_VERTICES`, and was
+                       simplified to about the median (at most the cap)
 ``zero_area_faces``, ``duplicate_vertices``, ``non_manifold_edges``, ``unreferenced_vertices``,
 ``inconsistent_winding``: mesh defects (counts in the details)
 =====================  =========================================================================
@@ -52,6 +54,11 @@ from pano4d.surface import Surface
 #: the per-frame stage's spectral basis and geodesics grow faster than linearly with the
 #: vertex count (a 1.2M-vertex frame took a 24 GB machine down).
 MAX_FRAME_VERTICES = 250_000
+#: ... and so are frames over this many times the sequence's median vertex count, down to
+#: about the median: one frame subdivided to 1.2 million vertices among 17k-vertex frames was
+#: simplified to 250k, bounded in memory (5.7 GB) but still over 50 minutes of tracking on 2
+#: cores (bench/hardening.py); ordinary scans of one sequence differ by under 3x.
+MAX_RELATIVE_VERTICES = 4.0
 #: Flags that say the frame's content does not belong to the sequence's actor and pose.
 FOREIGN: frozenset[str] = frozenset({"teleported", "rotated", "other_body", "several_bodies"})
 #: Everything :func:`check_frames` may report, in the order it reports them.
@@ -247,8 +254,9 @@ def check_frames(surfaces: Sequence[Surface], names: Sequence[str], fps: float =
         if pieces[n] > max(med_pieces, 1.0):
             out[n].add("several_bodies", f"{pieces[n]} large separate pieces (the sequence's frames have "
                                          f"{med_pieces:.0f})")
+    med_v = float(np.median([x.n_vertices for x in surfaces]))
     for n in decimated:
-        out[n].add("decimated", f"more than {MAX_FRAME_VERTICES:,} vertices: simplified to "
+        out[n].add("decimated", f"far more vertices than the sequence's frames (median {med_v:,.0f}): simplified to "
                                 f"{surfaces[n].n_vertices:,} before tracking")
     for n in range(N):
         for k, c in defects[n].items():
@@ -257,18 +265,23 @@ def check_frames(surfaces: Sequence[Surface], names: Sequence[str], fps: float =
     return out
 
 
-def limit_size(surfaces: Sequence[Surface], max_vertices: int = MAX_FRAME_VERTICES
-               ) -> tuple[list[Surface], list[int]]:
-    """Simplify frames with more than ``max_vertices`` vertices to about that many
+def limit_size(surfaces: Sequence[Surface], max_vertices: int = MAX_FRAME_VERTICES,
+               relative: float = MAX_RELATIVE_VERTICES) -> tuple[list[Surface], list[int]]:
+    """Simplify the frames with more than ``relative`` times the sequence's median vertex
+    count, or more than ``max_vertices``, to about the median (at most ``max_vertices``)
     (``fast_simplification``, quadric decimation); returns the frames and the indices of
-    those simplified. Memory then stays bounded whatever one file holds."""
+    those simplified. Memory and time then stay bounded whatever one file holds."""
     import fast_simplification
 
+    counts = np.array([s.n_vertices for s in surfaces], np.float64)
+    med = float(np.median(counts)) if len(counts) else 0.0
+    limit = min(float(max_vertices), relative * med) if med > 0 else float(max_vertices)
+    target = max(100.0, min(float(max_vertices), med))
     out, done = list(surfaces), []
     for n, s in enumerate(surfaces):
-        if s.n_vertices > max_vertices:
+        if s.n_vertices > limit:
             v, f = fast_simplification.simplify(np.asarray(s.vertices, np.float32), np.asarray(s.faces, np.int32),
-                                                target_reduction=1.0 - 0.95 * max_vertices / s.n_vertices)
+                                                target_reduction=1.0 - 0.95 * target / s.n_vertices)
             out[n] = Surface(np.asarray(v, np.float64), np.asarray(f, np.int64), s.name)
             done.append(n)
     return out, done
