@@ -172,7 +172,7 @@ def jpeg_draco(scans: list, qualities: list[int], samples: int = 100_000) -> lis
     for s in scans:  # Draco with per-corner UVs (its own seams: split vertices)
         flat_v = s.vertices[s.faces].reshape(-1, 3)
         geo += len(DracoPy.encode(flat_v, np.arange(len(flat_v)).reshape(-1, 3), quantization_bits=11,
-                                  compression_level=10, tex_coord=s.uv.reshape(-1, 2), tex_coord_quantization_bits=12))
+                                  compression_level=10, tex_coord=s.uv.reshape(-1, 2).astype(np.float64), tex_coord_quantization_bits=12))
     for q in qualities:
         tex, ys = 0, []
         for n, s in enumerate(scans):

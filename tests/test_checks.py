@@ -161,4 +161,6 @@ def test_run_tracks_through_wrong_frames_and_flags_them(small_body, tmp_path):
     assert all("non_manifold_edges" in r["flags"] for r in pf)
     assert info["figures"]["reference"] not in (2, 4)
     assert pf[2]["tracked_mean_mm"] < 1.0  # measured 0.0: the 10 m jump is tracked
+    # and the frames after the flagged ones do not start from them (neighbour_of steps over them)
+    assert all(pf[n]["tracked_mean_mm"] < 1.0 for n in (0, 1, 3, 5)), [r["tracked_mean_mm"] for r in pf]
     assert "Flagged frames" in (tmp_path / "out" / "report.html").read_text()

@@ -332,7 +332,7 @@ def finish(x: np.ndarray, faces: np.ndarray, scan: Surface, meter, far: float = 
 
 
 def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: np.ndarray,
-                      neighbour_map, settings: RegisterSettings, progress: bool = False
+                      neighbour_map, settings: RegisterSettings, progress: bool = False, skip=frozenset()
                       ) -> Iterator[tuple[int, FrameFit]]:
     """Register every frame, from the reference outwards in both directions.
 
@@ -355,6 +355,10 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
         ``n -> (V_prev,) int64 | None``: the map from frame ``n -/+ 1`` to frame ``n``.
     settings
         :class:`RegisterSettings`.
+    skip
+        Frames whose content does not belong (``pano4d.track.checks.FOREIGN`` flags): each is
+        fitted as usual, but the frames after it start from the last frame before it (their
+        neighbour map too, :func:`~pano4d.track.tracker.neighbour_of`), not from its fit.
 
     Yields
     ------
@@ -380,6 +384,13 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
             if m is not None and settings.neighbour_weight > 0:
                 pts, conf = carry_points(prev_fit.vertices, surfaces[prev], m, surfaces[n])
                 priors.append((pts, conf, settings.neighbour_weight))
+            if n in skip:  # fitted from the last good frame, and not carried on from
+                _, fit = reg.fit(state, surfaces[n], priors, n)
+                surfaces[n].drop_caches()
+                if bar is not None:
+                    bar.update()
+                yield n, fit
+                continue
             state, prev_fit = reg.fit(state, surfaces[n], priors, n)
             if prev != reference:
                 surfaces[prev].drop_caches()

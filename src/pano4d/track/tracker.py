@@ -271,9 +271,18 @@ def _frame_task(ctx: ReferenceContext, vertices: np.ndarray, faces: np.ndarray, 
                            -1 if neighbour is None else neighbour[3])
 
 
-def neighbour_of(n: int, reference: int) -> int:
-    """The frame a frame is registered from: the one next to it on the reference's side."""
-    return n - 1 if n > reference else (n + 1 if n < reference else -1)
+def neighbour_of(n: int, reference: int, skip: frozenset[int] | set[int] = frozenset()) -> int:
+    """The frame a frame is registered from: the nearest one on the reference's side that is
+    not in ``skip`` (frames whose content does not belong: their fit would lead the next
+    frames astray; ``bench/hardening.py`` measured a frame lying down sending the frames after
+    it 388 mm off before they stepped over it)."""
+    if n == reference:
+        return -1
+    step = -1 if n > reference else 1
+    m = n + step
+    while m != reference and m in skip:
+        m += step
+    return m
 
 
 def _match_frames(ctx: ReferenceContext, surfaces: list[Surface], store: FrameStore, reference: int,
@@ -306,7 +315,7 @@ def _match_frames(ctx: ReferenceContext, surfaces: list[Surface], store: FrameSt
         order = sorted(todo, key=lambda n: (n < reference, abs(n - reference)))
         kept = -1
         for n in order:
-            nb = neighbour_of(n, reference) if use_nb else -1
+            nb = store.neighbours[n] if use_nb else -1
             store.put(n, match_frame(ctx, surfaces[n], n, surfaces[nb] if nb >= 0 else None, nb))
             if kept >= 0 and kept != reference:
                 surfaces[kept].drop_caches()
@@ -321,7 +330,7 @@ def _match_frames(ctx: ReferenceContext, surfaces: list[Surface], store: FrameSt
         shared = client.scatter(ctx, broadcast=True, hash=False)
 
         def arrays(n: int):
-            nb = neighbour_of(n, reference) if use_nb else -1
+            nb = store.neighbours[n] if use_nb else -1
             if nb < 0:
                 return None
             return surfaces[nb].vertices, surfaces[nb].faces, surfaces[nb].name, nb
@@ -464,7 +473,8 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     digests = [_digest(s) for s in surfaces]
     key = _frame_key(st.frame, reference, nm[reference] + digests[reference],
                      str(matcher.descriptor.meta.get("trained", "")) + str(matcher.descriptor.meta.get("net", "")))
-    neighbours = [neighbour_of(n, reference) if st.frame.neighbour_map else -1 for n in range(N)]
+    foreign = frozenset(n for n, c in enumerate(checks) if c.foreign)
+    neighbours = [neighbour_of(n, reference, foreign) if st.frame.neighbour_map else -1 for n in range(N)]
     ident = _identity_result(ctx, reference)
     with contextlib.ExitStack() as stack:
         folder = Path(work) if work is not None else Path(stack.enter_context(tempfile.TemporaryDirectory()))
@@ -491,7 +501,8 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
             weights = maps.confidence * ~outlier
             visible = [{} for _ in range(N)]
             # each frame's map row is read before that frame is yielded: the result takes its place
-            for n, fit in register_sequence(surfaces, reference, P, weights, nb_map, st.register, progress):
+            for n, fit in register_sequence(surfaces, reference, P, weights, nb_map, st.register, progress,
+                                            skip=foreign):
                 P[n], face[n], bary[n] = fit.vertices, fit.face, fit.bary
                 conf[n] = fit.confidence * np.where(outlier[n], 0.75, 1.0)
                 visible[n] = fit.stats
