@@ -391,7 +391,7 @@ def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progre
     that colour is added at ``color_bpvf`` (:func:`~pano4d.codec.add_colors`): a player then
     shows each colour where it puts the vertex. (Coding the tracked colour instead, the
     geometry's coding error moved the colours: 31.7 dB against 37.0 dB on the tracked
-    geometry, held-out dance, ``bench/color.py``.)"""
+    geometry, held-out dance with a geometry far off its budget, ``docs/color.md``.)"""
     import dataclasses
     import json
 
