@@ -91,13 +91,6 @@ class RateWarning(UserWarning):
     """The rate budget cannot be met: the stream is larger than asked."""
 
 
-def _normalise(anim: Animation) -> tuple[np.ndarray, np.ndarray, float]:
-    x = anim.vertices.transpose(1, 2, 0).astype(np.float64)  # (V, 3, N)
-    offset = x.mean(axis=(0, 2))
-    scale = float((x - offset[None, :, None]).std()) or 1.0
-    return ((x - offset[None, :, None]) / scale).astype(np.float32), offset, scale
-
-
 def encode(anim: Animation, options: EncodeOptions | None = None, colors: np.ndarray | None = None,
            color_options: EncodeOptions | None = None) -> tuple[bytes, EncodeReport]:
     """Compress an animation, and its per-vertex colour when given.
@@ -130,7 +123,7 @@ def encode(anim: Animation, options: EncodeOptions | None = None, colors: np.nda
     conn, order = encode_connectivity(anim)
     times["connectivity"] = time.perf_counter() - t0
     pred = Predictor.in_stream_order(anim.faces, order)
-    x, offset, scale = _normalise(anim)
+    x, offset, scale = _normalise_values(anim.vertices)
     x = x[order]  # work in Draco's vertex order
     fixed = 8 * (len(conn) + 200)
 
