@@ -376,11 +376,60 @@ def _mutations(stream: bytes, n: int, seed: int = 0):
         yield kind, bytes(buf)
 
 
+def _segment_mutations(stream: bytes, n: int, seed: int = 1):
+    """``n`` damaged copies of a version-4 stream (several segments), (kind, bytes): raw damage,
+    forged head and table fields (CRCs recomputed), and one segment's stream damaged as
+    :func:`_mutations` damages a stream (the table's length and CRC made to agree)."""
+    from pano4d.codec.container import segments_of
+
+    rng = np.random.default_rng(seed)
+    segs = segments_of(stream)
+    count = len(segs)
+    t0, t1 = 22, 22 + 12 * count
+    inner = {k: list(_mutations(segs[k].data, max(1, n // (5 * count)), seed + k)) for k in range(count)}
+    extremes = [0, 1, 2, 255, 65535, 2**31 - 1, 2**32 - 1]
+
+    def recrc(b: bytearray) -> bytes:
+        b[18:22] = struct.pack("<I", zlib.crc32(bytes(b[:18])))
+        b[t1:t1 + 4] = struct.pack("<I", zlib.crc32(bytes(b[t0:t1])))
+        return bytes(b)
+
+    kinds = ["seg_flip", "seg_truncate", "seg_insert", "seg_table_field", "seg_inner"]
+    for i in range(n):
+        kind = kinds[i % len(kinds)]
+        buf = bytearray(stream)
+        if kind == "seg_flip":
+            for _ in range(int(rng.integers(1, 9))):
+                j = int(rng.integers(0, len(buf)))
+                buf[j] ^= int(rng.integers(1, 256))
+        elif kind == "seg_truncate":
+            buf = buf[: int(rng.integers(0, len(buf)))]
+        elif kind == "seg_insert":
+            j = int(rng.integers(0, len(buf) + 1))
+            buf[j:j] = rng.integers(0, 256, int(rng.integers(1, 64))).astype(np.uint8).tobytes()
+        elif kind == "seg_table_field":  # count, frames, fps, or a table entry set to an extreme
+            j = int(rng.choice([8, 10, 14] + list(range(t0, t1, 4))))
+            width = 2 if j == 8 else 4
+            if j == 14:
+                buf[j:j + 4] = struct.pack("<f", float(rng.choice([0.0, -1.0, 1e30, float("nan")])))
+            else:
+                buf[j:j + width] = int(rng.choice(extremes)).to_bytes(8, "little")[:width]
+            buf = bytearray(recrc(buf))
+        else:  # one segment's stream damaged, the table agreeing with its new length
+            k = int(rng.integers(0, count))
+            _, bad = inner[k][int(rng.integers(0, len(inner[k])))]
+            pos = t1 + 4 + sum(len(segs[m].data) for m in range(k))
+            buf = bytearray(stream[:pos] + bad + stream[pos + len(segs[k].data):])
+            struct.pack_into("<I", buf, t0 + 12 * k + 8, len(bad))
+            buf = bytearray(recrc(buf))
+        yield kind, bytes(buf)
+
+
 def _decode_worker(conn) -> None:
     """Child process: decode what it is sent, report (outcome, seconds, tracemalloc peak)."""
     import tracemalloc
 
-    from pano4d.codec import decode
+    from pano4d.codec import decode_segments
     from pano4d.errors import InputError
 
     while True:
@@ -388,7 +437,7 @@ def _decode_worker(conn) -> None:
         tracemalloc.start()
         t = time.perf_counter()
         try:
-            decode(data)
+            decode_segments(data)  # every frame of every segment (a version 3 stream: one)
             outcome = "decoded"
         except InputError:
             outcome = "refused"
@@ -402,7 +451,9 @@ def _decode_worker(conn) -> None:
         conn.send((outcome, sec, peak))
 
 
-def part_streams(work: Path, n: int) -> dict:
+def part_streams(work: Path, n: int, segments: bool = False) -> dict:
+    """``n`` damaged copies of the clean run's stream (``segments``: of a version-4 stream of
+    that stream's two halves as two segments) through the decoder in a child process."""
     import multiprocessing as mp
 
     clean = work / "runs" / "clean" / "sequence.p4d"
@@ -410,6 +461,16 @@ def part_streams(work: Path, n: int) -> dict:
         base, _ = ensure_data(work)
         run_case(base, work / "runs" / "clean")
     stream = clean.read_bytes()
+    mutations = _mutations(stream, n)
+    if segments:
+        from pano4d.codec import EncodeOptions, decode, encode, pack_segments
+
+        anim = decode(stream).animation
+        h = anim.n_frames // 2
+        halves = [encode(type(anim)(anim.faces, anim.vertices[a:b], anim.fps), EncodeOptions(bpvf=3.0, seed=0))[0]
+                  for a, b in ((0, h), (h, anim.n_frames))]
+        stream = pack_segments(halves, anim.fps)
+        mutations = _segment_mutations(stream, n)
     ctx = mp.get_context("spawn")
 
     def start():
@@ -425,7 +486,7 @@ def part_streams(work: Path, n: int) -> dict:
     counts: dict[str, dict[str, int]] = {}
     crashes, decoded_raw = [], 0
     worst_sec, worst_peak = 0.0, 0
-    for kind, data in _mutations(stream, n):
+    for kind, data in mutations:
         conn.send_bytes(data)
         if conn.poll(2.0):
             outcome, sec, peak = conn.recv()
@@ -439,7 +500,7 @@ def part_streams(work: Path, n: int) -> dict:
         worst_sec, worst_peak = max(worst_sec, sec), max(worst_peak, peak)
         if key == "crashed":
             crashes.append(f"{kind}: {outcome}")
-        if key == "decoded" and kind in ("flip", "truncate", "insert"):
+        if key == "decoded" and kind in ("flip", "truncate", "insert", "seg_flip", "seg_truncate", "seg_insert"):
             decoded_raw += 1
     proc.kill()
     total = {k: sum(c.get(k, 0) for c in counts.values()) for k in ("refused", "crashed", "hung", "decoded")}
@@ -470,9 +531,10 @@ def _partial_final_files(out: Path) -> list[str]:
 
 def part_kill(work: Path) -> dict:
     base, _ = ensure_data(work)
-    ref = work / "runs" / "clean"
-    if not (ref / "run.json").exists():
-        run_case(base, ref)
+    ref = work / "kill" / "uninterrupted"  # measured now, by this code (a stale one differs for other reasons)
+    if ref.exists():
+        shutil.rmtree(ref)
+    run_case(base, ref)
     rows = {}
     for after in (20.0, 45.0):
         out = work / "kill" / f"after_{after:.0f}s"
@@ -526,7 +588,10 @@ def part_disk(work: Path) -> dict:
                "partial_final_files": _partial_final_files(out) if out.exists() else []}
         subprocess.run(["mount", "-o", "remount,size=2g", str(mnt)], check=True)
         r2 = subprocess.run([*PANO4D, "run", str(base), "--out", str(out), *RUN_ARGS], capture_output=True, text=True)
-        row.update({"rerun_rc": r2.returncode, **_outputs_equal(out, work / "runs" / "clean")})
+        ref = work / "kill" / "uninterrupted"
+        if not (ref / "run.json").exists():
+            run_case(base, ref)
+        row.update({"rerun_rc": r2.returncode, **_outputs_equal(out, ref)})
         print(f"disk full: {row}", flush=True)
         return row
     finally:
@@ -572,6 +637,20 @@ def _md(res: dict) -> str:
                   "`decoded` under a *fixed CRC* or *header field* mutation is a forged but well-formed file "
                   "(CRCs recomputed, a header value still inside its limits), which no checksum can tell from a "
                   "real one; reordered sections are a valid stream (sections are found by their tags).", ""]
+    if "segment_streams" in res:
+        s = res["segment_streams"]
+        lines += [f"## Damaged streams in segments ({s['n']} mutations of a {s['stream_bytes']}-byte version-4 stream: "
+                  "the clean run's frames in two segments)", "",
+                  "| mutation | refused | crashed | hung (> 2 s) | decoded |", "|---|---|---|---|---|"]
+        for kind, c in s["by_kind"].items():
+            lines.append(f"| {kind} | {c.get('refused', 0)} | {c.get('crashed', 0)} | {c.get('hung', 0)} | "
+                         f"{c.get('decoded', 0)} |")
+        t = s["total"]
+        lines += [f"| **all** | {t['refused']} | {t['crashed']} | {t['hung']} | {t['decoded']} |", "",
+                  f"Slowest refusal or decode {s['slowest_s']:.3f} s; largest allocation {s['peak_alloc_mb']:.1f} MB "
+                  f"(the clean stream's decode: {s['clean_peak_alloc_mb']:.1f} MB). Raw damage decoded without an "
+                  f"error: {s['decoded_without_error_from_raw_damage']}. `seg_inner`: one segment's stream damaged "
+                  "as above with the table made to agree (forged mutations of it can decode, as above).", ""]
     if "kill" in res:
         lines += ["## Kill and resume", "", "| trial | outputs identical to an uninterrupted run (anim, stream) | "
                   "partial files under a final name |", "|---|---|---|"]
@@ -596,8 +675,9 @@ def _md(res: dict) -> str:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--work", type=Path, default=ROOT / "bench" / "work" / "hardening")
-    ap.add_argument("--parts", default="content,files,streams,kill,disk")
+    ap.add_argument("--parts", default="content,files,streams,segment_streams,kill,disk")
     ap.add_argument("--streams", type=int, default=10_000)
+    ap.add_argument("--segment-streams", type=int, default=2_000)
     ap.add_argument("--cases", default="", help="content part: only these cases (comma-separated), the others kept")
     ap.add_argument("--out", type=Path, default=OUT)
     args = ap.parse_args()
@@ -617,7 +697,9 @@ def main() -> int:
             tmp.write_text(_md(res))
 
     for name, fn in (("content", lambda: part_content(args.work, args.cases)), ("files", lambda: part_files(args.work)),
-                     ("streams", lambda: part_streams(args.work, args.streams)), ("kill", lambda: part_kill(args.work)),
+                     ("streams", lambda: part_streams(args.work, args.streams)),
+                     ("segment_streams", lambda: part_streams(args.work, args.segment_streams, segments=True)),
+                     ("kill", lambda: part_kill(args.work)),
                      ("disk", lambda: part_disk(args.work))):
         if name in parts:
             got = fn()

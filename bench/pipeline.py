@@ -185,6 +185,130 @@ def plot_rd(rd: dict, path: Path, title: str) -> None:
     plt.close(fig)
 
 
+#: sequences where something appears half-way: name -> (motion, seed, what appears)
+APPEARING = {"ball_picked_up": ("dance", 31, "ball"), "box_put_down": ("boxing", 32, "box")}
+
+
+def appearing_sequence(folder: Path, motion: str, seed: int, what: str, frames: int, at: int) -> None:
+    """``frames`` scans of a held-out subject doing ``motion`` at 30 fps; from frame ``at`` on,
+    ``what`` is in the scene and in every scan: ``"ball"``, an 11 cm ball held against the
+    right hand (scanned with the body: the surfaces merge where they touch), or ``"box"``, a
+    40 x 40 x 45 cm box on the floor 0.45 m beside the actor (a separate piece). The scans are
+    ``mc`` reconstructions of 15k-20k vertices (the pipeline benchmark's scanner)."""
+    from pano4d.io import save_mesh
+    from pano4d.synth import get_body_model, motion_poses, pose_bodies, sample_subjects
+    from pano4d.synth.scan import ScanOptions, simulate_scan
+
+    if (folder / "done").exists():
+        return
+    import trimesh
+
+    folder.mkdir(parents=True, exist_ok=True)
+    model = get_body_model()
+    subject = sample_subjects(1, seed=seed, namespace="motion", model=model)[0]
+    poses, heights = motion_poses(motion, frames, 30.0, seed=seed)
+    trans = np.zeros((frames, 3))
+    trans[:, 2] = heights
+    posed = pose_bodies(subject, poses, translation=trans, ground=True, model=model)
+    faces = np.asarray(model.faces)
+    rest = pose_bodies(subject, np.zeros_like(poses[:1]), ground=True, model=model)[0]
+    hand = int(np.argmin(rest[:, 0]))  # the fingertip farthest along -x: the right hand's side
+    centre0 = posed[0].mean(0)
+    opts = ScanOptions(method="mc", vertices=(15_000, 20_000))
+    for n in range(frames):
+        v, f = posed[n], faces
+        if n >= at:
+            if what == "ball":
+                r = 0.11
+                tip = v[hand]
+                out = tip - v.mean(0)
+                out[2] = 0.0
+                c = tip + 0.8 * r * out / max(np.linalg.norm(out), 1e-9)
+                m = trimesh.creation.icosphere(subdivisions=4, radius=r)
+                m.apply_translation(c)
+            else:
+                m = trimesh.creation.box(extents=(0.40, 0.40, 0.45))
+                m.apply_translation(centre0 * np.array([1, 1, 0]) + np.array([0.45 + 0.2, 0.0, 0.225]))
+            v = np.concatenate([v, np.asarray(m.vertices)])
+            f = np.concatenate([f, np.asarray(m.faces) + len(posed[n])])
+        rng = np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=(7, n)))
+        scan = simulate_scan(v, f, opts, rng)
+        save_mesh(folder / f"frame_{n:04d}.ply", scan.vertices, scan.faces)
+    (folder / "done").write_text("ok")
+
+
+def segments_part(bpvf: float, frames: int, at: int) -> dict:
+    """Each :data:`APPEARING` sequence through ``pano4d run`` twice: with segments (the
+    default) and with one reference for the whole sequence (``segments.enabled = false``,
+    today's code path; its tracking reuses the first pass's per-frame work files, the same
+    computation). Per frame: the segment, the scan's farthest point from the decoded and
+    from the tracked surface, the share of the scan beyond 1 cm; and the bits of both."""
+    import dataclasses
+
+    from pano4d.pipeline import run_sequence
+    from pano4d.track import SegmentSettings, TrackSettings
+
+    out: dict = {"frames": frames, "appears_at": at, "bpvf": bpvf, "sequences": {}}
+    for name, (motion, seed, what) in APPEARING.items():
+        folder = WORK / f"{name}_{frames}"
+        appearing_sequence(folder, motion, seed, what, frames, at)
+        runs = {}
+        for mode in ("segments", "one_reference"):
+            run_dir = WORK / f"{name}_{frames}_{mode}"
+            # everything from scratch but the per-frame tracking files (keyed by what they depend on)
+            stale = [*(run_dir.iterdir() if run_dir.exists() else ()),
+                     *((run_dir / "work").iterdir() if (run_dir / "work").exists() else ())]
+            for x in stale:
+                if x.name not in ("work", "track"):
+                    shutil.rmtree(x) if x.is_dir() else x.unlink()
+            st = TrackSettings()
+            if mode == "one_reference":
+                st = dataclasses.replace(st, segments=SegmentSettings(enabled=False))
+                shutil.copytree(WORK / f"{name}_{frames}_segments" / "work" / "track", run_dir / "work" / "track",
+                                dirs_exist_ok=True)
+            print(f"{name}: pano4d run ({mode})", flush=True)
+            t = time.perf_counter()
+            info = run_sequence(folder, run_dir, bpvf=bpvf, fps=30.0, progress=True, track_settings=st)
+            f = info["figures"]
+            runs[mode] = {"seconds": time.perf_counter() - t, "segments": f["segments"],
+                          "segment_table": f["segment_table"], "bpvf": f["bpvf"], "stream_bytes": f["stream_bytes"],
+                          "kg": f["kg"], "hausdorff_mm_mean": f["hausdorff_mm_mean"],
+                          "per_frame": [{k: r.get(k) for k in ("segment", "scan_farthest_decoded_mm", "scan_farthest_mm",
+                                                                  "uncovered_10mm", "crumpled", "hausdorff_mm")}
+                                        for r in info["per_frame"]]}
+            pf = runs[mode]["per_frame"]
+            print(f"  {f['segments']} segments, {f['bpvf']:.3f} bpvf, scan farthest from decoded: max "
+                  f"{max(r['scan_farthest_decoded_mm'] for r in pf):.1f} mm, frames over 10 mm: "
+                  f"{sum(r['scan_farthest_decoded_mm'] > 10 for r in pf)}", flush=True)
+        out["sequences"][name] = {"motion": motion, "seed": seed, "appears": what, **runs}
+    return out
+
+
+def segments_markdown(seg: dict) -> list[str]:
+    L = ["", f"## Segments: something appears half-way ({seg['frames']} frames at 30 fps, from frame "
+         f"{seg['appears_at']} on; target {seg['bpvf']:g} bpvf)", "",
+         "`python bench/pipeline.py --segments`. Each sequence through `pano4d run` with segments (the default) and "
+         "with one reference for the whole sequence. *Scan farthest*: the exact distance of the scan's farthest "
+         "vertex from the **decoded** surface (the goal: at most 10 mm on every frame); *over 10 mm*: frames above it.",
+         "", "| sequence | run | segments (frames) | scan farthest, before / after it appears (max mm) | frames over 10 mm "
+         "| scan beyond 1 cm (worst, tracked) | bpvf | stream KiB | bits vs one reference |",
+         "|---|---|---|---|---|---|---|---|---|"]
+    for name, e in seg["sequences"].items():
+        one = e["one_reference"]["stream_bytes"]
+        for mode in ("one_reference", "segments"):
+            r = e[mode]
+            pf = r["per_frame"]
+            a = seg["appears_at"]
+            spans = ", ".join(f"{t['start']}-{t['stop'] - 1}" for t in r["segment_table"])
+            L.append(f"| {name} ({e['appears']}) | {mode.replace('_', ' ')} | {r['segments']} ({spans}) | "
+                     f"{max(x['scan_farthest_decoded_mm'] for x in pf[:a]):.1f} / "
+                     f"{max(x['scan_farthest_decoded_mm'] for x in pf[a:]):.1f} | "
+                     f"{sum(x['scan_farthest_decoded_mm'] > 10 for x in pf)} of {len(pf)} | "
+                     f"{100 * max(x['uncovered_10mm'] or 0 for x in pf):.2f} % | {r['bpvf']:.3f} | "
+                     f"{r['stream_bytes'] / 1024:.1f} | {r['stream_bytes'] / one:.2f}x |")
+    return L
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--motions", nargs="*", default=list(MOTIONS))
@@ -196,7 +320,20 @@ def main() -> None:
     ap.add_argument("--no-dask", action="store_true")
     ap.add_argument("--no-rd", action="store_true")
     ap.add_argument("--out", type=Path, default=OUT)
+    ap.add_argument("--segments", action="store_true",
+                    help="only the segments part (sequences where something appears half-way), kept beside the rest")
+    ap.add_argument("--segment-frames", type=int, default=24)
+    ap.add_argument("--segment-bpvf", type=float, default=2.0)
     a = ap.parse_args()
+    if a.segments:
+        path = a.out / "pipeline.json"
+        res = json.loads(path.read_text()) if path.exists() else {}
+        res["segments"] = segments_part(a.segment_bpvf, a.segment_frames, a.segment_frames // 2)
+        a.out.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(res, indent=1, default=float))
+        (a.out / "pipeline.md").write_text(markdown(res))
+        print("\n".join(segments_markdown(res["segments"])))
+        return
 
     import torch
 
@@ -280,6 +417,8 @@ def markdown(res: dict) -> str:
                       f"{rd['vertices']}) {rd['size_ratio_draco_to_pano4d_at_equal_distance']:.1f}x the stream."]
             else:
                 L += ["", "Draco's distances do not bracket the 1-bpvf stream's mean distance: no equal-distance ratio."]
+    if "segments" in res:
+        L += segments_markdown(res["segments"])
     return "\n".join(L) + "\n"
 
 

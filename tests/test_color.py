@@ -487,18 +487,18 @@ def test_cli_info_decompress_and_export_with_colour(colored_run, tmp_path):
 
 
 def test_frames_with_and_without_colour_drop_it_with_a_note():
-    from pathlib import Path
-
-    from pano4d.pipeline import _color_stage
+    from pano4d.pipeline import _color_check
     from pano4d.surface import Surface
 
     m = _sphere(1)
     v, f = np.asarray(m.vertices), np.asarray(m.faces)
     surfaces = [Surface(v, f, f"f{n}.ply", color_kind="vertex" if n != 1 else None) for n in range(3)]
-    got, note = _color_stage(Path("."), [s.name for s in surfaces], surfaces, None, Path("."), None, False)
-    assert got is None and "colour dropped" in note and "f1.ply" in note and "1 of 3" in note
+    use, note = _color_check(surfaces, [s.name for s in surfaces])
+    assert not use and "colour dropped" in note and "f1.ply" in note and "1 of 3" in note
     grey = [Surface(v, f, "g.ply") for _ in range(2)]
-    assert _color_stage(Path("."), ["a", "b"], grey, None, Path("."), None, False) == (None, None)
+    assert _color_check(grey, ["a", "b"]) == (False, None)
+    coloured = [Surface(v, f, "c.ply", color_kind="vertex") for _ in range(2)]
+    assert _color_check(coloured, ["a", "b"]) == (True, None)
 
 
 def test_viewer_plays_the_decoded_colour(colored_run):

@@ -161,8 +161,21 @@ def test_rate_below_the_smallest_stream_warns_and_stays_usable():
     with pytest.warns(RateWarning, match="below the smallest stream"):
         stream, rep = encode(a, EncodeOptions(bpvf=0.5, iterations=150, finetune_iterations=30))
     assert not rep.rate_met and rep.bpvf > 0.5
-    # the smallest plan as planned, not its codes nudged down to 1 bit to chase the budget
-    assert rep.q_code == 8 and decode(stream).header.q_code == 8
+    assert decode(stream).header.q_code == rep.q_code
+    # where the connectivity alone is over the budget but the motion has room, the budget goes to
+    # the motion, the connectivity on top (the smallest plan, 2 functions at 8 bits, left a 6-frame
+    # 16k-vertex segment 40-60 mm off): not the smallest plan
+    from pano4d.codec.encode import _normalise_values
+    from pano4d.codec.predict import Predictor
+    from pano4d.codec.rate import plan_rate
+
+    b = _wobble(12)
+    x = _normalise_values(b.vertices)[0]
+    pred = Predictor.in_stream_order(b.faces, np.arange(b.n_vertices))
+    budget = 20.0 * b.n_vertices * b.n_frames / 8  # a 162-vertex sphere: the decoder alone is ~1.5 KB
+    k_free, _, q_free, met_free = plan_rate(x, budget, 0.0, 8, 14, pred)
+    k, _, q, met = plan_rate(x, budget, 10 * budget, 8, 14, pred)
+    assert met_free and not met and (k, q) == (k_free, q_free) and k > 2
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         _, rep2 = encode(a, EncodeOptions(bpvf=200.0, iterations=30, finetune_iterations=5))

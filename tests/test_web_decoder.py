@@ -19,7 +19,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).parent))
 import browser  # noqa: E402
 
-from pano4d.codec import Animation, EncodeOptions, decode, encode  # noqa: E402
+from pano4d.codec import Animation, EncodeOptions, decode, decode_segments, encode, pack_segments  # noqa: E402
 from pano4d.errors import InputError  # noqa: E402
 
 pytestmark = pytest.mark.skipif(not browser.available() and not os.environ.get("PANO4D_REQUIRE_BROWSER"),
@@ -40,15 +40,19 @@ const b64 = (a) => { const u = new Uint8Array(a.buffer, a.byteOffset, a.byteLeng
     let timer;
     const hang = new Promise((r) => { timer = setTimeout(() => r({ hang: true }), 30000); });
     const r = await Promise.race([hang, window.pano4d.decode(s).then((d) => {
-      const all = new Float32Array(d.frames * d.vertices * 3);
-      for (let n = 0; n < d.frames; n++) all.set(d.positions(n), n * d.vertices * 3);
-      let colors = null;
-      if (d.colors) {
-        const c = new Float32Array(d.frames * d.vertices * 3);
-        for (let n = 0; n < d.frames; n++) c.set(d.colors(n), n * d.vertices * 3);
-        colors = b64(c);
-      }
-      return { frames: d.frames, vertices: d.vertices, faces: b64(d.faces), positions: b64(all), colors };
+      // every frame's positions one after another (a stream in segments: each its segment's size)
+      const concat = (get) => {
+        const parts = [];
+        let total = 0;
+        for (let n = 0; n < d.frames; n++) { const p = get(n).slice(); parts.push(p); total += p.length; }
+        const all = new Float32Array(total);
+        let o = 0;
+        for (const p of parts) { all.set(p, o); o += p.length; }
+        return b64(all);
+      };
+      return { frames: d.frames, vertices: d.vertices, faces: b64(d.faces), positions: concat(d.positions),
+        colors: d.colors ? concat(d.colors) : null, segments: d.segments.map((x) => [x.start, x.frames, x.vertices]),
+        segmentFaces: d.segments.map((x) => b64(x.faces)) };
     }, (e) => ({ error: String(e && e.message || e), kind: e && e.name }))]);
     clearTimeout(timer);
     r.ms = performance.now() - t;
@@ -105,6 +109,15 @@ def streams(anims):
 
 
 @pytest.fixture(scope="module")
+def segmented(streams):
+    """A version-4 stream: two segments of different meshes (V and V + 1 vertices), and one with colour."""
+    a, b = streams["default"], streams["lzma connectivity"]
+    c = streams["colour (version 3)"]
+    return {"two segments (version 4)": pack_segments([a, b], 15.0),
+            "three segments with colour": pack_segments([c, streams["colour, rate-controlled"], c], 15.0)}
+
+
+@pytest.fixture(scope="module")
 def page(tmp_path_factory, streams):
     from pano4d.viz.viewer import write_viewer
 
@@ -121,6 +134,65 @@ def _run(page, payloads: list[bytes]) -> list[dict]:
         out = d.execute_async_script(DECODE_ALL, [base64.b64encode(p).decode() for p in payloads])
         assert d.execute_script("return window.pano4dErrors") == []
     return out
+
+
+def test_javascript_decoder_plays_segments_like_python(page, segmented):
+    """A stream in segments decodes in the page to Python's segments: each its own faces, each
+    frame its segment's positions and colours (within 0.1 mm, 1/40 of an 8-bit step)."""
+    names = list(segmented)
+    res = _run(page, [segmented[n] for n in names])
+    for name, r in zip(names, res):
+        assert "error" not in r and "hang" not in r, (name, r)
+        ref = decode_segments(segmented[name])
+        assert r["segments"] == [[d.frames[0], d.animation.n_frames, d.animation.n_vertices] for d in ref], name
+        assert r["frames"] == ref[-1].frames[1]
+        for d, fb in zip(ref, r["segmentFaces"]):
+            np.testing.assert_array_equal(np.frombuffer(base64.b64decode(fb), np.uint32).reshape(-1, 3), d.animation.faces)
+        pos = np.frombuffer(base64.b64decode(r["positions"]), np.float32)
+        want = np.concatenate([d.animation.vertices.ravel() for d in ref])
+        assert pos.shape == want.shape and np.abs(pos - want).max() < 1e-4, name
+        if ref[0].colors is not None:
+            col = np.frombuffer(base64.b64decode(r["colors"]), np.float32)
+            assert np.abs(col - np.concatenate([d.colors.ravel() for d in ref])).max() < 1e-4, name
+
+
+def _forged_table(stream: bytes, i: int, new: bytes) -> bytes:
+    """A version-4 stream with bytes ``i..`` of its head or segment table replaced and both CRCs recomputed."""
+    b = bytearray(stream)
+    b[i : i + len(new)] = new
+    b[18:22] = struct.pack("<I", zlib.crc32(bytes(b[:18])))
+    t = 22 + 12 * struct.unpack_from("<H", stream, 8)[0]  # where the table's CRC was
+    b[t : t + 4] = struct.pack("<I", zlib.crc32(bytes(b[22:t])))
+    return bytes(b)
+
+
+def test_damaged_segment_tables_are_refused_as_python_refuses_them(page, segmented):
+    rng = np.random.default_rng(1)
+    good = segmented["two segments (version 4)"]
+    cases = [good[:30], good[:-1], good + b"\0"]
+    for _ in range(15):  # raw damage anywhere
+        b = bytearray(good)
+        b[int(rng.integers(len(b)))] ^= 1 << int(rng.integers(8))
+        cases.append(bytes(b))
+    for _ in range(40):  # forged heads and tables, CRCs recomputed
+        i = int(rng.integers(8, 22 + 24))
+        if 18 <= i < 22:
+            continue
+        cases.append(_forged_table(good, i, rng.integers(0, 256, int(rng.integers(1, 4)), dtype=np.uint8).tobytes()))
+    res = _run(page, cases)
+    refused = 0
+    for i, (c, r) in enumerate(zip(cases, res)):
+        assert "hang" not in r, f"case {i} hung"
+        try:
+            decode_segments(c)
+            py_ok = True
+        except InputError:
+            py_ok = False
+            refused += 1
+        if "error" in r:
+            assert r["kind"] == "P4DError", (i, r)
+        assert ("error" in r) == (not py_ok), f"case {i}: Python {'decodes' if py_ok else 'refuses'} it, the page not"
+    assert refused > 30
 
 
 def test_javascript_decoder_matches_python(page, streams):
@@ -216,7 +288,7 @@ def test_old_and_damaged_streams_are_refused_never_hang(page, streams):
     for i, (c, r) in enumerate(zip(cases, res)):
         assert "hang" not in r, f"case {i} hung"
         try:
-            decode(c)
+            decode_segments(c)
             py_ok = True
         except InputError:
             py_ok = False

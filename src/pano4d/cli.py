@@ -340,7 +340,7 @@ def track_cmd(
     """Track a sequence of uncorrelated scans: one mesh (the reference frame) moving through every frame."""
     from pano4d.io.mesh import list_mesh_files, load_mesh
     from pano4d.match import Matcher
-    from pano4d.track import track
+    from pano4d.track import Segment, save_segments, track, track_segments
 
     if out.suffix != ".npz":
         raise InputError("output must end in .npz", out)
@@ -366,9 +366,18 @@ def track_cmd(
     settings = _track_settings(track_settings)
     m = Matcher(model, device=device.value, up=up.value)
     wdir = work if work is not None else out.with_name(out.stem + ".work")
-    tr = track(meshes, m, reference=reference, settings=settings, names=[p.name for p in files], work=wdir,
-               progress=True, refine=refine, fps=fps)
-    tr.save(out)
+    if refine:
+        segs = track_segments(meshes, m, reference=reference, settings=settings, names=[p.name for p in files],
+                              work=wdir, progress=True, fps=fps)
+    else:
+        segs = [Segment(0, track(meshes, m, reference=reference, settings=settings, names=[p.name for p in files],
+                                 work=wdir, progress=True, refine=False, fps=fps))]
+    save_segments(out, segs)
+    for k, sg in enumerate(segs if len(segs) > 1 else []):
+        t = sg.tracked
+        typer.echo(f"segment {k}: frames {sg.start}-{sg.stop - 1}, reference {sg.reference} "
+                   f"({t.frames[t.reference]}), {t.n_vertices} vertices")
+    tr = max(segs, key=lambda sg: sg.tracked.n_frames).tracked
     if png is not None:
         from pano4d.viz.track import save_track_strip
 
@@ -379,6 +388,9 @@ def track_cmd(
     genus = ", ".join(f"{n}:{x.genus}/{x.boundaries}/{x.components}" for n, x in enumerate(t))
     sec = tr.stats["seconds"]["total"]
     typer.echo(f"frames (genus/boundaries/components): {genus}")
+    if len(segs) > 1:
+        typer.echo(f"wrote {out}: {len(segs)} segments, {len(meshes)} frames")
+        return
     typer.echo(f"wrote {out}: {tr.n_frames} frames x {tr.n_vertices} vertices, reference {tr.reference} "
                f"({tr.frames[tr.reference]}), outliers {100 * float(tr.outlier.mean()):.1f} %, "
                f"median confidence {float(np.median(tr.confidence)):.2f}, {sec / tr.n_frames:.2f} s/frame")
@@ -435,17 +447,40 @@ def decompress_cmd(
     frames: Annotated[Optional[str], typer.Option("--frames", help="Only frames a:b (Python slice, end excluded).")] = None,
 ) -> None:
     """Decode a .p4d stream."""
-    from pano4d.codec import decode, save_animation
+    from pano4d.codec import decode_segments, save_animation, segments_of
 
     data = _read_stream(stream)
     fr = _frame_range(frames)
     try:
-        dec = decode(data, slice(*fr) if fr else None, source=str(stream))
+        decs = decode_segments(data, slice(*fr) if fr else None, source=str(stream))
     except InputError as exc:
         raise InputError(exc.message, stream) from None
-    save_animation(out, dec.animation, first_frame=dec.frames[0], colors=dec.colors)
-    typer.echo(f"wrote {out}: frames {dec.frames[0]}:{dec.frames[1]} of {dec.header.frames}, {dec.header.vertices} vertices"
-               + (", with colour" if dec.colors is not None else ""))
+    a, b = decs[0].frames[0], decs[-1].frames[1]
+    last = segments_of(data)[-1]
+    total = last.start + last.frames
+    if len(decs) == 1:
+        dec = decs[0]
+        save_animation(out, dec.animation, first_frame=dec.frames[0], colors=dec.colors)
+        typer.echo(f"wrote {out}: frames {a}:{b} of {total}, {dec.header.vertices} vertices"
+                   + (", with colour" if dec.colors is not None else ""))
+        return
+    if out.suffix.lower() == ".npz":  # the layout of pano4d run's decoded.npz
+        from pano4d._atomic import save_npz
+
+        arrays: dict = {"segment_starts": np.array([d.frames[0] - a for d in decs], np.int64),
+                        "fps": np.float64(decs[0].header.fps)}
+        for k, d in enumerate(decs):
+            arrays[f"s{k}.faces"] = d.animation.faces.astype(np.int64)
+            arrays[f"s{k}.vertices"] = d.animation.vertices.astype(np.float32)
+            if d.colors is not None:
+                arrays[f"s{k}.colors"] = np.rint(d.colors * 255).astype(np.uint8)
+        save_npz(out, **arrays)
+    else:
+        for d in decs:
+            save_animation(out, d.animation, first_frame=d.frames[0], colors=d.colors)
+    typer.echo(f"wrote {out}: frames {a}:{b} in {len(decs)} segments ("
+               + ", ".join(f"{d.frames[0]}:{d.frames[1]} x {d.header.vertices} vertices" for d in decs) + ")"
+               + (", with colour" if decs[0].colors is not None else ""))
 
 
 @app.command("info")
@@ -453,28 +488,37 @@ def info_cmd(stream: Annotated[Path, typer.Argument(help=".p4d file.")]) -> None
     """Print the header, the sections and the rate of a .p4d stream."""
     from dataclasses import asdict
 
-    from pano4d.codec.container import read_container
-
-    data = _read_stream(stream)
-    hdr, secs = read_container(data, str(stream))
-    for k, v in asdict(hdr).items():
-        typer.echo(f"{k:12s} {v}")
+    from pano4d.codec.container import read_container, segments_of
     from pano4d.codec.decode import color_info
 
+    data = _read_stream(stream)
+    segs = segments_of(data, str(stream))
     version = int.from_bytes(data[4:6], "little")
-    typer.echo(f"{'version':12s} {version}")
-    for tag, payload in secs.items():
-        typer.echo(f"section {tag.decode():4s} {len(payload):10d} bytes")
-    vf = hdr.vertices * hdr.frames
-    col = color_info(data, str(stream))
-    cbytes = col["bytes"] if col else 0
+    vf = cbytes = 0
+    for k, sg in enumerate(segs):
+        hdr, secs = read_container(sg.data, str(stream))
+        if len(segs) > 1:
+            typer.echo(f"segment {k}: frames {sg.start}-{sg.start + sg.frames - 1}, {len(sg.data)} bytes")
+        for key, v in asdict(hdr).items():
+            typer.echo(f"{key:12s} {v}")
+        typer.echo(f"{'version':12s} {int.from_bytes(sg.data[4:6], 'little')}")
+        for tag, payload in secs.items():
+            typer.echo(f"section {tag.decode():4s} {len(payload):10d} bytes")
+        col = color_info(sg.data, str(stream))
+        if col:
+            typer.echo(f"{'colour':12s} code size {col['code_size']}, widths {col['hidden'][0]}x{col['hidden'][1]}, "
+                       f"{col['q_code']}-bit codes, BT.709 Y'CbCr, {col['bytes']} bytes")
+        vf += hdr.vertices * hdr.frames
+        cbytes += col["bytes"] if col else 0
+    frames = segs[-1].start + segs[-1].frames
+    if len(segs) > 1:
+        typer.echo(f"{'stream':12s} version {version}, {len(segs)} segments, {frames} frames")
     typer.echo(f"{'size':12s} {len(data)} bytes")
     typer.echo(f"{'bpvf':12s} {8 * len(data) / vf:.4f}")
     typer.echo(f"{'geometry':12s} {8 * (len(data) - cbytes) / vf:.4f} bpvf")
-    if col:
-        typer.echo(f"{'colour':12s} {8 * cbytes / vf:.4f} bpvf (code size {col['code_size']}, widths "
-                   f"{col['hidden'][0]}x{col['hidden'][1]}, {col['q_code']}-bit codes, BT.709 Y'CbCr)")
-    typer.echo(f"{'Mbit/s':12s} {8 * len(data) / (hdr.frames / hdr.fps) / 1e6:.4f} at {hdr.fps:g} fps")
+    if cbytes:
+        typer.echo(f"{'colour':12s} {8 * cbytes / vf:.4f} bpvf")
+    typer.echo(f"{'Mbit/s':12s} {8 * len(data) / (frames / hdr.fps) / 1e6:.4f} at {hdr.fps:g} fps")
 
 
 Scheduler = Annotated[str, typer.Option("--scheduler", help="Where the per-frame work runs: local (a Dask local cluster sized to this machine), serial (this process) or a scheduler address, e.g. tcp://host:8786.")]
@@ -492,6 +536,10 @@ def _echo_run(r: dict) -> None:
     typer.echo(f"decoded vs input scans: mean {f['mean_mm']:.2f} mm, Hausdorff {f['hausdorff_mm_mean']:.2f} mm "
                f"(worst {f['hausdorff_mm_max']:.2f} mm, frame {f['worst_frame']})"
                + (f"; vs ground truth {f['gt_error_cm']:.2f} cm" if "gt_error_cm" in f else ""))
+    if f.get("segments", 1) > 1:
+        typer.echo(f"{f['segments']} segments (one reference could not cover every frame): "
+                   + ", ".join(f"frames {t['start']}-{t['stop'] - 1} from {t['reference_name']}"
+                               for t in f["segment_table"]))
     if "color_y_psnr_mean" in f:
         typer.echo(f"colour ({f['color']}): Y-PSNR {f['color_y_psnr_mean']:.1f} dB (worst {f['color_y_psnr_min']:.1f} dB, "
                    f"frame {f['worst_color_frame']}); geometry {f['geometry_bpvf']:.2f} + colour {f['color_bpvf']:.2f} "
@@ -595,29 +643,21 @@ def export_cmd(
     up: Annotated[Up, typer.Option("--up", help="The animation's up axis (glb is written +Y up, as glTF requires).")] = Up.z,
 ) -> None:
     """Export an animation or a stream for other tools."""
-    from pano4d.codec import decode, load_animation
-    from pano4d.io.export import export_animation
+    from pano4d.codec import decode_segments
+    from pano4d.io.animation import load_animation_segments
+    from pano4d.io.export import export_segments
 
-    base, names, colors = 0, None, None
     if source.suffix.lower() == ".p4d":
         if not source.is_file():
             raise InputError("no such file", source)
-        d = decode(source.read_bytes(), source=str(source))
-        anim, colors = d.animation, d.colors
+        parts = [(d.frames[0], d.animation, 0, None, d.colors)
+                 for d in decode_segments(source.read_bytes(), source=str(source))]
     else:
-        anim = load_animation(source)
-        if source.suffix.lower() == ".npz":
-            from pano4d._atomic import load_npz
-
-            z = load_npz(source)
-            if "reference" in z:
-                base = int(z["reference"])
-            if "frames" in z:
-                names = [str(x) for x in z["frames"]]
-            if "colors" in z and z["colors"].shape == anim.vertices.shape:
-                colors = z["colors"] / 255.0 if z["colors"].dtype == np.uint8 else z["colors"]
-    p = export_animation(anim, to.value, out, base=base, names=names, up=up.value, colors=colors)
-    typer.echo(f"wrote {p}: {anim.n_frames} frames x {anim.n_vertices} vertices ({to.value})")
+        parts = load_animation_segments(source)
+    p = export_segments(parts, to.value, out, up=up.value)
+    n = sum(an.n_frames for _, an, *_ in parts)
+    typer.echo(f"wrote {p}: {n} frames x " + " / ".join(str(an.n_vertices) for _, an, *_ in parts) + " vertices "
+               + (f"in {len(parts)} segments " if len(parts) > 1 else "") + f"({to.value})")
 
 
 @app.command("demo")

@@ -32,7 +32,7 @@ def run_demo(out: str | os.PathLike[str], motion: str = "jumping_jacks", frames:
     from pano4d.pdm import render_pdms
     from pano4d.synth import make_motion
     from pano4d.synth.scan import ScanOptions
-    from pano4d.track import load_tracked
+    from pano4d.track import load_segments
     from pano4d.viz import image_grid, render_mesh, save_png
     from pano4d.viz.pdm import save_pdm_figure
     from pano4d.viz.track import save_track_strip
@@ -51,7 +51,7 @@ def run_demo(out: str | os.PathLike[str], motion: str = "jumping_jacks", frames:
     st = render_pdms(scans[0].vertices, scans[0].faces, backend="raster")
     save_pdm_figure(out / "pdm_frame0.png", st, title=f"6 PDMs of {scans[0].name}")
     info = run_sequence(seq, out, bpvf=8.0, fps=10.0, client=client, seed=seed, progress=progress, color_bpvf=4.0)
-    tr = load_tracked(out / "anim.npz")
+    tr = max(load_segments(out / "anim.npz"), key=lambda sg: sg.tracked.n_frames).tracked
     save_track_strip(out / "track.png", tr.vertices, tr.faces, tr.reference, labels=tr.frames,
                      title=f"tracked '{motion}': fixed texture on the reference {tr.frames[tr.reference]}")
     info.update({"sequence": seq, "sequence_png": out / "sequence.png", "pdm_png": out / "pdm_frame0.png",
@@ -256,41 +256,54 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     seconds: dict[str, float] = {}
 
     t = time.perf_counter()
-    tr = _track_stage(surfaces, names, out, reference, up, fps, client, model, device, progress, track_settings)
+    segs = _track_stage(surfaces, names, out, reference, up, fps, client, model, device, progress, track_settings)
     seconds["track"] = time.perf_counter() - t
-    anim = tr.animation()
+    many = len(segs) > 1
 
     t = time.perf_counter()
-    colors, color_note = _color_stage(src, names, surfaces, tr, out, stages, progress) if color else (None, None)
-    if colors is not None:
-        seconds["color"] = time.perf_counter() - t
+    use_color, color_note = _color_check(surfaces, names) if color else (False, None)
+    streams, encs, seg_colors = [], [], []
+    for k, sg in enumerate(segs):
+        tag = f".seg{k}" if many else ""
+        a, b = sg.start, sg.stop
+        tc = time.perf_counter()
+        colors = _color_stage(src, names[a:b], sg.tracked, out, stages, progress, tag) if use_color else None
+        if colors is not None:
+            seconds["color"] = seconds.get("color", 0.0) + time.perf_counter() - tc
+        seg_colors.append(colors)
+        st_k, enc_k = _compress_stage(sg.tracked.animation(), out, stages, bpvf, seed, device, progress, iterations,
+                                      force, colors, color_bpvf, src, names[a:b], sg.tracked, tag)
+        streams.append(st_k)
+        encs.append(enc_k)
+    stream = _pack_stage(streams, encs, out, fps) if many else streams[0]
+    enc = encs[0] if not many else _merged_report(encs, stream, segs)
+    seconds["compress"] = time.perf_counter() - t - seconds.get("color", 0.0)
 
     t = time.perf_counter()
-    stream, enc = _compress_stage(anim, out, stages, bpvf, seed, device, progress, iterations, force,
-                                  colors, color_bpvf, src, names, tr)
-    seconds["compress"] = time.perf_counter() - t
-
-    t = time.perf_counter()
-    dec, dec_colors = _decode_stage(stream, out / "sequence.p4d", out / "decoded.npz", fps)
+    decs = _decode_stage(stream, out / "sequence.p4d", out / "decoded.npz", fps)
     seconds["decode"] = time.perf_counter() - t
 
     t = time.perf_counter()
-    per_frame, figures, scan_colors, color_seconds = _evaluate_stage(src, surfaces, names, tr, anim, dec, stream, bpvf,
-                                                                     progress, dec_colors)
-    if colors is not None:
-        _color_figures(dec, colors, stream, fps, per_frame, figures)
+    with_colors = use_color and all(d.colors is not None for d in decs)
+    per_frame, figures, scan_colors, color_seconds = _evaluate_stage(src, surfaces, names, segs, decs, stream, bpvf,
+                                                                     progress, with_colors)
+    if with_colors:
+        _color_figures(decs, seg_colors, stream, fps, per_frame, figures)
         seconds["color_evaluate"] = color_seconds
     if color_note:
         figures["color_dropped"] = color_note
     seconds["evaluate"] = time.perf_counter() - t
 
+    tr0 = segs[0].tracked
     info = {"input": str(src), "output": str(out), "figures": figures, "per_frame": per_frame,
-            "encode": enc, "settings": {"track": tr.stats.get("settings", {}), "bpvf": bpvf, "up": up, "fps": fps,
+            "encode": enc, "settings": {"track": tr0.stats.get("settings", {}), "bpvf": bpvf, "up": up, "fps": fps,
                                         "model": model or "descriptor_pdm", "device": device, "seed": seed,
                                         "scheduler": _scheduler_name(client)},
-            "tracking_seconds": tr.stats.get("seconds", {}), "versions": _versions(),
-            "outputs": {k: str(out / k) for k in RUN_OUTPUTS}}
-    seconds.update(_write_outputs(out, src, names, surfaces, tr, anim, dec, info, up, fps, dec_colors, scan_colors))
+            "tracking_seconds": tr0.stats.get("seconds", {}) if not many else
+            [sg.tracked.stats.get("seconds", {}) for sg in segs],
+            "versions": _versions(), "outputs": {}}
+    seconds.update(_write_outputs(out, src, names, surfaces, segs, decs, info, up, fps, scan_colors))
+    info["outputs"] = {k: str(out / k) for k in _outputs(out, len(segs))}
     seconds["total"] = time.perf_counter() - t_all
     info["seconds"] = seconds
     info["seconds_per_frame"] = {k: v / len(surfaces) for k, v in seconds.items()}
@@ -300,62 +313,114 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
 
 
 def _track_stage(surfaces, names, out: Path, reference, up, fps, client, model, device, progress, settings):
-    """Track (per-frame results resume from ``out/work/track``) and write ``anim.npz``;
-    returns the :class:`~pano4d.track.Tracked` as the file holds it (float32)."""
+    """Track, in segments where one reference cannot serve (per-frame results resume from
+    ``out/work/track``), and write ``anim.npz``; returns the
+    :class:`~pano4d.track.Segment` list as the file holds it (float32)."""
     from pano4d.match import Matcher
-    from pano4d.track import load_tracked, track
+    from pano4d.track import load_segments, save_segments, track_segments
 
     matcher = Matcher(model, device=device, up=up)
-    tr = track(surfaces, matcher, reference=reference, settings=settings, names=names, work=out / "work" / "track",
-               progress=progress, fps=fps, client=client)
-    tr.save(out / "anim.npz")
-    return load_tracked(out / "anim.npz")  # what the file holds (float32), as the codec will read it
+    segs = track_segments(surfaces, matcher, reference=reference, settings=settings, names=names,
+                          work=out / "work" / "track", progress=progress, fps=fps, client=client)
+    save_segments(out / "anim.npz", segs)
+    return load_segments(out / "anim.npz")  # what the file holds (float32), as the codec will read it
 
 
-def _color_stage(src: Path, names, surfaces, tr, out: Path, stages: _Stages, progress: bool):
-    """The scans' colour carried by the tracked vertices (``out/work/colors.npz``, resumed
-    when the tracking is unchanged), or ``None`` for grey scans; and a one-line note when
-    colour was dropped (some frames coloured, some not)."""
+def _locate(segs, n: int) -> tuple[int, int]:
+    """Frame ``n`` of the sequence -> (its segment, its index in the segment)."""
+    for k, sg in enumerate(segs):
+        if sg.start <= n < sg.stop:
+            return k, n - sg.start
+    raise IndexError(n)
+
+
+def _outputs(out: Path, n_segments: int) -> list[str]:
+    """The run's outputs that exist (several segments: per-segment pc2/obj, no meshopt glb)."""
+    if n_segments == 1:
+        return list(RUN_OUTPUTS)
+    names = [x for x in RUN_OUTPUTS if x not in ("sequence.pc2", "sequence.obj", "sequence.meshopt.glb")]
+    names += [f"sequence.seg{k}.{e}" for k in range(n_segments) for e in ("pc2", "obj")]
+    return [x for x in names if (out / x).exists()]
+
+
+def _pack_stage(streams: list[bytes], encs: list[dict], out: Path, fps: float) -> bytes:
+    """The segments' streams as one ``sequence.p4d`` (version 4, ``docs/format.md``)."""
+    from pano4d._atomic import atomic_path
+    from pano4d.codec import pack_segments
+
+    stream = pack_segments(streams, fps)
+    path = out / "sequence.p4d"
+    if not path.exists() or path.read_bytes() != stream:
+        with atomic_path(path) as tmp:
+            tmp.write_bytes(stream)
+    return stream
+
+
+def _merged_report(encs: list[dict], stream: bytes, segs) -> dict:
+    """One encoder report for several segments: bytes and rate of the whole stream, sections
+    summed, each segment's own report under ``segments``."""
+    sections: dict[str, int] = {}
+    for e in encs:
+        for k, v in (e.get("sections") or {}).items():
+            sections[k] = sections.get(k, 0) + int(v)
+    vf = sum(sg.tracked.n_vertices * sg.tracked.n_frames for sg in segs)
+    big = max(range(len(encs)), key=lambda k: segs[k].tracked.n_frames)
+    return {**encs[big], "n_bytes": len(stream), "bpvf": 8.0 * len(stream) / vf, "sections": sections,
+            "segments": encs}
+
+
+def _color_check(surfaces, names) -> tuple[bool, str | None]:
+    """Whether the run carries colour (every frame has one), and a one-line note when colour
+    was dropped (some frames coloured, some not)."""
+    kinds = [s.color_kind for s in surfaces]
+    if all(k is None for k in kinds):
+        return False, None
+    grey = [names[n] for n, k in enumerate(kinds) if k is None]
+    if grey:
+        return False, (f"colour dropped: {len(grey)} of {len(names)} frames have none, or an unusable texture "
+                       f"({', '.join(grey[:3])}{', ...' if len(grey) > 3 else ''})")
+    return True, None
+
+
+def _color_stage(src: Path, names, tr, out: Path, stages: _Stages, progress: bool, tag: str = ""):
+    """The scans' colour carried by the tracked vertices of one segment
+    (``out/work/colors{tag}.npz``, resumed when the tracking is unchanged)."""
     from pano4d._atomic import load_npz, save_npz
     from pano4d.track.color import TrackedColors, transfer_colors
 
-    kinds = [s.color_kind for s in surfaces]
-    if all(k is None for k in kinds):
-        return None, None
-    grey = [names[n] for n, k in enumerate(kinds) if k is None]
-    if grey:
-        note = (f"colour dropped: {len(grey)} of {len(names)} frames have none, or an unusable texture "
-                f"({', '.join(grey[:3])}{', ...' if len(grey) > 3 else ''})")
-        return None, note
-    path = out / "work" / "colors.npz"
+    path = out / "work" / f"colors{tag}.npz"
     key = _digest_arrays(tr.vertices, tr.frame_face, tr.frame_bary, tr.confidence) + ",".join(names)
-    if stages.fresh("color", key, path):
+    if stages.fresh("color" + tag, key, path):
         z = load_npz(path)
-        return TrackedColors(z["colors"], z["seen"], str(z["kind"])), None
+        return TrackedColors(z["colors"], z["seen"], str(z["kind"]))
     skip = [n for n, fl in enumerate(tr.stats.get("flags") or []) if "decimated" in fl]
     got = transfer_colors(tr, [src / x for x in names], progress=progress, skip=skip)
     save_npz(path, colors=got.colors, seen=got.seen, kind=np.array(got.kind))
-    stages.done("color", key)
-    return got, None
+    stages.done("color" + tag, key)
+    return got
 
 
-def _color_figures(dec, colors, stream: bytes, fps: float, per_frame: list[dict], figures: dict) -> None:
-    """The sequence's colour figures (from the per-frame ones) into ``figures`` (in place)."""
+def _color_figures(decs, colors, stream: bytes, fps: float, per_frame: list[dict], figures: dict) -> None:
+    """The sequence's colour figures (from the per-frame ones) into ``figures`` (in place);
+    ``decs`` and ``colors`` one per segment."""
+    from pano4d.codec import segments_of
     from pano4d.codec.container import read_container
 
-    _, secs = read_container(stream)
-    vf = dec.n_vertices * dec.n_frames
-    color_bytes = len(secs.get(b"COLR", b""))
+    vf = sum(d.animation.n_vertices * d.animation.n_frames for d in decs)
+    n_frames = sum(d.animation.n_frames for d in decs)
+    color_bytes = sum(len(read_container(sg.data)[1].get(b"COLR", b"")) for sg in segments_of(stream))
+    seen = np.concatenate([c.seen.mean(axis=1) for c in colors])
     for n, r in enumerate(per_frame):
-        r["color_seen"] = float(colors.seen[n].mean())
+        r["color_seen"] = float(seen[n])
     ys = [r["color_y_psnr"] for r in per_frame if "color_y_psnr" in r]
-    figures.update({"color": colors.kind, "color_bpvf": 8.0 * color_bytes / vf,
+    filled = sum(c.filled_share * c.seen.size for c in colors) / sum(c.seen.size for c in colors)
+    figures.update({"color": colors[0].kind, "color_bpvf": 8.0 * color_bytes / vf,
                     "geometry_bpvf": 8.0 * (len(stream) - color_bytes) / vf,
-                    "mbit_per_s": 8.0 * len(stream) / (dec.n_frames / fps) / 1e6,
+                    "mbit_per_s": 8.0 * len(stream) / (n_frames / fps) / 1e6,
                     "color_y_psnr_mean": float(np.mean(ys)), "color_y_psnr_min": float(np.min(ys)),
                     "color_u_psnr_mean": float(np.mean([r["color_u_psnr"] for r in per_frame if "color_u_psnr" in r])),
                     "color_v_psnr_mean": float(np.mean([r["color_v_psnr"] for r in per_frame if "color_v_psnr" in r])),
-                    "color_filled_share": colors.filled_share,
+                    "color_filled_share": float(filled),
                     "worst_color_frame": int(np.argmin([r.get("color_y_psnr", np.inf) for r in per_frame]))})
 
 
@@ -380,7 +445,7 @@ def _frame_color(src: Path, name: str, dist: dict, dec_v: np.ndarray, faces: np.
 
 
 def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progress, iterations, force,
-                    colors=None, color_bpvf: float = 0.8, src: Path | None = None, names=None, tr=None
+                    colors=None, color_bpvf: float = 0.8, src: Path | None = None, names=None, tr=None, tag: str = ""
                     ) -> tuple[bytes, dict]:
     """Encode ``sequence.p4d`` at ``bpvf``, skipped when the tracked animation, the colours and
     the options are unchanged; returns the stream and the encoder's report.
@@ -404,9 +469,10 @@ def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progre
     key = _digest_arrays(anim.faces, anim.vertices, *(() if colors is None else (colors.colors, colors.seen))) + json.dumps(
         {k: v for k, v in vars(opts).items() if k != "progress"}, sort_keys=True, default=str) + (
         "" if colors is None else f"color_bpvf={color_bpvf},at-decoded")
-    stream_path = out / "sequence.p4d"
-    if not force and stages.fresh("compress", key, stream_path):
-        return stream_path.read_bytes(), stages.keys["compress"]["report"]
+    # one segment: the run's stream itself; several: each segment's, packed after (_pack_stage)
+    stream_path = out / "sequence.p4d" if not tag else out / "work" / f"sequence{tag}.p4d"
+    if not force and stages.fresh("compress" + tag, key, stream_path):
+        return stream_path.read_bytes(), stages.keys["compress" + tag]["report"]
     stream, rep = encode(anim, opts)
     if colors is not None:
         from pano4d.track.color import transfer_colors
@@ -426,22 +492,30 @@ def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progre
     with atomic_path(stream_path) as tmp:
         tmp.write_bytes(stream)
     enc = dataclasses.asdict(rep)
-    stages.done("compress", key, report=enc)
+    stages.done("compress" + tag, key, report=enc)
     return stream, enc
 
 
 def _decode_stage(stream: bytes, stream_path: Path, decoded_path: Path, fps: float):
-    """Decode the stream as a user would and write ``decoded.npz`` (with ``colors (N, V, 3)
-    uint8`` when the stream has colour); returns the animation and the colours (or ``None``)."""
+    """Decode the stream as a user would and write ``decoded.npz`` (``faces``, ``vertices``,
+    ``fps``, and ``colors (N, V, 3) uint8`` when the stream has colour; several segments: each
+    segment's keys prefixed ``s{k}.``, and ``segment_starts``); returns the
+    :class:`~pano4d.codec.Decoded` of each segment."""
     from pano4d._atomic import save_npz
-    from pano4d.codec import decode
+    from pano4d.codec import decode_segments
 
-    d = decode(stream, source=str(stream_path))
-    dec = d.animation
-    extra = {} if d.colors is None else {"colors": np.rint(d.colors * 255).astype(np.uint8)}
-    save_npz(decoded_path, faces=dec.faces.astype(np.int64), vertices=dec.vertices.astype(np.float32),
-             fps=np.float64(fps), **extra)
-    return dec, d.colors
+    decs = decode_segments(stream, source=str(stream_path))
+    arrays: dict[str, np.ndarray] = {"fps": np.float64(fps)}
+    for k, d in enumerate(decs):
+        pre = "" if len(decs) == 1 else f"s{k}."
+        arrays[pre + "faces"] = d.animation.faces.astype(np.int64)
+        arrays[pre + "vertices"] = d.animation.vertices.astype(np.float32)
+        if d.colors is not None:
+            arrays[pre + "colors"] = np.rint(d.colors * 255).astype(np.uint8)
+    if len(decs) > 1:
+        arrays["segment_starts"] = np.array([d.frames[0] for d in decs], np.int64)
+    save_npz(decoded_path, **arrays)
+    return decs
 
 
 #: a decoded vertex takes the scan's colour at its closest scan point within this distance, metres
@@ -452,14 +526,15 @@ DECODED_COLOR_DISTANCE_M = 0.02
 VISIBLE_KEYS: tuple[str, ...] = ("crumpled", "flipped", "scan_farthest_mm", "uncovered_5mm", "uncovered_10mm")
 
 
-def _evaluate_stage(src: Path, surfaces, names, tr, anim, dec, stream: bytes, bpvf: float, progress: bool,
-                    dec_colors: np.ndarray | None = None) -> tuple[list[dict], dict, list | None, float]:
+def _evaluate_stage(src: Path, surfaces, names, segs, decs, stream: bytes, bpvf: float, progress: bool,
+                    with_colors: bool = False) -> tuple[list[dict], dict, list | None, float]:
     """Per-frame table and sequence figures: the decoded and the tracked frames against the
     input scans (exact distances), the tracker's visible-failure figures, the ground truth
-    where ``pano4d synth`` left one; with ``dec_colors``, each frame's colour fidelity in the
-    same pass (the scan vertices' closest decoded points serve both). Also returns the scans'
-    per-vertex colours (for the viewer and the report) and the seconds the colour took."""
-    from pano4d.eval import bpvf as bpvf_of
+    where ``pano4d synth`` left one; with ``with_colors``, each frame's colour fidelity in the
+    same pass (the scan vertices' closest decoded points serve both). ``segs`` and ``decs``:
+    one :class:`~pano4d.track.Segment` and one :class:`~pano4d.codec.Decoded` per segment.
+    Also returns the scans' per-vertex colours (for the viewer and the report) and the
+    seconds the colour took."""
     from pano4d.eval import kg_error, scan_distances
 
     N = len(surfaces)
@@ -470,17 +545,19 @@ def _evaluate_stage(src: Path, surfaces, names, tr, anim, dec, stream: bytes, bp
         it = tqdm(it, desc="evaluating frames", unit="frame")
     dist_dec, dist_trk = [], []
     color_rows: list[dict] = [{} for _ in range(N)]
-    scan_colors: list | None = None if dec_colors is None else []
+    scan_colors: list | None = [] if with_colors else None
     color_seconds = 0.0
     for n in it:
-        d = scan_distances(dec.vertices[n], dec.faces, surfaces[n], keep_closest=dec_colors is not None)
-        if dec_colors is not None:
+        k, j = _locate(segs, n)
+        dec, tr = decs[k].animation, segs[k].tracked
+        d = scan_distances(dec.vertices[j], dec.faces, surfaces[n], keep_closest=with_colors)
+        if with_colors:
             tc = time.perf_counter()
-            color_rows[n], sc = _frame_color(src, names[n], d, dec.vertices[n], dec.faces, dec_colors[n], n)
+            color_rows[n], sc = _frame_color(src, names[n], d, dec.vertices[j], dec.faces, decs[k].colors[j], n)
             scan_colors.append(sc)
             color_seconds += time.perf_counter() - tc
-        dist_dec.append({k: x for k, x in d.items() if not isinstance(x, np.ndarray)})
-        dist_trk.append(scan_distances(anim.vertices[n], anim.faces, surfaces[n]))
+        dist_dec.append({x: y for x, y in d.items() if not isinstance(y, np.ndarray)})
+        dist_trk.append(scan_distances(tr.vertices[j], tr.faces, surfaces[n]))
         surfaces[n].drop_caches()  # one frame's closest-point index at a time
     gt_err = gt_dec = None
     gt_file = src / "groundtruth.npz"
@@ -489,46 +566,70 @@ def _evaluate_stage(src: Path, surfaces, names, tr, anim, dec, stream: bytes, bp
 
         gt = GroundTruth.load(gt_file)
         if len(gt) == N and list(gt.names) == names:
-            f, b = gt.scan(tr.reference)
             gt_err = np.empty(N)
             gt_dec = np.empty(N)
-            for n in range(N):
-                truth = gt.points_on(n, f, b)
-                gt_err[n] = 100.0 * np.linalg.norm(anim.vertices[n] - truth, axis=1).mean()
-                gt_dec[n] = 100.0 * np.linalg.norm(dec.vertices[n] - truth, axis=1).mean()
-    visible = tr.stats.get("visible") or [{} for _ in range(N)]
-    flags = tr.stats.get("flags") or [[] for _ in range(N)]
-    details = tr.stats.get("flag_details") or [[] for _ in range(N)]
+            for k, sg in enumerate(segs):
+                f, b = gt.scan(sg.reference)
+                for j in range(sg.tracked.n_frames):
+                    truth = gt.points_on(sg.start + j, f, b)
+                    gt_err[sg.start + j] = 100.0 * np.linalg.norm(sg.tracked.vertices[j] - truth, axis=1).mean()
+                    gt_dec[sg.start + j] = 100.0 * np.linalg.norm(decs[k].animation.vertices[j] - truth, axis=1).mean()
+
+    def per_segment(key: str) -> list:
+        got: list = []
+        for sg in segs:
+            got += sg.tracked.stats.get(key) or [({} if key == "visible" else []) for _ in range(sg.tracked.n_frames)]
+        return got
+
+    visible, flags, details = per_segment("visible"), per_segment("flags"), per_segment("flag_details")
     per_frame = []
     for n in range(N):
-        tp = tr.topology[n]
-        row = {"frame": n, "name": names[n], "vertices": surfaces[n].n_vertices, "genus": tp.genus,
+        k, j = _locate(segs, n)
+        tr = segs[k].tracked
+        tp = tr.topology[j]
+        row = {"frame": n, "name": names[n], "segment": k, "vertices": surfaces[n].n_vertices, "genus": tp.genus,
                "boundaries": tp.boundaries, "components": tp.components,
                "hausdorff_mm": 1000 * dist_dec[n]["hausdorff"], "mean_mm": 1000 * dist_dec[n]["mean"],
                "to_scan_mean_mm": 1000 * dist_dec[n]["to_scan_mean"],
                "from_scan_mean_mm": 1000 * dist_dec[n]["from_scan_mean"],
+               "scan_farthest_decoded_mm": 1000 * dist_dec[n]["from_scan_max"],
                "tracked_hausdorff_mm": 1000 * dist_trk[n]["hausdorff"], "tracked_mean_mm": 1000 * dist_trk[n]["mean"],
-               "confidence": float(tr.confidence[n].mean()), "outlier_share": float(tr.outlier[n].mean()),
-               **{k: float(visible[n][k]) for k in VISIBLE_KEYS if k in visible[n]},
+               "confidence": float(tr.confidence[j].mean()), "outlier_share": float(tr.outlier[j].mean()),
+               **{x: float(visible[n][x]) for x in VISIBLE_KEYS if x in visible[n]},
                "flags": list(flags[n]), "flag_details": list(details[n]), **color_rows[n]}
         if gt_err is not None:
             row["gt_error_cm"] = float(gt_err[n])
             row["gt_error_decoded_cm"] = float(gt_dec[n])
         per_frame.append(row)
     worst = int(np.argmax([r["hausdorff_mm"] for r in per_frame]))
-    figures = {"frames": N, "vertices": anim.n_vertices, "reference": tr.reference,
-               "reference_name": names[tr.reference], "bpvf": bpvf_of(len(stream), anim.n_vertices, anim.n_frames),
-               "target_bpvf": bpvf, "stream_bytes": len(stream), "kg": kg_error(anim.vertices, dec.vertices),
+    vf = sum(sg.tracked.n_vertices * sg.tracked.n_frames for sg in segs)
+    # KG over the whole sequence: each segment's squared errors and spreads summed
+    num = sum(float(np.sum((d.animation.vertices.astype(np.float64) - sg.tracked.vertices) ** 2))
+              for sg, d in zip(segs, decs, strict=True))
+    den = sum(float(np.sum((sg.tracked.vertices - sg.tracked.vertices.mean(0, keepdims=True)) ** 2)) for sg in segs)
+    kg = kg_error(segs[0].tracked.vertices, decs[0].animation.vertices) if len(segs) == 1 else (
+        100.0 * np.sqrt(num) / max(np.sqrt(den), 1e-30))
+    conf = np.concatenate([sg.tracked.confidence.ravel() for sg in segs])
+    outl = np.concatenate([sg.tracked.outlier.ravel() for sg in segs])
+    ref0 = segs[0].reference
+    figures = {"frames": N, "vertices": segs[0].tracked.n_vertices if len(segs) == 1 else int(round(vf / N)),
+               "reference": ref0, "reference_name": names[ref0], "bpvf": 8.0 * len(stream) / vf,
+               "target_bpvf": bpvf, "stream_bytes": len(stream), "kg": float(kg),
+               "segments": len(segs),
+               "segment_table": [{"start": sg.start, "stop": sg.stop, "reference": sg.reference,
+                                  "reference_name": names[sg.reference], "vertices": sg.tracked.n_vertices,
+                                  "why": sg.tracked.stats.get("segment", "first")} for sg in segs],
                "hausdorff_mm_mean": float(np.mean([r["hausdorff_mm"] for r in per_frame])),
                "hausdorff_mm_max": float(np.max([r["hausdorff_mm"] for r in per_frame])),
+               "scan_farthest_decoded_mm_max": float(np.max([r["scan_farthest_decoded_mm"] for r in per_frame])),
                "mean_mm": float(np.mean([r["mean_mm"] for r in per_frame])),
                "tracked_mean_mm": float(np.mean([r["tracked_mean_mm"] for r in per_frame])),
                "tracked_hausdorff_mm_mean": float(np.mean([r["tracked_hausdorff_mm"] for r in per_frame])),
-               "confidence_mean": float(tr.confidence.mean()), "outlier_share": float(tr.outlier.mean()),
+               "confidence_mean": float(conf.mean()), "outlier_share": float(outl.mean()),
                "worst_frame": worst, "worst_frame_name": names[worst], "draco11_bpvf_of_scans": _draco_bpvf(surfaces),
                "input_vertices_mean": float(np.mean([s.n_vertices for s in surfaces])),
                "flagged_frames": [n for n in range(N) if flags[n]]}
-    if "crumpled" in per_frame[0]:
+    if all("crumpled" in r for r in per_frame):
         figures.update({"crumpled_max": max(r["crumpled"] for r in per_frame),
                         "scan_farthest_mm_max": max(r["scan_farthest_mm"] for r in per_frame),
                         "uncovered_5mm_max": max(r["uncovered_5mm"] for r in per_frame),
@@ -549,35 +650,45 @@ def worst_visible_frame(per_frame: list[dict]) -> int:
                                   per_frame[n].get("scan_farthest_mm", 0.0))))
 
 
-def _write_outputs(out: Path, src: Path, names, surfaces, tr, anim, dec, info: dict, up: str, fps: float,
-                   dec_colors: np.ndarray | None = None, scan_colors: list | None = None) -> dict[str, float]:
-    """Exports, viewer and report; returns the seconds each took."""
+def _write_outputs(out: Path, src: Path, names, surfaces, segs, decs, info: dict, up: str, fps: float,
+                   scan_colors: list | None = None) -> dict[str, float]:
+    """Exports, viewer and report; returns the seconds each took. Several segments: one glb
+    (a node per segment, shown in its frames), a pc2 + obj per segment, one USD with
+    time-sampled topology; the meshopt glb holds one mesh and is left out."""
     import time
 
-    from pano4d.io.export import save_glb, save_meshopt_glb, save_pc2, save_usd
+    from pano4d.io.export import save_glb, save_glb_segments, save_meshopt_glb, save_pc2, save_usd
     from pano4d.viz.report import write_report
-    from pano4d.viz.track import reference_texture
     from pano4d.viz.viewer import write_viewer
 
     seconds = {}
     t = time.perf_counter()
-    # the glb's COLOR_0: the decoded colour of the reference frame (glTF animates positions, not colours)
-    ref_rgb = None if dec_colors is None else dec_colors[tr.reference]
-    save_glb(out / "sequence.glb", anim, base=tr.reference, names=names, up=up, colors=ref_rgb)
-    save_meshopt_glb(out / "sequence.meshopt.glb", anim, base=tr.reference, names=names, up=up)  # for the web
-    save_pc2(out / "sequence.pc2", anim, mesh_frame=tr.reference, up=up)  # + sequence.obj, the Mesh Cache modifier's mesh
-    save_usd(out / "sequence.usdc", anim, up=up)
+    if len(segs) == 1:
+        tr, anim, dec_colors = segs[0].tracked, segs[0].tracked.animation(), decs[0].colors
+        # the glb's COLOR_0: the decoded colour of the reference frame (glTF animates positions, not colours)
+        ref_rgb = None if dec_colors is None else dec_colors[tr.reference]
+        save_glb(out / "sequence.glb", anim, base=tr.reference, names=names, up=up, colors=ref_rgb)
+        save_meshopt_glb(out / "sequence.meshopt.glb", anim, base=tr.reference, names=names, up=up)  # for the web
+        save_pc2(out / "sequence.pc2", anim, mesh_frame=tr.reference, up=up)  # + sequence.obj, the Mesh Cache modifier's mesh
+        save_usd(out / "sequence.usdc", anim, up=up)
+    else:
+        parts = [(sg.start, sg.tracked.animation(), sg.tracked.reference, names[sg.start:sg.stop],
+                  None if d.colors is None else d.colors[sg.tracked.reference]) for sg, d in zip(segs, decs, strict=True)]
+        save_glb_segments(out / "sequence.glb", parts, up=up)
+        for k, sg in enumerate(segs):  # Blender's Mesh Cache holds one mesh: an object per segment
+            save_pc2(out / f"sequence.seg{k}.pc2", sg.tracked.animation(), start_frame=float(sg.start),
+                     mesh_frame=sg.tracked.reference, up=up)
+        save_usd(out / "sequence.usdc", [(sg.start, sg.tracked.animation()) for sg in segs], up=up)
     seconds["export"] = time.perf_counter() - t
     t = time.perf_counter()
     write_viewer(out / "viewer.html", (out / "sequence.p4d").read_bytes(), names=names,
                  scans=[(s.vertices, s.faces, None if scan_colors is None or scan_colors[n] is None
                          or len(scan_colors[n]) != s.n_vertices else scan_colors[n] / 255.0)
                         for n, s in enumerate(surfaces)], up=up, title=f"pano4d: {src.name} (decoded)",
-                 reference=tr.reference)
-    colors = reference_texture(anim.vertices[tr.reference])
+                 reference=segs[0].reference, references=[sg.reference for sg in segs] if len(segs) > 1 else None)
     seconds["viewer"] = time.perf_counter() - t
     t = time.perf_counter()
-    write_report(out / "report.html", info, anim, dec, surfaces, colors, up=up, decoded_colors=dec_colors,
+    write_report(out / "report.html", info, [sg.tracked for sg in segs], [d for d in decs], surfaces, up=up,
                  scan_colors=scan_colors)
     seconds["report"] = time.perf_counter() - t
     return seconds

@@ -19,6 +19,14 @@ MAGIC = b"P4D\x1a"
 VERSION = 3  # 2: parallelogram-predicted codes, per-row weight scales; 3: + per-vertex colour (COLR)
 #: Versions this reader decodes (a version 2 file is a version 3 file without colour).
 READS = (2, 3)
+#: A stream of several segments (each its own mesh): a segment table, then one version-3
+#: stream per segment (``docs/format.md``). One segment is written as version 3.
+VERSION_SEGMENTS = 4
+#: Version-4 head after the magic and version: n_segments (u16), frames (u32), fps (f32).
+_SEG_HEAD = struct.Struct("<HIf")
+#: One segment-table entry: first frame, frames, bytes of its stream (u32 each).
+_SEG_ENTRY = struct.Struct("<III")
+MAX_SEGMENTS = 4096
 #: Fixed header: frames, vertices, faces (u32), fps (f32), code_size, hidden1, hidden2 (u16),
 #: q_code, q_weight, q_linear (u8), flags (u16), n_sections (u16).
 _HEADER = struct.Struct("<IIIfHHHBBBHH")
@@ -94,6 +102,8 @@ def read_container(data: bytes, source: str | None = None) -> tuple[Header, dict
     if n < 8 or data[:4] != MAGIC:
         raise InputError("not a pano4d .p4d file (bad magic)", source)
     version, hlen = struct.unpack_from("<HH", data, 4)
+    if version == VERSION_SEGMENTS:
+        raise InputError("a stream of several segments: read each with segments_of()", source)
     if version not in READS:
         raise InputError(f"unsupported .p4d version {version} (this pano4d reads {', '.join(map(str, READS))})",
                          source)
@@ -127,6 +137,91 @@ def read_container(data: bytes, source: str | None = None) -> tuple[Header, dict
     if version < 3 and b"COLR" in sections:
         raise InputError("a version 2 file cannot hold a COLR section", source)
     return header, sections
+
+
+@dataclass(frozen=True)
+class StreamSegment:
+    """One segment of a stream: frames ``start .. start + frames - 1`` of the sequence, coded
+    as a complete version-3 stream (``data``) of their own mesh."""
+
+    start: int
+    frames: int
+    data: bytes
+
+
+def pack_segments(streams: list[bytes], fps: float) -> bytes:
+    """Several segments' version-3 streams (in frame order) -> one stream; one segment is
+    returned as it is (a version-3 file, what a sequence without segments always was)."""
+    if not streams:
+        raise ValueError("no segments")
+    if len(streams) == 1:
+        return streams[0]
+    if len(streams) > MAX_SEGMENTS:
+        raise ValueError(f"at most {MAX_SEGMENTS} segments")
+    counts = [read_container(s)[0].frames for s in streams]
+    starts = [0]
+    for c in counts[:-1]:
+        starts.append(starts[-1] + c)
+    head = MAGIC + struct.pack("<HH", VERSION_SEGMENTS, _SEG_HEAD.size) + _SEG_HEAD.pack(len(streams), sum(counts), fps)
+    table = b"".join(_SEG_ENTRY.pack(a, c, len(s)) for a, c, s in zip(starts, counts, streams, strict=True))
+    return b"".join([head, struct.pack("<I", zlib.crc32(head)), table, struct.pack("<I", zlib.crc32(table)), *streams])
+
+
+def segments_of(data: bytes, source: str | None = None) -> list[StreamSegment]:
+    """The segments of a stream: one for a version-2 or -3 file, the table of a version-4
+    one (every entry checked: contiguous frames from 0, lengths that add up to the file,
+    each segment a version-3 stream of its frame count and the stream's frame rate)."""
+    n = len(data)
+    if n < 8 or data[:4] != MAGIC:
+        raise InputError("not a pano4d .p4d file (bad magic)", source)
+    version, hlen = struct.unpack_from("<HH", data, 4)
+    if version != VERSION_SEGMENTS:
+        hdr, _ = read_container(data, source)
+        return [StreamSegment(0, hdr.frames, data)]
+    if hlen != _SEG_HEAD.size:
+        raise InputError(f"corrupt header length {hlen}", source)
+    if n < 8 + hlen + 4:
+        raise InputError("truncated file (header)", source)
+    if zlib.crc32(data[: 8 + hlen]) != struct.unpack_from("<I", data, 8 + hlen)[0]:
+        raise InputError("corrupt header (CRC mismatch)", source)
+    count, frames, fps = _SEG_HEAD.unpack_from(data, 8)
+    if not 2 <= count <= MAX_SEGMENTS:
+        raise InputError(f"corrupt header: {count} segments outside [2, {MAX_SEGMENTS}]", source)
+    if not 1 <= frames <= LIMITS["frames"] or not 0 < fps < 10_000:
+        raise InputError(f"corrupt header: frames = {frames}, fps = {fps}", source)
+    pos = 8 + hlen + 4
+    tlen = count * _SEG_ENTRY.size
+    if pos + tlen + 4 > n:
+        raise InputError(f"truncated file (segment table of {count} entries)", source)
+    table = data[pos : pos + tlen]
+    if zlib.crc32(table) != struct.unpack_from("<I", data, pos + tlen)[0]:
+        raise InputError("corrupt segment table (CRC mismatch)", source)
+    pos += tlen + 4
+    out: list[StreamSegment] = []
+    start = 0
+    for k in range(count):
+        a, c, length = _SEG_ENTRY.unpack_from(table, k * _SEG_ENTRY.size)
+        if a != start or c < 1:
+            raise InputError(f"corrupt segment table (segment {k} starts at frame {a} with {c} frames, "
+                             f"expected to start at {start})", source)
+        if length > n - pos:
+            raise InputError(f"truncated file (segment {k} claims {length} bytes, {n - pos} left)", source)
+        sub = data[pos : pos + length]
+        try:
+            hdr, _ = read_container(sub, source)
+        except InputError as exc:
+            raise InputError(f"segment {k}: {exc.message}", source) from None
+        if hdr.frames != c or abs(hdr.fps - fps) > 1e-3 * fps:
+            raise InputError(f"corrupt segment table (segment {k}: {c} frames at {fps:g} fps, its stream "
+                             f"{hdr.frames} at {hdr.fps:g})", source)
+        out.append(StreamSegment(a, c, sub))
+        start += c
+        pos += length
+    if start != frames:
+        raise InputError(f"corrupt segment table (segments hold {start} frames, the header {frames})", source)
+    if pos != n:
+        raise InputError(f"{n - pos} trailing bytes after the last segment", source)
+    return out
 
 
 def lzma_pack(raw: bytes) -> bytes:

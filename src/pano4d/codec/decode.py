@@ -8,7 +8,17 @@ import numpy as np
 
 from pano4d.codec.bitstream import unpack_codes
 from pano4d.codec.connectivity import decode_connectivity
-from pano4d.codec.container import COLOR_SPACE_BT709, COLR_HEAD, LIMITS, MAX_Q_CODE, Header, lzma_unpack, read_container
+from pano4d.codec.container import (
+    COLOR_SPACE_BT709,
+    COLR_HEAD,
+    LIMITS,
+    MAX_Q_CODE,
+    Header,
+    StreamSegment,
+    lzma_unpack,
+    read_container,
+    segments_of,
+)
 from pano4d.codec.layout import DecoderLayout, unpack_weights
 from pano4d.codec.predict import Predictor
 from pano4d.errors import InputError
@@ -18,13 +28,15 @@ from pano4d.ops.color import ycbcr_to_rgb
 
 @dataclass
 class Decoded:
-    """What :func:`decode` returns: the animation, the header and the frame range, and the
-    per-vertex colour when the stream has one (``colors (b - a, V, 3) float32`` sRGB in [0, 1])."""
+    """What :func:`decode` returns: the animation, the header and the frame range (sequence
+    indices), the per-vertex colour when the stream has one (``colors (b - a, V, 3) float32``
+    sRGB in [0, 1]), and the index of the segment these frames belong to (its mesh)."""
 
     animation: Animation
     header: Header
     frames: tuple[int, int]
     colors: np.ndarray | None = None
+    segment: int = 0
 
 
 def _parse_frames(frames: slice | tuple[int, int] | None, n: int) -> tuple[int, int]:
@@ -46,7 +58,48 @@ def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: s
            color: bool = True) -> Decoded:
     """Decode a ``.p4d`` stream (all frames, or ``frames = (a, b)`` at the cost of one
     hidden-layer pass for every vertex plus the output layer for those frames only); its
-    colour too when it has one and ``color`` is true."""
+    colour too when it has one and ``color`` is true.
+
+    A stream of several segments (each its own mesh) decodes here when the frames asked for
+    lie in one segment; :func:`decode_segments` decodes any range of it."""
+    segs = segments_of(data, source)
+    if len(segs) > 1:
+        a, b = _parse_frames(frames, segs[-1].start + segs[-1].frames)
+        inside = [k for k, s in enumerate(segs) if s.start <= a and b <= s.start + s.frames]
+        if not inside:
+            starts = ", ".join(str(s.start) for s in segs)
+            raise InputError(f"frames {a}:{b} span several of the stream's {len(segs)} segments (different meshes, "
+                             f"starting at frames {starts}): decode them with decode_segments, or ask for frames "
+                             "within one segment", source)
+        return _decode_segment(segs[inside[0]], inside[0], (a, b), source, color)
+    return _decode_one(data, frames, source, color)
+
+
+def decode_segments(data: bytes, frames: slice | tuple[int, int] | None = None, source: str | None = None,
+                    color: bool = True) -> list[Decoded]:
+    """Decode a stream segment by segment: one :class:`Decoded` per segment that holds frames
+    of the range (all frames by default), in frame order, ``frames`` in sequence indices.
+    A stream without segments gives one."""
+    segs = segments_of(data, source)
+    a, b = _parse_frames(frames, segs[-1].start + segs[-1].frames)
+    out = []
+    for k, s in enumerate(segs):
+        lo, hi = max(a, s.start), min(b, s.start + s.frames)
+        if lo < hi:
+            out.append(_decode_segment(s, k, (lo, hi), source, color))
+    return out
+
+
+def _decode_segment(seg: StreamSegment, k: int, frames: tuple[int, int], source: str | None, color: bool) -> Decoded:
+    try:
+        d = _decode_one(seg.data, (frames[0] - seg.start, frames[1] - seg.start), source, color)
+    except InputError as exc:
+        raise InputError(f"segment {k}: {exc.message}", source) from None
+    d.frames, d.segment = frames, k
+    return d
+
+
+def _decode_one(data: bytes, frames: slice | tuple[int, int] | None, source: str | None, color: bool) -> Decoded:
     hdr, secs = read_container(data, source)
     for tag in (b"NORM", b"CONN", b"CODE", b"DECW"):
         if tag not in secs:
@@ -70,8 +123,9 @@ def decode(data: bytes, frames: slice | tuple[int, int] | None = None, source: s
 
 
 def color_info(data: bytes, source: str | None = None) -> dict | None:
-    """The colour section's parameters (code size, widths, quantisation, bytes), or ``None``."""
-    _, secs = read_container(data, source)
+    """The colour section's parameters (code size, widths, quantisation, bytes), or ``None``
+    (a stream of several segments: the first segment's)."""
+    _, secs = read_container(segments_of(data, source)[0].data, source)
     if b"COLR" not in secs:
         return None
     blob = secs[b"COLR"]

@@ -237,7 +237,8 @@ def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fix
         if not rate_met:
             warnings.warn(RateWarning(f"a {opt.bpvf:g} bpvf budget ({opt.bpvf * v * n / 8 / 1024:.1f} KiB for {n} frames x "
                                       f"{v} vertices) is below the smallest stream (connectivity and decoder alone); "
-                                      "encoding the smallest plan instead: the stream will be larger than asked"),
+                                      "spending it on the motion, the connectivity on top: the stream will be larger "
+                                      "than asked"),
                           stacklevel=3)
         if opt.hidden is not None:
             hidden = opt.hidden

@@ -93,8 +93,13 @@ def plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: 
     the decoder weights; the distortion by the PCA tail energy
     plus the quantisation noise ``step^2 / 12`` per entry (sizes from the entropy of the
     predicted entries' residuals, :func:`entropy_bytes`). Returns ``(k, hidden, q_code)``
-    of least distortion within the budget, and whether any plan fits it (``False``: the
-    smallest plan, ``min_k`` functions at 8 bits, which the caller must report).
+    of least distortion within the budget, and whether any plan fits it. When none does
+    (the connectivity alone is over the budget: a short clip, e.g. a segment of a few
+    frames), the plan is the best one for the budget spent on the motion alone, the
+    connectivity on top (``False``, which the caller must report): the smallest plan, ``min_k``
+    functions at 8 bits, had a 6-frame, 16k-vertex segment 40-60 mm off on average (300 mm
+    at worst) where the budget spent on the motion keeps it within a few millimetres
+    (``docs/benchmarks/pipeline.md``, segments).
 
     Widths 16 or 32, ``k`` up to 512. Plans whose estimated KG error is below 0.001
     count as equal (the fit of the trained decoder, not the budget, limits them there),
@@ -103,6 +108,19 @@ def plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: 
     (Before per-row weight scales, wide decoders for 4-8 bpvf lost fidelity: the
     per-tensor scale of the linear path; that is why this range was once capped.)
     """
+
+    got = _plan(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k)
+    if got is not None:
+        return (*got, True)
+    got = _plan(x, target_bytes + fixed_bytes, fixed_bytes, q_weight, q_linear, pred, min_k)
+    if got is not None:
+        return (*got, False)
+    return min_k, (16, 16), 8, False
+
+
+def _plan(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int, pred: Predictor,
+          min_k: int) -> tuple[int, tuple[int, int], int] | None:
+    """:func:`plan_rate`'s search: the least-distortion plan within ``target_bytes``, or ``None``."""
     from pano4d.codec.autoencoder import principal_directions
 
     v, _, n = x.shape
@@ -133,5 +151,5 @@ def plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: 
         if best is not None and best[1] < k and size > target_bytes and q == 6:
             break
     if best is None:
-        return min_k, (16, 16), 8, False
-    return best[1], best[2], best[3], True
+        return None
+    return best[1], best[2], best[3]

@@ -73,6 +73,10 @@ def load_animation(path: str | os.PathLike[str]) -> Animation:
             frames.append(m.vertices)
         return validate_animation(first.faces, np.stack(frames), p)
     z = load_npz(p)
+    if "segment_starts" in z:
+        raise InputError(f"a sequence in {len(z['segment_starts'])} segments (different meshes, starting at frames "
+                         f"{', '.join(str(int(x)) for x in z['segment_starts'])}): one animation is asked for here "
+                         "(pano4d export and decompress take segments)", p)
     missing = [k for k in ("faces", "vertices") if k not in z]
     if missing:
         raise InputError(f"animation .npz needs keys faces and vertices (missing {', '.join(missing)})", p)
@@ -97,3 +101,39 @@ def save_animation(path: str | os.PathLike[str], anim: Animation, frame_pattern:
     for n in range(anim.n_frames):
         save_mesh(p / frame_pattern.format(first_frame + n), anim.vertices[n], anim.faces,
                   colors=None if c8 is None else c8[n])
+
+
+def load_animation_segments(path: str | os.PathLike[str]) -> list[tuple[int, Animation, int, list[str] | None,
+                                                                        np.ndarray | None]]:
+    """Read an animation that may come in segments (``pano4d run``'s ``anim.npz`` or
+    ``decoded.npz``, ``pano4d track``'s output, ``pano4d decompress``'s ``.npz``): per segment
+    ``(first frame, Animation, reference frame in it (0 when not stored), frame names or
+    None, colours (N_k, V_k, 3) sRGB in [0, 1] or None)``. A file without segments gives one
+    (:func:`load_animation` and its optional ``reference``, ``frames``, ``colors``)."""
+    p = Path(path)
+    if p.is_dir():
+        return [(0, load_animation(p), 0, None, None)]
+    z = load_npz(p)
+    keys = ["" if "segment_starts" not in z else f"s{k}." for k in range(len(z.get("segment_starts", [0])))]
+    starts = [0] if "segment_starts" not in z else [int(x) for x in z["segment_starts"]]
+    fps = float(z["fps"]) if "fps" in z else None
+    out = []
+    for a, pre in zip(starts, keys, strict=True):
+        missing = [k for k in ("faces", "vertices") if pre + k not in z]
+        if missing:
+            raise InputError(f"animation .npz needs keys faces and vertices (missing {', '.join(pre + k for k in missing)})",
+                             p)
+        anim = validate_animation(z[pre + "faces"], z[pre + "vertices"], p)
+        f = z.get(pre + "fps", fps)
+        if f is not None:
+            anim.fps = float(f)
+        base = int(z[pre + "reference"]) if pre + "reference" in z else 0
+        names = [str(x) for x in z[pre + "frames"]] if pre + "frames" in z else None
+        colors = None
+        if pre + "colors" in z and z[pre + "colors"].shape == anim.vertices.shape:
+            c = z[pre + "colors"]
+            colors = c / 255.0 if c.dtype == np.uint8 else c
+        out.append((a, anim, base, names, colors))
+    if [a for a, *_ in out] != [0] + [a + an.n_frames for a, an, *_ in out[:-1]]:
+        raise InputError("segments are not contiguous from frame 0", p)
+    return out

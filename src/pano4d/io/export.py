@@ -53,7 +53,7 @@ def srgb_to_linear(c: np.ndarray) -> np.ndarray:
 
 
 def _morph_mesh(g, pos: int, idx: int, targets: list[dict], t_in: int, w_out: int, names: list[str] | None,
-                color: int | None = None):
+                color: int | None = None, node: int = 0, name: str = "pano4d"):
     """``(mesh, animation)`` of both glb writers (``g``: pygltflib): one primitive with its morph
     ``targets`` (frame 0's weights by default, ``extras.targetNames``) and the LINEAR weights
     animation of node 0 from the accessors ``t_in`` (times) and ``w_out`` (weights)."""
@@ -63,9 +63,9 @@ def _morph_mesh(g, pos: int, idx: int, targets: list[dict], t_in: int, w_out: in
     target_names = list(names) if names is not None and len(names) == N else [f"frame_{n:04d}" for n in range(N)]
     attrs = g.Attributes(POSITION=pos) if color is None else g.Attributes(POSITION=pos, COLOR_0=color)
     mesh = g.Mesh(primitives=[g.Primitive(attributes=attrs, indices=idx, mode=g.TRIANGLES, targets=targets)],
-                  weights=init, extras={"targetNames": target_names}, name="pano4d")
+                  weights=init, extras={"targetNames": target_names}, name=name)
     anim_g = g.Animation(name="pano4d", samplers=[g.AnimationSampler(input=t_in, output=w_out, interpolation="LINEAR")],
-                         channels=[g.AnimationChannel(sampler=0, target=g.AnimationChannelTarget(node=0, path="weights"))])
+                         channels=[g.AnimationChannel(sampler=0, target=g.AnimationChannelTarget(node=node, path="weights"))])
     return mesh, anim_g
 
 
@@ -98,15 +98,36 @@ def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None, up
     target ``n`` and 0 elsewhere, so linear interpolation blends consecutive frames; the
     mesh's default weights show frame 0. Normals are left out (viewers compute them).
     """
+    return _glb([(0, anim, base, names, colors)], up)
+
+
+def glb_segments_bytes(parts: list[tuple[int, Animation, int, list[str] | None, np.ndarray | None]], up: str = "z"
+                       ) -> bytes:
+    """glTF 2.0 binary of a sequence in segments (each its own mesh, ``pano4d.track.segments``):
+    one node per segment, each a :func:`glb_bytes` mesh with its morph targets, shown only in
+    its own frames.
+
+    Parameters
+    ----------
+    parts
+        Per segment, in frame order: ``(first frame, Animation, base frame in it, frame names
+        or None, (V_k, 3) sRGB colours or None)``; the segments' frames follow each other.
+    up
+        The animations' up axis.
+
+    Returns
+    -------
+    The ``.glb``'s bytes: one animation whose channels are each node's weights (keys at the
+    node's own frame times, ``start / fps`` on) and each node's scale, STEP-interpolated to
+    1 in its frames and 0 outside them (a player shows one segment at a time; the default
+    scene shows the first).
+    """
+    return _glb(parts, up)
+
+
+def _glb(parts: list[tuple[int, Animation, int, list[str] | None, np.ndarray | None]], up: str) -> bytes:
     import pygltflib as g
 
-    if not 0 <= base < anim.n_frames:
-        raise InputError(f"base frame {base} out of range (0..{anim.n_frames - 1})")
-    V = np.ascontiguousarray(to_y_up(anim.vertices, up), np.float32)
-    N, nv, _ = V.shape
-    ref = np.ascontiguousarray(V[base])
-    faces = np.ascontiguousarray(anim.faces, np.uint32)
-    times, weights = _morph_keys(anim)
     blobs: list[bytes] = []
     views: list[g.BufferView] = []
     accessors: list[g.Accessor] = []
@@ -128,24 +149,66 @@ def glb_bytes(anim: Animation, base: int = 0, names: list[str] | None = None, up
         accessors.append(acc)
         return len(accessors) - 1
 
-    pos = add(ref, g.FLOAT, g.VEC3, g.ARRAY_BUFFER, True)
-    idx = add(faces.ravel(), g.UNSIGNED_INT, g.SCALAR, g.ELEMENT_ARRAY_BUFFER, False)
-    col = None
-    if colors is not None:
-        c = np.asarray(colors)
-        if c.shape != (nv, 3):
-            raise InputError(f"expected colours of shape ({nv}, 3), got {c.shape}")
-        col = add(srgb_to_linear(c).astype(np.float32), g.FLOAT, g.VEC3, g.ARRAY_BUFFER, False)
-    targets = [{"POSITION": add(V[n] - ref, g.FLOAT, g.VEC3, g.ARRAY_BUFFER, True)} for n in range(N)]
-    t_in = add(times, g.FLOAT, g.SCALAR, None, True)
-    w_out = add(weights.ravel(), g.FLOAT, g.SCALAR, None, False)
-    mesh, anim_g = _morph_mesh(g, pos, idx, targets, t_in, w_out, names, col)
+    single = len(parts) == 1
+    fps = float(parts[0][1].fps if parts[0][1].fps > 0 else 30.0)
+    total = parts[-1][0] + parts[-1][1].n_frames
+    meshes, nodes = [], []
+    samplers: list = []
+    channels: list = []
+    for k, (start, anim, base, names, colors) in enumerate(parts):
+        if not 0 <= base < anim.n_frames:
+            raise InputError(f"base frame {base} out of range (0..{anim.n_frames - 1})")
+        V = np.ascontiguousarray(to_y_up(anim.vertices, up), np.float32)
+        N, nv, _ = V.shape
+        ref = np.ascontiguousarray(V[base])
+        times, weights = _morph_keys(anim)
+        pos = add(ref, g.FLOAT, g.VEC3, g.ARRAY_BUFFER, True)
+        idx = add(np.ascontiguousarray(anim.faces, np.uint32).ravel(), g.UNSIGNED_INT, g.SCALAR,
+                  g.ELEMENT_ARRAY_BUFFER, False)
+        col = None
+        if colors is not None:
+            c = np.asarray(colors)
+            if c.shape != (nv, 3):
+                raise InputError(f"expected colours of shape ({nv}, 3), got {c.shape}")
+            col = add(srgb_to_linear(c).astype(np.float32), g.FLOAT, g.VEC3, g.ARRAY_BUFFER, False)
+        targets = [{"POSITION": add(V[n] - ref, g.FLOAT, g.VEC3, g.ARRAY_BUFFER, True)} for n in range(N)]
+        t_in = add(times + np.float32(start / fps), g.FLOAT, g.SCALAR, None, True)
+        w_out = add(weights.ravel(), g.FLOAT, g.SCALAR, None, False)
+        name = "pano4d" if single else f"pano4d_segment_{k}"
+        mesh, anim_g = _morph_mesh(g, pos, idx, targets, t_in, w_out, names, col, node=k, name=name)
+        meshes.append(mesh)
+        for smp, ch in zip(anim_g.samplers, anim_g.channels, strict=True):
+            ch.sampler = len(samplers)
+            samplers.append(smp)
+            channels.append(ch)
+        node = g.Node(mesh=k, name=name)
+        if not single:  # shown in frames start .. start + N - 1 only
+            stop = start + N
+            keys = sorted({0, start, stop} - ({total} if stop >= total else set()))
+            ks = np.array([[1.0] * 3 if start <= t < stop else [0.0] * 3 for t in keys], np.float32)
+            s_in = add(np.array(keys, np.float32) / np.float32(fps), g.FLOAT, g.SCALAR, None, True)
+            s_out = add(ks, g.FLOAT, g.VEC3, None, False)
+            channels.append(g.AnimationChannel(sampler=len(samplers),
+                                               target=g.AnimationChannelTarget(node=k, path="scale")))
+            samplers.append(g.AnimationSampler(input=s_in, output=s_out, interpolation="STEP"))
+            node.scale = [1.0, 1.0, 1.0] if start == 0 else [0.0, 0.0, 0.0]
+        nodes.append(node)
     blob = b"".join(blobs)
-    gltf = g.GLTF2(asset=g.Asset(version="2.0", generator="pano4d"), scene=0, scenes=[g.Scene(nodes=[0])],
-                   nodes=[g.Node(mesh=0, name="pano4d")], meshes=[mesh], accessors=accessors, bufferViews=views,
-                   buffers=[g.Buffer(byteLength=len(blob))], animations=[anim_g])
+    gltf = g.GLTF2(asset=g.Asset(version="2.0", generator="pano4d"), scene=0,
+                   scenes=[g.Scene(nodes=list(range(len(nodes))))], nodes=nodes, meshes=meshes, accessors=accessors,
+                   bufferViews=views, buffers=[g.Buffer(byteLength=len(blob))],
+                   animations=[g.Animation(name="pano4d", samplers=samplers, channels=channels)])
     gltf.set_binary_blob(blob)
     return b"".join(gltf.save_to_bytes())
+
+
+def save_glb_segments(path: str | os.PathLike[str], parts, up: str = "z") -> Path:
+    """Write :func:`glb_segments_bytes` to ``path`` atomically."""
+    p = Path(path)
+    data = glb_segments_bytes(parts, up)
+    with atomic_path(p) as tmp:
+        tmp.write_bytes(data)
+    return p
 
 
 def glb_meshopt_bytes(anim: Animation, base: int = 0, names: list[str] | None = None, up: str = "z") -> bytes:
@@ -328,14 +391,15 @@ def load_pc2(path: str | os.PathLike[str]) -> tuple[np.ndarray, float, float]:
 
 
 def save_obj_sequence(folder: str | os.PathLike[str], anim: Animation, pattern: str = "frame_{:04d}.obj",
-                      up: str = "z", colors: np.ndarray | None = None) -> Path:
+                      up: str = "z", colors: np.ndarray | None = None, first: int = 0) -> Path:
     """One OBJ per frame (same vertex order and faces in each) into ``folder``, +Y up as OBJ
     readers expect (:func:`to_y_up` from the animation's ``up``; see :func:`save_pc2`); with
-    ``colors (N, V, 3)`` (sRGB in [0, 1]) each vertex line carries its colour (``v x y z r g b``)."""
+    ``colors (N, V, 3)`` (sRGB in [0, 1]) each vertex line carries its colour (``v x y z r g b``);
+    file ``n`` is numbered ``first + n``."""
     d = Path(folder)
     d.mkdir(parents=True, exist_ok=True)
     for n in range(anim.n_frames):
-        save_mesh(d / pattern.format(n), to_y_up(anim.vertices[n], up), anim.faces,
+        save_mesh(d / pattern.format(first + n), to_y_up(anim.vertices[n], up), anim.faces,
                   colors=None if colors is None else colors[n])
     return d
 
@@ -347,9 +411,13 @@ def save_ply_sequence(folder: str | os.PathLike[str], anim: Animation, pattern: 
     return save_obj_sequence(folder, anim, pattern, up, colors)
 
 
-def save_usd(path: str | os.PathLike[str], anim: Animation, up: str = "z", name: str = "sequence") -> Path:
+def save_usd(path: str | os.PathLike[str], anim: Animation | list[tuple[int, Animation]], up: str = "z",
+             name: str = "sequence") -> Path:
     """Write ``anim`` as USD (``usd-core``): one ``UsdGeom.Mesh`` whose ``points`` (and
-    ``extent``) carry one time sample per frame, time code ``n`` = frame ``n``.
+    ``extent``) carry one time sample per frame, time code ``n`` = frame ``n``. A sequence in
+    segments (``[(first frame, Animation), ...]``, each its own mesh) is the same prim with
+    its topology (``faceVertexCounts``, ``faceVertexIndices``) time-sampled at each segment's
+    first frame, which USD holds until the next.
 
     The stage states what a reader needs to place it: ``upAxis`` = ``up`` (USD supports Y
     and Z up, so positions are written as they are), ``metersPerUnit`` = 1,
@@ -373,9 +441,10 @@ def save_usd(path: str | os.PathLike[str], anim: Animation, up: str = "z", name:
     p = Path(path)
     if p.suffix.lower() not in (".usdc", ".usda", ".usd"):
         raise InputError("a USD file must end in .usdc, .usda or .usd", p)
-    V = np.ascontiguousarray(anim.vertices, np.float32)
-    N = len(V)
-    fps = float(anim.fps if anim.fps > 0 else 30.0)
+    parts = [(0, anim)] if isinstance(anim, Animation) else list(anim)
+    V = [np.ascontiguousarray(a.vertices, np.float32) for _, a in parts]
+    N = parts[-1][0] + len(V[-1])
+    fps = float(parts[0][1].fps if parts[0][1].fps > 0 else 30.0)
     layer = Sdf.Layer.CreateAnonymous("pano4d" + (".usdc" if p.suffix.lower() == ".usd" else p.suffix.lower()))
     stage = Usd.Stage.Open(layer)
     UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.z if up == "z" else UsdGeom.Tokens.y)
@@ -387,16 +456,24 @@ def save_usd(path: str | os.PathLike[str], anim: Animation, up: str = "z", name:
     root = UsdGeom.Xform.Define(stage, "/pano4d")
     stage.SetDefaultPrim(root.GetPrim())
     mesh = UsdGeom.Mesh.Define(stage, f"/pano4d/{name}")
-    faces = np.ascontiguousarray(anim.faces, np.int32)
-    mesh.CreateFaceVertexCountsAttr(Vt.IntArray.FromNumpy(np.full(len(faces), 3, np.int32)))
-    mesh.CreateFaceVertexIndicesAttr(Vt.IntArray.FromNumpy(faces.ravel()))
+    counts, indices = mesh.CreateFaceVertexCountsAttr(), mesh.CreateFaceVertexIndicesAttr()
+    for start, a in parts:
+        faces = np.ascontiguousarray(a.faces, np.int32)
+        fc, fi = Vt.IntArray.FromNumpy(np.full(len(faces), 3, np.int32)), Vt.IntArray.FromNumpy(faces.ravel())
+        if len(parts) == 1:
+            counts.Set(fc)
+            indices.Set(fi)
+        else:
+            counts.Set(fc, Usd.TimeCode(float(start)))
+            indices.Set(fi, Usd.TimeCode(float(start)))
     mesh.CreateSubdivisionSchemeAttr(UsdGeom.Tokens.none)
     mesh.CreateOrientationAttr(UsdGeom.Tokens.rightHanded)
     points, extent = mesh.CreatePointsAttr(), mesh.CreateExtentAttr()
-    for n in range(N):
-        t = Usd.TimeCode(float(n))
-        points.Set(Vt.Vec3fArray.FromNumpy(V[n]), t)
-        extent.Set(Vt.Vec3fArray.FromNumpy(np.stack([V[n].min(0), V[n].max(0)])), t)
+    for (start, _), Vk in zip(parts, V, strict=True):
+        for j in range(len(Vk)):
+            t = Usd.TimeCode(float(start + j))
+            points.Set(Vt.Vec3fArray.FromNumpy(Vk[j]), t)
+            extent.Set(Vt.Vec3fArray.FromNumpy(np.stack([Vk[j].min(0), Vk[j].max(0)])), t)
     with atomic_path(p) as tmp:
         if not layer.Export(str(tmp)):
             raise OSError(f"{p}: USD could not write the file")
@@ -445,4 +522,39 @@ def export_animation(anim: Animation, to: str, out: str | os.PathLike[str], base
         return save_obj_sequence(out, anim, up=up, colors=colors)
     if to == "usd":
         return save_usd(out, anim, up)
+    raise InputError(f"unknown export format {to!r} (one of {', '.join(EXPORT_FORMATS)})")
+
+
+#: One segment for :func:`export_segments`: ``(first frame, Animation, base frame in it,
+#: frame names or None, (N_k, V_k, 3) sRGB colours or None)``.
+SegmentPart = tuple[int, Animation, int, "list[str] | None", "np.ndarray | None"]
+
+
+def export_segments(parts: list[SegmentPart], to: str, out: str | os.PathLike[str], up: str = "z") -> Path:
+    """Write a sequence in segments (each its own mesh, in frame order) as ``to``: ``glb``
+    one node per segment shown in its frames (:func:`glb_segments_bytes`); ``obj-seq`` /
+    ``ply-seq`` one file per frame, numbered through the sequence; ``pc2`` one cache and
+    mesh per segment (``OUT.seg{k}.pc2`` + ``.obj``, each cache's start frame the segment's
+    first); ``usd`` one mesh with time-sampled topology. ``meshopt-glb`` holds one mesh and
+    is refused. One segment is :func:`export_animation`."""
+    if len(parts) == 1:
+        start, anim, base, names, colors = parts[0]
+        return export_animation(anim, to, out, base=base, names=names, up=up, colors=colors)
+    p = Path(out)
+    if to == "glb":
+        return save_glb_segments(p, [(a, an, b, nm, None if c is None else c[b]) for a, an, b, nm, c in parts], up)
+    if to in ("obj-seq", "ply-seq"):
+        ext = "obj" if to == "obj-seq" else "ply"
+        for a, an, _, _, c in parts:
+            save_obj_sequence(p, an, pattern="frame_{:04d}." + ext, up=up, colors=c, first=a)
+        return p
+    if to == "pc2":
+        for k, (a, an, b, _, _) in enumerate(parts):
+            save_pc2(p.with_name(f"{p.stem}.seg{k}.pc2"), an, start_frame=float(a), mesh_frame=b, up=up)
+        return p.with_name(f"{p.stem}.seg0.pc2")
+    if to == "usd":
+        return save_usd(p, [(a, an) for a, an, *_ in parts], up=up)
+    if to == "meshopt-glb":
+        raise InputError(f"meshopt-glb holds one mesh and this sequence has {len(parts)} segments (different meshes): "
+                         "export glb instead", p)
     raise InputError(f"unknown export format {to!r} (one of {', '.join(EXPORT_FORMATS)})")

@@ -17,11 +17,13 @@ from pano4d.track.frame import (
 )
 from pano4d.track.reference import choose_reference
 from pano4d.track.register import RegisterSettings, carry_points, register_frame, register_sequence
-from pano4d.track.settings import FrameSettings, RefineSettings, TrackSettings
+from pano4d.track.segments import Segment, failing_frames, failing_runs, load_segments, save_segments, track_segments
+from pano4d.track.settings import FrameSettings, RefineSettings, SegmentSettings, TrackSettings
 from pano4d.track.temporal import resolve_outliers, temporal_outliers
 from pano4d.track.tracker import TRACKED_KEYS, Tracked, check_units, load_tracked, track
 
 __all__ = ["TRACKED_KEYS", "DeformationGraph", "FrameResult", "FrameSettings", "ReferenceContext", "RefineSettings",
-           "RegisterSettings", "TrackSettings", "Tracked", "build_graph", "carry_points", "check_units",
-           "choose_reference", "fit_displacement", "geodesic_check", "load_tracked", "match_frame", "register_frame",
-           "register_sequence", "resolve_outliers", "temporal_outliers", "track"]
+           "RegisterSettings", "Segment", "SegmentSettings", "TrackSettings", "Tracked", "build_graph", "carry_points", "check_units",
+           "choose_reference", "failing_frames", "failing_runs", "fit_displacement", "geodesic_check", "load_segments", "load_tracked", "match_frame", "register_frame",
+           "register_sequence", "resolve_outliers", "save_segments", "temporal_outliers", "track",
+           "track_segments"]

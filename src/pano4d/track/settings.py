@@ -113,6 +113,51 @@ class RefineSettings:
 
 
 @dataclass(frozen=True)
+class SegmentSettings:
+    """Where one reference cannot serve: the split into segments (:mod:`pano4d.track.segments`).
+
+    A tracked frame *fails* when the scan's farthest point is over ``farthest_mm`` from the
+    tracked surface and over ``uncovered`` of the scan's vertices lie beyond 1 cm (a part the
+    reference lacks: a prop picked up, a garment opening, a second person), or when over
+    ``crumpled`` of its triangles are crumpled. Failing runs shorter than the minimum length
+    (and gaps between failing runs shorter than it) do not split.
+
+    Attributes
+    ----------
+    enabled
+        Split at all (``False``: one reference for the whole sequence).
+    farthest_mm
+        The scan's farthest point from the tracked surface, millimetres.
+    uncovered
+        Share of the scan's vertices farther than 1 cm. The tracker's worst frames on the
+        held-out motions without new parts stay under 0.9 % (``docs/benchmarks/track.md``).
+    crumpled
+        Share of crumpled triangles (the worst tracked frame on the held-out motions: 0.26 %).
+    min_seconds, min_frames
+        A failing run (and a segment) lasts at least ``max(min_frames, min_seconds * fps)``
+        frames.
+    max_segments
+        At most this many segments per sequence.
+    """
+
+    enabled: bool = True
+    farthest_mm: float = 10.0
+    uncovered: float = 0.02
+    crumpled: float = 0.01
+    min_seconds: float = 0.2
+    min_frames: int = 3
+    max_segments: int = 16
+
+    def __post_init__(self) -> None:
+        if self.min_frames < 1 or self.max_segments < 1 or self.min_seconds < 0:
+            raise ValueError(f"invalid segment settings {self}")
+
+    def min_length(self, fps: float) -> int:
+        """The shortest failing run that splits, in frames."""
+        return max(int(self.min_frames), int(round(self.min_seconds * float(fps))))
+
+
+@dataclass(frozen=True)
 class TrackSettings:
     """How :func:`pano4d.track.track` turns uncorrelated frames into one moving mesh.
 
@@ -125,11 +170,15 @@ class TrackSettings:
     register
         :class:`~pano4d.track.register.RegisterSettings`: the deformation-graph
         registration of every frame from its tracked neighbour.
+    segments
+        :class:`SegmentSettings`: where the sequence is split, each segment with its own
+        reference (:func:`pano4d.track.track_segments`).
     """
 
     frame: FrameSettings = field(default_factory=FrameSettings)
     refine: RefineSettings = field(default_factory=RefineSettings)
     register: RegisterSettings = field(default_factory=RegisterSettings)
+    segments: SegmentSettings = field(default_factory=SegmentSettings)
 
     def to_json(self) -> dict:
         return asdict(self)

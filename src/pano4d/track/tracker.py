@@ -96,6 +96,21 @@ class Tracked:
         """The tracked mesh as an :class:`~pano4d.io.animation.Animation`."""
         return Animation(self.faces, self.vertices.astype(np.float32), self.fps)
 
+    def slice(self, a: int, b: int) -> Tracked:
+        """Frames ``a:b`` (``a <= reference < b``), the reference's index and the per-frame
+        stats shifted with them."""
+        if not 0 <= a <= self.reference < b <= self.n_frames:
+            raise ValueError(f"frames {a}:{b} must hold the reference frame {self.reference}")
+        stats = dict(self.stats)
+        for k in ("frames", "visible", "flags", "flag_details"):
+            if isinstance(stats.get(k), list) and len(stats[k]) == self.n_frames:
+                stats[k] = stats[k][a:b]
+        stats["reference"] = self.reference - a
+        return Tracked(self.faces, self.vertices[a:b], self.reference - a, self.frame_face[a:b], self.frame_bary[a:b],
+                       self.confidence[a:b], self.outlier[a:b], self.frames[a:b], self.topology[a:b], stats,
+                       None if self.raw is None else self.raw[a:b],
+                       None if self.matched is None else self.matched[a:b], self.fps)
+
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write the ``.npz`` with exactly :data:`TRACKED_KEYS` (plus ``fps``, ``stats``), atomically."""
         save_npz(path, faces=self.faces.astype(np.int64), vertices=self.vertices.astype(np.float32),
@@ -172,8 +187,9 @@ class FrameStore:
     """
 
     def __init__(self, folder: Path, key: str, names: Sequence[str], digests: Sequence[str],
-                 neighbours: Sequence[int]) -> None:
+                 neighbours: Sequence[int], first: int = 0) -> None:
         self.folder = folder
+        self.first = int(first)  # the sequence index of frame 0 (a segment's frames keep their numbers)
         folder.mkdir(parents=True, exist_ok=True)
         self.key = key
         self.names = list(names)
@@ -184,7 +200,7 @@ class FrameStore:
         safe = "".join(c if c.isalnum() or c in "._-" else "_" for c in self.names[n])
         nb = self.neighbours[n]
         tag = self.digests[n] + ("" if nb < 0 else "-" + self.digests[nb])
-        return self.folder / f"frame_{n:05d}_{safe}_{self.key}_{tag}.npz"
+        return self.folder / f"frame_{self.first + n:05d}_{safe}_{self.key}_{tag}.npz"
 
     def get(self, n: int, n_vertices: int | None = None) -> FrameResult | None:
         """Frame ``n``'s result, or ``None`` when it is missing, damaged or of another reference size."""
@@ -398,7 +414,8 @@ def _refine_maps(surfaces: list[Surface], maps: _Maps, store: FrameStore, ctx: R
 
 def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matcher=None, reference: int | None = None,
           settings: TrackSettings | None = None, names: Sequence[str] | None = None, work: str | os.PathLike[str] | None = None,
-          progress: bool = False, refine: bool = True, fps: float = 30.0, client=None) -> Tracked:
+          progress: bool = False, refine: bool = True, fps: float = 30.0, client=None,
+          candidates: Sequence[int] | None = None, first: int = 0) -> Tracked:
     """Track a sequence of uncorrelated meshes: the reference frame moving through every frame.
 
     Three stages (``docs/track.md``): per frame, the reference's map and the neighbouring
@@ -437,6 +454,13 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
         context is broadcast once, each task gets one frame's arrays and its neighbour's;
         work files are read and written here, so the workers need no shared disk).
         ``None``: in order, in this process. Both give the same result.
+    candidates
+        With ``reference=None``: choose the reference among these frames only (a segment's
+        frames the previous reference could not cover, :mod:`pano4d.track.segments`).
+    first
+        The sequence index of ``frames[0]`` when these frames are a segment of a longer
+        sequence: the work files are named and keyed by sequence index, so a segment that
+        keeps a reference reuses the frames already matched to it.
 
     Returns
     -------
@@ -463,7 +487,10 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     checks = check_frames(surfaces, nm, fps, getattr(matcher, "up", "z"), simplified)
     topo = [s.topology for s in surfaces]
     if reference is None:
-        reference = choose_reference(topo, exclude=[n for n, c in enumerate(checks) if c.foreign])
+        allowed = set(range(len(surfaces))) if candidates is None else {int(n) for n in candidates}
+        reference = choose_reference(topo, exclude=[n for n, c in enumerate(checks) if c.foreign or n not in allowed])
+        if reference not in allowed:  # every candidate is foreign: the lowest genus among them all the same
+            reference = choose_reference(topo, exclude=[n for n in range(len(surfaces)) if n not in allowed])
     if not 0 <= reference < len(surfaces):
         raise InputError(f"reference frame {reference} out of range (0..{len(surfaces) - 1})")
     t0 = time.perf_counter()
@@ -471,14 +498,14 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     t_ref = time.perf_counter() - t0
     N, V = len(surfaces), ctx.n_vertices
     digests = [_digest(s) for s in surfaces]
-    key = _frame_key(st.frame, reference, nm[reference] + digests[reference],
+    key = _frame_key(st.frame, first + reference, nm[reference] + digests[reference],
                      str(matcher.descriptor.meta.get("trained", "")) + str(matcher.descriptor.meta.get("net", "")))
     foreign = frozenset(n for n, c in enumerate(checks) if c.foreign)
     neighbours = [neighbour_of(n, reference, foreign) if st.frame.neighbour_map else -1 for n in range(N)]
     ident = _identity_result(ctx, reference)
     with contextlib.ExitStack() as stack:
         folder = Path(work) if work is not None else Path(stack.enter_context(tempfile.TemporaryDirectory()))
-        store = FrameStore(folder, key, nm, digests, neighbours)
+        store = FrameStore(folder, key, nm, digests, neighbours, first)
         _match_frames(ctx, surfaces, store, reference, ident, client, progress)
         t_frames = time.perf_counter() - t0 - t_ref
         maps = _gather(store, N, V)

@@ -224,19 +224,19 @@ def color_frame_image(scan_v: np.ndarray, scan_f: np.ndarray, scan_rgb: np.ndarr
     return image_grid(ims, labs, columns=4, title="colour: the scan's own and the decoded stream's")
 
 
-def _color_section(info: dict, decoded, scans, decoded_colors, scan_colors, up: str) -> str:
+def _color_section(info: dict, frame, scans, scan_colors, up: str) -> str:
     f, pf = info["figures"], info["per_frame"]
     if "color_y_psnr_mean" not in f:
         note = f.get("color_dropped")
         return f"<h2>Colour</h2><p>{html.escape(note)}</p>" if note else ""
     w = f["worst_color_frame"]
     img = ""
-    if decoded_colors is not None and scan_colors is not None and scan_colors[w] is not None:
+    dv, dfaces, dcol = frame(w)
+    if dcol is not None and scan_colors is not None and scan_colors[w] is not None:
         scan = scans[w]
         sv, sf = (scan.vertices, scan.faces) if hasattr(scan, "vertices") else scan
         if len(scan_colors[w]) == len(sv):
-            im = color_frame_image(sv, sf, np.asarray(scan_colors[w]) / 255.0, decoded.vertices[w], decoded.faces,
-                                   decoded_colors[w], up=up)
+            im = color_frame_image(sv, sf, np.asarray(scan_colors[w]) / 255.0, dv, dfaces, dcol, up=up)
             img = f'<img alt="worst colour frame" src="{_uri(_pil_png(im))}">'
     rows = [("colour of the input", "per-vertex colour" if f["color"] == "vertex" else "texture (per frame atlas)"),
             ("Y-PSNR (BT.709, 8-bit)", f"{f['color_y_psnr_mean']:.2f} dB mean, {f['color_y_psnr_min']:.2f} dB worst "
@@ -255,6 +255,24 @@ own colour there ({measured}), as BT.709 Y'CbCr on the 8-bit scale.</p>
 <h3>Worst colour frame: {w} ({html.escape(pf[w]['name'])})</h3>{img}"""
 
 
+def _segment_section(f: dict) -> str:
+    """The segments (several references) and why each was split off."""
+    table = f.get("segment_table") or []
+    if len(table) <= 1:
+        return ""
+    rows = []
+    for k, r in enumerate(table):
+        why = r.get("why", "first")
+        why = ("the first reference" if why == "first" else
+               f"frames {why['run'][0]}-{why['run'][1] - 1} not covered by the previous reference "
+               f"({why['failing_before']} failing frames there, {why['failing_after']} with this one)")
+        rows.append((f"segment {k}: frames {r['start']}-{r['stop'] - 1}",
+                     f"reference {r['reference']} ({r['reference_name']}), {r['vertices']} vertices; {why}"))
+    return (f"<h2>Segments</h2><p>{len(table)} segments: where one reference could not cover the frames (a part it "
+            "lacks), the sequence was split, each segment tracked from its own reference and coded with its own "
+            "mesh (docs/track.md).</p>" + _table(rows))
+
+
 def _table(rows: list[tuple[str, str]]) -> str:
     return "<table>" + "".join(f"<tr><th>{html.escape(k)}</th><td>{html.escape(v)}</td></tr>" for k, v in rows) + "</table>"
 
@@ -266,8 +284,8 @@ th{font-weight:600;color:#444} td.n{text-align:right;font-variant-numeric:tabula
 img{max-width:100%;border:1px solid #eee} .note{color:#666;font-size:12px} pre{background:#f6f6f6;padding:8px;overflow:auto;font-size:11px}"""
 
 
-def write_report(path: str | os.PathLike[str], info: dict, tracked, decoded, scans, colors: np.ndarray,
-                 up: str = "z", decoded_colors: np.ndarray | None = None, scan_colors: list | None = None) -> Path:
+def write_report(path: str | os.PathLike[str], info: dict, tracked, decoded, scans, up: str = "z",
+                 scan_colors: list | None = None) -> Path:
     """Write ``report.html`` for one run.
 
     Parameters
@@ -277,27 +295,46 @@ def write_report(path: str | os.PathLike[str], info: dict, tracked, decoded, sca
     info
         The run's figures (what :func:`pano4d.pipeline.run_sequence` puts in ``run.json``:
         ``figures``, ``per_frame``, ``encode``, ``settings``, ``versions``).
-    tracked, decoded
-        :class:`~pano4d.io.animation.Animation` of the tracked and the decoded sequence
-        ``(N, V, 3)``.
+    tracked
+        One :class:`~pano4d.track.Tracked` per segment (frames in order; one for a sequence
+        without segments), ``(N_k, V_k, 3)`` each.
+    decoded
+        One :class:`~pano4d.codec.Decoded` per segment: the stream's animation (and colour,
+        sRGB in [0, 1], for the colour section).
     scans
         ``N`` input scans (:class:`~pano4d.surface.Surface` or ``(V_n, 3), (F_n, 3)``).
-    colors
-        ``(V, 3)`` the fixed texture on the reference, RGB in ``[0, 1]``.
     up
         ``"z"`` or ``"y"``.
-    decoded_colors
-        ``(N, V, 3)`` the stream's decoded colour (sRGB in [0, 1]), for the colour section.
     scan_colors
         ``N`` per-vertex colours of the input scans (``uint8 (V_n, 3)`` or ``None``).
     """
+    from pano4d.viz.track import reference_texture
+
     f = info["figures"]
     pf = info["per_frame"]
     names = [r["name"] for r in pf]
-    strip = track_strip(tracked.vertices, tracked.faces, colors, up=up, labels=names,
-                        title="tracked frames: a fixed texture on the reference, carried by the correspondences")
+    starts = np.cumsum([0] + [t.n_frames for t in tracked])
+
+    def where(n: int) -> tuple[int, int]:
+        k = int(np.searchsorted(starts, n, side="right") - 1)
+        return k, n - int(starts[k])
+
+    def dec_frame(n: int):
+        k, j = where(n)
+        d = decoded[k]
+        return d.animation.vertices[j], d.animation.faces, None if d.colors is None else d.colors[j]
+
+    strips = []
+    for k, t in enumerate(tracked):
+        title = ("tracked frames: a fixed texture on the reference, carried by the correspondences" if len(tracked) == 1
+                 else f"segment {k} (frames {starts[k]}-{starts[k + 1] - 1}, reference {starts[k] + t.reference}): "
+                      "a fixed texture on its reference")
+        strips.append(track_strip(t.vertices, t.faces, reference_texture(t.vertices[t.reference]), up=up,
+                                  labels=names[starts[k]:starts[k + 1]], title=title))
+    strip_html = "".join(f'<img alt="tracked strip" src="{_uri(_pil_png(im))}">' for im in strips)
     w = f["worst_frame"]
-    worst = worst_frame_image(scans[w], decoded.vertices[w], decoded.faces, up=up)
+    wv_, wf_, _ = dec_frame(w)
+    worst = worst_frame_image(scans[w], wv_, wf_, up=up)
     rows = [("input", f"{info['input']}: {f['frames']} scans, {f['input_vertices_mean']:.0f} vertices on average"),
             ("reference frame", f"{f['reference']} ({f['reference_name']}), {f['vertices']} vertices"),
             ("stream", f"{f['stream_bytes'] / 1024:.1f} KiB, {f['bpvf']:.3f} bpvf (target {f['target_bpvf']:g})"),
@@ -321,7 +358,7 @@ def write_report(path: str | os.PathLike[str], info: dict, tracked, decoded, sca
                  if flagged else "none"))
     if "seconds" in info:
         rows.append(("time", f"{info['seconds']['total']:.1f} s"))
-    cols = ["frame", "name", "vertices", "genus", "boundaries", "components", "hausdorff_mm", "mean_mm", "confidence",
+    cols = ["frame", "name"] + (["segment"] if f.get("segments", 1) > 1 else []) + ["vertices", "genus", "boundaries", "components", "hausdorff_mm", "mean_mm", "confidence",
             "outlier_share"] + [k for k in ("crumpled", "uncovered_5mm", "scan_farthest_mm") if k in pf[0]] + (
             ["gt_error_cm"] if "gt_error_cm" in pf[0] else []) + (
             ["color_y_psnr", "color_seen"] if "color_y_psnr" in pf[0] else []) + ["flags"]
@@ -338,8 +375,9 @@ def write_report(path: str | os.PathLike[str], info: dict, tracked, decoded, sca
         wv = f.get("worst_visible_frame", 0)
         scan = scans[wv]
         sv, sf = (scan.vertices, scan.faces) if hasattr(scan, "vertices") else scan
-        views = failure_views(tracked.vertices[wv], tracked.faces, tracked.vertices[f["reference"]], sv, sf, up=up,
-                              label=f"frame {wv}")
+        k, j = where(wv)
+        t = tracked[k]
+        views = failure_views(t.vertices[j], t.faces, t.vertices[t.reference], sv, sf, up=up, label=f"frame {wv}")
         r = pf[wv]
         visible = f"""<h2>Visible failures</h2>
 <img alt="visible failures per frame" src="{_uri(visible_plot(pf))}">
@@ -365,14 +403,15 @@ decoded animation.</p>
 <p class="note">Hausdorff: the largest distance between the decoded frame and the scan of that frame, both ways
 (vertices to surface). Mean: the average of the two directions' mean distances.</p>
 {visible}
-{_color_section(info, decoded, scans, decoded_colors, scan_colors, up)}
+{_segment_section(f)}
+{_color_section(info, dec_frame, scans, scan_colors, up)}
 {_flag_section(flagged)}
 <h2>Tracking confidence</h2>
 <img alt="confidence" src="{_uri(confidence_plot(pf))}">
 <h2>Rate</h2>
 <img alt="rate" src="{_uri(rate_plot(info.get('encode', {}), f['bpvf'], f['draco11_bpvf_of_scans']))}">
 <h2>Tracked frames</h2>
-<img alt="tracked strip" src="{_uri(_pil_png(strip))}">
+{strip_html}
 <p class="note">A texture fixed on the reference frame: where it slides or tears across frames, the
 correspondence is wrong there.</p>
 <h2>Worst frame: {w} ({html.escape(f['worst_frame_name'])})</h2>

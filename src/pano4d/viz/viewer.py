@@ -80,7 +80,7 @@ PAGE = """<!doctype html>
 
 def write_viewer(path: str | os.PathLike[str], stream: bytes, names: Sequence[str] | None = None,
                  scans: Sequence[tuple[np.ndarray, ...]] | None = None, up: str = "z",
-                 title: str = "pano4d", reference: int = 0) -> Path:
+                 title: str = "pano4d", reference: int = 0, references: Sequence[int] | None = None) -> Path:
     """Write ``viewer.html`` (and ``viewer_scans/`` when ``scans`` are given).
 
     Parameters
@@ -101,6 +101,9 @@ def write_viewer(path: str | os.PathLike[str], stream: bytes, names: Sequence[st
     reference
         The reference frame: its positions colour the correspondence texture
         (:func:`~pano4d.viz.track.reference_texture`, computed in the page).
+    references
+        A stream in segments: each segment's reference frame (sequence index), whose positions
+        colour that segment's correspondence texture.
 
     Returns
     -------
@@ -125,6 +128,8 @@ def write_viewer(path: str | os.PathLike[str], stream: bytes, names: Sequence[st
             scan_files.append(rel)
     data = {"title": title, "up": up, "reference": int(reference),
             "names": list(names) if names is not None else None, "scans": scan_files}
+    if references is not None:
+        data["references"] = [int(r) for r in references]
     page = PAGE.format(title=html.escape(title), data=json.dumps(data).replace("</", "<\\/"),
                        stream=base64.b64encode(bytes(stream)).decode("ascii"),
                        bundle=_bundle().replace("</script", "<\\/script"),

@@ -581,8 +581,97 @@ function yccToRgb(ycc, out) {
  * @returns {Promise<{header, frames, vertices, fps, faces: Uint32Array, positions: Function,
  *   colors: Function|null, verify: Function}>}
  */
+// --- segments (version 4): a table, then one version-3 stream per segment ---------------------
+const VERSION_SEGMENTS = 4, SEG_HEAD = 10, SEG_ENTRY = 12, MAX_SEGMENTS = 4096;
+
+/** The segments of a stream, as pano4d.codec.container.segments_of: [{start, frames, data}]
+ * (one for a version 2 or 3 file). Every entry is checked before anything is decoded. */
+export function readSegments(data) {
+  const n = data.length;
+  if (n < 8 || MAGIC.some((b, i) => data[i] !== b)) fail("not a pano4d .p4d file (bad magic)");
+  const dv = new DataView(data.buffer, data.byteOffset, data.byteLength);
+  const version = dv.getUint16(4, true), hlen = dv.getUint16(6, true);
+  if (version !== VERSION_SEGMENTS) return [{ start: 0, frames: readContainer(data).header.frames, data }];
+  if (hlen !== SEG_HEAD) fail(`corrupt header length ${hlen}`);
+  if (n < 8 + hlen + 4) fail("truncated file (header)");
+  if (crc32(data.subarray(0, 8 + hlen)) !== dv.getUint32(8 + hlen, true)) fail("corrupt header (CRC mismatch)");
+  const count = dv.getUint16(8, true), frames = dv.getUint32(10, true), fps = dv.getFloat32(14, true);
+  if (!(count >= 2 && count <= MAX_SEGMENTS)) fail(`corrupt header: ${count} segments outside [2, ${MAX_SEGMENTS}]`);
+  if (!(frames >= 1 && frames <= LIMITS.frames && fps > 0 && fps < 10000)) {
+    fail(`corrupt header: frames = ${frames}, fps = ${fps}`);
+  }
+  let pos = 8 + hlen + 4;
+  const tlen = count * SEG_ENTRY;
+  if (pos + tlen + 4 > n) fail(`truncated file (segment table of ${count} entries)`);
+  if (crc32(data.subarray(pos, pos + tlen)) !== dv.getUint32(pos + tlen, true)) {
+    fail("corrupt segment table (CRC mismatch)");
+  }
+  const table = pos;
+  pos += tlen + 4;
+  const out = [];
+  let start = 0;
+  for (let k = 0; k < count; k++) {
+    const a = dv.getUint32(table + k * SEG_ENTRY, true), c = dv.getUint32(table + k * SEG_ENTRY + 4, true);
+    const length = dv.getUint32(table + k * SEG_ENTRY + 8, true);
+    if (a !== start || c < 1) {
+      fail(`corrupt segment table (segment ${k} starts at frame ${a} with ${c} frames, expected to start at ${start})`);
+    }
+    if (length > n - pos) fail(`truncated file (segment ${k} claims ${length} bytes, ${n - pos} left)`);
+    const sub = data.subarray(pos, pos + length);
+    let h;
+    try {
+      h = readContainer(sub).header;
+    } catch (e) {
+      fail(`segment ${k}: ${e.message}`);
+    }
+    if (h.frames !== c || Math.abs(h.fps - fps) > 1e-3 * fps) {
+      fail(`corrupt segment table (segment ${k}: ${c} frames at ${fps} fps, its stream ${h.frames} at ${h.fps})`);
+    }
+    out.push({ start: a, frames: c, data: sub });
+    start += c;
+    pos += length;
+  }
+  if (start !== frames) fail(`corrupt segment table (segments hold ${start} frames, the header ${frames})`);
+  if (pos !== n) fail(`${n - pos} trailing bytes after the last segment`);
+  return out;
+}
+
+/** Decode a .p4d stream: {header, frames, vertices, fps, faces, positions(n[, out]), colors(n[, out]) | null,
+ * verify(), simd, timings, segments: [{start, frames, vertices, faces}], segmentOf(n)}. A stream in
+ * segments (each its own mesh) gives each frame its segment's positions (3 * segments[k].vertices
+ * floats); ``vertices`` and ``faces`` are the first segment's. */
 export async function decodeP4D(data, options = {}) {
   if (!(data instanceof Uint8Array)) data = new Uint8Array(data);
+  const segs = readSegments(data);
+  const parts = [];
+  for (const s of segs) {  // one after another: the cores go to one segment's kernels at a time
+    try {
+      parts.push(await decodeOne(s.data, options));
+    } catch (e) {
+      if (segs.length === 1 || !(e instanceof P4DError)) throw e;
+      fail(`segment ${parts.length}: ${e.message}`);
+    }
+  }
+  const first = parts[0];
+  const segments = segs.map((s, k) => ({ start: s.start, frames: s.frames, vertices: parts[k].vertices,
+    faces: parts[k].faces }));
+  const T = segs[segs.length - 1].start + segs[segs.length - 1].frames;
+  const segmentOf = (n) => {
+    let k = segments.length - 1;
+    while (k > 0 && segments[k].start > n) k--;
+    return k;
+  };
+  if (parts.length === 1) return { ...first, segments, segmentOf };
+  const timings = {};
+  parts.forEach((p, k) => { for (const [key, v] of Object.entries(p.timings)) timings[`segment${k}_${key}`] = v; });
+  const at = (n) => { const k = segmentOf(n); return [parts[k], n - segments[k].start]; };
+  return { header: first.header, frames: T, vertices: first.vertices, fps: first.fps, faces: first.faces,
+    positions: (n, out) => { const [p, j] = at(n); return p.positions(j, out); },
+    colors: parts.every((p) => p.colors) ? (n, out) => { const [p, j] = at(n); return p.colors(j, out); } : null,
+    verify: () => parts.forEach((p) => p.verify()), simd: first.simd, timings, segments, segmentOf };
+}
+
+async function decodeOne(data, options) {
   const timings = {}, clock = (() => {
     let t = performance.now();
     return (name) => { const now = performance.now(); timings[name] = now - t; t = now; };

@@ -128,12 +128,24 @@ async function start() {
 }
 
 function play(data, api, stream) {
-  const T = stream.frames, V = stream.vertices;
+  const T = stream.frames, V = stream.vertices, segs = stream.segments;
   Object.assign(api, { frames: T, vertices: V, fps: stream.fps, positions: (n, out) => stream.positions(n, out),
-    colors: stream.colors ? (n, out) => stream.colors(n, out) : null, timings: stream.timings, simd: stream.simd });
+    colors: stream.colors ? (n, out) => stream.colors(n, out) : null, timings: stream.timings, simd: stream.simd,
+    segments: segs.length, segmentOf: stream.segmentOf });
   const ref = Math.min(Math.max(data.reference | 0, 0), T - 1);
-  const colors = referenceTexture(stream.positions(ref));
-  const captured = stream.colors ? new Float32Array(3 * V) : null;  // the frame's decoded colour
+  // per segment (a stream in segments: each its own mesh), the correspondence texture of its
+  // reference frame and the buffers of its size, made when the segment is first shown
+  const refs = Array.isArray(data.references) ? data.references : null;
+  const textures = {};
+  function textureOf(k) {
+    if (textures[k] === undefined) {
+      const s = segs[k], r = refs && Number.isInteger(refs[k]) ? refs[k] : (stream.segmentOf(ref) === k ? ref : s.start);
+      textures[k] = referenceTexture(stream.positions(Math.min(Math.max(r, s.start), s.start + s.frames - 1)));
+    }
+    return textures[k];
+  }
+  let seg = 0, colors = textureOf(0);
+  let captured = stream.colors ? new Float32Array(3 * V) : null;  // the frame's decoded colour
   data.fps = stream.fps;
 
   // The renderer and the scene, once the stream has decoded (made while it decodes, the
@@ -152,7 +164,7 @@ function play(data, api, stream) {
   const textured = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.8, side: THREE.DoubleSide });
   const camera = new THREE.PerspectiveCamera(35, 1, 0.01, 100);
 
-  const positions = new Float32Array(V * 3);
+  let positions = new Float32Array(V * 3);
   const geom = new THREE.BufferGeometry();
   geom.setAttribute("position", new THREE.BufferAttribute(positions, 3));
   const colorAttr = new THREE.BufferAttribute(captured || colors, 3);
@@ -239,10 +251,25 @@ function play(data, api, stream) {
     }
   }
 
+  function useSegment(k) {  // the mesh of segment k (its vertex count and triangles)
+    if (k === seg) return;
+    seg = k;
+    const Vk = segs[k].vertices;
+    positions = new Float32Array(3 * Vk);
+    geom.setAttribute("position", new THREE.BufferAttribute(positions, 3));
+    geom.setIndex(new THREE.BufferAttribute(segs[k].faces, 1));
+    colors = textureOf(k);
+    captured = stream.colors ? new Float32Array(3 * Vk) : null;
+    geom.deleteAttribute("color");
+    paint();
+  }
+
   function setFrame(n) {
     n = Math.max(0, Math.min(T - 1, n | 0));
     if (n === state.frame) return;
     state.frame = n;
+    useSegment(stream.segmentOf(n));
+    state.segment = seg;
     stream.positions(n, positions);
     geom.attributes.position.needsUpdate = true;
     if (captured) {
@@ -251,7 +278,8 @@ function play(data, api, stream) {
     }
     geom.computeVertexNormals();
     slider.value = String(n);
-    label.textContent = `frame ${n + 1} / ${T}  ${data.names ? data.names[n] : ""}`;
+    label.textContent = `frame ${n + 1} / ${T}  ${data.names ? data.names[n] : ""}`
+      + (segs.length > 1 ? `  (segment ${seg + 1} / ${segs.length})` : "");
     showScan();
   }
 
@@ -275,7 +303,7 @@ function play(data, api, stream) {
   function paint() {
     const cap = captured !== null && capBox !== null && capBox.checked;
     const src = cap ? captured : colors;
-    if (geom.attributes.color.array !== src) {
+    if (geom.attributes.color === undefined || geom.attributes.color.array !== src) {
       const a = new THREE.BufferAttribute(src, 3);
       a.colorSpace = THREE.SRGBColorSpace;
       geom.setAttribute("color", a);
