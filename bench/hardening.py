@@ -602,6 +602,8 @@ def part_disk(work: Path) -> dict:
 
 def _md(res: dict) -> str:
     lines = ["# Hardening", "", f"`python bench/hardening.py` on {res['machine']}, {res['date']}.", ""]
+    if res.get("note"):  # how the parts were measured when not in one run (kept in the JSON)
+        lines += [f"> {res['note']}", ""]
     if "content" in res:
         lines += ["## Frames with wrong content (8 dance frames, frame 4 replaced; one fresh `pano4d run` each)", "",
                   "| case | what | exit | frame 4 flags | other frames flagged | reference | frame 4 tracked Hausdorff mm | "
@@ -649,8 +651,10 @@ def _md(res: dict) -> str:
         lines += [f"| **all** | {t['refused']} | {t['crashed']} | {t['hung']} | {t['decoded']} |", "",
                   f"Slowest refusal or decode {s['slowest_s']:.3f} s; largest allocation {s['peak_alloc_mb']:.1f} MB "
                   f"(the clean stream's decode: {s['clean_peak_alloc_mb']:.1f} MB). Raw damage decoded without an "
-                  f"error: {s['decoded_without_error_from_raw_damage']}. `seg_inner`: one segment's stream damaged "
-                  "as above with the table made to agree (forged mutations of it can decode, as above).", ""]
+                  f"error: {s['decoded_without_error_from_raw_damage']}. `seg_table_field`: a head or table field set "
+                  "to an extreme value, CRCs recomputed (those that decode were set to the value they had: the "
+                  "same bytes, checked on a small stream). `seg_inner`: one segment's stream damaged as above with "
+                  "the table made to agree (its forged but well-formed mutations decode, as above).", ""]
     if "kill" in res:
         lines += ["## Kill and resume", "", "| trial | outputs identical to an uninterrupted run (anim, stream) | "
                   "partial files under a final name |", "|---|---|---|"]

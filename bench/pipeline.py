@@ -309,6 +309,54 @@ def segments_markdown(seg: dict) -> list[str]:
     return L
 
 
+def throughput_part(frames: int) -> dict:
+    """Frames per hour of ``pano4d run`` (CLI, from scratch, the whole job) on one
+    held-out sequence: serial (one process) and on a local Dask cluster of 1 and of 2
+    single-threaded worker processes. The same sequence, one after another in this run."""
+    import subprocess
+
+    folder = WORK / f"throughput_{frames}"
+    ensure(folder, "squat", 21, frames)
+    rows = {}
+    for name, extra in (("serial", ["--scheduler", "serial"]), ("1 worker", ["--scheduler", "local", "--workers", "1"]),
+                        ("2 workers", ["--scheduler", "local", "--workers", "2"])):
+        out = WORK / f"throughput_{frames}_{name.replace(' ', '_')}"
+        if out.exists():
+            shutil.rmtree(out)
+        t = time.perf_counter()
+        r = subprocess.run([sys.executable, "-m", "pano4d.cli", "run", str(folder), "--out", str(out), "--bpvf", "1",
+                            *extra], capture_output=True, text=True)
+        sec = time.perf_counter() - t
+        if r.returncode:
+            raise RuntimeError(r.stderr[-2000:])
+        info = json.loads((out / "run.json").read_text())
+        rows[name] = {"seconds": sec, "frames": frames, "frames_per_hour": 3600.0 * frames / sec,
+                      "track_seconds": info["seconds"]["track"], "rest_seconds": sec - info["seconds"]["track"]}
+        print(f"{name}: {sec:.0f} s, {rows[name]['frames_per_hour']:.0f} frames/hour", flush=True)
+    return {"frames": frames, "vertices_mean": info["figures"]["input_vertices_mean"], "rows": rows}
+
+
+def throughput_markdown(tp: dict) -> list[str]:
+    rows = tp["rows"]
+    best = max(rows.values(), key=lambda r: r["frames_per_hour"])["frames_per_hour"]
+    capture = 3600 * 30
+    L = ["", f"## Throughput: `pano4d run` end to end ({tp['frames']} frames of `squat`, "
+         f"{tp['vertices_mean']:.0f} vertices on average, this 2-core machine)", "",
+         "`python bench/pipeline.py --throughput`: the CLI from scratch (tracking, codec at 1 bpvf, evaluation, "
+         "report, viewer, exports), one configuration after another in one run.", "",
+         "| workers | seconds | frames / hour | tracking stage (s) | the rest (s) |", "|---|---|---|---|---|"]
+    for name, r in rows.items():
+        L.append(f"| {name} | {r['seconds']:.0f} | {r['frames_per_hour']:.0f} | {r['track_seconds']:.0f} | "
+                 f"{r['rest_seconds']:.0f} |")
+    L += ["", f"A one-hour capture at 30 fps is {capture:,} frames: at the best rate above ({best:.0f} frames/hour "
+          f"per 2-core machine) that is {capture / best:,.0f} machine-hours; cut into sequences and run as one "
+          f"`pano4d batch` per machine (sequences are independent), N machines take about {capture / best:,.0f} / N "
+          f"hours (N = 10: {capture / best / 10:,.0f} h; N = 100: {capture / best / 100:,.1f} h). One `pano4d run` "
+          "on a larger cluster speeds only its per-frame stage: the sequence stages (refinement, registration, "
+          "codec, evaluation) run on its client."]
+    return L
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--motions", nargs="*", default=list(MOTIONS))
@@ -324,7 +372,18 @@ def main() -> None:
                     help="only the segments part (sequences where something appears half-way), kept beside the rest")
     ap.add_argument("--segment-frames", type=int, default=24)
     ap.add_argument("--segment-bpvf", type=float, default=2.0)
+    ap.add_argument("--throughput", action="store_true",
+                    help="only the throughput part (frames per hour, serial and 1 / 2 Dask workers), kept beside the rest")
+    ap.add_argument("--throughput-frames", type=int, default=12)
     a = ap.parse_args()
+    if a.throughput:
+        path = a.out / "pipeline.json"
+        res = json.loads(path.read_text()) if path.exists() else {}
+        res["throughput"] = throughput_part(a.throughput_frames)
+        path.write_text(json.dumps(res, indent=1, default=float))
+        (a.out / "pipeline.md").write_text(markdown(res))
+        print("\n".join(throughput_markdown(res["throughput"])))
+        return
     if a.segments:
         path = a.out / "pipeline.json"
         res = json.loads(path.read_text()) if path.exists() else {}
@@ -419,6 +478,8 @@ def markdown(res: dict) -> str:
                 L += ["", "Draco's distances do not bracket the 1-bpvf stream's mean distance: no equal-distance ratio."]
     if "segments" in res:
         L += segments_markdown(res["segments"])
+    if "throughput" in res:
+        L += throughput_markdown(res["throughput"])
     return "\n".join(L) + "\n"
 
 
