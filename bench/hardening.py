@@ -600,6 +600,16 @@ def part_disk(work: Path) -> dict:
 
 # ----------------------------------------------------------------------------- report
 
+def _outcome_table(s: dict) -> list[str]:
+    """A damaged-streams part's outcomes by mutation, then a blank line."""
+    lines = ["| mutation | refused | crashed | hung (> 2 s) | decoded |", "|---|---|---|---|---|"]
+    for kind, c in s["by_kind"].items():
+        lines.append(f"| {kind} | {c.get('refused', 0)} | {c.get('crashed', 0)} | {c.get('hung', 0)} | "
+                     f"{c.get('decoded', 0)} |")
+    t = s["total"]
+    return [*lines, f"| **all** | {t['refused']} | {t['crashed']} | {t['hung']} | {t['decoded']} |", ""]
+
+
 def _md(res: dict) -> str:
     lines = ["# Hardening", "", f"`python bench/hardening.py` on {res['machine']}, {res['date']}.", ""]
     if res.get("note"):  # how the parts were measured when not in one run (kept in the JSON)
@@ -627,12 +637,7 @@ def _md(res: dict) -> str:
     if "streams" in res:
         s = res["streams"]
         lines += [f"## Damaged streams ({s['n']} mutations of a {s['stream_bytes']}-byte stream)", "",
-                  "| mutation | refused | crashed | hung (> 2 s) | decoded |", "|---|---|---|---|---|"]
-        for kind, c in s["by_kind"].items():
-            lines.append(f"| {kind} | {c.get('refused', 0)} | {c.get('crashed', 0)} | {c.get('hung', 0)} | "
-                         f"{c.get('decoded', 0)} |")
-        t = s["total"]
-        lines += [f"| **all** | {t['refused']} | {t['crashed']} | {t['hung']} | {t['decoded']} |", "",
+                  *_outcome_table(s),
                   f"Slowest refusal or decode {s['slowest_s']:.3f} s; largest allocation {s['peak_alloc_mb']:.1f} MB "
                   f"(the clean stream's decode: {s['clean_peak_alloc_mb']:.1f} MB). Raw damage (flips, cuts, "
                   f"insertions) decoded without an error: {s['decoded_without_error_from_raw_damage']}. "
@@ -642,13 +647,7 @@ def _md(res: dict) -> str:
     if "segment_streams" in res:
         s = res["segment_streams"]
         lines += [f"## Damaged streams in segments ({s['n']} mutations of a {s['stream_bytes']}-byte version-4 stream: "
-                  "the clean run's frames in two segments)", "",
-                  "| mutation | refused | crashed | hung (> 2 s) | decoded |", "|---|---|---|---|---|"]
-        for kind, c in s["by_kind"].items():
-            lines.append(f"| {kind} | {c.get('refused', 0)} | {c.get('crashed', 0)} | {c.get('hung', 0)} | "
-                         f"{c.get('decoded', 0)} |")
-        t = s["total"]
-        lines += [f"| **all** | {t['refused']} | {t['crashed']} | {t['hung']} | {t['decoded']} |", "",
+                  "the clean run's frames in two segments)", "", *_outcome_table(s),
                   f"Slowest refusal or decode {s['slowest_s']:.3f} s; largest allocation {s['peak_alloc_mb']:.1f} MB "
                   f"(the clean stream's decode: {s['clean_peak_alloc_mb']:.1f} MB). Raw damage decoded without an "
                   f"error: {s['decoded_without_error_from_raw_damage']}. `seg_table_field`: a head or table field set "

@@ -27,7 +27,6 @@ A sequence without failing runs is one segment, tracked exactly as by
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -39,7 +38,7 @@ from pano4d.errors import InputError
 from pano4d.io.mesh import Mesh
 from pano4d.surface import Surface
 from pano4d.track.settings import SegmentSettings, TrackSettings
-from pano4d.track.tracker import TRACKED_KEYS, Tracked, _as_surfaces, check_units, load_tracked, track
+from pano4d.track.tracker import Tracked, _as_surfaces, check_units, track, tracked_from
 
 
 @dataclass
@@ -169,16 +168,9 @@ def save_segments(path: str | os.PathLike[str], segments: Sequence[Segment]) -> 
     if len(segments) == 1:
         segments[0].tracked.save(path)
         return
-    import tempfile
-    from pathlib import Path
-
     arrays: dict[str, np.ndarray] = {"segment_starts": np.array([s.start for s in segments], np.int64)}
-    with tempfile.TemporaryDirectory() as d:
-        for k, s in enumerate(segments):
-            p = Path(d) / f"{k}.npz"
-            s.tracked.save(p)
-            with np.load(p, allow_pickle=False) as z:
-                arrays.update({f"s{k}.{x}": z[x] for x in z.files})
+    for k, s in enumerate(segments):
+        arrays.update(s.tracked.arrays(f"s{k}."))
     save_npz(path, **arrays)
 
 
@@ -186,23 +178,9 @@ def load_segments(path: str | os.PathLike[str]) -> list[Segment]:
     """Read what :func:`save_segments` (or :meth:`Tracked.save`) wrote."""
     z = load_npz(path)
     if "segment_starts" not in z:
-        return [Segment(0, load_tracked(path))]
+        return [Segment(0, tracked_from(z, path=path))]
     starts = [int(x) for x in z["segment_starts"]]
-    out = []
-    for k, a in enumerate(starts):
-        pre = f"s{k}."
-        missing = [x for x in TRACKED_KEYS if pre + x not in z]
-        if missing:
-            raise InputError(f"not a segmented tracked animation (segment {k} lacks {', '.join(missing)})", path)
-        stats = json.loads(str(z[pre + "stats"])) if pre + "stats" in z else {}
-        from pano4d.surface import Topology
-
-        topo = [Topology(**t) for t in stats.pop("topology", [])]
-        tr = Tracked(z[pre + "faces"].astype(np.int64), z[pre + "vertices"], int(z[pre + "reference"]),
-                     z[pre + "frame_face"].astype(np.int64), z[pre + "frame_bary"], z[pre + "confidence"],
-                     z[pre + "outlier"].astype(bool), [str(s) for s in z[pre + "frames"]], topo, stats,
-                     fps=float(z[pre + "fps"]) if pre + "fps" in z else 30.0)
-        out.append(Segment(a, tr))
+    out = [Segment(a, tracked_from(z, f"s{k}.", path)) for k, a in enumerate(starts)]
     if [s.start for s in out] != [0] + [s.stop for s in out[:-1]]:
         raise InputError("segments are not contiguous from frame 0", path)
     return out

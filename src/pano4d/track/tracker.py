@@ -111,27 +111,37 @@ class Tracked:
                        None if self.raw is None else self.raw[a:b],
                        None if self.matched is None else self.matched[a:b], self.fps)
 
+    def arrays(self, prefix: str = "") -> dict[str, np.ndarray]:
+        """What :meth:`save` writes: :data:`TRACKED_KEYS` plus ``fps`` and ``stats``, each key prefixed."""
+        got = {"faces": self.faces.astype(np.int64), "vertices": self.vertices.astype(np.float32),
+               "reference": np.int64(self.reference), "frame_face": self.frame_face.astype(np.int64),
+               "frame_bary": self.frame_bary.astype(np.float32), "confidence": self.confidence.astype(np.float32),
+               "outlier": self.outlier.astype(bool), "frames": np.array(self.frames, dtype=str),
+               "fps": np.float64(self.fps),
+               "stats": np.array(json.dumps({"topology": [t.to_json() for t in self.topology], **self.stats}))}
+        return {prefix + k: v for k, v in got.items()}
+
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write the ``.npz`` with exactly :data:`TRACKED_KEYS` (plus ``fps``, ``stats``), atomically."""
-        save_npz(path, faces=self.faces.astype(np.int64), vertices=self.vertices.astype(np.float32),
-                 reference=np.int64(self.reference), frame_face=self.frame_face.astype(np.int64),
-                 frame_bary=self.frame_bary.astype(np.float32), confidence=self.confidence.astype(np.float32),
-                 outlier=self.outlier.astype(bool), frames=np.array(self.frames, dtype=str),
-                 fps=np.float64(self.fps),
-                 stats=np.array(json.dumps({"topology": [t.to_json() for t in self.topology], **self.stats})))
+        save_npz(path, **self.arrays())
 
 
 def load_tracked(path: str | os.PathLike[str]) -> Tracked:
     """Read a tracked ``.npz`` written by :meth:`Tracked.save`."""
-    z = load_npz(path)
-    missing = [k for k in TRACKED_KEYS if k not in z]
+    return tracked_from(load_npz(path), path=path)
+
+
+def tracked_from(z: dict[str, np.ndarray], prefix: str = "", path=None) -> Tracked:
+    """A :class:`Tracked` from the arrays :meth:`Tracked.arrays` gave (keys prefixed ``prefix``)."""
+    missing = [prefix + k for k in TRACKED_KEYS if prefix + k not in z]
     if missing:
         raise InputError(f"not a tracked animation (missing {', '.join(missing)})", path)
-    stats = json.loads(str(z["stats"])) if "stats" in z else {}
+    stats = json.loads(str(z[prefix + "stats"])) if prefix + "stats" in z else {}
     topo = [Topology(**t) for t in stats.pop("topology", [])]
-    return Tracked(z["faces"].astype(np.int64), z["vertices"], int(z["reference"]), z["frame_face"].astype(np.int64),
-                   z["frame_bary"], z["confidence"], z["outlier"].astype(bool), [str(s) for s in z["frames"]],
-                   topo, stats, fps=float(z["fps"]) if "fps" in z else 30.0)
+    return Tracked(z[prefix + "faces"].astype(np.int64), z[prefix + "vertices"], int(z[prefix + "reference"]),
+                   z[prefix + "frame_face"].astype(np.int64), z[prefix + "frame_bary"], z[prefix + "confidence"],
+                   z[prefix + "outlier"].astype(bool), [str(s) for s in z[prefix + "frames"]], topo, stats,
+                   fps=float(z[prefix + "fps"]) if prefix + "fps" in z else 30.0)
 
 
 def _as_surfaces(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], names: Sequence[str] | None
