@@ -149,13 +149,16 @@ def wrong_content_cases(base: Path, other: Path) -> dict:
         f2[i] = f2[i][:, ::-1]
         return v, f2
 
-    def huge(v, f):
-        import trimesh
+    def subdivided(levels: int):
+        def make(v, f):
+            import trimesh
 
-        m = trimesh.Trimesh(v, f, process=False)
-        while len(m.vertices) < 1_200_000:
-            m = m.subdivide()
-        return np.asarray(m.vertices), np.asarray(m.faces)
+            m = trimesh.Trimesh(v, f, process=False)
+            for _ in range(levels):
+                m = m.subdivide()
+            return np.asarray(m.vertices), np.asarray(m.faces)
+
+        return make
 
     names = [p.name for p in _frames(base)]
     gap = {n: f"frame_{int(n[6:10]) + 10:04d}.ply" for n in names[BAD_FRAME:]}
@@ -170,7 +173,8 @@ def wrong_content_cases(base: Path, other: Path) -> dict:
             "non_manifold_edges": ("20 extra faces on existing edges of frame 4", non_manifold),
             "unreferenced_vertices": ("500 stray vertices in frame 4", unreferenced),
             "inconsistent_winding": ("5 % of frame 4's faces flipped", winding),
-            "very_large": ("frame 4 subdivided past 1.2 million vertices", huge)}
+            "large": ("frame 4 subdivided 3 times (1.1 million vertices)", subdivided(3)),
+            "very_large": ("frame 4 subdivided 4 times (4.4 million vertices)", subdivided(4))}
 
 
 def _messages(stderr: str, starts: tuple[str, ...] = ("pano4d:",)) -> list[str]:
@@ -627,6 +631,16 @@ def _md(res: dict) -> str:
                          f"{r.get('others_tracked_hausdorff_mm_max', float('nan')):.1f} | {r['peak_mb']:.0f} | "
                          f"{r['seconds']:.0f} |")
         lines.append("")
+        big = [res["content"][k] for k in ("large", "very_large") if "vertices_bad_frame" in res["content"].get(k, {})]
+        if len(big) == 2:  # the peak's slope in the large frame's vertex count: the largest frame a machine takes
+            (v0, m0), (v1, m1) = ((r["vertices_bad_frame"] / 1e6, r["peak_mb"]) for r in big)
+            slope = (m1 - m0) / (v1 - v0)
+            lines += [f"Peak memory with one large frame: {m0:,.0f} MB at {v0:.1f} million vertices, {m1:,.0f} MB at "
+                      f"{v1:.1f} million, {slope:,.0f} MB per million; the frame is tracked decimated to the sequence's "
+                      "median, so the growth is in what reads the whole frame (loading, checks, the evaluation "
+                      "against it). A 24 GB machine "
+                      f"(about 22 GB free) takes a frame of about {(22_000 - (m0 - slope * v0)) / slope:.0f} million "
+                      "vertices (extrapolated along that line, not run).", ""]
     if "files" in res:
         lines += ["## Bad files (one per case among 3 good frames)", "", "| case | exit | message | names the file | "
                   "traceback |", "|---|---|---|---|---|"]
@@ -711,6 +725,8 @@ def main() -> int:
             else:
                 res[name] = got
             save()
+    if not any(p for p in parts):  # --parts "": the tables rebuilt from the JSON
+        save()
     print(_md(res))
     return 0
 

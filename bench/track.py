@@ -91,9 +91,30 @@ def true_trajectories(gt, ref: int, face=None, bary=None) -> np.ndarray:
     return np.stack([gt.points_on(n, face, bary) for n in range(len(gt))]).astype(np.float64)
 
 
-def metrics(P: np.ndarray, T: np.ndarray, faces: np.ndarray, ref: int, surfaces) -> dict:
+#: a scan vertex within this distance of the ground truth's tracked surface (the reference's
+#: vertices where they truly are) is one the reference has a part for, metres
+PART_M = 0.005
+
+
+def part_masks(T: np.ndarray, faces: np.ndarray, surfaces) -> list[np.ndarray]:
+    """Per frame ``(V_s,) bool``: the scan vertices the reference has a part for, those within
+    :data:`PART_M` of the ground truth's tracked surface (``T (N, V, 3)`` with ``faces``). The
+    others are surface the reference lacks (a merged contact's web, a re-meshed finger), which
+    even a perfect correspondence leaves uncovered: the issue's goal for the scan's farthest
+    point holds "wherever the reference has the part"."""
+    from pano4d.eval.visible import coverage
+
+    out = []
+    for n, s in enumerate(surfaces):
+        d = coverage(T[n], faces, s.vertices, s.faces).distance
+        out.append(np.isfinite(d) & (d <= PART_M))
+    return out
+
+
+def metrics(P: np.ndarray, T: np.ndarray, faces: np.ndarray, ref: int, surfaces, where=None) -> dict:
     """Accuracy against the truth ``T`` and the visible failures of ``P (N, V, 3)`` (a mesh with
-    ``faces``, rest shape frame ``ref``) on every frame's scan."""
+    ``faces``, rest shape frame ``ref``) on every frame's scan; with ``where`` (:func:`part_masks`)
+    also over the scan the reference has a part for."""
     from pano4d.eval.visible import CrumpleMeter, visible_failures
 
     e = 100.0 * np.linalg.norm(P - T, axis=2)  # (N, V) cm
@@ -101,11 +122,14 @@ def metrics(P: np.ndarray, T: np.ndarray, faces: np.ndarray, ref: int, surfaces)
     d2t = T[2:] - 2 * T[1:-1] + T[:-2]
     per_frame = e.mean(1)
     meter = CrumpleMeter(P[ref], faces)
-    vis = [visible_failures(meter, P[n], s.vertices, s.faces) for n, s in enumerate(surfaces)]
+    vis = [visible_failures(meter, P[n], s.vertices, s.faces, None if where is None else where[n])
+           for n, s in enumerate(surfaces)]
     for s in surfaces:
         s.drop_caches()
     others = [r for n, r in enumerate(vis) if n != ref] or vis
-    return {"mean_cm": float(e.mean()), "median_cm": float(np.median(e)), "p95_cm": float(np.percentile(e, 95)),
+    part = {} if where is None else {"part_farthest_mm_max": max(r["part_farthest_mm"] for r in others),
+                                     "part_uncovered_5mm_max": max(r["part_uncovered_5mm"] for r in others)}
+    return {**part, "mean_cm": float(e.mean()), "median_cm": float(np.median(e)), "p95_cm": float(np.percentile(e, 95)),
             "share_over_5cm": float((e > 5).mean()), "worst_frame_cm": float(per_frame.max()),
             "jitter_mm": float(1000 * np.linalg.norm(d2p - d2t, axis=2).mean()) if len(P) > 2 else 0.0,
             "per_frame_cm": [float(x) for x in per_frame],
@@ -235,9 +259,10 @@ def main() -> int:
         ref = tr.reference
         T = true_trajectories(gt, ref)
         faces = tr.faces
+        where = part_masks(T, faces, surfaces)
 
         def row(P):
-            return metrics(np.asarray(P, np.float64), T, faces, ref, surfaces)
+            return metrics(np.asarray(P, np.float64), T, faces, ref, surfaces, where)
 
         rows = {
             "pano4d track": {**row(tr.vertices), "s_per_frame": sec_track / len(seq)},
@@ -258,7 +283,7 @@ def main() -> int:
             rows["(b) chained n-1 -> n (same matcher)"] = {**row(P), "s_per_frame": (time.perf_counter() - t) / len(seq)}
         if not args.no_nricp:
             P, Tn, df, sec = nricp_track(surfaces, ref, gt)
-            rows["(c) nricp frame to frame (2k-vertex reference)"] = {**metrics(P, Tn, df, ref, surfaces),
+            rows["(c) nricp frame to frame (2k-vertex reference)"] = {**metrics(P, Tn, df, ref, surfaces, where),
                                                                       "s_per_frame": sec / len(seq)}
         rows["ground truth (the floor of the visible measures)"] = row(T)
         topo = [t.to_json() for t in tr.topology]
@@ -312,8 +337,10 @@ def main() -> int:
         ms = [m["methods"][k] for m in res["motions"].values() if k in m["methods"]]
         res["overall"][k] = {q: float(np.mean([r[q] for r in ms])) for q in
                              ("mean_cm", "median_cm", "p95_cm", "share_over_5cm", "jitter_mm")}
-        for q in ("worst_frame_cm", "crumpled_max", "scan_farthest_mm_max", "uncovered_5mm_max", "uncovered_10mm_max"):
-            res["overall"][k][q] = float(max(r[q] for r in ms))
+        for q in ("worst_frame_cm", "crumpled_max", "scan_farthest_mm_max", "uncovered_5mm_max", "uncovered_10mm_max",
+                  "part_farthest_mm_max", "part_uncovered_5mm_max"):
+            if all(q in r for r in ms):
+                res["overall"][k][q] = float(max(r[q] for r in ms))
         if all("s_per_frame" in r for r in ms):
             res["overall"][k]["s_per_frame"] = float(np.mean([r["s_per_frame"] for r in ms]))
     args.out.mkdir(parents=True, exist_ok=True)
@@ -366,7 +393,8 @@ def before_after(pairs: dict, rev: str, path: Path) -> None:
 
 
 HEADER = ("| method | mean | p95 | > 5 cm | worst frame | jitter (mm) | crumpled | scan farthest (mm) | "
-          "scan > 5 mm | scan > 1 cm | s / frame |")
+          "scan > 5 mm | scan > 1 cm | where the reference has the part: farthest (mm) | there > 5 mm | s / frame |")
+COLUMNS = 13
 
 
 def _row(name: str, r: dict) -> str:
@@ -375,16 +403,22 @@ def _row(name: str, r: dict) -> str:
     return (f"| {name} | {r['mean_cm']:.2f} | {r['p95_cm']:.2f} | "
             f"{100 * r['share_over_5cm']:.1f} % | {r['worst_frame_cm']:.2f} | {r['jitter_mm']:.1f} | "
             f"{100 * r['crumpled_max']:.2f} % | {r['scan_farthest_mm_max']:.1f} | {100 * r['uncovered_5mm_max']:.2f} % | "
-            f"{100 * r['uncovered_10mm_max']:.2f} % | {'' if sp is None else f'{sp:.2f}'} |")
+            f"{100 * r['uncovered_10mm_max']:.2f} % | "
+            + (f"{r['part_farthest_mm_max']:.1f} | {100 * r['part_uncovered_5mm_max']:.2f} % | "
+               if "part_farthest_mm_max" in r else "— | — | ")
+            + f"{'' if sp is None else f'{sp:.2f}'} |")
 
 
 def write_table(res: dict, path: Path) -> None:
     intro = ("Errors of every tracked point in every frame against the ground truth (cm), jitter "
              "`mean ||D2 A - D2 A_true||` (mm); visible failures in the worst frame (the reference frame left out): "
              "crumpled triangles, the scan's farthest point from the tracked surface and the shares of the scan "
-             "farther than 5 mm and 1 cm; seconds per frame on this machine "
+             "farther than 5 mm and 1 cm, and the same over the scan the reference has a part for (its vertices "
+             "within 5 mm of the ground truth's tracked surface: the rest is surface the reference lacks, a merged "
+             "contact's web or a re-meshed finger, which no correspondence can cover; the ground truth's own "
+             "figure there is below 5 mm by definition); seconds per frame on this machine "
              f"({res['platform']['threads']} torch threads). Goals: crumpled and scan > 5 mm at most 0.1 %, scan "
-             "farthest at most 10 mm, on every frame. Averages over motions in the last table (visible measures and "
+             "farthest at most 10 mm wherever the reference has the part, on every frame. Averages over motions in the last table (visible measures and "
              "worst frame: the worst of all).")
     lines = ["# Tracking benchmark (`bench/track.py`)", "", intro, ""]
     for name, m in res["motions"].items():
@@ -393,12 +427,12 @@ def write_table(res: dict, path: Path) -> None:
                 f"{min(m['vertices'])}-{max(m['vertices'])} vertices, genus {min(g)}-{max(g)}, "
                 f"reference {m['reference']}, true acceleration {m['true_acceleration_mm']:.1f} mm"
                 + (f"; measured at {m['measured']['commit']}, {m['measured']['date']}" if "measured" in m else "") + ")")
-        lines += [head, "", HEADER, "|---" * 11 + "|"]
+        lines += [head, "", HEADER, "|---" * COLUMNS + "|"]
         for k, r in m["methods"].items():
             lines.append(_row(k, r))
         lines.append("")
     lines += ["## Overall (mean over motions; worst frame and visible measures: the worst of all)", "",
-              HEADER, "|---" * 11 + "|"]
+              HEADER, "|---" * COLUMNS + "|"]
     for k, r in res["overall"].items():
         lines.append(_row(k, r))
     path.write_text("\n".join(lines) + "\n")

@@ -8,8 +8,9 @@ import pytest
 import trimesh
 from scipy.spatial.transform import Rotation
 
+from pano4d.ops.closest import ClosestPoint
 from pano4d.surface import Surface
-from pano4d.track.checks import FOREIGN, check_frames, frame_number, limit_size, mesh_defects
+from pano4d.track.checks import FOREIGN, check_frames, cluster_vertices, frame_number, limit_size, mesh_defects, simplify
 
 
 def _person(k: int, rng) -> tuple[np.ndarray, np.ndarray]:
@@ -122,6 +123,29 @@ def test_a_frame_far_finer_than_the_others_is_simplified_to_their_size():
     assert 2 in done and 0.5 * med < out[2].n_vertices <= 1.3 * med  # quadric decimation lands near its target
     assert all(out[n] is S[n] for n in range(5) if n not in done)
     assert S[3].n_vertices > 3 * S[0].n_vertices and (3 in done) == (S[3].n_vertices > 4 * med)
+
+
+def test_a_mesh_far_over_the_target_is_clustered_then_decimated():
+    """Subdivided three times (64x the vertices: the quadric decimator alone stalls far above
+    the target on such meshes): about the target, the surface kept within a few mm, the
+    winding kept (the enclosed volume within 5 %); the frame is flagged and not taken as
+    the reference."""
+    S = _sequence(3)
+    m = trimesh.Trimesh(S[1].vertices, S[1].faces, process=False)
+    big = m.subdivide().subdivide().subdivide()
+    target = S[1].n_vertices
+    v, f = simplify(np.asarray(big.vertices), np.asarray(big.faces), target)
+    assert 0.5 * target < len(v) <= target
+    d = ClosestPoint(v, f).query(np.asarray(big.vertices), exact=True)[3]
+    edge = float(m.edges_unique_length.mean())
+    assert d.mean() < 0.1 * edge and d.max() < 1.5 * edge, (d.mean(), d.max(), edge)
+    assert abs(trimesh.Trimesh(v, f, process=False).volume / m.volume - 1) < 0.05
+    vc, fc = cluster_vertices(np.asarray(big.vertices), np.asarray(big.faces), 4 * target)
+    assert target < len(vc) < 8 * target and fc.max() < len(vc)  # cells the surface meets: ~ the target
+    S[1] = Surface(np.asarray(big.vertices), np.asarray(big.faces), S[1].name)
+    out, done = limit_size(S)
+    c = check_frames(out, _names(3), decimated=done)
+    assert done == [1] and c[1].unfit_reference and not c[1].foreign and not c[0].unfit_reference
 
 
 def test_frame_numbers_from_names():

@@ -90,3 +90,7 @@ def test_coverage_measures_the_scan_part_the_tracked_surface_misses(sphere):
     assert coverage(v, f, extra, sf).farthest == pytest.approx(coverage(v, f, sv, sf).farthest)
     r = visible_failures(CrumpleMeter(v, f), v, bumped, sf)
     assert r["crumpled"] == 0.0 and r["scan_farthest_mm"] == pytest.approx(s["scan_farthest_mm"])
+    # over the scan the reference has a part for (here: all but the bump), the bump is left out
+    r = visible_failures(CrumpleMeter(v, f), v, bumped, sf, where=~top)
+    assert r["scan_farthest_mm"] == pytest.approx(s["scan_farthest_mm"]) and r["part_farthest_mm"] < 5.0
+    assert r["part_uncovered_5mm"] == 0.0

@@ -447,7 +447,7 @@ def decompress_cmd(
     frames: Annotated[Optional[str], typer.Option("--frames", help="Only frames a:b (Python slice, end excluded).")] = None,
 ) -> None:
     """Decode a .p4d stream."""
-    from pano4d.codec import decode_segments, save_animation, segments_of
+    from pano4d.codec import decode_segments, save_animation, save_decoded, segments_of
 
     data = _read_stream(stream)
     fr = _frame_range(frames)
@@ -465,16 +465,7 @@ def decompress_cmd(
                    + (", with colour" if dec.colors is not None else ""))
         return
     if out.suffix.lower() == ".npz":  # the layout of pano4d run's decoded.npz
-        from pano4d._atomic import save_npz
-
-        arrays: dict = {"segment_starts": np.array([d.frames[0] - a for d in decs], np.int64),
-                        "fps": np.float64(decs[0].header.fps)}
-        for k, d in enumerate(decs):
-            arrays[f"s{k}.faces"] = d.animation.faces.astype(np.int64)
-            arrays[f"s{k}.vertices"] = d.animation.vertices.astype(np.float32)
-            if d.colors is not None:
-                arrays[f"s{k}.colors"] = np.rint(d.colors * 255).astype(np.uint8)
-        save_npz(out, **arrays)
+        save_decoded(out, decs, decs[0].header.fps)
     else:
         for d in decs:
             save_animation(out, d.animation, first_frame=d.frames[0], colors=d.colors)

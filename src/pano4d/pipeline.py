@@ -501,20 +501,10 @@ def _decode_stage(stream: bytes, stream_path: Path, decoded_path: Path, fps: flo
     ``fps``, and ``colors (N, V, 3) uint8`` when the stream has colour; several segments: each
     segment's keys prefixed ``s{k}.``, and ``segment_starts``); returns the
     :class:`~pano4d.codec.Decoded` of each segment."""
-    from pano4d._atomic import save_npz
-    from pano4d.codec import decode_segments
+    from pano4d.codec import decode_segments, save_decoded
 
     decs = decode_segments(stream, source=str(stream_path))
-    arrays: dict[str, np.ndarray] = {"fps": np.float64(fps)}
-    for k, d in enumerate(decs):
-        pre = "" if len(decs) == 1 else f"s{k}."
-        arrays[pre + "faces"] = d.animation.faces.astype(np.int64)
-        arrays[pre + "vertices"] = d.animation.vertices.astype(np.float32)
-        if d.colors is not None:
-            arrays[pre + "colors"] = np.rint(d.colors * 255).astype(np.uint8)
-    if len(decs) > 1:
-        arrays["segment_starts"] = np.array([d.frames[0] for d in decs], np.int64)
-    save_npz(decoded_path, **arrays)
+    save_decoded(decoded_path, decs, fps)
     return decs
 
 

@@ -8,10 +8,11 @@ stream), :mod:`~pano4d.codec.decode` (NumPy), :mod:`~pano4d.codec.rate` (plannin
 """
 
 from pano4d.codec.container import StreamSegment, pack_segments, segments_of
-from pano4d.codec.decode import Decoded, decode, decode_segments
+from pano4d.codec.decode import Decoded, decode, decode_segments, save_decoded
 from pano4d.codec.encode import EncodeOptions, EncodeReport, RateWarning, add_colors, encode
 from pano4d.io.animation import Animation, load_animation, save_animation, validate_animation
 
 __all__ = ["Animation", "Decoded", "EncodeOptions", "EncodeReport", "RateWarning", "StreamSegment", "add_colors",
-           "decode", "decode_segments", "encode", "load_animation", "pack_segments", "save_animation", "segments_of",
+           "decode", "decode_segments", "encode", "load_animation", "pack_segments", "save_animation", "save_decoded",
+           "segments_of",
            "validate_animation"]

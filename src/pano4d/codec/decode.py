@@ -90,6 +90,26 @@ def decode_segments(data: bytes, frames: slice | tuple[int, int] | None = None, 
     return out
 
 
+def save_decoded(path, decs: list[Decoded], fps: float) -> None:
+    """Write decoded segments to one ``.npz`` (atomically), the layout of ``pano4d run``'s
+    ``decoded.npz``: ``faces (F, 3) int64``, ``vertices (N, V, 3) float32`` (metres), ``fps``,
+    and ``colors (N, V, 3) uint8`` when the stream has colour; with several segments each
+    segment's keys prefixed ``s{k}.`` and ``segment_starts (S,) int64`` (frame indices from
+    the first decoded frame)."""
+    from pano4d._atomic import save_npz
+
+    arrays: dict[str, np.ndarray] = {"fps": np.float64(fps)}
+    for k, d in enumerate(decs):
+        pre = "" if len(decs) == 1 else f"s{k}."
+        arrays[pre + "faces"] = d.animation.faces.astype(np.int64)
+        arrays[pre + "vertices"] = d.animation.vertices.astype(np.float32)
+        if d.colors is not None:
+            arrays[pre + "colors"] = np.rint(d.colors * 255).astype(np.uint8)
+    if len(decs) > 1:
+        arrays["segment_starts"] = np.array([d.frames[0] - decs[0].frames[0] for d in decs], np.int64)
+    save_npz(path, **arrays)
+
+
 def _decode_segment(seg: StreamSegment, k: int, frames: tuple[int, int], source: str | None, color: bool) -> Decoded:
     try:
         d = _decode_one(seg.data, (frames[0] - seg.start, frames[1] - seg.start), source, color)

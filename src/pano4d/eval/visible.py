@@ -172,12 +172,18 @@ def coverage(vertices: np.ndarray, faces: np.ndarray, scan_vertices: np.ndarray,
     return Coverage(d)
 
 
-def visible_failures(meter: CrumpleMeter, vertices: np.ndarray, scan_vertices: np.ndarray, scan_faces: np.ndarray
-                     ) -> dict[str, float]:
+def visible_failures(meter: CrumpleMeter, vertices: np.ndarray, scan_vertices: np.ndarray, scan_faces: np.ndarray,
+                     where: np.ndarray | None = None) -> dict[str, float]:
     """One frame's visible-failure figures: ``crumpled`` (share of triangles), ``flipped``,
-    ``scan_farthest_mm``, ``uncovered_5mm``, ``uncovered_10mm``."""
+    ``scan_farthest_mm``, ``uncovered_5mm``, ``uncovered_10mm``. With ``where`` (``(V_s,)
+    bool``, e.g. the scan vertices the reference has a part for: near the ground truth's
+    tracked surface), also ``part_farthest_mm`` and ``part_uncovered_5mm`` over those
+    vertices only."""
     c = meter(vertices)
     valid = np.isfinite(c.area_ratio)
     cov = coverage(vertices, meter.faces, scan_vertices, scan_faces)
-    return {"crumpled": c.share, "flipped": float(c.flipped[valid].mean()) if valid.any() else 0.0,
-            **cov.summary()}
+    out = {"crumpled": c.share, "flipped": float(c.flipped[valid].mean()) if valid.any() else 0.0, **cov.summary()}
+    if where is not None:
+        part = Coverage(np.where(np.asarray(where, bool), cov.distance, np.nan))
+        out.update({"part_farthest_mm": 1000.0 * part.farthest, "part_uncovered_5mm": part.share_over(0.005)})
+    return out

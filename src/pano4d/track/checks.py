@@ -36,8 +36,9 @@ flag                   when
 ``inconsistent_winding``: mesh defects (counts in the details)
 =====================  =========================================================================
 
-Frames flagged ``teleported``, ``rotated``, ``other_body`` or ``several_bodies`` are not
-chosen as the reference (:data:`FOREIGN`).
+Frames flagged ``teleported``, ``rotated``, ``other_body`` or ``several_bodies``
+(:data:`FOREIGN`), or ``decimated`` (its simplified surface is not the capture's), are not
+chosen as the reference.
 """
 
 from __future__ import annotations
@@ -55,9 +56,9 @@ from pano4d.surface import Surface
 #: vertex count (a 1.2M-vertex frame took a 24 GB machine down).
 MAX_FRAME_VERTICES = 250_000
 #: ... and so are frames over this many times the sequence's median vertex count, down to
-#: about the median: one frame subdivided to 1.2 million vertices among 17k-vertex frames was
-#: simplified to 250k, bounded in memory (5.7 GB) but still over 50 minutes of tracking on 2
-#: cores (bench/hardening.py); ordinary scans of one sequence differ by under 3x.
+#: about the median: one frame subdivided to 4.4 million vertices among 17k-vertex frames,
+#: simplified to 250k only, was bounded in memory (5.7 GB) but took over 50 minutes of
+#: tracking on 2 cores (bench/hardening.py); ordinary scans of one sequence differ by under 3x.
 MAX_RELATIVE_VERTICES = 4.0
 #: Flags that say the frame's content does not belong to the sequence's actor and pose.
 FOREIGN: frozenset[str] = frozenset({"teleported", "rotated", "other_body", "several_bodies"})
@@ -97,6 +98,12 @@ class FrameCheck:
     def foreign(self) -> bool:
         """The frame's content does not belong (:data:`FOREIGN`)."""
         return any(f in FOREIGN for f in self.flags)
+
+    @property
+    def unfit_reference(self) -> bool:
+        """Not to be chosen as the reference: foreign, or ``decimated`` (its simplified surface
+        is not the capture's: the tracked mesh of every frame would inherit it)."""
+        return self.foreign or "decimated" in self.flags
 
 
 def frame_number(name: str) -> int | None:
@@ -269,10 +276,9 @@ def limit_size(surfaces: Sequence[Surface], max_vertices: int = MAX_FRAME_VERTIC
                relative: float = MAX_RELATIVE_VERTICES) -> tuple[list[Surface], list[int]]:
     """Simplify the frames with more than ``relative`` times the sequence's median vertex
     count, or more than ``max_vertices``, to about the median (at most ``max_vertices``)
-    (``fast_simplification``, quadric decimation); returns the frames and the indices of
-    those simplified. Memory and time then stay bounded whatever one file holds."""
-    import fast_simplification
-
+    (``fast_simplification``, quadric decimation, after :func:`cluster_vertices` where the
+    frame is over :data:`CLUSTER_FIRST` times the target); returns the frames and the
+    indices of those simplified. Memory and time then stay bounded whatever one file holds."""
     counts = np.array([s.n_vertices for s in surfaces], np.float64)
     med = float(np.median(counts)) if len(counts) else 0.0
     limit = min(float(max_vertices), relative * med) if med > 0 else float(max_vertices)
@@ -280,8 +286,59 @@ def limit_size(surfaces: Sequence[Surface], max_vertices: int = MAX_FRAME_VERTIC
     out, done = list(surfaces), []
     for n, s in enumerate(surfaces):
         if s.n_vertices > limit:
-            v, f = fast_simplification.simplify(np.asarray(s.vertices, np.float32), np.asarray(s.faces, np.int32),
-                                                target_reduction=1.0 - 0.95 * target / s.n_vertices)
-            out[n] = Surface(np.asarray(v, np.float64), np.asarray(f, np.int64), s.name)
+            v, f = simplify(s.vertices, s.faces, int(target))
+            out[n] = Surface(v, f, s.name)
             done.append(n)
     return out, done
+
+
+#: :func:`simplify` clusters vertices on a grid first when a mesh has more than this many
+#: times the target: ``fast_simplification`` alone stalls far above the target on such
+#: meshes (a 17k-vertex scan subdivided to 4.4M vertices stopped at 287k vertices, and
+#: further passes at 128k; bench/hardening.py's ``very_large`` case).
+CLUSTER_FIRST = 16.0
+
+
+def simplify(vertices: np.ndarray, faces: np.ndarray, target: int) -> tuple[np.ndarray, np.ndarray]:
+    """A mesh simplified to about ``target`` vertices (95 % of it, quadric decimation by
+    ``fast_simplification``; very large meshes are first brought to about 4x the target by
+    :func:`cluster_vertices`). ``(V, 3)``, ``(F, 3)`` in, ``(V', 3) float64``, ``(F', 3)
+    int64`` out."""
+    import fast_simplification
+
+    v, f = np.asarray(vertices, np.float64), np.asarray(faces, np.int64)
+    if len(v) > CLUSTER_FIRST * target:
+        v, f = cluster_vertices(v, f, 4 * target)
+    if len(v) > target:
+        v, f = fast_simplification.simplify(v.astype(np.float32), f.astype(np.int32),
+                                            target_reduction=1.0 - 0.95 * target / len(v))
+    return np.asarray(v, np.float64), np.asarray(f, np.int64)
+
+
+def cluster_vertices(vertices: np.ndarray, faces: np.ndarray, target: int) -> tuple[np.ndarray, np.ndarray]:
+    """Vertex clustering on a regular grid (Rossignac and Borrel 1993): every vertex of a
+    cell merges into the cell's mean, triangles that collapse are dropped and duplicates
+    kept once (first winding). The cell is sized so that about ``target`` cells hold the
+    surface (side ``sqrt(area / target)``). Coarse (thin parts may merge) but linear in the
+    mesh and never stalls: the first stage of :func:`simplify` for meshes the quadric
+    decimator cannot reduce. Written here since neither trimesh nor fast_simplification has
+    it. ``(V, 3)``, ``(F, 3)`` in; ``(V', 3) float64`` (unused cells dropped),
+    ``(F', 3) int64`` out."""
+    v, f = np.asarray(vertices, np.float64), np.asarray(faces, np.int64)
+    area = 0.5 * np.linalg.norm(np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]), axis=1).sum()
+    cell = max(float(np.sqrt(area / max(int(target), 1))), 1e-12)
+    key = np.floor((v - v.min(0)) / cell).astype(np.int64)
+    dims = key.max(0) + 1
+    _, inv = np.unique((key[:, 0] * dims[1] + key[:, 1]) * dims[2] + key[:, 2], return_inverse=True)
+    inv = inv.ravel()
+    nv = int(inv.max()) + 1
+    cnt = np.bincount(inv, minlength=nv).astype(np.float64)
+    vc = np.stack([np.bincount(inv, weights=v[:, i], minlength=nv) for i in range(3)], 1) / cnt[:, None]
+    fc = inv[f]
+    fc = fc[(fc[:, 0] != fc[:, 1]) & (fc[:, 1] != fc[:, 2]) & (fc[:, 0] != fc[:, 2])]
+    _, first = np.unique(np.sort(fc, axis=1), axis=0, return_index=True)
+    fc = fc[np.sort(first)]
+    used = np.zeros(nv, bool)
+    used[fc.ravel()] = True
+    remap = np.cumsum(used) - 1
+    return vc[used], remap[fc]

@@ -498,7 +498,7 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     topo = [s.topology for s in surfaces]
     if reference is None:
         allowed = set(range(len(surfaces))) if candidates is None else {int(n) for n in candidates}
-        reference = choose_reference(topo, exclude=[n for n, c in enumerate(checks) if c.foreign or n not in allowed])
+        reference = choose_reference(topo, exclude=[n for n, c in enumerate(checks) if c.unfit_reference or n not in allowed])
         if reference not in allowed:  # every candidate is foreign: the lowest genus among them all the same
             reference = choose_reference(topo, exclude=[n for n in range(len(surfaces)) if n not in allowed])
     if not 0 <= reference < len(surfaces):
