@@ -7,6 +7,8 @@ one run:
 
 - ``pano4d track``: the whole tracker (``pano4d.track.track``), timed end to end from a
   fresh matcher (model loading, reference set-up, every frame, refinement, registration);
+- ``without the detail step``: the same tracker, the registration's detail step off
+  (``RegisterSettings.cover_iterations = 0``), from the same per-frame results;
 - ``per-frame stage``: the same run's points before the sequence stages (surface points
   from the robust fit of the reference -> frame map);
 - ``(a) match --zoomout``: the reference -> frame map of the matcher alone, vertex snapped
@@ -46,9 +48,11 @@ in separate runs (or in parallel processes) and the tables rebuilt from all of t
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import platform
 import sys
+import tempfile
 import time
 import warnings
 from pathlib import Path
@@ -222,6 +226,7 @@ def main() -> int:
     ap.add_argument("--motions", default=",".join(MOTIONS))
     ap.add_argument("--no-chained", action="store_true")
     ap.add_argument("--no-nricp", action="store_true")
+    ap.add_argument("--no-ablation", action="store_true", help="skip the row without the registration's detail step")
     ap.add_argument("--before", default=None, help="an earlier commit whose tracker runs beside this one")
     ap.add_argument("--out", type=Path, default=OUT)
     ap.add_argument("--fresh", action="store_true",
@@ -254,7 +259,8 @@ def main() -> int:
         t0 = time.perf_counter()
         matcher = Matcher(None, device="auto")
         surfaces = [Surface(m.vertices, m.faces, m.name, validate=False) for m in seq]
-        tr = track(surfaces, matcher, names=seq.names, progress=True, fps=fps)
+        frames_work = tempfile.TemporaryDirectory()  # the per-frame stage, shared with the ablation below
+        tr = track(surfaces, matcher, names=seq.names, progress=True, fps=fps, work=frames_work.name)
         sec_track = time.perf_counter() - t0
         ref = tr.reference
         T = true_trajectories(gt, ref)
@@ -271,6 +277,13 @@ def main() -> int:
                                                                  for n in range(len(seq))])),
         }
         rows["pano4d track"]["seconds"] = tr.stats["seconds"]
+        if not args.no_ablation:  # the registration without its detail step, from the same per-frame results
+            st0 = TrackSettings()
+            st0 = dataclasses.replace(st0, register=dataclasses.replace(st0.register, cover_iterations=0))
+            tr0 = track(surfaces, matcher, names=seq.names, progress=True, fps=fps, work=frames_work.name, settings=st0)
+            rows["pano4d track without the detail step"] = row(tr0.vertices)
+            del tr0
+        frames_work.cleanup()
         rows["(a) match --zoomout, vertex-snapped"]["s_per_frame"] = (
             sum(f["seconds"].get("match", 0.0) for f in tr.stats["frames"]) / max(len(seq) - 1, 1))
         if args.before:

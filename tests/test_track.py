@@ -168,6 +168,38 @@ def test_registration_bends_with_outliers_in_the_map_and_does_not_tear():
     assert CrumpleMeter(v, f)(snapped).share > 10 * max(CrumpleMeter(v, f)(x).share, 1e-3)
 
 
+def test_detail_step_bends_a_finger_the_graph_left_straight():
+    """A finger-sized capsule (2 cm thick, 10 cm long) whose scan bends 35 degrees at the
+    middle, below the graph's node spacing: the detail step brings the tip from 23 mm to
+    within 6 mm of the scan, moving only the bent half and crumpling almost nothing; a frame
+    the tracked surface already covers is left exactly as it is."""
+    from pano4d.eval.visible import CrumpleMeter, coverage
+    from pano4d.track.register import RegisterSettings, cover_detail, mesh_edges
+
+    m = trimesh.creation.capsule(height=0.08, radius=0.01, count=[24, 24])
+    v, f = np.asarray(m.vertices), np.asarray(m.faces, np.int64)
+    bent = v.copy()
+    up = v[:, 2] > 0
+    a = np.radians(35)
+    bent[up, 0] = np.cos(a) * v[up, 0] + np.sin(a) * v[up, 2]
+    bent[up, 2] = -np.sin(a) * v[up, 0] + np.cos(a) * v[up, 2]
+    perm = np.random.default_rng(0).permutation(len(v))
+    scan = Surface(bent[perm], np.argsort(perm)[f])
+    st, rim, edges = RegisterSettings(), np.zeros(len(v), bool), mesh_edges(f)
+    before = coverage(v, f, scan.vertices, scan.faces).farthest
+    x, pulled = cover_detail(v, f, edges, scan, rim, st)
+    after = coverage(x, f, scan.vertices, scan.faces).farthest
+    assert pulled > 0 and before > 0.02 and after < 0.006, (before, after)
+    assert CrumpleMeter(v, f)(x).share < 0.03
+    assert np.abs(x[v[:, 2] < -0.02] - v[v[:, 2] < -0.02]).max() < 1e-3  # the straight base stays put
+    same = Surface(v[perm], np.argsort(perm)[f])
+    y, n = cover_detail(v, f, edges, same, rim, st)
+    assert n == 0 and np.array_equal(y, v)
+    # no detail where the tracked surface is on a hole's rim
+    y, _ = cover_detail(v, f, edges, scan, np.ones(len(v), bool), st)
+    assert np.array_equal(y, v)
+
+
 def test_carry_points_moves_points_with_a_vertex_map():
     from pano4d.surface import Surface
 

@@ -14,13 +14,22 @@ For one frame, from the node transforms of the nearest frame already tracked:
    - scan -> model: each sampled scan vertex to its closest point on the tracked mesh:
      the term that brings a limb left behind back into the scan (coverage).
 
+3. *Detail* (:func:`cover_detail`): the graph's nodes are 5 cm apart, so a part smaller
+   than that (a hand's fingers, a foot) keeps the reference's shape and leaves the scan's
+   tips uncovered by 2-5 cm. Where scan points are still over 3 mm from the tracked
+   surface (normals agreeing, within 5 cm), the tracked vertices within 4 cm of them move,
+   as rigidly as possible against the graph's result (local-global ARAP, Sorkine and Alexa
+   2007), towards those points; every other vertex stays where the graph put it.
+
 The tracked frame is the graph's deformation of the reference itself, not a projection
 onto the scan: projecting every vertex onto its closest scan point is what tore limbs
 (neighbouring vertices landing on an arm and on the torso beside it). A per-vertex detail
-pass after the graph (as-rigid-as-possible, or a smooth offset along the normals) was
+pass over the whole mesh (as-rigid-as-possible, or a smooth offset along the normals) was
 tried and dropped: on marching-cubes scans, whose triangles include slivers, every
 per-vertex move flipped or squashed some of them (2.7 % and 1 % of the triangles on the
-demo, against 0.14 % for the graph alone; ``docs/track.md``).
+demo, against 0.14 % for the graph alone; ``docs/track.md``). The detail step moves only
+the patches around uncovered scan points, keeps the graph's shape as its rest and measures
+what it costs (``docs/track.md``).
 """
 
 from __future__ import annotations
@@ -75,6 +84,16 @@ class RegisterSettings:
         Closest points farther than this are ignored (first / last surface pass).
     normal_cos
         Closest points whose normals disagree by more than ``acos(normal_cos)`` are ignored.
+    cover_iterations
+        Passes of the detail step after the graph (:func:`cover_detail`; 0: none).
+    cover_mm
+        Scan points farther than this from the tracked surface pull it there (detail step).
+    cover_radius_cm
+        The tracked vertices within this distance of such a point move (detail step).
+    cover_stiffness
+        Weight of the as-rigid-as-possible edges against the scan points (detail step).
+    cover_fit_weight
+        Weight of the moving vertices' own closest scan points (detail step).
     """
 
     reference_weight: float = 0.3
@@ -93,6 +112,11 @@ class RegisterSettings:
     icp_robust_cm: float = 1.0
     gate_cm: tuple[float, float] = (8.0, 3.0)
     normal_cos: float = 0.5
+    cover_iterations: int = 6
+    cover_mm: float = 3.0
+    cover_radius_cm: float = 4.0
+    cover_stiffness: float = 1.0
+    cover_fit_weight: float = 0.3
 
     def to_json(self) -> dict:
         return asdict(self)
@@ -214,6 +238,97 @@ def register_frame(graph: DeformationGraph, faces: np.ndarray, R: np.ndarray, t:
     return R, t, info
 
 
+def mesh_edges(faces: np.ndarray) -> np.ndarray:
+    """``(E, 2) int64`` the unique edges of a triangle mesh (smaller index first)."""
+    f = np.asarray(faces, np.int64)
+    return np.unique(np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1), axis=0)
+
+
+def cover_detail(x: np.ndarray, faces: np.ndarray, edges: np.ndarray, scan: Surface, rim_vertex: np.ndarray,
+                 st: RegisterSettings) -> tuple[np.ndarray, int]:
+    """The registration's detail step (module docstring, step 3).
+
+    Each pass: the scan's vertices farther than ``cover_mm`` (and under ``gate_cm[1]``) from
+    the tracked surface, whose normal agrees with the tracked triangle's and whose closest
+    point is on no hole rim, pull that closest point (barycentric in its triangle's corners)
+    onto themselves; the tracked vertices within ``cover_radius_cm`` of those closest points
+    are free, the others fixed. Free vertices also take their own closest scan point (weight
+    ``cover_fit_weight``), and every edge touching them keeps its vector in the graph's
+    result up to a rotation per vertex (ARAP, weight ``cover_stiffness``: two local-global
+    rounds a pass, the rotations by SVD). Linear least squares in scipy (no ARAP solver in
+    the field's libraries takes point constraints with barycentric rows).
+
+    Parameters
+    ----------
+    x
+        ``(V, 3)`` the graph's result, metres (the ARAP rest shape).
+    faces, edges
+        ``(F, 3)`` the reference's triangles and ``(E, 2)`` their edges (:func:`mesh_edges`).
+    scan
+        The frame.
+    rim_vertex
+        ``(V,) bool`` vertices of the reference's hole rims.
+
+    Returns
+    -------
+    ``(V, 3)`` the tracked frame; the number of scan points that pulled in the first pass.
+    """
+    import scipy.sparse as sp
+    from scipy.sparse.linalg import splu
+
+    from pano4d.ops.closest import ClosestPoint
+
+    x0 = np.asarray(x, np.float64)
+    out = x0.copy()
+    V = len(x0)
+    used = scan.used
+    sv, snrm = scan.vertices[used], scan.vertex_normals[used]
+    gate, far = st.gate_cm[1] / 100.0, st.cover_mm / 1000.0
+    pulled = 0
+    e0 = x0[edges[:, 0]] - x0[edges[:, 1]]
+    for it in range(st.cover_iterations):
+        fn, vn = mesh_normals(out, faces)
+        f, b, p, d = ClosestPoint(out, faces).query(sv)
+        ok = (d > far) & (d < gate) & (np.einsum("ia,ia->i", fn[f], snrm) > st.normal_cos) & ~rim_vertex[faces[f]].any(1)
+        if it == 0:
+            pulled = int(ok.sum())
+        if not ok.any():
+            break
+        free = np.zeros(V, bool)
+        for near in cKDTree(out).query_ball_point(p[ok], st.cover_radius_cm / 100.0):
+            free[near] = True
+        idx = np.flatnonzero(free)
+        n_ok = int(ok.sum())
+        A1 = sp.csr_matrix((b[ok].ravel(), (np.repeat(np.arange(n_ok), 3), faces[f[ok]].ravel())), shape=(n_ok, V))
+        fs, _, ps, ds = scan.closest.query(out[idx])
+        okf = (ds < gate) & (np.einsum("ia,ia->i", vn[idx], scan.face_normals[fs]) > st.normal_cos)
+        vi = idx[okf]
+        A2 = sp.csr_matrix((np.full(len(vi), st.cover_fit_weight), (np.arange(len(vi)), vi)), shape=(len(vi), V))
+        sel = free[edges[:, 0]] | free[edges[:, 1]]
+        ee, er = edges[sel], e0[sel]
+        ne, w = len(ee), st.cover_stiffness
+        A3 = sp.csr_matrix((np.concatenate([np.full(ne, w), np.full(ne, -w)]),
+                            (np.tile(np.arange(ne), 2), np.concatenate([ee[:, 0], ee[:, 1]]))), shape=(ne, V))
+        A = sp.vstack([A1, A2, A3]).tocsc()
+        Ap, Af = A[:, idx], A[:, ~free]
+        fixed_part = Af @ out[~free]
+        lu = splu((Ap.T @ Ap).tocsc())
+        for _ in range(2):  # local (rotations) / global (positions) rounds
+            e1 = out[ee[:, 0]] - out[ee[:, 1]]
+            C = np.zeros((V, 3, 3))
+            cov = np.einsum("ea,eb->eab", er, e1)
+            np.add.at(C, ee[:, 0], cov)
+            np.add.at(C, ee[:, 1], cov)
+            U, _, Wt = np.linalg.svd(C[idx])
+            Wt[np.linalg.det(np.einsum("vab,vbc->vac", U, Wt)) < 0, 2] *= -1  # a rotation, not a reflection
+            R = np.tile(np.eye(3), (V, 1, 1))
+            R[idx] = np.einsum("vab,vbc->vca", U, Wt)  # (U W^T)^T: maps rest edges onto current ones
+            rij = 0.5 * (np.einsum("eab,eb->ea", R[ee[:, 0]], er) + np.einsum("eab,eb->ea", R[ee[:, 1]], er))
+            rhs = np.vstack([sv[ok], st.cover_fit_weight * ps[okf], w * rij]) - fixed_part
+            out[idx] = lu.solve(np.asarray(Ap.T @ rhs))
+    return out, pulled
+
+
 def carry_points(points: np.ndarray, scan_prev: Surface, scan_map: np.ndarray, scan_next: Surface,
                  far: float = 0.01) -> tuple[np.ndarray, np.ndarray]:
     """Points near one scan carried to the next scan through a vertex-to-vertex map.
@@ -290,6 +405,9 @@ class Registration:
         self.faces = np.asarray(reference.faces, np.int64)
         self.graph = build_graph(reference.vertices, self.faces, settings.spacing_cm / 100.0, settings.per_vertex)
         self.rim = boundary_faces(self.faces, reference.n_vertices)
+        self.rim_vertex = np.zeros(reference.n_vertices, bool)
+        self.rim_vertex[self.faces[self.rim].ravel()] = True
+        self.edges = mesh_edges(self.faces)
         used = np.flatnonzero(reference.used)
         rng = np.random.default_rng(0)
         self.sample = np.sort(rng.choice(used, size=min(settings.samples, len(used)), replace=False))
@@ -305,10 +423,15 @@ class Registration:
         R, t, info = register_frame(self.graph, self.faces, *state, ScanSide(scan, self.settings.samples, index),
                                     priors, self.sample, self.settings, self.rim)
         x = self.graph.apply(R, t)
+        td = time.perf_counter()
+        pulled = 0
+        if self.settings.cover_iterations > 0:
+            x, pulled = cover_detail(x, self.faces, self.edges, scan, self.rim_vertex, self.settings)
         t1 = time.perf_counter()
         out = finish(x, self.faces, scan, self.meter)
-        out.stats.update({"seconds_register": t1 - t0, "seconds_measure": time.perf_counter() - t1,
-                          "fit_share": info.get("fit_share", 0.0), "cover_share": info.get("cover_share", 0.0)})
+        out.stats.update({"seconds_register": t1 - t0, "seconds_detail": t1 - td,
+                          "seconds_measure": time.perf_counter() - t1, "fit_share": info.get("fit_share", 0.0),
+                          "cover_share": info.get("cover_share", 0.0), "detail_points": pulled})
         return (R, t), out
 
 
