@@ -17,7 +17,7 @@ For one frame, from the node transforms of the nearest frame already tracked:
 3. *Detail* (:func:`cover_detail`): the graph's nodes are 5 cm apart, so a part smaller
    than that (a hand's fingers, a foot) keeps the reference's shape and leaves the scan's
    tips uncovered by 2-5 cm. Where scan points are still over 3 mm from the tracked
-   surface (normals agreeing, within 5 cm), the tracked vertices within 4 cm of them move,
+   surface (normals agreeing, within 3 cm), the tracked vertices within 4 cm of them move,
    as rigidly as possible against the graph's result (local-global ARAP, Sorkine and Alexa
    2007), towards those points; every other vertex stays where the graph put it.
 
