@@ -10,7 +10,16 @@ from scipy.spatial.transform import Rotation
 
 from pano4d.ops.closest import ClosestPoint
 from pano4d.surface import Surface
-from pano4d.track.checks import FOREIGN, check_frames, cluster_vertices, frame_number, limit_size, mesh_defects, simplify
+from pano4d.track.checks import (
+    FOREIGN,
+    check_frames,
+    cluster_vertices,
+    frame_number,
+    limit_size,
+    mesh_defects,
+    simplify,
+)
+from pano4d.track.reference import choose_reference, pick_reference
 
 
 def _person(k: int, rng) -> tuple[np.ndarray, np.ndarray]:
@@ -97,6 +106,27 @@ def test_mesh_defects_are_counted():
     d = mesh_defects(v2, f2)
     assert d["inconsistent_winding"] >= 3 and d["duplicate_vertices"] == 1 and d["unreferenced_vertices"] == 1
     assert d["non_manifold_edges"] >= 1 and d["zero_area_faces"] == 1
+
+
+def test_a_frame_with_mesh_defects_is_not_the_reference_while_a_clean_one_can_be():
+    """Frame 0 wins every tie-break; 30 degenerate faces added to it (the hardening bench's
+    case made such a frame the reference): it is flagged, tracked as it is, and frame 1 is
+    taken instead; when every frame has a defect, the choice falls back to the usual rule, and
+    a foreign frame is still never preferred to a defective one."""
+    S = _sequence(4)
+    f0 = S[0].faces
+    bad = np.stack([f0[:30, 0], f0[:30, 0], f0[:30, 1]], axis=1)
+    S[0] = Surface(S[0].vertices, np.concatenate([f0, bad]), S[0].name)
+    checks = check_frames(S, _names(4), fps=30.0)
+    topo = [s.topology for s in S]
+    assert "zero_area_faces" in checks[0].flags and checks[0].defective and not checks[0].unfit_reference
+    assert choose_reference(topo) == 0 and pick_reference(topo, checks) == 1
+    assert pick_reference(topo, checks, candidates=[0]) == 0  # the only candidate
+    every = [Surface(s.vertices, np.concatenate([s.faces, bad]), s.name) for s in S]
+    chk = check_frames(every, _names(4), fps=30.0)
+    assert all(c.defective for c in chk) and pick_reference([s.topology for s in every], chk) == 0
+    chk[0].add("teleported", "moved")  # foreign beats defective: frame 0 is out, the others are all defective
+    assert pick_reference([s.topology for s in every], chk) == 1
 
 
 def test_frames_over_the_limit_are_simplified():

@@ -33,9 +33,12 @@ def test_demo_writes_its_outputs_and_shows_no_broken_limb(tmp_path):
     r = run("demo", "--out", str(tmp_path))
     assert r.returncode == 0, r.stderr
     fig = json.loads((tmp_path / "run.json").read_text())["figures"]
-    assert fig["crumpled_max"] < 0.005, fig["crumpled_max"]  # 0.21 % measured (the truth itself: 0.79 %)
-    assert fig["uncovered_10mm_max"] < 0.005, fig["uncovered_10mm_max"]  # 0.28 % measured
-    assert fig["scan_farthest_mm_max"] < 45.0, fig["scan_farthest_mm_max"]  # 32 mm: fingertips (truth: 30 mm)
+    # measured (bench/track.py, demo): 0.30 % crumpled (the truth itself: 0.79 %), 0.09 % of the scan
+    # beyond 1 cm and its farthest point 18 mm off (fingertips); without the registration's detail
+    # step 0.28 % and 32 mm, which the last two bounds refuse
+    assert fig["crumpled_max"] < 0.005, fig["crumpled_max"]
+    assert fig["uncovered_10mm_max"] < 0.002, fig["uncovered_10mm_max"]
+    assert fig["scan_farthest_mm_max"] < 27.0, fig["scan_farthest_mm_max"]
     assert fig["gt_error_cm"] < 0.8, fig["gt_error_cm"]
     assert (tmp_path / "sequence.png").stat().st_size > 1000
     assert (tmp_path / "sequence" / "groundtruth.npz").exists()

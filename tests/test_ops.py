@@ -43,6 +43,24 @@ def test_closest_point_handles_degenerate_triangles():
     assert np.isclose(dist[1], 0.3) and np.isclose(dist[2], 0.0)
 
 
+def test_moved_index_answers_as_a_fresh_one():
+    """``ClosestPoint.moved`` (the registration's detail step re-queries a deforming mesh pass
+    after pass) shares the vertex-to-face table and answers exactly as an index built anew."""
+    m = trimesh.creation.icosphere(subdivisions=3)
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    rng = np.random.default_rng(0)
+    cp = ClosestPoint(v, f)
+    w = v * (1 + 0.3 * v[:, :1]) + rng.normal(0, 0.01, v.shape)  # bent and noisy
+    q = rng.normal(0, 0.7, (500, 3))
+    moved, fresh = cp.moved(w), ClosestPoint(w, f)
+    assert moved._vf is cp._vf and moved.vertices is not cp.vertices
+    for a, b in zip(moved.query(q), fresh.query(q), strict=True):
+        assert np.array_equal(a, b)
+    assert np.array_equal(cp.query(q)[0], ClosestPoint(v, f).query(q)[0])  # the original is untouched
+    with pytest.raises(ValueError, match="vertices for a mesh of"):
+        cp.moved(w[:-1])
+
+
 def test_closest_point_triangles_against_dense_sampling():
     rng = np.random.default_rng(0)
     n = 400

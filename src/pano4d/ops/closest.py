@@ -138,21 +138,35 @@ class ClosestPoint:
     """
 
     def __init__(self, vertices: np.ndarray, faces: np.ndarray) -> None:
-        self.vertices = np.ascontiguousarray(vertices, np.float64)
         self.faces = np.ascontiguousarray(faces, np.int64)
+        n_vertices = len(vertices)
+        # vertex -> incident faces, padded (CSR would be leaner; bodies have valence <= ~12)
+        order = np.argsort(self.faces.ravel(), kind="stable")
+        fv = self.faces.ravel()[order]
+        counts = np.bincount(fv, minlength=n_vertices)
+        width = int(counts.max()) if counts.size else 1
+        self._vf = -np.ones((n_vertices, width), np.int64)
+        starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        rank = np.arange(fv.size) - starts[fv]
+        self._vf[fv, rank] = order // 3
+        self._place(vertices)
+
+    def moved(self, vertices: np.ndarray) -> ClosestPoint:
+        """The same mesh with its vertices at ``vertices (V, 3)``: a new index that shares
+        the connectivity's vertex-to-face table (a deforming mesh queried pass after pass)."""
+        if len(vertices) != len(self._vf):
+            raise ValueError(f"moved: {len(vertices)} vertices for a mesh of {len(self._vf)}")
+        out = object.__new__(ClosestPoint)
+        out.faces, out._vf = self.faces, self._vf
+        out._place(vertices)
+        return out
+
+    def _place(self, vertices: np.ndarray) -> None:
+        self.vertices = np.ascontiguousarray(vertices, np.float64)
         tri = self.vertices[self.faces]
         self._centroids = tri.mean(axis=1)
         self._ctree = cKDTree(self._centroids)
         self._vtree = cKDTree(self.vertices)
-        # vertex -> incident faces, padded (CSR would be leaner; bodies have valence <= ~12)
-        order = np.argsort(self.faces.ravel(), kind="stable")
-        fv = self.faces.ravel()[order]
-        counts = np.bincount(fv, minlength=len(self.vertices))
-        width = int(counts.max()) if counts.size else 1
-        self._vf = -np.ones((len(self.vertices), width), np.int64)
-        starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-        rank = np.arange(fv.size) - starts[fv]
-        self._vf[fv, rank] = order // 3
         edge = np.linalg.norm(tri[:, 1] - tri[:, 0], axis=1)
         self._max_edge = float(edge.max()) if edge.size else 0.0
         # every point of a triangle lies within this of its centroid (the exact pass)

@@ -15,7 +15,7 @@ from pano4d.track.frame import (
            geodesic_check,
            match_frame,
 )
-from pano4d.track.reference import choose_reference
+from pano4d.track.reference import choose_reference, pick_reference
 from pano4d.track.register import RegisterSettings, carry_points, register_frame, register_sequence
 from pano4d.track.segments import Segment, failing_frames, failing_runs, load_segments, save_segments, track_segments
 from pano4d.track.settings import FrameSettings, RefineSettings, SegmentSettings, TrackSettings
@@ -24,6 +24,6 @@ from pano4d.track.tracker import TRACKED_KEYS, Tracked, check_units, load_tracke
 
 __all__ = ["TRACKED_KEYS", "DeformationGraph", "FrameResult", "FrameSettings", "ReferenceContext", "RefineSettings",
            "RegisterSettings", "Segment", "SegmentSettings", "TrackSettings", "Tracked", "build_graph", "carry_points", "check_units",
-           "choose_reference", "failing_frames", "failing_runs", "fit_displacement", "geodesic_check", "load_segments", "load_tracked", "match_frame", "register_frame",
+           "choose_reference", "failing_frames", "failing_runs", "fit_displacement", "geodesic_check", "load_segments", "load_tracked", "match_frame", "pick_reference", "register_frame",
            "register_sequence", "resolve_outliers", "save_segments", "temporal_outliers", "track",
            "track_segments"]

@@ -38,7 +38,10 @@ flag                   when
 
 Frames flagged ``teleported``, ``rotated``, ``other_body`` or ``several_bodies``
 (:data:`FOREIGN`), or ``decimated`` (its simplified surface is not the capture's), are not
-chosen as the reference.
+chosen as the reference; a frame with mesh defects (:data:`DEFECTS`) only when every other
+frame fit to be the reference has some too (its faces would become every frame's, and
+faces added on existing vertices also lower the genus the choice rests on: 50 degenerate
+faces made such a frame the reference in ``bench/hardening.py``).
 """
 
 from __future__ import annotations
@@ -62,6 +65,10 @@ MAX_FRAME_VERTICES = 250_000
 MAX_RELATIVE_VERTICES = 4.0
 #: Flags that say the frame's content does not belong to the sequence's actor and pose.
 FOREIGN: frozenset[str] = frozenset({"teleported", "rotated", "other_body", "several_bodies"})
+#: Mesh defects: such a frame is tracked as it is, but not taken as the reference while a
+#: frame without them is fit to be (the reference's faces become every frame's).
+DEFECTS: frozenset[str] = frozenset({"zero_area_faces", "duplicate_vertices", "non_manifold_edges",
+                                     "unreferenced_vertices", "inconsistent_winding"})
 #: Everything :func:`check_frames` may report, in the order it reports them.
 FLAGS: tuple[str, ...] = ("numbering_gap", "teleported", "rotated", "other_body", "several_bodies", "decimated",
                           "zero_area_faces", "duplicate_vertices", "non_manifold_edges", "unreferenced_vertices",
@@ -104,6 +111,11 @@ class FrameCheck:
         """Not to be chosen as the reference: foreign, or ``decimated`` (its simplified surface
         is not the capture's: the tracked mesh of every frame would inherit it)."""
         return self.foreign or "decimated" in self.flags
+
+    @property
+    def defective(self) -> bool:
+        """It has mesh defects (:data:`DEFECTS`): the reference only when no fit frame is free of them."""
+        return any(f in DEFECTS for f in self.flags)
 
 
 def frame_number(name: str) -> int | None:

@@ -130,9 +130,9 @@ def mesh_normals(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, n
     """``(F, 3)`` unit face normals and ``(V, 3)`` area-weighted unit vertex normals."""
     tri = vertices[faces]
     c = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-    vn = np.zeros_like(vertices)
-    for j in range(3):
-        np.add.at(vn, faces[:, j], c)
+    # per-axis bincounts: np.add.at over the corners was most of this function's time
+    V, idx = len(vertices), np.asarray(faces).ravel()
+    vn = np.stack([np.bincount(idx, weights=np.repeat(c[:, a], 3), minlength=V) for a in range(3)], axis=1)
     fn = c / np.maximum(np.linalg.norm(c, axis=1, keepdims=True), 1e-300)
     return fn, vn / np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-300)
 
@@ -286,9 +286,26 @@ def cover_detail(x: np.ndarray, faces: np.ndarray, edges: np.ndarray, scan: Surf
     gate, far = st.gate_cm[1] / 100.0, st.cover_mm / 1000.0
     pulled = 0
     e0 = x0[edges[:, 0]] - x0[edges[:, 1]]
+    cp = None
+    moved = np.zeros(V, bool)  # the vertices the last pass moved
     for it in range(st.cover_iterations):
         fn, vn = mesh_normals(out, faces)
-        f, b, p, d = ClosestPoint(out, faces).query(sv)
+        if cp is None:
+            cp = ClosestPoint(out, faces)
+            f, b, p, d = cp.query(sv)
+        else:
+            # Only the scan points the last pass can have changed are queried again (measured:
+            # the whole scan's query was over half of this step's time): those whose closest
+            # triangle moved, and those within gate + the longest edge of a moved vertex (any
+            # moved triangle that came within the gate of a point has a corner that near).
+            # For every other point the closest triangle is fixed and no moved one came within
+            # the gate, so its answer and its test below stay as they were.
+            cp = cp.moved(out)
+            reach = gate + float(np.linalg.norm(out[edges[:, 0]] - out[edges[:, 1]], axis=1).max())
+            near = cKDTree(out[moved]).query(sv, distance_upper_bound=reach, workers=-1)[0] < np.inf
+            redo = np.flatnonzero(near | moved[faces[f]].any(1))
+            f, b, p, d = f.copy(), b.copy(), p.copy(), d.copy()
+            f[redo], b[redo], p[redo], d[redo] = cp.query(sv[redo])
         ok = (d > far) & (d < gate) & (np.einsum("ia,ia->i", fn[f], snrm) > st.normal_cos) & ~rim_vertex[faces[f]].any(1)
         if it == 0:
             pulled = int(ok.sum())
@@ -298,6 +315,7 @@ def cover_detail(x: np.ndarray, faces: np.ndarray, edges: np.ndarray, scan: Surf
         for near in cKDTree(out).query_ball_point(p[ok], st.cover_radius_cm / 100.0):
             free[near] = True
         idx = np.flatnonzero(free)
+        moved = free
         n_ok = int(ok.sum())
         A1 = sp.csr_matrix((b[ok].ravel(), (np.repeat(np.arange(n_ok), 3), faces[f[ok]].ravel())), shape=(n_ok, V))
         fs, _, ps, ds = scan.closest.query(out[idx])
@@ -313,13 +331,17 @@ def cover_detail(x: np.ndarray, faces: np.ndarray, edges: np.ndarray, scan: Surf
         Ap, Af = A[:, idx], A[:, ~free]
         fixed_part = Af @ out[~free]
         lu = splu((Ap.T @ Ap).tocsc())
+        # each free vertex's covariance sums its edges' (a sparse incidence product: np.add.at
+        # over the edges took a few per cent of the step)
+        col = np.full(V, -1)
+        col[idx] = np.arange(len(idx))
+        ends = np.concatenate([col[ee[:, 0]], col[ee[:, 1]]])
+        keep = ends >= 0
+        inc = sp.csr_matrix((np.ones(int(keep.sum())), (ends[keep], np.tile(np.arange(ne), 2)[keep])), shape=(len(idx), ne))
         for _ in range(2):  # local (rotations) / global (positions) rounds
             e1 = out[ee[:, 0]] - out[ee[:, 1]]
-            C = np.zeros((V, 3, 3))
-            cov = np.einsum("ea,eb->eab", er, e1)
-            np.add.at(C, ee[:, 0], cov)
-            np.add.at(C, ee[:, 1], cov)
-            U, _, Wt = np.linalg.svd(C[idx])
+            cov = np.einsum("ea,eb->eab", er, e1).reshape(ne, 9)
+            U, _, Wt = np.linalg.svd(np.asarray(inc @ cov).reshape(-1, 3, 3))
             Wt[np.linalg.det(np.einsum("vab,vbc->vac", U, Wt)) < 0, 2] *= -1  # a rotation, not a reflection
             R = np.tile(np.eye(3), (V, 1, 1))
             R[idx] = np.einsum("vab,vbc->vca", U, Wt)  # (U W^T)^T: maps rest edges onto current ones

@@ -20,7 +20,7 @@ from pano4d.io.mesh import Mesh
 from pano4d.surface import Surface, Topology
 from pano4d.track.checks import check_frames, limit_size
 from pano4d.track.frame import FrameResult, ReferenceContext, match_frame
-from pano4d.track.reference import choose_reference
+from pano4d.track.reference import pick_reference
 from pano4d.track.register import register_sequence
 from pano4d.track.settings import FrameSettings, RefineSettings, TrackSettings
 from pano4d.track.temporal import resolve_outliers, temporal_outliers
@@ -443,7 +443,7 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     matcher
         A :class:`~pano4d.match.Matcher` (``None``: the shipped model on ``auto``, up ``z``).
     reference
-        Reference frame index (``None``: lowest genus, :func:`choose_reference`).
+        Reference frame index (``None``: lowest genus, :func:`~pano4d.track.reference.pick_reference`).
     settings
         :class:`~pano4d.track.settings.TrackSettings`.
     names
@@ -497,10 +497,7 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     checks = check_frames(surfaces, nm, fps, getattr(matcher, "up", "z"), simplified)
     topo = [s.topology for s in surfaces]
     if reference is None:
-        allowed = set(range(len(surfaces))) if candidates is None else {int(n) for n in candidates}
-        reference = choose_reference(topo, exclude=[n for n, c in enumerate(checks) if c.unfit_reference or n not in allowed])
-        if reference not in allowed:  # every candidate is foreign: the lowest genus among them all the same
-            reference = choose_reference(topo, exclude=[n for n in range(len(surfaces)) if n not in allowed])
+        reference = pick_reference(topo, checks, candidates)
     if not 0 <= reference < len(surfaces):
         raise InputError(f"reference frame {reference} out of range (0..{len(surfaces) - 1})")
     t0 = time.perf_counter()
