@@ -146,7 +146,8 @@ def resolve_outliers(frames: Sequence[Surface], P: np.ndarray, face: np.ndarray,
         all_pos = np.concatenate([cand_pos, p0[:, None]], axis=1)  # (m, k+1, 3)
         all_geo = np.concatenate([Dn[cand], d0[:, None]], axis=1)  # (m, k+1, A)
         e_t = np.sum((all_pos - t0[:, None]) ** 2, axis=2) * 4.0  # ||c+ + c- - 2t||^2 = 4 ||t0 - t||^2
-        diff = all_geo - g_target[:, None]
+        with np.errstate(invalid="ignore"):  # inf - inf where both are unreachable: handled below
+            diff = all_geo - g_target[:, None]
         diff[~np.isfinite(diff)] = 1.0  # unreachable: a metre off
         e_g = np.mean(diff ** 2, axis=2)
         e = e_t + st.geodesic_weight * e_g
