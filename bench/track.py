@@ -66,8 +66,9 @@ IMG = ROOT / "docs" / "img"
 
 #: name -> (motion, seed, holes, noise_mm, frames, fps); subjects differ by seed. The
 #: tracker's settings were chosen on other motions (march, run, yoga, a 10-fps jumping
-#: jacks of another subject; docs/track.md), not on these. ``demo`` is exactly the sequence
-#: ``make demo`` tracks.
+#: jacks of another subject; docs/track.md), not on these, except the registration's detail
+#: step (``RegisterSettings.cover_*``), whose variants were compared on ``demo`` and ``kick``.
+#: ``demo`` is exactly the sequence ``make demo`` tracks.
 MOTIONS = {
     "demo": ("jumping_jacks", 0, 0, 0.0, 8, 10.0),
     "boxing": ("boxing", 11, 0, 0.0, 40, 30.0),

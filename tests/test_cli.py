@@ -33,9 +33,10 @@ def test_demo_writes_its_outputs_and_shows_no_broken_limb(tmp_path):
     r = run("demo", "--out", str(tmp_path))
     assert r.returncode == 0, r.stderr
     fig = json.loads((tmp_path / "run.json").read_text())["figures"]
-    # measured (bench/track.py, demo): 0.30 % crumpled (the truth itself: 0.79 %), 0.09 % of the scan
-    # beyond 1 cm and its farthest point 18 mm off (fingertips); without the registration's detail
-    # step 0.28 % and 32 mm, which the last two bounds refuse
+    # measured (bench/track.py, demo, 8789e7e / f03d780): 0.30 / 0.33 % crumpled (the truth itself:
+    # 0.79 %), 0.09 / 0.05 % of the scan beyond 1 cm and its farthest point 18 / 17 mm off
+    # (fingertips); without the registration's detail step 0.28 % and 32 mm, which the last two
+    # bounds refuse
     assert fig["crumpled_max"] < 0.005, fig["crumpled_max"]
     assert fig["uncovered_10mm_max"] < 0.002, fig["uncovered_10mm_max"]
     assert fig["scan_farthest_mm_max"] < 27.0, fig["scan_farthest_mm_max"]

@@ -286,11 +286,10 @@ def cover_detail(x: np.ndarray, faces: np.ndarray, edges: np.ndarray, scan: Surf
     gate, far = st.gate_cm[1] / 100.0, st.cover_mm / 1000.0
     pulled = 0
     e0 = x0[edges[:, 0]] - x0[edges[:, 1]]
-    cp = None
     moved = np.zeros(V, bool)  # the vertices the last pass moved
     for it in range(st.cover_iterations):
         fn, vn = mesh_normals(out, faces)
-        if cp is None:
+        if it == 0:
             cp = ClosestPoint(out, faces)
             f, b, p, d = cp.query(sv)
         else:
@@ -302,9 +301,8 @@ def cover_detail(x: np.ndarray, faces: np.ndarray, edges: np.ndarray, scan: Surf
             # the gate, so its answer and its test below stay as they were.
             cp = cp.moved(out)
             reach = gate + float(np.linalg.norm(out[edges[:, 0]] - out[edges[:, 1]], axis=1).max())
-            near = cKDTree(out[moved]).query(sv, distance_upper_bound=reach, workers=-1)[0] < np.inf
-            redo = np.flatnonzero(near | moved[faces[f]].any(1))
-            f, b, p, d = f.copy(), b.copy(), p.copy(), d.copy()
+            close = cKDTree(out[moved]).query(sv, distance_upper_bound=reach, workers=-1)[0] < np.inf
+            redo = np.flatnonzero(close | moved[faces[f]].any(1))
             f[redo], b[redo], p[redo], d[redo] = cp.query(sv[redo])
         ok = (d > far) & (d < gate) & (np.einsum("ia,ia->i", fn[f], snrm) > st.normal_cos) & ~rim_vertex[faces[f]].any(1)
         if it == 0:
@@ -325,19 +323,16 @@ def cover_detail(x: np.ndarray, faces: np.ndarray, edges: np.ndarray, scan: Surf
         sel = free[edges[:, 0]] | free[edges[:, 1]]
         ee, er = edges[sel], e0[sel]
         ne, w = len(ee), st.cover_stiffness
-        A3 = sp.csr_matrix((np.concatenate([np.full(ne, w), np.full(ne, -w)]),
-                            (np.tile(np.arange(ne), 2), np.concatenate([ee[:, 0], ee[:, 1]]))), shape=(ne, V))
+        # the edges' signed incidence (ne, V): the stiffness rows, and (its free columns, unsigned)
+        # each free vertex's sum of its edges' covariances in the rotation fit below
+        D = sp.csr_matrix((np.concatenate([np.ones(ne), -np.ones(ne)]),
+                           (np.tile(np.arange(ne), 2), np.concatenate([ee[:, 0], ee[:, 1]]))), shape=(ne, V))
+        A3 = w * D
         A = sp.vstack([A1, A2, A3]).tocsc()
         Ap, Af = A[:, idx], A[:, ~free]
         fixed_part = Af @ out[~free]
         lu = splu((Ap.T @ Ap).tocsc())
-        # each free vertex's covariance sums its edges' (a sparse incidence product: np.add.at
-        # over the edges took a few per cent of the step)
-        col = np.full(V, -1)
-        col[idx] = np.arange(len(idx))
-        ends = np.concatenate([col[ee[:, 0]], col[ee[:, 1]]])
-        keep = ends >= 0
-        inc = sp.csr_matrix((np.ones(int(keep.sum())), (ends[keep], np.tile(np.arange(ne), 2)[keep])), shape=(len(idx), ne))
+        inc = abs(D[:, idx]).T.tocsr()  # (free, ne); np.add.at over the edges was a few per cent of the step
         for _ in range(2):  # local (rotations) / global (positions) rounds
             e1 = out[ee[:, 0]] - out[ee[:, 1]]
             cov = np.einsum("ea,eb->eab", er, e1).reshape(ne, 9)
