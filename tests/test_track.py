@@ -74,6 +74,86 @@ def test_surface_caches_derived_structures():
         surf.vertices[0, 0] = 1.0  # read-only: the caches stay valid
 
 
+def test_surface_files_hold_a_few_frames_and_read_the_others_again(tmp_path):
+    from pano4d.io import save_mesh
+    from pano4d.surface import SurfaceFiles
+
+    m = trimesh.creation.icosphere(subdivisions=2)
+    paths = []
+    for k in range(6):
+        paths.append(tmp_path / f"frame_{k}.ply")
+        save_mesh(paths[-1], np.asarray(m.vertices) * (1 + 0.1 * k), np.asarray(m.faces))
+    files = SurfaceFiles(paths, keep=2).read_all()
+    assert len(files) == 6 and files.names == [p.name for p in paths]
+    assert len(files._recent) == 2  # the last two read, not six
+    a = files[5]
+    assert files[5] is a  # kept: the same object, caches and all
+    np.testing.assert_array_equal(a.vertices, Surface.load(paths[5]).vertices)
+    first = files[0]  # read again, its summaries remembered from the first read
+    assert "topology" in first.__dict__ and first.topology == Surface.load(paths[0]).topology
+    pinned = files.pin(1)
+    for n in (2, 3, 4):
+        files[n]
+    assert files[1] is pinned and len(files._recent) == 2
+    sub = files[1:4]
+    assert isinstance(sub, SurfaceFiles) and len(sub) == 3 and sub[0] is pinned  # pins travel with a slice
+    assert sub[2] is files[3] and len(files._recent) == 2  # kept frames are shared, not held twice
+    other = Surface(m.vertices, m.faces, "simplified")
+    files[3] = other
+    assert files[3] is other and list(files)[3] is other
+    with pytest.raises(IndexError):
+        files[6]
+    paths[4].write_text("not a mesh")
+    from pano4d.errors import InputError
+
+    with pytest.raises(InputError, match="frame_4.ply"):
+        SurfaceFiles(paths).read_all()
+
+
+def test_stored_rows_stand_in_for_a_float16_array(tmp_path):
+    from pano4d.track.tracker import _StoredRows
+
+    rng = np.random.default_rng(3)
+    N, V, A = 7, 50, 4
+    ref = rng.normal(size=(N, V, A)).astype(np.float16)
+    rows = _StoredRows(tmp_path, (N, V, A), keep=2)
+    for n in range(N):
+        rows.put(n, ref[n].astype(np.float32))
+    for _ in range(40):  # reads of one frame and of one frame per row, writes, in any order
+        idx = rng.choice(V, 9, replace=False)
+        if rng.random() < 0.5:
+            n = int(rng.integers(N))
+            val = rng.normal(size=(9, A))
+            rows[n, idx] = val
+            ref[n, idx] = val
+        fr = rng.integers(N, size=9)
+        np.testing.assert_array_equal(rows[fr, idx], ref[fr, idx])
+        np.testing.assert_array_equal(rows[int(fr[0]), idx], ref[int(fr[0]), idx])
+    assert len(rows._cache) <= 2
+    rows.close()
+    assert list(tmp_path.iterdir()) == []  # an unnamed file: nothing left in the work folder
+
+
+def test_temporal_outliers_in_blocks_equal_one_pass():
+    from pano4d.track import temporal
+    from pano4d.track.settings import per_frame_scale
+
+    rng = np.random.default_rng(2)
+    N, V = 9, 2 * temporal._BLOCK + 37
+    P = np.cumsum(rng.normal(0, 0.003, (N, V, 3)), axis=0)
+    P[4, ::97] += 0.05
+    st = RefineSettings()
+    mid = np.empty_like(P)  # the figures of the module docstring, all vertices at once
+    mid[1:-1] = 0.5 * (P[:-2] + P[2:])
+    mid[0], mid[-1] = 2 * P[1] - P[2], 2 * P[-2] - P[-3]
+    jump = np.linalg.norm(P - mid, axis=2)
+    want = jump > np.maximum(st.temporal_outlier * np.median(jump, axis=0), st.temporal_floor_cm / 100 * per_frame_scale(30.0))
+    want[2] = False
+    got = temporal_outliers(P, 2, st)
+    np.testing.assert_array_equal(got, want)
+    assert got[4, ::97].all()
+
+
 def test_temporal_outlier_finds_a_spike():
     rng = np.random.default_rng(1)
     N, V = 12, 50
@@ -411,6 +491,50 @@ def test_nonrigid_motion_registration_beats_the_maps_it_starts_from(body_model, 
     raw_crumpled = max(meter(tr.raw[n]).share for n in others)
     assert max(vis[n]["crumpled"] for n in others) < min(0.01, 0.2 * raw_crumpled), raw_crumpled
     assert max(vis[n]["uncovered_10mm"] for n in others) < 0.02
+
+
+@pytest.mark.slow
+def test_frames_read_from_files_track_as_in_memory_and_only_a_few_are_held(small_body, tmp_path, monkeypatch):
+    """``SurfaceFiles`` (what ``pano4d track`` and ``pano4d run`` give the tracker) gives the
+    same tracking as frames in memory, while the registration holds a few frames, not all."""
+    import gc
+    import weakref
+
+    from pano4d.io import save_mesh
+    from pano4d.match import Matcher
+    from pano4d.surface import SurfaceFiles
+    from pano4d.track import track, tracker
+
+    v, f = small_body
+    paths = []
+    for k in range(6):
+        paths.append(tmp_path / f"scan_{k:02d}.ply")
+        save_mesh(paths[-1], _rigid(v, k), f)
+    m = Matcher(None, device="cpu")
+    in_memory = track([Surface.load(p) for p in paths], m, reference=0, names=[p.name for p in paths])
+    alive: weakref.WeakSet = weakref.WeakSet()
+    real_init = Surface.__init__
+
+    def init(self, *a, **k):
+        real_init(self, *a, **k)
+        alive.add(self)
+
+    monkeypatch.setattr(Surface, "__init__", init)
+    held = []
+    real_register = tracker.register_sequence
+
+    def register(*a, **k):
+        for item in real_register(*a, **k):
+            gc.collect()
+            held.append(sum(1 for s in alive if s.name.startswith("scan_")))
+            yield item
+
+    monkeypatch.setattr(tracker, "register_sequence", register)
+    from_files = track(SurfaceFiles(paths, keep=2), m, reference=0)
+    np.testing.assert_array_equal(from_files.vertices, in_memory.vertices)
+    np.testing.assert_array_equal(from_files.frame_face, in_memory.frame_face)
+    assert from_files.frames == in_memory.frames
+    assert len(held) == 6 and max(held) <= 3, held  # the reference and the two kept
 
 
 @pytest.mark.slow

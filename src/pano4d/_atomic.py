@@ -8,7 +8,7 @@ from __future__ import annotations
 import contextlib
 import os
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -60,8 +60,9 @@ def save_npz(path: str | os.PathLike[str], compressed: bool = True, **arrays: An
             (np.savez_compressed if compressed else np.savez)(fh, **arrays)
 
 
-def load_npz(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
-    """Read an ``.npz`` without ever unpickling (``allow_pickle=False``)."""
+def load_npz(path: str | os.PathLike[str], keys: Sequence[str] | None = None) -> dict[str, np.ndarray]:
+    """Read an ``.npz`` without ever unpickling (``allow_pickle=False``): every array, or only
+    ``keys`` (the others are not decompressed; a missing key is an :class:`InputError`)."""
     from pano4d.errors import InputError
 
     p = Path(path)
@@ -69,7 +70,7 @@ def load_npz(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
         raise InputError("no such file", p)
     try:
         with np.load(p, allow_pickle=False) as z:
-            return {k: z[k] for k in z.files}
+            return {k: z[k] for k in (z.files if keys is None else keys)}
     except Exception as exc:  # zipfile.BadZipFile, EOFError, ValueError (pickled data), ...
         raise InputError(f"not a readable .npz file ({exc.__class__.__name__}: {exc})", p) from None
 

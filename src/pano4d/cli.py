@@ -338,8 +338,9 @@ def track_cmd(
     track_settings: TrackSettingsFile = None,
 ) -> None:
     """Track a sequence of uncorrelated scans: one mesh (the reference frame) moving through every frame."""
-    from pano4d.io.mesh import list_mesh_files, load_mesh
+    from pano4d.io.mesh import list_mesh_files
     from pano4d.match import Matcher
+    from pano4d.surface import SurfaceFiles
     from pano4d.track import Segment, save_segments, track, track_segments
 
     if out.suffix != ".npz":
@@ -356,11 +357,8 @@ def track_cmd(
         files = files[slice(*fr)]
     if not files:
         raise InputError(f"--frames {frame_range} selects no frame")
-    meshes = []
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # one unit check for the whole sequence (track refuses mixed units)
-        for p in files:
-            meshes.append(load_mesh(p, check_units=False))
+    # read as the stages need them, not all held (track refuses mixed units, for the whole sequence)
+    meshes = SurfaceFiles(files).read_all()
     if reference is not None and not 0 <= reference < len(meshes):
         raise InputError(f"--reference {reference} out of range: {len(meshes)} frames (0..{len(meshes) - 1})")
     settings = _track_settings(track_settings)

@@ -8,6 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
+from pano4d.surface import SurfaceFiles
+
 
 def run_demo(out: str | os.PathLike[str], motion: str = "jumping_jacks", frames: int = 8, seed: int = 0,
              progress: bool = True, client=None) -> dict:
@@ -156,27 +158,15 @@ class _Stages:
             tmp.write_text(json.dumps(self.keys, indent=1))
 
 
-def load_scans(folder: str | os.PathLike[str], progress: bool = False) -> tuple[list, list[str]]:
+def load_scans(folder: str | os.PathLike[str], progress: bool = False) -> tuple[SurfaceFiles, list[str]]:
     """The scans of a folder (natural order; ``groundtruth.npz`` and other non-mesh files are
-    ignored) as :class:`~pano4d.surface.Surface` objects, and their file names. Units are not checked
-    per file: :func:`~pano4d.track.track` checks the whole sequence at once."""
-    import warnings
-
+    ignored) as a :class:`~pano4d.surface.SurfaceFiles` (read once now, then again as the
+    stages need them: a long take is not held in memory), and their file names. Units are not
+    checked per file: :func:`~pano4d.track.track` checks the whole sequence at once."""
     from pano4d.io.mesh import list_mesh_files
-    from pano4d.surface import Surface
 
     files = list_mesh_files(folder)
-    from tqdm import tqdm
-
-    surfaces = []
-    # the bar is closed before an error propagates, so the one-line error stands on its own line
-    with warnings.catch_warnings(), tqdm(total=len(files), desc="reading scans", unit="scan",
-                                         disable=not progress) as bar:
-        warnings.simplefilter("ignore")
-        for p in files:
-            surfaces.append(Surface.load(p, check_units=False))
-            bar.update()
-    return surfaces, [p.name for p in files]
+    return SurfaceFiles(files).read_all(progress), [p.name for p in files]
 
 
 def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpvf: float = 1.0,

@@ -12,6 +12,7 @@ rendered views and per-pixel descriptors of each descriptor model it was given.
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING
@@ -344,3 +345,119 @@ class Surface:
                 self.__dict__.pop(name, None)
         self._bases.clear()
         self._described.clear()
+
+
+class SurfaceFiles(Sequence):
+    """A sequence of mesh files read as :class:`Surface` objects when an item is asked for.
+
+    A long take does not stay in memory: the last ``keep`` frames asked for are kept (with
+    their caches, so a stage that goes frame by frame and looks back one frame reads each
+    file once), the frames :meth:`pin`-ned stay, and every other frame is read again when
+    it is next asked for (a binary ``.ply`` of 20k vertices reads in about 4 ms), with its
+    small summaries (:attr:`Surface.topology`, :attr:`Surface.diagonal`, the colour kind)
+    remembered.
+
+    Parameters
+    ----------
+    paths
+        ``N`` mesh files, in frame order (:func:`~pano4d.io.mesh.load_mesh`'s formats).
+    keep
+        How many frames read last stay in memory.
+
+    Notes
+    -----
+    Indexing gives the same :class:`Surface` object while it is kept, a fresh one (the same
+    arrays) after. A slice or :meth:`copy` shares the kept frames and the summaries with
+    this one (the ``keep`` frames are kept once, for all of them) and starts with this
+    one's pins; its own pins are its own. Assigning ``files[n] = surface`` pins ``surface``
+    in place of the file (a frame simplified before tracking).
+    """
+
+    _SUMMARY = ("topology", "diagonal")
+
+    def __init__(self, paths: Sequence[str | os.PathLike[str]], keep: int = 3) -> None:
+        from collections import OrderedDict
+        from pathlib import Path
+
+        self.paths = [Path(p) for p in paths]
+        self.keep = max(1, int(keep))
+        self._recent: OrderedDict = OrderedDict()  # path -> Surface, shared by slices and copies
+        self._summary: dict = {}  # path -> {name: value}, shared too
+        self._pinned: dict[int, Surface] = {}
+
+    def _view(self, idx: Sequence[int]) -> SurfaceFiles:
+        out = SurfaceFiles([self.paths[i] for i in idx], self.keep)
+        out._recent, out._summary = self._recent, self._summary
+        out._pinned = {k: self._pinned[i] for k, i in enumerate(idx) if i in self._pinned}
+        return out
+
+    @property
+    def names(self) -> list[str]:
+        """The files' names."""
+        return [p.name for p in self.paths]
+
+    def __len__(self) -> int:
+        return len(self.paths)
+
+    def __repr__(self) -> str:
+        return f"SurfaceFiles({len(self)} files, {len(self._pinned)} pinned)"
+
+    def __getitem__(self, n):  # type: ignore[override]
+        if isinstance(n, slice):
+            return self._view(range(len(self))[n])
+        n = int(n)
+        if n < 0:
+            n += len(self)
+        if not 0 <= n < len(self):
+            raise IndexError(f"frame {n} out of range (0..{len(self) - 1})")
+        if n in self._pinned:
+            return self._pinned[n]
+        path = self.paths[n]
+        got = self._recent.get(path)
+        if got is not None:
+            self._recent.move_to_end(path)
+            return got
+        import warnings
+
+        from pano4d.io.mesh import load_mesh
+
+        known = self._summary.setdefault(path, {})
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # units are checked for the whole sequence, not per file
+            # the colour is read once, for its kind (a texture is not decoded at every read)
+            m = load_mesh(path, check_units=False, color="color_kind" not in known)
+        got = Surface(m.vertices, m.faces, m.name, validate=False, color_kind=known.get("color_kind", m.color_kind))
+        known["color_kind"] = got.color_kind
+        got.__dict__.update({k: v for k, v in known.items() if k in self._SUMMARY})
+        self._recent[path] = got
+        while len(self._recent) > self.keep:
+            old_path, old = self._recent.popitem(last=False)
+            self._summary.setdefault(old_path, {}).update(
+                {k: old.__dict__[k] for k in self._SUMMARY if k in old.__dict__})
+        return got
+
+    def __setitem__(self, n: int, surface: Surface) -> None:
+        self._pinned[int(n)] = surface
+
+    def pin(self, n: int) -> Surface:
+        """Keep frame ``n`` in memory in this sequence from now on (e.g. the reference); returns it."""
+        s = self[n]
+        self._pinned[n] = s
+        return s
+
+    def read_all(self, progress: bool = False) -> SurfaceFiles:
+        """Read every file once now (a bad file's one-line :class:`~pano4d.errors.InputError`
+        comes before any work), remembering each frame's summaries; returns ``self``."""
+        from tqdm import tqdm
+
+        # the bar is closed before an error propagates, so the one-line error stands on its own line
+        with tqdm(total=len(self), desc="reading scans", unit="scan", disable=not progress) as bar:
+            for n in range(len(self)):
+                s = self[n]
+                s.diagonal, s.topology  # noqa: B018 (computed once, remembered)
+                bar.update()
+        return self
+
+    def copy(self) -> SurfaceFiles:
+        """The same files and pins, sharing the kept frames and summaries."""
+        return self[:]

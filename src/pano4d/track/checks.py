@@ -52,7 +52,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pano4d.surface import Surface
+from pano4d.surface import Surface, SurfaceFiles
 
 #: Frames above this many vertices are simplified before tracking (flag ``decimated``):
 #: the per-frame stage's spectral basis and geodesics grow faster than linearly with the
@@ -285,7 +285,7 @@ def check_frames(surfaces: Sequence[Surface], names: Sequence[str], fps: float =
 
 
 def limit_size(surfaces: Sequence[Surface], max_vertices: int = MAX_FRAME_VERTICES,
-               relative: float = MAX_RELATIVE_VERTICES) -> tuple[list[Surface], list[int]]:
+               relative: float = MAX_RELATIVE_VERTICES) -> tuple[Sequence[Surface], list[int]]:
     """Simplify the frames with more than ``relative`` times the sequence's median vertex
     count, or more than ``max_vertices``, to about the median (at most ``max_vertices``)
     (``fast_simplification``, quadric decimation, after :func:`cluster_vertices` where the
@@ -295,7 +295,7 @@ def limit_size(surfaces: Sequence[Surface], max_vertices: int = MAX_FRAME_VERTIC
     med = float(np.median(counts)) if len(counts) else 0.0
     limit = min(float(max_vertices), relative * med) if med > 0 else float(max_vertices)
     target = max(100.0, min(float(max_vertices), med))
-    out, done = list(surfaces), []
+    out, done = (surfaces.copy() if isinstance(surfaces, SurfaceFiles) else list(surfaces)), []  # files stay unread
     for n, s in enumerate(surfaces):
         if s.n_vertices > limit:
             v, f = simplify(s.vertices, s.faces, int(target))

@@ -29,6 +29,9 @@ import numpy as np
 from pano4d.surface import Surface
 from pano4d.track.settings import RefineSettings, per_frame_scale
 
+#: vertices per block of :func:`temporal_outliers`
+_BLOCK = 2048
+
 
 def temporal_outliers(P: np.ndarray, reference: int, settings: RefineSettings, fps: float = 30.0) -> np.ndarray:
     """``(N, V) bool``: points that jump far beyond their neighbours in time.
@@ -47,18 +50,22 @@ def temporal_outliers(P: np.ndarray, reference: int, settings: RefineSettings, f
     fps
         Frame rate of the sequence.
     """
-    N = P.shape[0]
-    out = np.zeros(P.shape[:2], bool)
+    N, V = P.shape[:2]
+    out = np.zeros((N, V), bool)
     if N < 3:
         return out
-    mid = np.empty_like(P)
-    mid[1:-1] = 0.5 * (P[:-2] + P[2:])
-    mid[0] = 2 * P[1] - P[2]
-    mid[-1] = 2 * P[-2] - P[-3]
-    jump = np.linalg.norm(P - mid, axis=2)  # (N, V)
-    med = np.median(jump, axis=0)
     floor = settings.temporal_floor_cm / 100.0 * per_frame_scale(fps)
-    out = jump > np.maximum(settings.temporal_outlier * med, floor)
+    # in blocks of vertices: the temporaries are (N, block, 3), not (N, V, 3) (each vertex's
+    # figures are its own, so the result is the same as in one go)
+    for a in range(0, V, _BLOCK):
+        Q = P[:, a : a + _BLOCK]
+        mid = np.empty_like(Q)
+        mid[1:-1] = 0.5 * (Q[:-2] + Q[2:])
+        mid[0] = 2 * Q[1] - Q[2]
+        mid[-1] = 2 * Q[-2] - Q[-3]
+        jump = np.linalg.norm(Q - mid, axis=2)  # (N, block)
+        med = np.median(jump, axis=0)
+        out[:, a : a + _BLOCK] = jump > np.maximum(settings.temporal_outlier * med, floor)
     out[reference] = False
     return out
 
@@ -88,7 +95,7 @@ def _neighbour_inliers(outlier: np.ndarray, n: int) -> tuple[np.ndarray, np.ndar
 
 def resolve_outliers(frames: Sequence[Surface], P: np.ndarray, face: np.ndarray, bary: np.ndarray,
                      outlier: np.ndarray, geodesic: np.ndarray, frame_geodesic: Sequence[np.ndarray],
-                     ref_geodesic: np.ndarray, settings: RefineSettings) -> int:
+                     ref_geodesic: np.ndarray, settings: RefineSettings, release: bool = False) -> int:
     """Re-solve outliers in place (``P``, ``face``, ``bary``, ``geodesic``); see the module docstring.
 
     Parameters
@@ -107,6 +114,10 @@ def resolve_outliers(frames: Sequence[Surface], P: np.ndarray, face: np.ndarray,
         outliers (a lazy sequence keeps them on disk).
     ref_geodesic
         ``(V, A)`` the reference's.
+    release
+        Drop each frame's caches (:meth:`~pano4d.surface.Surface.drop_caches`: its k-d tree
+        and closest-point index) once its outliers are re-solved, so a long sequence holds
+        one frame's search structures at a time, not every frame's.
 
     Returns
     -------
@@ -164,4 +175,6 @@ def resolve_outliers(frames: Sequence[Surface], P: np.ndarray, face: np.ndarray,
         face[n, idx], bary[n, idx] = nf, nb
         geodesic[n, idx] = new_geo
         moved += len(idx)
+        if release:
+            S.drop_caches()
     return moved

@@ -7,6 +7,7 @@ import hashlib
 import json
 import os
 import time
+from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -17,7 +18,7 @@ from pano4d._atomic import load_npz, save_npz
 from pano4d.errors import InputError
 from pano4d.io.animation import Animation
 from pano4d.io.mesh import Mesh
-from pano4d.surface import Surface, Topology
+from pano4d.surface import Surface, SurfaceFiles, Topology
 from pano4d.track.checks import check_frames, limit_size
 from pano4d.track.frame import FrameResult, ReferenceContext, match_frame
 from pano4d.track.reference import pick_reference
@@ -145,7 +146,9 @@ def tracked_from(z: dict[str, np.ndarray], prefix: str = "", path=None) -> Track
 
 
 def _as_surfaces(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], names: Sequence[str] | None
-                 ) -> tuple[list[Surface], list[str]]:
+                 ) -> tuple[Sequence[Surface], list[str]]:
+    if isinstance(frames, SurfaceFiles):  # read as they are needed, not all held
+        return frames, list(names) if names else frames.names
     out, nm = [], []
     for n, fr in enumerate(frames):
         if isinstance(fr, Surface):
@@ -240,7 +243,68 @@ class _LazyField:
         return len(self.store.names)
 
     def __getitem__(self, n: int) -> np.ndarray:
-        return load_npz(self.store.path(n))[self.name]
+        return load_npz(self.store.path(n), [self.name])[self.name]
+
+
+class _StoredRows:
+    """An ``(N, V, A)`` array kept in an unnamed temporary file (in the work folder) and read
+    a frame at a time: ``rows.put(n, a)`` fills frame ``n``, ``rows[frames, idx]`` gives
+    ``(m, A)`` (``frames`` one frame or one per row), ``rows[n, idx] = values`` writes. It
+    stands in for an in-memory array of ``dtype`` (the same values) without holding ``N``
+    frames' rows: :func:`~pano4d.track.temporal.resolve_outliers` reads each frame's inlier
+    neighbours, a window of frames that moves with it. The file is gone when it is closed
+    or the process ends.
+    """
+
+    def __init__(self, folder: Path, shape: tuple[int, int, int], dtype=np.float16, keep: int = 4) -> None:
+        import tempfile
+
+        self.shape, self.dtype, self.keep = tuple(int(x) for x in shape), np.dtype(dtype), keep
+        self._row = self.shape[1] * self.shape[2]
+        self._fh = tempfile.TemporaryFile(dir=folder)
+        self._fh.truncate(self.shape[0] * self._row * self.dtype.itemsize)
+        self._cache: OrderedDict[int, np.ndarray] = OrderedDict()
+
+    def close(self) -> None:
+        self._fh.close()
+        self._cache.clear()
+
+    def put(self, n: int, values: np.ndarray) -> None:
+        """Frame ``n``'s ``(V, A)`` rows."""
+        a = np.ascontiguousarray(np.asarray(values).astype(self.dtype).reshape(self.shape[1:]))
+        self._fh.seek(n * self._row * self.dtype.itemsize)
+        self._fh.write(a.tobytes())
+        if n in self._cache:
+            self._cache[n] = a
+
+    def frame(self, n: int) -> np.ndarray:
+        """``(V, A)`` frame ``n``'s rows."""
+        got = self._cache.get(n)
+        if got is not None:
+            self._cache.move_to_end(n)
+            return got
+        self._fh.seek(n * self._row * self.dtype.itemsize)
+        got = np.frombuffer(self._fh.read(self._row * self.dtype.itemsize), self.dtype).reshape(self.shape[1:]).copy()
+        self._cache[n] = got
+        if len(self._cache) > self.keep:
+            self._cache.popitem(last=False)
+        return got
+
+    def __getitem__(self, key: tuple) -> np.ndarray:
+        frames, idx = key
+        idx = np.asarray(idx, np.int64)
+        frames = np.broadcast_to(np.asarray(frames, np.int64), idx.shape)
+        out = np.empty((len(idx), self.shape[2]), self.dtype)
+        for m in np.unique(frames):
+            sel = frames == m
+            out[sel] = self.frame(int(m))[idx[sel]]
+        return out
+
+    def __setitem__(self, key: tuple, values: np.ndarray) -> None:
+        n, idx = int(key[0]), np.asarray(key[1], np.int64)
+        a = self.frame(n)
+        a[idx] = values
+        self.put(n, a)
 
 
 def _load_frame(path: Path) -> FrameResult | None:
@@ -375,30 +439,34 @@ class _Maps:
     """The per-frame stage's results of a whole sequence (``N`` frames, ``V`` reference
     vertices), gathered from the store: ``points``, ``bary`` ``(N, V, 3)``, ``face``,
     ``matched`` ``(N, V)``, ``confidence``, ``outlier`` ``(N, V)``, ``geodesic`` ``(N, V, A)
-    float16`` and the per-frame stats."""
+    float16`` (read from the store as it is needed, :class:`_StoredRows`) and the per-frame stats."""
 
     points: np.ndarray
     face: np.ndarray
     bary: np.ndarray
     confidence: np.ndarray
     outlier: np.ndarray
-    geodesic: np.ndarray | None
+    geodesic: _StoredRows | None
     matched: np.ndarray
     stats: list[dict]
 
 
-def _gather(store: FrameStore, N: int, V: int) -> _Maps:
-    first = store.get(0, V)
-    assert first is not None
-    A = first.geodesic.shape[1]
+def _gather(store: FrameStore, N: int, V: int, stack: contextlib.ExitStack) -> _Maps:
+    """The per-frame results of every frame in ``store``, each file read once; the distance
+    fields go to a temporary file (:class:`_StoredRows`, closed with ``stack``), read as the
+    refinement needs them."""
+    A = load_npz(store.path(0), ["geodesic"])["geodesic"].shape[1]
+    geo = _StoredRows(store.folder, (N, V, A))
+    stack.callback(geo.close)
     m = _Maps(np.empty((N, V, 3)), np.empty((N, V), np.int64), np.empty((N, V, 3)), np.empty((N, V), np.float32),
-              np.empty((N, V), bool), np.empty((N, V, A), np.float16), np.empty((N, V), np.int64), [])
+              np.empty((N, V), bool), geo, np.empty((N, V), np.int64), [])
+    keys = ("points", "face", "bary", "confidence", "outlier", "matched", "geodesic", "stats")
     for n in range(N):
-        r = first if n == 0 else store.get(n, V)
-        assert r is not None
-        m.points[n], m.face[n], m.bary[n] = r.points, r.face, r.bary
-        m.confidence[n], m.outlier[n], m.geodesic[n], m.matched[n] = r.confidence, r.outlier, r.geodesic, r.matched
-        m.stats.append(r.stats)
+        z = load_npz(store.path(n), keys)
+        m.points[n], m.face[n], m.bary[n] = z["points"], z["face"], z["bary"]
+        m.confidence[n], m.outlier[n], m.matched[n] = z["confidence"], z["outlier"], z["matched"]
+        geo.put(n, z["geodesic"])
+        m.stats.append(json.loads(str(z["stats"])))
     return m
 
 
@@ -415,10 +483,8 @@ def _refine_maps(surfaces: list[Surface], maps: _Maps, store: FrameStore, ctx: R
         out[reference] = False
         flagged |= out
         moved = resolve_outliers(surfaces, maps.points, maps.face, maps.bary, out, maps.geodesic, fg,
-                                 ctx.geodesic.astype(np.float64), st)
+                                 ctx.geodesic.astype(np.float64), st, release=True)
         info[f"pass_{it}"] = {"temporal_outliers": float(tout.mean()), "resolved": int(moved)}
-        for n in np.flatnonzero(out.any(axis=1)):
-            surfaces[n].drop_caches()
     return flagged, info
 
 
@@ -500,6 +566,9 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
         reference = pick_reference(topo, checks, candidates)
     if not 0 <= reference < len(surfaces):
         raise InputError(f"reference frame {reference} out of range (0..{len(surfaces) - 1})")
+    if isinstance(surfaces, SurfaceFiles):
+        surfaces = surfaces.copy()  # this call's pins only
+        surfaces.pin(reference)  # every stage comes back to it, with its caches
     t0 = time.perf_counter()
     ctx = ReferenceContext(surfaces[reference], matcher, st.frame)
     t_ref = time.perf_counter() - t0
@@ -515,7 +584,7 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
         store = FrameStore(folder, key, nm, digests, neighbours, first)
         _match_frames(ctx, surfaces, store, reference, ident, client, progress)
         t_frames = time.perf_counter() - t0 - t_ref
-        maps = _gather(store, N, V)
+        maps = _gather(store, N, V, stack)
         raw = maps.points.astype(np.float32)
         t1 = time.perf_counter()
         refine_stats: dict = {}
