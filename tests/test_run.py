@@ -238,18 +238,23 @@ def test_run_writes_everything_and_resumes(scan_folder, finished_run, tmp_path, 
 
 
 @pytest.mark.slow
-def test_two_dask_workers_give_the_serial_animation(scan_folder):
+def test_two_dask_workers_give_the_serial_animation(scan_folder, monkeypatch):
+    """The frames read from their files as the tasks go out (fewer in flight than frames),
+    the same animation as in order here."""
     from pano4d.match import Matcher
     from pano4d.parallel import close_client, local_client
-    from pano4d.surface import Surface
-    from pano4d.track import track
+    from pano4d.surface import Surface, SurfaceFiles
+    from pano4d.track import track, tracker
 
-    frames = [Surface.load(p) for p in sorted(scan_folder.glob("*.ply"))]
+    paths = sorted(scan_folder.glob("*.ply"))
+    frames = [Surface.load(p) for p in paths]
     m = Matcher(None, device="cpu")
     serial = track(frames, m, fps=10.0)
     client = local_client(2)
+    monkeypatch.setattr(tracker, "IN_FLIGHT_PER_THREAD", 1)  # 2 tasks in flight for the 3 frames to match
     try:
-        par = track([Surface(s.vertices, s.faces, s.name) for s in frames], m, fps=10.0, client=client)
+        assert sum(client.nthreads().values()) == 2
+        par = track(SurfaceFiles(paths), m, fps=10.0, client=client)
     finally:
         close_client(client)
     np.testing.assert_array_equal(par.vertices, serial.vertices)

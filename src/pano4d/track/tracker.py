@@ -375,6 +375,11 @@ def neighbour_of(n: int, reference: int, skip: frozenset[int] | set[int] = froze
     return m
 
 
+#: per-frame tasks in flight on a Dask cluster, per worker thread (the others wait here as
+#: file names, so memory stays flat however many frames the take has)
+IN_FLIGHT_PER_THREAD = 2
+
+
 def _match_frames(ctx: ReferenceContext, surfaces: list[Surface], store: FrameStore, reference: int,
                   ident: FrameResult, client, progress: bool) -> None:
     """The per-frame stage for every frame not in ``store`` yet (in order here, or as Dask
@@ -425,11 +430,28 @@ def _match_frames(ctx: ReferenceContext, surfaces: list[Surface], store: FrameSt
                 return None
             return surfaces[nb].vertices, surfaces[nb].faces, surfaces[nb].name, nb
 
-        futures = {client.submit(_frame_task, shared, surfaces[n].vertices, surfaces[n].faces, store.names[n], n,
-                                 arrays(n), pure=False): n for n in todo}
-        for fut in as_completed(futures):
-            done(futures[fut], fut.result())
+        # a bounded number of frames in flight (IN_FLIGHT_PER_THREAD per thread of the
+        # cluster): the frames' arrays go out as the workers free up, not all at once
+        window = max(1, IN_FLIGHT_PER_THREAD * sum(client.nthreads().values()))
+        pending = iter(todo)
+        futures: dict = {}
+        running = as_completed()
+
+        def submit_next() -> None:
+            n = next(pending, None)
+            if n is None:
+                return
+            fut = client.submit(_frame_task, shared, surfaces[n].vertices, surfaces[n].faces, store.names[n], n,
+                                arrays(n), pure=False)
+            futures[fut] = n
+            running.add(fut)
+
+        for _ in range(window):
+            submit_next()
+        for fut in running:
+            done(futures.pop(fut), fut.result())
             fut.release()
+            submit_next()
     if bar is not None:
         bar.close()
 

@@ -96,13 +96,17 @@ def render_mesh(vertices: np.ndarray, faces: np.ndarray, width: int = 240, heigh
 
 def image_grid(images: Sequence[np.ndarray], labels: Sequence[str] | None = None, columns: int = 5,
                title: str | None = None, pad: int = 4) -> Image.Image:
-    """Tile equally sized ``(H, W, 3) uint8`` images into one labelled picture."""
+    """Tile equally sized ``(H, W, 3) uint8`` images into one labelled picture (a label
+    longer than its image is wide wraps onto more lines: never cut)."""
+    import textwrap
+
     if not images:
         raise ValueError("no images to tile")
     h, w = images[0].shape[:2]
     cols = min(columns, len(images))
     rows = (len(images) + cols - 1) // cols
-    label_h = 16 if labels else 0
+    wrapped = [textwrap.wrap(x, max(4, w // 6), break_on_hyphens=False) or [""] for x in labels] if labels else []
+    label_h = 4 + 12 * max(len(x) for x in wrapped) if labels else 0
     title_h = 24 if title else 0
     canvas = Image.new("RGB", (cols * (w + pad) + pad, title_h + rows * (h + label_h + pad) + pad), "white")
     draw = ImageDraw.Draw(canvas)
@@ -115,7 +119,7 @@ def image_grid(images: Sequence[np.ndarray], labels: Sequence[str] | None = None
         y = title_h + pad + r * (h + label_h + pad)
         canvas.paste(Image.fromarray(im), (x, y))
         if labels:
-            draw.text((x + 2, y + h + 1), labels[k][: max(4, w // 6)], fill=(0, 0, 0), font=font)
+            draw.text((x + 2, y + h + 1), "\n".join(wrapped[k]), fill=(0, 0, 0), font=font, spacing=1)
     return canvas
 
 
