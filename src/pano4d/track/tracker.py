@@ -430,28 +430,27 @@ def _match_frames(ctx: ReferenceContext, surfaces: list[Surface], store: FrameSt
                 return None
             return surfaces[nb].vertices, surfaces[nb].faces, surfaces[nb].name, nb
 
-        # a bounded number of frames in flight (IN_FLIGHT_PER_THREAD per thread of the
-        # cluster): the frames' arrays go out as the workers free up, not all at once
-        window = max(1, IN_FLIGHT_PER_THREAD * sum(client.nthreads().values()))
-        pending = iter(todo)
+        # a bounded number of frames in flight (IN_FLIGHT_PER_THREAD per thread the cluster
+        # has now: workers may join or leave): the frames' arrays go out as the workers free
+        # up, not all at once
+        pending = list(reversed(todo))
         futures: dict = {}
         running = as_completed()
 
-        def submit_next() -> None:
-            n = next(pending, None)
-            if n is None:
-                return
-            fut = client.submit(_frame_task, shared, surfaces[n].vertices, surfaces[n].faces, store.names[n], n,
-                                arrays(n), pure=False)
-            futures[fut] = n
-            running.add(fut)
+        def top_up() -> None:
+            window = max(2, IN_FLIGHT_PER_THREAD * sum(client.nthreads().values()))
+            while pending and len(futures) < window:
+                n = pending.pop()
+                fut = client.submit(_frame_task, shared, surfaces[n].vertices, surfaces[n].faces, store.names[n], n,
+                                    arrays(n), pure=False)
+                futures[fut] = n
+                running.add(fut)
 
-        for _ in range(window):
-            submit_next()
+        top_up()
         for fut in running:
             done(futures.pop(fut), fut.result())
             fut.release()
-            submit_next()
+            top_up()
     if bar is not None:
         bar.close()
 
