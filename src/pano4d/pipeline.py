@@ -662,9 +662,10 @@ def _write_outputs(out: Path, src: Path, names, surfaces, segs, decs, info: dict
     seconds["export"] = time.perf_counter() - t
     t = time.perf_counter()
     write_viewer(out / "viewer.html", (out / "sequence.p4d").read_bytes(), names=names,
-                 scans=[(s.vertices, s.faces, None if scan_colors is None or scan_colors[n] is None
+                 # one scan at a time (read from its file, written, dropped): not every frame at once
+                 scans=((s.vertices, s.faces, None if scan_colors is None or scan_colors[n] is None
                          or len(scan_colors[n]) != s.n_vertices else scan_colors[n] / 255.0)
-                        for n, s in enumerate(surfaces)], up=up, title=f"pano4d: {src.name} (decoded)",
+                        for n, s in enumerate(surfaces)), up=up, title=f"pano4d: {src.name} (decoded)",
                  reference=segs[0].reference, references=[sg.reference for sg in segs] if len(segs) > 1 else None)
     seconds["viewer"] = time.perf_counter() - t
     t = time.perf_counter()

@@ -18,7 +18,7 @@ import base64
 import html
 import json
 import os
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from importlib import resources
 from pathlib import Path
 
@@ -79,7 +79,7 @@ PAGE = """<!doctype html>
 
 
 def write_viewer(path: str | os.PathLike[str], stream: bytes, names: Sequence[str] | None = None,
-                 scans: Sequence[tuple[np.ndarray, ...]] | None = None, up: str = "z",
+                 scans: Iterable[tuple[np.ndarray, ...]] | None = None, up: str = "z",
                  title: str = "pano4d", reference: int = 0, references: Sequence[int] | None = None) -> Path:
     """Write ``viewer.html`` (and ``viewer_scans/`` when ``scans`` are given).
 
@@ -92,7 +92,8 @@ def write_viewer(path: str | os.PathLike[str], stream: bytes, names: Sequence[st
     names
         ``N`` frame names shown under the slider.
     scans
-        ``N`` input scans ``(vertices (V_n, 3), faces (F_n, 3)[, colors (V_n, 3) in [0, 1]])``,
+        ``N`` input scans ``(vertices (V_n, 3), faces (F_n, 3)[, colors (V_n, 3) in [0, 1]])``
+        (any iterable: each is written to its file and not kept),
         metres, for the comparison toggle (shown in their own colours when given).
     up
         ``"z"`` or ``"y"``.
