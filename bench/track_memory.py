@@ -62,10 +62,15 @@ def main() -> int:
         if info["rc"] != 0:
             raise SystemExit(f"pano4d track failed on {n} frames:\n{r.stderr[-2000:]}")
         rows.append({"frames": n, "peak_mb": info["maxrss_kb"] / 1024.0, "seconds": sec, "s_per_frame": sec / n,
-                     "date": time.strftime("%Y-%m-%d")})
+                     "date": time.strftime("%Y-%m-%d"), "commit": _commit()})
         print(f"{n} frames: peak {rows[-1]['peak_mb']:.0f} MB, {sec:.0f} s ({sec / n:.2f} s/frame)", flush=True)
         write(args, sorted(rows, key=lambda x: x["frames"]))  # after every row: a stopped run keeps what it measured
     return 0
+
+
+def _commit() -> str:
+    r = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+    return r.stdout.strip() or "unknown"
 
 
 def write(args, rows: list[dict]) -> None:
@@ -84,7 +89,7 @@ def write(args, rows: list[dict]) -> None:
     for r in rows:
         d = r.get("mb_per_frame_since_previous")
         lines.append(f"| {r['frames']} | {r['peak_mb']:.0f} | {'' if d is None else f'{d:.2f}'} | "
-                     f"{r['s_per_frame']:.2f} | {r.get('date', '')} |")
+                     f"{r['s_per_frame']:.2f} | {r.get('date', '')} {r.get('commit', '')} |")
     (args.out / "track_memory.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {args.out / 'track_memory.json'}, {args.out / 'track_memory.md'}")
 
