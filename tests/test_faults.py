@@ -10,7 +10,8 @@
 - two ``pano4d run`` started 3 s apart into one folder both end with the correct stream;
 - ``pano4d batch`` killed in its first sequence resumes and finishes both.
 
-Small frames (a ~3,000-vertex body, 3 frames) and a short codec training keep this within CI.
+Small frames (a ~3,000-vertex body, 3 frames), no neighbour maps (half the per-frame stage;
+they are tested in ``test_track.py``) and a short codec training keep this within CI.
 """
 
 from __future__ import annotations
@@ -30,6 +31,8 @@ import pytest
 PANO4D = [sys.executable, "-c", "from pano4d.cli import main; main()"]
 DASK = str(Path(sys.executable).with_name("dask"))
 ARGS = ["--bpvf", "40", "--fps", "10", "--iterations", "60", "--device", "cpu"]
+#: the tracking settings of every run (a file beside the scans: ``run_args``)
+SETTINGS = {"frame": {"neighbour_map": False}}
 pytestmark = pytest.mark.slow
 
 
@@ -50,10 +53,18 @@ def scans(small_body, tmp_path_factory) -> Path:
 
 
 @pytest.fixture(scope="module")
-def reference_run(scans, tmp_path_factory) -> Path:
+def run_args(scans) -> list[str]:
+    """:data:`ARGS` and the :data:`SETTINGS` file."""
+    path = scans.parent / "track.json"
+    path.write_text(json.dumps(SETTINGS))
+    return [*ARGS, "--track-settings", str(path)]
+
+
+@pytest.fixture(scope="module")
+def reference_run(scans, run_args, tmp_path_factory) -> Path:
     """One uninterrupted ``pano4d run --scheduler serial``: what every trial must reproduce."""
     out = tmp_path_factory.mktemp("faults") / "reference"
-    r = subprocess.run([*PANO4D, "run", str(scans), "--out", str(out), "--scheduler", "serial", *ARGS],
+    r = subprocess.run([*PANO4D, "run", str(scans), "--out", str(out), "--scheduler", "serial", *run_args],
                        capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stderr[-3000:]
     return out
@@ -102,7 +113,7 @@ def _kill(proc: subprocess.Popen) -> None:
     proc.wait(timeout=60)
 
 
-def test_separate_process_cluster_with_a_worker_killed_mid_run(scans, reference_run, tmp_path):
+def test_separate_process_cluster_with_a_worker_killed_mid_run(scans, run_args, reference_run, tmp_path):
     port = _free_port()
     addr = f"tcp://127.0.0.1:{port}"
     env = {k: v for k, v in os.environ.items() if k != "MALLOC_TRIM_THRESHOLD_"} | {"OMP_NUM_THREADS": "1"}
@@ -122,7 +133,7 @@ def test_separate_process_cluster_with_a_worker_killed_mid_run(scans, reference_
         with Client(addr, timeout=60) as c:
             c.wait_for_workers(2, timeout=120)
         out = tmp_path / "out"
-        run = subprocess.Popen([*PANO4D, "run", str(scans), "--out", str(out), "--scheduler", addr, *ARGS],
+        run = subprocess.Popen([*PANO4D, "run", str(scans), "--out", str(out), "--scheduler", addr, *run_args],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         procs.append(run)
         # kill one worker once the first frame's result is back: the others are in flight
@@ -139,9 +150,9 @@ def test_separate_process_cluster_with_a_worker_killed_mid_run(scans, reference_
             _kill(p)
 
 
-def test_run_killed_at_two_moments_resumes_bit_identical(scans, reference_run, tmp_path):
+def test_run_killed_at_two_moments_resumes_bit_identical(scans, run_args, reference_run, tmp_path):
     out = tmp_path / "out"
-    cmd = [*PANO4D, "run", str(scans), "--out", str(out), "--scheduler", "serial", *ARGS]
+    cmd = [*PANO4D, "run", str(scans), "--out", str(out), "--scheduler", "serial", *run_args]
     moments = [lambda: len(_work_files(out)) >= 1,  # during tracking
                lambda: (out / "anim.npz").exists()]  # tracking done: during compression
     for moment in moments:
@@ -156,9 +167,9 @@ def test_run_killed_at_two_moments_resumes_bit_identical(scans, reference_run, t
     _same_outputs(out, reference_run)
 
 
-def test_two_runs_into_one_folder_both_end_with_the_correct_stream(scans, reference_run, tmp_path):
+def test_two_runs_into_one_folder_both_end_with_the_correct_stream(scans, run_args, reference_run, tmp_path):
     out = tmp_path / "out"
-    cmd = [*PANO4D, "run", str(scans), "--out", str(out), "--scheduler", "serial", *ARGS]
+    cmd = [*PANO4D, "run", str(scans), "--out", str(out), "--scheduler", "serial", *run_args]
     a = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     time.sleep(3.0)
     b = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -169,7 +180,7 @@ def test_two_runs_into_one_folder_both_end_with_the_correct_stream(scans, refere
     _same_outputs(out, reference_run)
 
 
-def test_batch_killed_and_resumed(scans, reference_run, tmp_path):
+def test_batch_killed_and_resumed(scans, run_args, reference_run, tmp_path):
     listing = tmp_path / "takes.txt"
     second = tmp_path / "second"
     second.mkdir()
@@ -177,7 +188,7 @@ def test_batch_killed_and_resumed(scans, reference_run, tmp_path):
         (second / p.name).symlink_to(p)
     listing.write_text(f"{scans}\n{second}\n")
     out = tmp_path / "out"
-    cmd = [*PANO4D, "batch", str(listing), "--out", str(out), "--scheduler", "serial", *ARGS]
+    cmd = [*PANO4D, "batch", str(listing), "--out", str(out), "--scheduler", "serial", *run_args]
     p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     hit = _wait_for(lambda: len(_work_files(out / scans.name)) >= 1, p)
     _kill(p)

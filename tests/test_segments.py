@@ -208,7 +208,10 @@ def test_run_plays_a_sequence_of_two_segments_end_to_end(ball_frames, tmp_path):
     scans.mkdir()
     for k, (v, f) in enumerate(ball_frames):
         save_mesh(scans / f"frame_{k:04d}.ply", v, f)
-    st = dataclasses.replace(TrackSettings(), segments=SegmentSettings(min_frames=2))
+    # no neighbour maps: half the per-frame stage (the split needs none; test_track.py tests them)
+    st = TrackSettings()
+    st = dataclasses.replace(st, frame=dataclasses.replace(st.frame, neighbour_map=False),
+                             segments=SegmentSettings(min_frames=2))
     out = tmp_path / "out"
     info = run_sequence(scans, out, bpvf=40.0, fps=10.0, progress=False, iterations=200, track_settings=st)
     f = info["figures"]

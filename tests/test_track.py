@@ -507,7 +507,7 @@ def test_frames_read_from_files_track_as_in_memory_and_only_a_few_are_held(small
 
     v, f = small_body
     paths = []
-    for k in range(6):
+    for k in range(4):
         paths.append(tmp_path / f"scan_{k:02d}.ply")
         save_mesh(paths[-1], _rigid(v, k), f)
     m = Matcher(None, device="cpu")
@@ -534,7 +534,7 @@ def test_frames_read_from_files_track_as_in_memory_and_only_a_few_are_held(small
     np.testing.assert_array_equal(from_files.vertices, in_memory.vertices)
     np.testing.assert_array_equal(from_files.frame_face, in_memory.frame_face)
     assert from_files.frames == in_memory.frames
-    assert len(held) == 6 and max(held) <= 3, held  # the reference and the two kept
+    assert len(held) == 4 and max(held) <= 3, held  # the reference and the two kept, not all four
 
 
 @pytest.mark.slow

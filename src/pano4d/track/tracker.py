@@ -114,10 +114,11 @@ class Tracked:
 
     def arrays(self, prefix: str = "") -> dict[str, np.ndarray]:
         """What :meth:`save` writes: :data:`TRACKED_KEYS` plus ``fps`` and ``stats``, each key prefixed."""
-        got = {"faces": self.faces.astype(np.int64), "vertices": self.vertices.astype(np.float32),
-               "reference": np.int64(self.reference), "frame_face": self.frame_face.astype(np.int64),
-               "frame_bary": self.frame_bary.astype(np.float32), "confidence": self.confidence.astype(np.float32),
-               "outlier": self.outlier.astype(bool), "frames": np.array(self.frames, dtype=str),
+        got = {"faces": self.faces.astype(np.int64, copy=False), "vertices": self.vertices.astype(np.float32, copy=False),
+               "reference": np.int64(self.reference), "frame_face": self.frame_face.astype(np.int64, copy=False),
+               "frame_bary": self.frame_bary.astype(np.float32, copy=False),
+               "confidence": self.confidence.astype(np.float32, copy=False),
+               "outlier": self.outlier.astype(bool, copy=False), "frames": np.array(self.frames, dtype=str),
                "fps": np.float64(self.fps),
                "stats": np.array(json.dumps({"topology": [t.to_json() for t in self.topology], **self.stats}))}
         return {prefix + k: v for k, v in got.items()}
@@ -618,8 +619,15 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
         t2 = time.perf_counter()
         if refine and N >= 2:
             def nb_map(n: int) -> np.ndarray | None:
-                r = store.get(n, V) if neighbours[n] >= 0 else None
-                return r.neighbour_map if r is not None and r.neighbour == neighbours[n] else None
+                # only the two small arrays: the frame file's distance fields stay compressed
+                if neighbours[n] < 0:
+                    return None
+                try:
+                    z = load_npz(store.path(n), ["neighbour", "neighbour_map"])
+                except (InputError, KeyError):
+                    return None
+                m = z["neighbour_map"].astype(np.int64)
+                return m if int(z["neighbour"]) == neighbours[n] and m.shape == (V,) else None
 
             maps.geodesic = None  # the largest per-frame array; the registration does not read it
             weights = maps.confidence * ~outlier

@@ -1,0 +1,127 @@
+"""Temporal smoothing of the registration, measured (an experiment for issue 24's jitter goal).
+
+The registration fits every frame on its own (from the previous frame's graph), so the
+tracked surface follows each scan's re-meshing and its tangential sliding from frame to
+frame: jitter 3.8-6.1 mm against the 2 mm goal (``docs/benchmarks/track.md``). This bench
+asks what a temporal low-pass would buy, and what it costs in the measures a person sees.
+
+For each motion (the ``bench/track.py`` sequences and ground truth): ``pano4d track`` with
+the registration's detail step off (the graph alone, per-frame results cached in
+``WORK/w_<motion>``), then from those graph results, frame by frame:
+
+- ``graph + detail``: the detail step on each frame's graph result (what ``pano4d track``
+  does today);
+- ``smoothed graph + detail``: the graph results low-passed in time first (a Gaussian of
+  ``--sigma-ms``, in seconds so that it means the same at every frame rate), then the detail
+  step (its rest shape the smoothed graph);
+- ``smoothed graph + detail, stiffness 3``: the same, the detail step's ARAP three times
+  stiffer.
+
+Accuracy and visible failures as in ``bench/track.py`` (the same functions). Writes
+``docs/benchmarks/track_smoothing.{json,md}``.
+
+Usage::
+
+    python bench/track_smoothing.py --motions dance,spin_kick
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import track as bench_track  # noqa: E402  (bench/track.py: motions, ground truth, metrics)
+
+COLUMNS = [("mean_cm", "mean (cm)", "{:.3f}"), ("worst_frame_cm", "worst frame (cm)", "{:.2f}"),
+           ("jitter_mm", "jitter (mm)", "{:.2f}"), ("crumpled_max", "crumpled", "{:.2%}"),
+           ("scan_farthest_mm_max", "scan farthest (mm)", "{:.1f}"), ("uncovered_5mm_max", "scan > 5 mm", "{:.2%}"),
+           ("part_farthest_mm_max", "where the reference has the part: farthest (mm)", "{:.1f}"),
+           ("s_per_frame", "detail s / frame", "{:.2f}")]
+
+
+def main() -> int:
+    from scipy.ndimage import gaussian_filter1d
+
+    from pano4d.io import load_sequence
+    from pano4d.match import Matcher
+    from pano4d.surface import Surface
+    from pano4d.synth import load_ground_truth
+    from pano4d.track import TrackSettings, track
+    from pano4d.track.register import boundary_faces, cover_detail, mesh_edges
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--data", type=Path, default=ROOT / "bench" / "work" / "track")
+    ap.add_argument("--work", type=Path, default=ROOT / "bench" / "work" / "track_smoothing")
+    ap.add_argument("--motions", default="dance,spin_kick")
+    ap.add_argument("--sigma-ms", type=float, default=33.0)
+    ap.add_argument("--out", type=Path, default=ROOT / "docs" / "benchmarks")
+    args = ap.parse_args()
+
+    res: dict = {"platform": {"python": platform.python_version()}, "commit": bench_track._commit(),
+                 "date": time.strftime("%Y-%m-%d"), "sigma_ms": args.sigma_ms, "motions": {}}
+    base = TrackSettings()
+    st = dataclasses.replace(base, register=dataclasses.replace(base.register, cover_iterations=0))
+    for name in [m for m in args.motions.split(",") if m]:
+        motion, seed, holes, noise, frames, fps = bench_track.MOTIONS[name]
+        folder = args.data / name
+        bench_track.ensure_motion(folder, motion, seed, holes, noise, frames, fps)
+        gt = load_ground_truth(folder)
+        seq = load_sequence(folder, check_units=False)
+        surfaces = [Surface(m.vertices, m.faces, m.name, validate=False) for m in seq]
+        print(f"== {name}: {len(seq)} frames at {fps:g} fps", flush=True)
+        tr = track(surfaces, Matcher(None, device="auto"), names=seq.names, progress=True, fps=fps,
+                   work=args.work / f"w_{name}", settings=st)
+        G, F, ref = tr.vertices.astype(np.float64), tr.faces, tr.reference
+        T = bench_track.true_trajectories(gt, ref)
+        where = bench_track.part_masks(T, F, surfaces)
+        E = mesh_edges(F)
+        rim_vertex = np.zeros(len(G[0]), bool)
+        rim_vertex[F[boundary_faces(F, len(G[0]))].ravel()] = True
+        smooth = gaussian_filter1d(G, args.sigma_ms / 1000.0 * fps, axis=0, mode="nearest")
+        smooth[ref] = G[ref]
+        variants = {"graph + detail (pano4d track today)": (G, base.register),
+                    f"smoothed graph ({args.sigma_ms:g} ms) + detail": (smooth, base.register),
+                    f"smoothed graph ({args.sigma_ms:g} ms) + detail, stiffness 3":
+                        (smooth, dataclasses.replace(base.register, cover_stiffness=3.0))}
+        rows = {"graph alone (no detail step)": bench_track.metrics(G, T, F, ref, surfaces, where)}
+        for label, (X, rs) in variants.items():
+            Q = X.copy()
+            t = time.perf_counter()
+            for n in range(len(Q)):
+                if n != ref:
+                    Q[n] = cover_detail(X[n], F, E, surfaces[n], rim_vertex, rs)[0]
+                surfaces[n].drop_caches()
+            sec = (time.perf_counter() - t) / max(len(Q) - 1, 1)
+            rows[label] = {**bench_track.metrics(Q, T, F, ref, surfaces, where), "s_per_frame": sec}
+            print(label, {k: round(v, 4) for k, v in rows[label].items() if isinstance(v, float)}, flush=True)
+        for r in rows.values():
+            r.pop("per_frame_visible", None)
+        res["motions"][name] = {"frames": len(seq), "fps": fps, "reference": int(ref), "rows": rows}
+
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / "track_smoothing.json").write_text(json.dumps(res, indent=1))
+    md = ["# Temporal smoothing of the registration (`bench/track_smoothing.py`)", "",
+          f"Measured at {res['commit']} on {res['date']}; a Gaussian of {args.sigma_ms:g} ms in time on the graph's "
+          "results before the detail step. Measures as in `bench/track.py` (worst frame for the visible ones).", ""]
+    for name, m in res["motions"].items():
+        md += [f"## {name} ({m['frames']} frames at {m['fps']:g} fps, reference {m['reference']})", "",
+               "| variant | " + " | ".join(c[1] for c in COLUMNS) + " |", "|---" * (len(COLUMNS) + 1) + "|"]
+        for label, r in m["rows"].items():
+            md.append(f"| {label} | " + " | ".join(fmt.format(r[k]) if k in r else "" for k, _, fmt in COLUMNS) + " |")
+        md.append("")
+    (args.out / "track_smoothing.md").write_text("\n".join(md))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
