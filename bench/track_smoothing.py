@@ -9,8 +9,9 @@ For each motion (the ``bench/track.py`` sequences and ground truth): ``pano4d tr
 the registration's detail step off (the graph alone, per-frame results cached in
 ``WORK/w_<motion>``), then from those graph results, frame by frame:
 
-- ``graph + detail``: the detail step on each frame's graph result (what ``pano4d track``
-  does today);
+- ``graph + detail``: the detail step on each frame's graph result (``pano4d track``'s
+  steps, except that there the next frame's neighbour prior carries the detailed surface,
+  here the graph's: hence figures a little off ``bench/track.py``'s);
 - ``smoothed graph + detail``: the graph results low-passed in time first (a Gaussian of
   ``--sigma-ms``, in seconds so that it means the same at every frame rate), then the detail
   step (its rest shape the smoothed graph);
@@ -89,7 +90,7 @@ def main() -> int:
         rim_vertex[F[boundary_faces(F, len(G[0]))].ravel()] = True
         smooth = gaussian_filter1d(G, args.sigma_ms / 1000.0 * fps, axis=0, mode="nearest")
         smooth[ref] = G[ref]
-        variants = {"graph + detail (pano4d track today)": (G, base.register),
+        variants = {"graph + detail (no smoothing)": (G, base.register),
                     f"smoothed graph ({args.sigma_ms:g} ms) + detail": (smooth, base.register),
                     f"smoothed graph ({args.sigma_ms:g} ms) + detail, stiffness 3":
                         (smooth, dataclasses.replace(base.register, cover_stiffness=3.0))}

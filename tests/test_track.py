@@ -509,7 +509,10 @@ def test_frames_read_from_files_track_as_in_memory_and_only_a_few_are_held(small
     paths = []
     for k in range(4):
         paths.append(tmp_path / f"scan_{k:02d}.ply")
-        save_mesh(paths[-1], _rigid(v, k), f)
+        x = _rigid(v, k)
+        # frames of different sizes (k unreferenced vertices), as scans are: a neighbour map is
+        # over the previous scan's vertices, not the reference's
+        save_mesh(paths[-1], np.concatenate([x, np.repeat(x[:1], k, axis=0)]), f)
     m = Matcher(None, device="cpu")
     in_memory = track([Surface.load(p) for p in paths], m, reference=0, names=[p.name for p in paths])
     alive: weakref.WeakSet = weakref.WeakSet()
@@ -524,6 +527,8 @@ def test_frames_read_from_files_track_as_in_memory_and_only_a_few_are_held(small
     real_register = tracker.register_sequence
 
     def register(*a, **k):
+        # every frame but the reference reaches the registration with its neighbour map
+        assert all(a[4](n) is not None and len(a[4](n)) == len(v) + n - 1 for n in range(1, 4))
         for item in real_register(*a, **k):
             gc.collect()
             held.append(sum(1 for s in alive if s.name.startswith("scan_")))

@@ -623,11 +623,12 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
                 if neighbours[n] < 0:
                     return None
                 try:
-                    z = load_npz(store.path(n), ["neighbour", "neighbour_map"])
+                    z = load_npz(store.path(n), ["neighbour", "neighbour_map", "face"])
                 except (InputError, KeyError):
                     return None
-                m = z["neighbour_map"].astype(np.int64)
-                return m if int(z["neighbour"]) == neighbours[n] and m.shape == (V,) else None
+                # the map is (V_prev,), over the neighbour's scan; the frame's result is (V,), the reference's
+                ok = int(z["neighbour"]) == neighbours[n] and len(z["face"]) == V
+                return z["neighbour_map"].astype(np.int64) if ok else None
 
             maps.geodesic = None  # the largest per-frame array; the registration does not read it
             weights = maps.confidence * ~outlier
