@@ -16,7 +16,14 @@ the registration's detail step off (the graph alone, per-frame results cached in
   ``--sigma-ms``, in seconds so that it means the same at every frame rate), then the detail
   step (its rest shape the smoothed graph);
 - ``smoothed graph + detail, stiffness 3``: the same, the detail step's ARAP three times
-  stiffer.
+  stiffer;
+- ``tangentially smoothed graph + detail``: only the low-pass's tangential part, against a
+  smooth normal field (each frame's vertex normals averaged over 20 one-rings): the graph's
+  fit to each scan's surface kept along the normal, its sliding along the surface smoothed;
+- ``pano4d track, smooth_ms 0`` and ``pano4d track``: the whole registration without and
+  with its temporal smoothing (``RegisterSettings.smooth_ms``: the smoothed graph is the
+  only map of a second registration pass, then the detail step), from the same per-frame
+  results.
 
 Accuracy and visible failures as in ``bench/track.py`` (the same functions). Writes
 ``docs/benchmarks/track_smoothing.{json,md}``.
@@ -47,7 +54,20 @@ COLUMNS = [("mean_cm", "mean (cm)", "{:.3f}"), ("worst_frame_cm", "worst frame (
            ("jitter_mm", "jitter (mm)", "{:.2f}"), ("crumpled_max", "crumpled", "{:.2%}"),
            ("scan_farthest_mm_max", "scan farthest (mm)", "{:.1f}"), ("uncovered_5mm_max", "scan > 5 mm", "{:.2%}"),
            ("part_farthest_mm_max", "where the reference has the part: farthest (mm)", "{:.1f}"),
-           ("s_per_frame", "detail s / frame", "{:.2f}")]
+           ("s_per_frame", "s / frame (detail step; whole run from the per-frame results)", "{:.2f}"),
+           ("register_s_per_frame", "registration s / frame", "{:.2f}")]
+
+
+def _ring_average(faces: np.ndarray, n_vertices: int):
+    """``(V, V)`` sparse: each vertex's value replaced by the mean over itself and its one-ring."""
+    import scipy.sparse as sp
+
+    from pano4d.track.register import mesh_edges
+
+    e = mesh_edges(faces)
+    A = sp.coo_matrix((np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
+                      shape=(n_vertices, n_vertices)).tocsr() + sp.eye(n_vertices, format="csr")
+    return sp.diags(1.0 / np.asarray(A.sum(axis=1)).ravel()) @ A
 
 
 def main() -> int:
@@ -58,7 +78,7 @@ def main() -> int:
     from pano4d.surface import Surface
     from pano4d.synth import load_ground_truth
     from pano4d.track import TrackSettings, track
-    from pano4d.track.register import boundary_faces, cover_detail, mesh_edges
+    from pano4d.track.register import boundary_faces, cover_detail, mesh_edges, mesh_normals
 
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--data", type=Path, default=ROOT / "bench" / "work" / "track")
@@ -90,10 +110,20 @@ def main() -> int:
         rim_vertex[F[boundary_faces(F, len(G[0]))].ravel()] = True
         smooth = gaussian_filter1d(G, args.sigma_ms / 1000.0 * fps, axis=0, mode="nearest")
         smooth[ref] = G[ref]
+        tangential = G.copy()
+        A = _ring_average(F, len(G[0]))
+        for n in range(len(G)):
+            nrm = mesh_normals(G[n], F)[1]
+            for _ in range(20):
+                nrm = A @ nrm
+            nrm /= np.maximum(np.linalg.norm(nrm, axis=1, keepdims=True), 1e-12)
+            d = smooth[n] - G[n]
+            tangential[n] = G[n] + d - nrm * np.einsum("va,va->v", nrm, d)[:, None]
         variants = {"graph + detail (no smoothing)": (G, base.register),
                     f"smoothed graph ({args.sigma_ms:g} ms) + detail": (smooth, base.register),
                     f"smoothed graph ({args.sigma_ms:g} ms) + detail, stiffness 3":
-                        (smooth, dataclasses.replace(base.register, cover_stiffness=3.0))}
+                        (smooth, dataclasses.replace(base.register, cover_stiffness=3.0)),
+                    f"tangentially smoothed graph ({args.sigma_ms:g} ms) + detail": (tangential, base.register)}
         rows = {"graph alone (no detail step)": bench_track.metrics(G, T, F, ref, surfaces, where)}
         for label, (X, rs) in variants.items():
             Q = X.copy()
@@ -104,6 +134,16 @@ def main() -> int:
                 surfaces[n].drop_caches()
             sec = (time.perf_counter() - t) / max(len(Q) - 1, 1)
             rows[label] = {**bench_track.metrics(Q, T, F, ref, surfaces, where), "s_per_frame": sec}
+            print(label, {k: round(v, 4) for k, v in rows[label].items() if isinstance(v, float)}, flush=True)
+        for label, smooth_ms in (("pano4d track, smooth_ms 0", 0.0), ("pano4d track", base.register.smooth_ms)):
+            stn = dataclasses.replace(base, register=dataclasses.replace(base.register, smooth_ms=smooth_ms))
+            t = time.perf_counter()
+            trn = track(surfaces, Matcher(None, device="auto"), names=seq.names, progress=True, fps=fps,
+                        work=args.work / f"w_{name}", settings=stn)
+            sec = time.perf_counter() - t
+            rows[label] = {**bench_track.metrics(trn.vertices.astype(np.float64), T, F, ref, surfaces, where),
+                           "register_s_per_frame": trn.stats["seconds"]["register"] / max(len(seq) - 1, 1),
+                           "s_per_frame": sec / len(seq)}
             print(label, {k: round(v, 4) for k, v in rows[label].items() if isinstance(v, float)}, flush=True)
         for r in rows.values():
             r.pop("per_frame_visible", None)

@@ -248,6 +248,52 @@ def test_registration_bends_with_outliers_in_the_map_and_does_not_tear():
     assert CrumpleMeter(v, f)(snapped).share > 10 * max(CrumpleMeter(v, f)(x).share, 1e-3)
 
 
+def test_temporal_smoothing_steadies_a_registration_the_maps_shake():
+    """An elbow bending over 9 frames at 30 fps, each frame's scan tessellated on its own, the
+    maps shifted by a few millimetres at random from frame to frame: the registration in one
+    pass follows the shake along the tube (where closest points cannot hold it); the smoothed
+    second pass (``RegisterSettings.smooth_ms``) keeps the surface on the scans and steady."""
+    from pano4d.eval.visible import CrumpleMeter
+    from pano4d.surface import Surface
+    from pano4d.track.register import register_sequence
+
+    v, f = _tube()
+    N = 9
+    deg = np.linspace(0.0, 40.0, N)
+    truth = np.stack([_bend(v, d) for d in deg])
+    scans = []
+    for k in range(N):
+        sv, sf = (v, f) if k == 0 else _tube(0.016 + 0.002 * (k % 3), 22 + 2 * (k % 4))  # frame 0: the reference
+        scans.append(Surface(_bend(sv, deg[k]), sf))
+    rng = np.random.default_rng(3)
+    maps = truth + rng.normal(0, 0.004, (N, 1, 3)) + rng.normal(0, 0.002, truth.shape)
+    conf = np.ones(truth.shape[:2])
+
+    def run(smooth_ms):
+        st = RegisterSettings(smooth_ms=smooth_ms)
+        got = dict(register_sequence(scans, 0, maps.copy(), conf, lambda n: None, st, fps=30.0))
+        assert sorted(got) == list(range(N))
+        assert all(("smoothed_ms" in got[n].stats) == (smooth_ms > 0 and n > 0) for n in range(N))
+        return np.stack([got[n].vertices for n in range(N)]), [got[n].stats for n in range(N)]
+
+    def jitter(P):
+        return np.linalg.norm((P[2:] - 2 * P[1:-1] + P[:-2]) - (truth[2:] - 2 * truth[1:-1] + truth[:-2]), axis=2).mean()
+
+    plain, plain_stats = run(0.0)
+    steady, steady_stats = run(33.0)
+    err_plain = np.linalg.norm(plain - truth, axis=2).mean()
+    err_steady = np.linalg.norm(steady - truth, axis=2).mean()
+    assert jitter(steady) < 0.3 * jitter(plain), (jitter(steady), jitter(plain))  # measured 0.54 against 4.2 mm
+    assert err_steady < err_plain, (err_steady, err_plain)  # 1.5 against 1.9 mm
+    meter = CrumpleMeter(v, f)
+    assert max(meter(x).share for x in steady) <= max(meter(x).share for x in plain) + 0.002
+    assert max(s["scan_farthest_mm"] for s in steady_stats) < 6.0, [s["scan_farthest_mm"] for s in steady_stats]
+    # at 10 fps 33 ms is a third of a frame: one pass, exactly the plain registration
+    st = RegisterSettings(smooth_ms=33.0)
+    slow = dict(register_sequence(scans, 0, maps.copy(), conf, lambda n: None, st, fps=10.0))
+    np.testing.assert_array_equal(np.stack([slow[n].vertices for n in range(N)]), plain)
+
+
 def test_detail_step_bends_a_finger_the_graph_left_straight():
     """A finger-sized capsule (2 cm thick, 10 cm long) whose scan bends 35 degrees at the
     middle, below the graph's node spacing: the detail step brings the tip from 23 mm to

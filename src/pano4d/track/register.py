@@ -94,6 +94,12 @@ class RegisterSettings:
         Weight of the as-rigid-as-possible edges against the scan points (detail step).
     cover_fit_weight
         Weight of the moving vertices' own closest scan points (detail step).
+    smooth_ms
+        Temporal smoothing (:func:`register_sequence`): the graph's results of every frame
+        low-passed by a Gaussian of this width in time (milliseconds, so that it means the
+        same at every frame rate), then every frame registered again with that smoothed
+        surface as its only map, then the detail step. 0, or under half a frame at the
+        sequence's rate: one pass, no smoothing.
     """
 
     reference_weight: float = 0.3
@@ -117,6 +123,7 @@ class RegisterSettings:
     cover_radius_cm: float = 4.0
     cover_stiffness: float = 1.0
     cover_fit_weight: float = 0.3
+    smooth_ms: float = 33.0
 
     def to_json(self) -> dict:
         return asdict(self)
@@ -437,9 +444,7 @@ class Registration:
         import time
 
         t0 = time.perf_counter()
-        R, t, info = register_frame(self.graph, self.faces, *state, ScanSide(scan, self.settings.samples, index),
-                                    priors, self.sample, self.settings, self.rim)
-        x = self.graph.apply(R, t)
+        state, x, info = self.fit_graph(state, scan, priors, index)
         td = time.perf_counter()
         pulled = 0
         if self.settings.cover_iterations > 0:
@@ -449,7 +454,15 @@ class Registration:
         out.stats.update({"seconds_register": t1 - t0, "seconds_detail": t1 - td,
                           "seconds_measure": time.perf_counter() - t1, "fit_share": info.get("fit_share", 0.0),
                           "cover_share": info.get("cover_share", 0.0), "detail_points": pulled})
-        return (R, t), out
+        return state, out
+
+    def fit_graph(self, state: tuple[np.ndarray, np.ndarray], scan: Surface, priors: list, index: int
+                  ) -> tuple[tuple[np.ndarray, np.ndarray], np.ndarray, dict]:
+        """The graph alone (:func:`register_frame`, no detail step): the node transforms,
+        ``(V, 3)`` the deformed reference, and the passes' figures."""
+        R, t, info = register_frame(self.graph, self.faces, *state, ScanSide(scan, self.settings.samples, index),
+                                    priors, self.sample, self.settings, self.rim)
+        return (R, t), self.graph.apply(R, t), info
 
 
 def finish(x: np.ndarray, faces: np.ndarray, scan: Surface, meter, far: float = 0.01) -> FrameFit:
@@ -471,15 +484,56 @@ def finish(x: np.ndarray, faces: np.ndarray, scan: Surface, meter, far: float = 
     return FrameFit(x, f, b, d, conf, stats)
 
 
+def _outwards(N: int, reference: int, skip) -> Iterator[tuple[int, int]]:
+    """``(n, prev)`` in registration order, from the reference outwards (after it, then before
+    it backwards): ``prev`` is the frame ``n`` starts from, the last one on its side not in
+    ``skip``."""
+    for step in (1, -1):
+        prev = reference
+        for n in range(reference + step, N if step > 0 else -1, step):
+            yield n, prev
+            if n not in skip:
+                prev = n
+
+
+def smooth_in_time(x: np.ndarray, sigma: float, reference: int, skip=frozenset(), block: int = 4096) -> np.ndarray:
+    """``(N, V, 3)`` a Gaussian low-pass over frames (``sigma`` in frames, the ends held),
+    frames in ``skip`` given no weight and kept as they are, the reference kept exactly; in
+    blocks of ``block`` vertices (no full-size temporaries)."""
+    from scipy.ndimage import gaussian_filter1d
+
+    N = len(x)
+    w = np.ones(N)
+    w[[n for n in skip if 0 <= n < N]] = 0.0
+    den = gaussian_filter1d(w, sigma, mode="nearest")
+    out = np.empty_like(x)
+    for a in range(0, x.shape[1], block):
+        part = np.asarray(x[:, a:a + block], np.float64)
+        num = gaussian_filter1d(part * w[:, None, None], sigma, axis=0, mode="nearest")
+        out[:, a:a + block] = np.where(den[:, None, None] > 1e-6, num / np.maximum(den, 1e-6)[:, None, None], part)
+    keep = [n for n in skip if 0 <= n < N] + [reference]
+    out[keep] = x[keep]
+    return out
+
+
 def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: np.ndarray,
-                      neighbour_map, settings: RegisterSettings, progress: bool = False, skip=frozenset()
-                      ) -> Iterator[tuple[int, FrameFit]]:
+                      neighbour_map, settings: RegisterSettings, progress: bool = False, skip=frozenset(),
+                      fps: float = 30.0) -> Iterator[tuple[int, FrameFit]]:
     """Register every frame, from the reference outwards in both directions.
 
     Frame ``n`` starts from the node transforms of frame ``n -/+ 1`` (already tracked) and
     follows two maps (:func:`register_frame`): the reference's (``points[n]``, weight
     ``reference_weight``) and the previous tracked frame carried to frame ``n`` through the
     neighbour map (:func:`carry_points`, weight ``neighbour_weight``) where there is one.
+
+    With temporal smoothing (``settings.smooth_ms`` of at least half a frame at ``fps``, and 3
+    frames or more), that first pass is the graph alone (no detail step; the neighbour map
+    carries the graph's surface); the graph's results are then low-passed in time
+    (:func:`smooth_in_time`) and every frame is registered again, from the reference
+    outwards, with the smoothed surface as its only map, then the detail step. The map keeps
+    what the scans say along the surface from changing from frame to frame (each scan's
+    re-meshing made the first pass slide by a few millimetres); the second pass's closest
+    points keep the surface on each scan (``docs/track.md``).
 
     Parameters
     ----------
@@ -498,7 +552,10 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
     skip
         Frames whose content does not belong (``pano4d.track.checks.FOREIGN`` flags): each is
         fitted as usual, but the frames after it start from the last frame before it (their
-        neighbour map too, :func:`~pano4d.track.tracker.neighbour_of`), not from its fit.
+        neighbour map too, :func:`~pano4d.track.tracker.neighbour_of`), not from its fit, and
+        the smoothing gives it no weight.
+    fps
+        Frame rate (the smoothing's width is in milliseconds).
 
     Yields
     ------
@@ -510,35 +567,74 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
     reg = Registration(ref, settings)
     first = finish(ref.vertices.copy(), reg.faces, ref, reg.meter)
     yield reference, first
+    sigma = settings.smooth_ms / 1000.0 * float(fps)
+    smooth = sigma >= 0.5 and N >= 3
     bar = None
     if progress:
         from tqdm import tqdm
 
-        bar = tqdm(total=N - 1, desc="registering frames", unit="frame")
-    for step in (1, -1):
-        prev, prev_fit, state = reference, first, reg.graph.identity()
-        for n in range(reference + step, N if step > 0 else -1, step):
-            priors = [(np.asarray(points[n], np.float64), np.asarray(confidence[n], np.float64),
-                       settings.reference_weight)]
-            m = neighbour_map(n)
-            if m is not None and settings.neighbour_weight > 0:
-                pts, conf = carry_points(prev_fit.vertices, surfaces[prev], m, surfaces[n])
-                priors.append((pts, conf, settings.neighbour_weight))
+        bar = tqdm(total=(N - 1) * (2 if smooth else 1), desc="registering frames", unit="frame")
+
+    def chain(fit_one):
+        """Run ``fit_one(n, prev, (state, vertices) of prev) -> (state, vertices, result)``
+        from the reference outwards; yields ``(n, result)``; holds only the frames still
+        started from, drops each scan's caches once no frame needs them."""
+        held = {reference: (reg.graph.identity(), ref.vertices)}
+        last = reference
+        for n, prev in _outwards(N, reference, skip):
+            if prev == reference and last != reference:  # a new side: the last side's end is done
+                surfaces[last].drop_caches()
+                held = {reference: held[reference]}
+            state, x, result = fit_one(n, prev, held[prev])
             if n in skip:  # fitted from the last good frame, and not carried on from
-                _, fit = reg.fit(state, surfaces[n], priors, n)
                 surfaces[n].drop_caches()
-                if bar is not None:
-                    bar.update()
-                yield n, fit
-                continue
-            state, prev_fit = reg.fit(state, surfaces[n], priors, n)
-            if prev != reference:
-                surfaces[prev].drop_caches()
-            prev = n
+            else:
+                if prev != reference:
+                    surfaces[prev].drop_caches()
+                    held.pop(prev, None)
+                held[n] = (state, x)
+                last = n
             if bar is not None:
                 bar.update()
-            yield n, prev_fit
-        if prev != reference:
-            surfaces[prev].drop_caches()
+            yield n, result
+        if last != reference:
+            surfaces[last].drop_caches()
+
+    def map_priors(n: int, prev: int, prev_vertices: np.ndarray) -> list:
+        priors = [(np.asarray(points[n], np.float64), np.asarray(confidence[n], np.float64),
+                   settings.reference_weight)]
+        m = neighbour_map(n)
+        if m is not None and settings.neighbour_weight > 0:
+            pts, conf = carry_points(prev_vertices, surfaces[prev], m, surfaces[n])
+            priors.append((pts, conf, settings.neighbour_weight))
+        return priors
+
+    if not smooth:
+        def full(n, prev, held):
+            state, fit = reg.fit(held[0], surfaces[n], map_priors(n, prev, held[1]), n)
+            return state, fit.vertices, fit
+
+        yield from chain(full)
+    else:
+        graph = np.empty((N, ref.n_vertices, 3), np.float32)  # the first pass's surfaces
+        graph[reference] = ref.vertices
+
+        def graph_only(n, prev, held):
+            state, x, _ = reg.fit_graph(held[0], surfaces[n], map_priors(n, prev, held[1]), n)
+            graph[n] = x
+            return state, x, None
+
+        for _ in chain(graph_only):
+            pass
+        target = smooth_in_time(graph, sigma, reference, skip)
+        del graph
+        ones = np.ones(ref.n_vertices)
+
+        def again(n, prev, held):
+            state, fit = reg.fit(held[0], surfaces[n], [(np.asarray(target[n], np.float64), ones, 1.0)], n)
+            fit.stats["smoothed_ms"] = float(settings.smooth_ms)
+            return state, fit.vertices, fit
+
+        yield from chain(again)
     if bar is not None:
         bar.close()

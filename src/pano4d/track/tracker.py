@@ -634,7 +634,7 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
             weights = maps.confidence * ~outlier
             visible = [{} for _ in range(N)]
             # each frame's map row is read before that frame is yielded: the result takes its place
-            for n, fit in register_sequence(surfaces, reference, P, weights, nb_map, st.register, progress,
+            for n, fit in register_sequence(surfaces, reference, P, weights, nb_map, st.register, progress, fps=fps,
                                             skip=foreign):
                 P[n], face[n], bary[n] = fit.vertices, fit.face, fit.bary
                 conf[n] = fit.confidence * np.where(outlier[n], 0.75, 1.0)
