@@ -6,8 +6,8 @@ frame: jitter 3.8-6.1 mm against the 2 mm goal (``docs/benchmarks/track.md``). T
 asks what a temporal low-pass would buy, and what it costs in the measures a person sees.
 
 For each motion (the ``bench/track.py`` sequences and ground truth): ``pano4d track`` with
-the registration's detail step off (the graph alone, per-frame results cached in
-``WORK/w_<motion>``), then from those graph results, frame by frame:
+the registration's detail step and smoothing off (the graph alone, one pass; per-frame
+results cached in ``WORK/w_<motion>``), then from those graph results, frame by frame:
 
 - ``graph + detail``: the detail step on each frame's graph result (``pano4d track``'s
   steps, except that there the next frame's neighbour prior carries the detailed surface,
@@ -91,7 +91,8 @@ def main() -> int:
     res: dict = {"platform": {"python": platform.python_version()}, "commit": bench_track._commit(),
                  "date": time.strftime("%Y-%m-%d"), "sigma_ms": args.sigma_ms, "motions": {}}
     base = TrackSettings()
-    st = dataclasses.replace(base, register=dataclasses.replace(base.register, cover_iterations=0))
+    # the graph alone, one pass: no detail step and no smoothing
+    st = dataclasses.replace(base, register=dataclasses.replace(base.register, cover_iterations=0, smooth_ms=0.0))
     for name in [m for m in args.motions.split(",") if m]:
         motion, seed, holes, noise, frames, fps = bench_track.MOTIONS[name]
         folder = args.data / name
