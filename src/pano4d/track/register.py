@@ -21,6 +21,11 @@ For one frame, from the node transforms of the nearest frame already tracked:
    as rigidly as possible against the graph's result (local-global ARAP, Sorkine and Alexa
    2007), towards those points; every other vertex stays where the graph put it.
 
+4. *Smoothing in time* (:func:`register_sequence`, ``RegisterSettings.smooth_ms``): steps
+   1-2 for every frame, their surfaces low-passed in time (:func:`smooth_in_time`), then
+   steps 1-3 again for every frame with the smoothed surface as the only map: the scans'
+   re-meshing no longer makes the surface slide along itself from frame to frame.
+
 The tracked frame is the graph's deformation of the reference itself, not a projection
 onto the scan: projecting every vertex onto its closest scan point is what tore limbs
 (neighbouring vertices landing on an arm and on the torso beside it). A per-vertex detail
