@@ -574,7 +574,8 @@ def test_frames_read_from_files_track_as_in_memory_and_only_a_few_are_held(small
 
     def register(*a, **k):
         # every frame but the reference reaches the registration with its neighbour map
-        assert all(a[4](n) is not None and len(a[4](n)) == len(v) + n - 1 for n in range(1, 4))
+        got = [a[4](n) for n in range(1, 4)]
+        assert all(m is not None and len(m) == len(v) + n - 1 for n, m in enumerate(got, 1))
         for item in real_register(*a, **k):
             gc.collect()
             held.append(sum(1 for s in alive if s.name.startswith("scan_")))

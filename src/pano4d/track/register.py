@@ -489,18 +489,6 @@ def finish(x: np.ndarray, faces: np.ndarray, scan: Surface, meter, far: float = 
     return FrameFit(x, f, b, d, conf, stats)
 
 
-def _outwards(N: int, reference: int, skip) -> Iterator[tuple[int, int]]:
-    """``(n, prev)`` in registration order, from the reference outwards (after it, then before
-    it backwards): ``prev`` is the frame ``n`` starts from, the last one on its side not in
-    ``skip``."""
-    for step in (1, -1):
-        prev = reference
-        for n in range(reference + step, N if step > 0 else -1, step):
-            yield n, prev
-            if n not in skip:
-                prev = n
-
-
 def smooth_in_time(x: np.ndarray, sigma: float, reference: int, skip=frozenset(), block: int = 4096) -> np.ndarray:
     """``(N, V, 3)`` a Gaussian low-pass over frames (``sigma`` in frames, the ends held),
     frames in ``skip`` given no weight and kept as they are, the reference kept exactly; in
@@ -508,15 +496,16 @@ def smooth_in_time(x: np.ndarray, sigma: float, reference: int, skip=frozenset()
     from scipy.ndimage import gaussian_filter1d
 
     N = len(x)
+    skipped = [n for n in skip if 0 <= n < N]
     w = np.ones(N)
-    w[[n for n in skip if 0 <= n < N]] = 0.0
+    w[skipped] = 0.0
     den = gaussian_filter1d(w, sigma, mode="nearest")
     out = np.empty_like(x)
     for a in range(0, x.shape[1], block):
         part = np.asarray(x[:, a:a + block], np.float64)
         num = gaussian_filter1d(part * w[:, None, None], sigma, axis=0, mode="nearest")
         out[:, a:a + block] = np.where(den[:, None, None] > 1e-6, num / np.maximum(den, 1e-6)[:, None, None], part)
-    keep = [n for n in skip if 0 <= n < N] + [reference]
+    keep = skipped + [reference]
     out[keep] = x[keep]
     return out
 
@@ -582,28 +571,24 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
 
     def chain(fit_one):
         """Run ``fit_one(n, prev, (state, vertices) of prev) -> (state, vertices, result)``
-        from the reference outwards; yields ``(n, result)``; holds only the frames still
-        started from, drops each scan's caches once no frame needs them."""
-        held = {reference: (reg.graph.identity(), ref.vertices)}
-        last = reference
-        for n, prev in _outwards(N, reference, skip):
-            if prev == reference and last != reference:  # a new side: the last side's end is done
-                surfaces[last].drop_caches()
-                held = {reference: held[reference]}
-            state, x, result = fit_one(n, prev, held[prev])
-            if n in skip:  # fitted from the last good frame, and not carried on from
-                surfaces[n].drop_caches()
-            else:
-                if prev != reference:
-                    surfaces[prev].drop_caches()
-                    held.pop(prev, None)
-                held[n] = (state, x)
-                last = n
-            if bar is not None:
-                bar.update()
-            yield n, result
-        if last != reference:
-            surfaces[last].drop_caches()
+        from the reference outwards (after it, then before it backwards), ``prev`` the last
+        frame on that side not in ``skip``; yields ``(n, result)``; drops each scan's caches
+        once no frame needs them."""
+        for step in (1, -1):
+            prev, start = reference, (reg.graph.identity(), ref.vertices)
+            for n in range(reference + step, N if step > 0 else -1, step):
+                state, x, result = fit_one(n, prev, start)
+                if n in skip:  # fitted from the last good frame, and not carried on from
+                    surfaces[n].drop_caches()
+                else:
+                    if prev != reference:
+                        surfaces[prev].drop_caches()
+                    prev, start = n, (state, x)
+                if bar is not None:
+                    bar.update()
+                yield n, result
+            if prev != reference:
+                surfaces[prev].drop_caches()
 
     def map_priors(n: int, prev: int, prev_vertices: np.ndarray) -> list:
         priors = [(np.asarray(points[n], np.float64), np.asarray(confidence[n], np.float64),

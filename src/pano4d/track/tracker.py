@@ -226,6 +226,20 @@ class FrameStore:
             return None
         return r
 
+    def neighbour_map(self, n: int, n_vertices: int) -> np.ndarray | None:
+        """Frame ``n``'s ``(V_prev,) int64`` map from its neighbour's scan, read alone (the file's
+        distance fields stay compressed); ``None`` as :meth:`get` gives it, or when the file
+        holds no map from this store's neighbour of ``n``."""
+        if self.neighbours[n] < 0:
+            return None
+        try:
+            z = load_npz(self.path(n), ["neighbour", "neighbour_map", "face"])
+        except (InputError, KeyError):
+            return None
+        if int(z["neighbour"]) != self.neighbours[n] or len(z["face"]) != n_vertices:
+            return None
+        return z["neighbour_map"].astype(np.int64)
+
     def put(self, n: int, r: FrameResult) -> None:
         save_npz(self.path(n), stats=np.array(json.dumps(r.stats)), **r.arrays())
 
@@ -618,24 +632,12 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
         visible: list[dict] = []
         t2 = time.perf_counter()
         if refine and N >= 2:
-            def nb_map(n: int) -> np.ndarray | None:
-                # only the two small arrays: the frame file's distance fields stay compressed
-                if neighbours[n] < 0:
-                    return None
-                try:
-                    z = load_npz(store.path(n), ["neighbour", "neighbour_map", "face"])
-                except (InputError, KeyError):
-                    return None
-                # the map is (V_prev,), over the neighbour's scan; the frame's result is (V,), the reference's
-                ok = int(z["neighbour"]) == neighbours[n] and len(z["face"]) == V
-                return z["neighbour_map"].astype(np.int64) if ok else None
-
             maps.geodesic = None  # the largest per-frame array; the registration does not read it
             weights = maps.confidence * ~outlier
             visible = [{} for _ in range(N)]
             # each frame's map row is read before that frame is yielded: the result takes its place
-            for n, fit in register_sequence(surfaces, reference, P, weights, nb_map, st.register, progress, fps=fps,
-                                            skip=foreign):
+            for n, fit in register_sequence(surfaces, reference, P, weights, lambda n: store.neighbour_map(n, V),
+                                            st.register, progress, fps=fps, skip=foreign):
                 P[n], face[n], bary[n] = fit.vertices, fit.face, fit.bary
                 conf[n] = fit.confidence * np.where(outlier[n], 0.75, 1.0)
                 visible[n] = fit.stats
