@@ -15,9 +15,10 @@ subject; the albedo of :mod:`pano4d.synth.color` under a per-frame flicker and s
   our Y-PSNR); **trajectory PCA** of the same colours (Y'CbCr, clustered, 12-bit
   coefficients) at several sizes, on the same decoded geometry.
 
-For the textured motion (``--textured``, 1024² atlas per frame): the point-sampled Y-PSNR
-(100,000 points per scan with their texture colour) of the stream, whose colour is per vertex
-(the texture video of the issue is not built yet), and the studio baseline **per-frame JPEG
+For the textured motion (``--textured``, 1024² atlas per frame, 20 frames, geometry at
+``--texture-bpvf``): the point-sampled Y-PSNR (100,000 points per scan with their texture
+colour) of the stream, whose colour is a texture video (one 1024² atlas on the reference,
+re-filled every frame, AV1 at ``--texture-kbps``), and the studio baseline **per-frame JPEG
 texture + Draco geometry with UVs** at several JPEG qualities, point-sampled the same way.
 
 Writes ``docs/benchmarks/color.{json,md}``. Runs resume (``bench/work/color``).
@@ -26,6 +27,7 @@ Usage::
 
     python bench/color.py        # dance (16 frames, with the rate-PSNR curve), boxing, kick (10), wave textured (10)
     python bench/color.py --motions dance --textured "" --frames 8
+    python bench/color.py --motions "" --merge   # the textured motion alone, the other rows kept
 """
 
 from __future__ import annotations
@@ -191,8 +193,8 @@ def jpeg_draco(scans: list, qualities: list[int], samples: int = 100_000) -> lis
 
 
 def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: float, curves: bool,
-                 bpvf: float = 3.0) -> dict:
-    from pano4d.pipeline import run_sequence
+                 bpvf: float = 3.0, texture_kbps: float | None = None) -> dict:
+    from pano4d.pipeline import TextureSettings, run_sequence
 
     folder = work / f"{motion}_{color}"
     _synth(folder / "scans", motion, frames, color)
@@ -202,7 +204,7 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
         run = json.loads((run_dir / "run.json").read_text())
     else:
         run = run_sequence(folder / "scans", run_dir, bpvf=bpvf, fps=30.0, progress=True, color_bpvf=color_bpvf,
-                           device="cpu")
+                           device="cpu", texture=None if texture_kbps is None else TextureSettings(kbps=texture_kbps))
     f = run["figures"]
     scans = _scans(folder / "scans")
     n, v = f["frames"], f["vertices"]
@@ -226,8 +228,12 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
               f"{row['draco_over_ours']:.1f}x ours", flush=True)
     else:
         row["jpeg_draco"] = jpeg_draco(scans, [50, 75, 90])
-        row["texture_note"] = ("the stream carries per-vertex colour sampled from each frame's texture: "
-                               "the texture video (one atlas on the reference, re-filled every frame) is not built")
+        row["texture"] = run["encode"].get("texture")
+        row["color_mbit_per_s"] = f.get("color_mbit_per_s")
+        row["texture_note"] = (f"{f.get('color_coded_as', 'per-vertex colour')}: one {row['texture']['video']['codec']} "
+                               f"atlas video on the reference ({row['texture']['video']['kbps']:.0f} kbit/s) and its "
+                               f"UV layout ({row['texture']['uv_bytes'] / 1024:.0f} KiB, once per segment)"
+                               if row["texture"] else "per-vertex colour sampled from each frame's texture")
     if curves:
         cache = folder / "curves.json"
         if cache.exists():
@@ -309,7 +315,10 @@ def main() -> int:
     ap.add_argument("--motions", default="dance,boxing,kick")
     ap.add_argument("--textured", default="wave")
     ap.add_argument("--frames", default="16,10,10", help="frames of each coloured motion (one number: all)")
-    ap.add_argument("--texture-frames", type=int, default=10)
+    ap.add_argument("--texture-frames", type=int, default=20)
+    ap.add_argument("--texture-kbps", type=float, default=1500.0, help="the texture video's rate (pano4d run's default)")
+    ap.add_argument("--texture-bpvf", type=float, default=1.5, help="the textured motion's geometry rate")
+    ap.add_argument("--merge", action="store_true", help="keep the rows of docs/benchmarks/color.json not run now")
     ap.add_argument("--curves", default="dance", help="motions that get the rate-PSNR curve")
     ap.add_argument("--color-bpvf", type=float, default=0.8)
     ap.add_argument("--bpvf", type=float, default=3.0, help="the geometry's rate: clips of 10-16 frames cannot be "
@@ -328,7 +337,13 @@ def main() -> int:
         res["motions"].append(bench_motion(a.work, m, nf, "vertex", a.color_bpvf,
                                            not a.no_curves and m in a.curves.split(","), a.bpvf))
     for m in [x for x in a.textured.split(",") if x]:
-        res["motions"].append(bench_motion(a.work, m, a.texture_frames, "texture", a.color_bpvf, False, a.bpvf))
+        res["motions"].append(bench_motion(a.work, m, a.texture_frames, "texture", a.color_bpvf, False, a.texture_bpvf,
+                                           a.texture_kbps))
+    if a.merge and (a.out / "color.json").exists():
+        old = json.loads((a.out / "color.json").read_text())
+        ran = {(r["motion"], r["color"]) for r in res["motions"]}
+        kept = [dict(r, measured=old.get("date")) for r in old["motions"] if (r["motion"], r["color"]) not in ran]
+        res["motions"] = kept + res["motions"]
     res["goals"] = _goals(res)
     from pano4d._atomic import atomic_path
 

@@ -497,17 +497,27 @@ def info_cmd(stream: Annotated[Path, typer.Argument(help=".p4d file.")]) -> None
         if col:
             typer.echo(f"{'colour':12s} code size {col['code_size']}, widths {col['hidden'][0]}x{col['hidden'][1]}, "
                        f"{col['q_code']}-bit codes, BT.709 Y'CbCr, {col['bytes']} bytes")
+        if b"TXTR" in secs:
+            from pano4d.codec.texture import texture_info
+
+            tx = texture_info(secs[b"TXTR"], str(stream))
+            typer.echo(f"{'texture':12s} {tx['size']}x{tx['size']} atlas, {tx['codec']} video {tx['video_bytes']} bytes "
+                       f"({8 * tx['video_bytes'] / (hdr.frames / hdr.fps) / 1e3:.0f} kbit/s), UV layout "
+                       f"{tx['uv_bytes']} bytes")
         vf += hdr.vertices * hdr.frames
-        cbytes += col["bytes"] if col else 0
+        cbytes += (col["bytes"] if col else 0) + len(secs.get(b"TXTR", b""))
     frames = segs[-1].start + segs[-1].frames
     if len(segs) > 1:
         typer.echo(f"{'stream':12s} version {version}, {len(segs)} segments, {frames} frames")
     typer.echo(f"{'size':12s} {len(data)} bytes")
     typer.echo(f"{'bpvf':12s} {8 * len(data) / vf:.4f}")
     typer.echo(f"{'geometry':12s} {8 * (len(data) - cbytes) / vf:.4f} bpvf")
+    secs_ = frames / hdr.fps
     if cbytes:
         typer.echo(f"{'colour':12s} {8 * cbytes / vf:.4f} bpvf")
-    typer.echo(f"{'Mbit/s':12s} {8 * len(data) / (frames / hdr.fps) / 1e6:.4f} at {hdr.fps:g} fps")
+    typer.echo(f"{'Mbit/s':12s} {8 * len(data) / secs_ / 1e6:.4f} at {hdr.fps:g} fps"
+               + (f" (geometry {8 * (len(data) - cbytes) / secs_ / 1e6:.4f}, colour {8 * cbytes / secs_ / 1e6:.4f})"
+                  if cbytes else ""))
 
 
 Scheduler = Annotated[str, typer.Option("--scheduler", help="Where the per-frame work runs: local (a Dask local cluster sized to this machine), serial (this process) or a scheduler address, e.g. tcp://host:8786.")]
@@ -543,6 +553,16 @@ def _echo_run(r: dict) -> None:
 
 ColorOpt = Annotated[bool, typer.Option("--color/--no-color", help="Carry the scans' colour (per-vertex or texture) through tracking, stream, viewer and report when every frame has one.")]
 ColorBpvf = Annotated[float, typer.Option("--color-bpvf", min=0.01, help="The colour's own rate, bits per vertex per frame (added to --bpvf's geometry).")]
+TextureKbps = Annotated[float, typer.Option("--texture-kbps", min=1.0, help="Textured input: the texture video's rate, kbit/s at --fps (one atlas per segment, re-filled every frame, AV1).")]
+TextureSize = Annotated[int, typer.Option("--texture-size", min=0, max=8192, help="Textured input: the atlas's side, texels (even); 0 codes the texture as per-vertex colour at --color-bpvf instead.")]
+
+
+def _texture(size: int, kbps: float):
+    from pano4d.pipeline import TextureSettings
+
+    if size % 2:
+        raise InputError(f"--texture-size {size} must be even")
+    return TextureSettings(size=size, kbps=kbps)
 
 
 @app.command("run")
@@ -563,6 +583,8 @@ def run_cmd(
     iterations: CodecIterations = None,
     color: ColorOpt = True,
     color_bpvf: ColorBpvf = 0.8,
+    texture_kbps: TextureKbps = 1500.0,
+    texture_size: TextureSize = 1024,
 ) -> None:
     """The main job: scans -> tracked animation -> stream -> evaluation, report, viewer and exports."""
     from pano4d.parallel import scheduler_client
@@ -572,7 +594,8 @@ def run_cmd(
     with scheduler_client(scheduler, workers) as client:
         r = run_sequence(scans, out, bpvf=bpvf, reference=reference, up=up.value, fps=fps, client=client,
                          model=model, device=device.value, force=force, seed=seed, track_settings=settings,
-                         iterations=iterations, color=color, color_bpvf=color_bpvf)
+                         iterations=iterations, color=color, color_bpvf=color_bpvf,
+                         texture=_texture(texture_size, texture_kbps))
     _echo_run(r)
 
 
@@ -592,6 +615,8 @@ def batch_cmd(
     iterations: CodecIterations = None,
     color: ColorOpt = True,
     color_bpvf: ColorBpvf = 0.8,
+    texture_kbps: TextureKbps = 1500.0,
+    texture_size: TextureSize = 1024,
 ) -> None:
     """Run many sequences on one scheduler, skipping those already finished (their run.json exists)."""
     from pano4d.parallel import scheduler_client
@@ -609,7 +634,7 @@ def batch_cmd(
             typer.echo(f"run {src} -> {dst}")
             r = run_sequence(src, dst, bpvf=bpvf, up=up.value, fps=fps, client=client, model=model,
                              device=device.value, force=force, track_settings=settings, iterations=iterations,
-                             color=color, color_bpvf=color_bpvf)
+                             color=color, color_bpvf=color_bpvf, texture=_texture(texture_size, texture_kbps))
             _echo_run(r)
             done += 1
     typer.echo(f"{done} sequences run, {skipped} skipped, into {out}")
@@ -627,7 +652,7 @@ class ExportFormat(str, Enum):
 @app.command("export")
 def export_cmd(
     source: Annotated[Path, typer.Argument(help="An animation (.npz from pano4d track / run, or decoded.npz) or a stream (.p4d).")],
-    to: Annotated[ExportFormat, typer.Option("--to", help="glb (glTF 2.0, morph targets, +Y up; the reference frame's colour as COLOR_0), meshopt-glb (the same, 14-bit quantised and meshopt-compressed for the web: EXT_meshopt_compression, KHR_mesh_quantization), pc2 (Blender Point Cache 2, with an .obj beside it, +Y up), obj-seq (a folder of OBJ frames, +Y up, v x y z r g b with colour), ply-seq (a folder of PLY frames with vertex RGB) or usd (.usdc/.usda, time-sampled points, upAxis as --up).")],
+    to: Annotated[ExportFormat, typer.Option("--to", help="glb (glTF 2.0, morph targets, +Y up; the reference frame's colour as COLOR_0), meshopt-glb (the same, 14-bit quantised and meshopt-compressed for the web: EXT_meshopt_compression, KHR_mesh_quantization), pc2 (Blender Point Cache 2, with an .obj beside it, +Y up), obj-seq (a folder of OBJ frames, +Y up, v x y z r g b with colour; a textured stream: OBJ + MTL + PNG per frame on one UV layout), ply-seq (a folder of PLY frames with vertex RGB) or usd (.usdc/.usda, time-sampled points, upAxis as --up).")],
     out: Annotated[Path, typer.Option("--out", help="Output file (glb, meshopt-glb, pc2, usd) or folder (obj-seq, ply-seq).")],
     up: Annotated[Up, typer.Option("--up", help="The animation's up axis (glb is written +Y up, as glTF requires).")] = Up.z,
 ) -> None:
@@ -636,14 +661,26 @@ def export_cmd(
     from pano4d.io.animation import load_animation_segments
     from pano4d.io.export import export_segments
 
+    decs = []
     if source.suffix.lower() == ".p4d":
         if not source.is_file():
             raise InputError("no such file", source)
-        parts = [(d.frames[0], d.animation, 0, None, d.colors)
-                 for d in decode_segments(source.read_bytes(), source=str(source))]
+        decs = decode_segments(source.read_bytes(), source=str(source))
+        parts = [(d.frames[0], d.animation, 0, None, d.colors) for d in decs]
     else:
         parts = load_animation_segments(source)
-    p = export_segments(parts, to.value, out, up=up.value)
+    if to == ExportFormat.obj_seq and any(d.texture is not None for d in decs):
+        # a textured stream: per frame OBJ + MTL + its atlas frame (segments without: vertex colours)
+        from pano4d.io.export import save_obj_sequence, save_textured_obj_sequence
+
+        for d in decs:
+            if d.texture is not None:
+                save_textured_obj_sequence(out, d.animation, d.texture.uv, d.texture.frames(), up.value, d.frames[0])
+            else:
+                save_obj_sequence(out, d.animation, up=up.value, colors=d.colors, first=d.frames[0])
+        p = out
+    else:
+        p = export_segments(parts, to.value, out, up=up.value)
     n = sum(an.n_frames for _, an, *_ in parts)
     typer.echo(f"wrote {p}: {n} frames x " + " / ".join(str(an.n_vertices) for _, an, *_ in parts) + " vertices "
                + (f"in {len(parts)} segments " if len(parts) > 1 else "") + f"({to.value})")

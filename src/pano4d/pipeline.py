@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -173,7 +174,7 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
                  reference: int | None = None, up: str = "z", fps: float = 30.0, client=None,
                  model: str | None = None, device: str = "auto", force: bool = False, seed: int = 0,
                  progress: bool = True, iterations: int | None = None, track_settings=None,
-                 color: bool = True, color_bpvf: float = 0.8) -> dict:
+                 color: bool = True, color_bpvf: float = 0.8, texture: TextureSettings | None = None) -> dict:
     """The main job: a folder of uncorrelated scans -> tracked animation, stream, evaluation,
     report, viewer and exports.
 
@@ -216,6 +217,10 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     color_bpvf
         The colour's own rate, bits per vertex per frame (the stream's total is ``bpvf``
         plus about this).
+    texture
+        Textured input: its colour coded as a texture video on one atlas per segment
+        (:class:`TextureSettings`; default the defaults); ``TextureSettings(size=0)``: as
+        per-vertex colour (``color_bpvf``) instead.
 
     Returns
     -------
@@ -230,6 +235,7 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     from pano4d.track import TrackSettings
 
     t_all = time.perf_counter()
+    texture = TextureSettings() if texture is None else texture if texture.size > 0 else None
     src, out = Path(scans), Path(out)
     if not src.is_dir():
         raise InputError("not a folder of scans", src)
@@ -262,7 +268,7 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
             seconds["color"] = seconds.get("color", 0.0) + time.perf_counter() - tc
         seg_colors.append(colors)
         st_k, enc_k = _compress_stage(sg.tracked.animation(), out, stages, bpvf, seed, device, progress, iterations,
-                                      force, colors, color_bpvf, src, names[a:b], sg.tracked, tag)
+                                      force, colors, color_bpvf, src, names[a:b], sg.tracked, tag, texture)
         streams.append(st_k)
         encs.append(enc_k)
     stream = _pack_stage(streams, encs, out, fps) if many else streams[0]
@@ -398,7 +404,9 @@ def _color_figures(decs, colors, stream: bytes, fps: float, per_frame: list[dict
 
     vf = sum(d.animation.n_vertices * d.animation.n_frames for d in decs)
     n_frames = sum(d.animation.n_frames for d in decs)
-    color_bytes = sum(len(read_container(sg.data)[1].get(b"COLR", b"")) for sg in segments_of(stream))
+    secs = [read_container(sg.data)[1] for sg in segments_of(stream)]
+    color_bytes = sum(len(x.get(b"COLR", b"")) + len(x.get(b"TXTR", b"")) for x in secs)
+    texture_bytes = sum(len(x.get(b"TXTR", b"")) for x in secs)
     seen = np.concatenate([c.seen.mean(axis=1) for c in colors])
     for n, r in enumerate(per_frame):
         r["color_seen"] = float(seen[n])
@@ -407,6 +415,8 @@ def _color_figures(decs, colors, stream: bytes, fps: float, per_frame: list[dict
     figures.update({"color": colors[0].kind, "color_bpvf": 8.0 * color_bytes / vf,
                     "geometry_bpvf": 8.0 * (len(stream) - color_bytes) / vf,
                     "mbit_per_s": 8.0 * len(stream) / (n_frames / fps) / 1e6,
+                    "color_mbit_per_s": 8.0 * color_bytes / (n_frames / fps) / 1e6,
+                    "color_coded_as": "texture video" if texture_bytes else "per-vertex colour",
                     "color_y_psnr_mean": float(np.mean(ys)), "color_y_psnr_min": float(np.min(ys)),
                     "color_u_psnr_mean": float(np.mean([r["color_u_psnr"] for r in per_frame if "color_u_psnr" in r])),
                     "color_v_psnr_mean": float(np.mean([r["color_v_psnr"] for r in per_frame if "color_v_psnr" in r])),
@@ -414,10 +424,11 @@ def _color_figures(decs, colors, stream: bytes, fps: float, per_frame: list[dict
                     "worst_color_frame": int(np.argmin([r.get("color_y_psnr", np.inf) for r in per_frame]))})
 
 
-def _frame_color(src: Path, name: str, dist: dict, dec_v: np.ndarray, faces: np.ndarray, dec_rgb: np.ndarray, n: int
-                 ) -> tuple[dict, np.ndarray | None]:
+def _frame_color(src: Path, name: str, dist: dict, dec_v: np.ndarray, faces: np.ndarray, dec_rgb: np.ndarray, n: int,
+                 uv: np.ndarray | None = None, atlas: np.ndarray | None = None) -> tuple[dict, np.ndarray | None]:
     """One frame's colour fidelity (the geometry's closest points of the scan's vertices reused
-    for per-vertex colour) and the scan's per-vertex colour (``uint8``, a texture's preview)."""
+    for per-vertex colour; a textured stream's ``uv`` and decoded ``atlas`` looked up) and the
+    scan's per-vertex colour (``uint8``, a texture's preview)."""
     from pano4d.eval.color import color_fidelity
     from pano4d.io.mesh import load_mesh
     from pano4d.ops.color import vertex_colors, yuv_psnr
@@ -425,7 +436,9 @@ def _frame_color(src: Path, name: str, dist: dict, dec_v: np.ndarray, faces: np.
     scan = load_mesh(src / name, check_units=False)
     if scan.color_kind is None:
         return {}, None
-    if scan.color_kind == "vertex" and len(scan.colors) == len(dist["scan_used"]):
+    if atlas is not None:
+        q = color_fidelity(dec_v, faces, None, scan, seed=n, uv=uv, texture=atlas)
+    elif scan.color_kind == "vertex" and len(scan.colors) == len(dist["scan_used"]):
         got = np.einsum("nk,nkj->nj", dist["closest_bary"], dec_rgb.astype(np.float64)[faces[dist["closest_face"]]])
         q = yuv_psnr(got, scan.colors[dist["scan_used"]])
     else:
@@ -435,8 +448,8 @@ def _frame_color(src: Path, name: str, dist: dict, dec_v: np.ndarray, faces: np.
 
 
 def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progress, iterations, force,
-                    colors=None, color_bpvf: float = 0.8, src: Path | None = None, names=None, tr=None, tag: str = ""
-                    ) -> tuple[bytes, dict]:
+                    colors=None, color_bpvf: float = 0.8, src: Path | None = None, names=None, tr=None, tag: str = "",
+                    texture: TextureSettings | None = None) -> tuple[bytes, dict]:
     """Encode ``sequence.p4d`` at ``bpvf``, skipped when the tracked animation, the colours and
     the options are unchanged; returns the stream and the encoder's report.
 
@@ -458,7 +471,8 @@ def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progre
         opts.iterations = iterations
     key = _digest_arrays(anim.faces, anim.vertices, *(() if colors is None else (colors.colors, colors.seen))) + json.dumps(
         {k: v for k, v in vars(opts).items() if k != "progress"}, sort_keys=True, default=str) + (
-        "" if colors is None else f"color_bpvf={color_bpvf},at-decoded")
+        "" if colors is None else f"color_bpvf={color_bpvf},at-decoded") + (
+        "" if colors is None or colors.kind != "texture" or texture is None else f",texture={texture}")
     # one segment: the run's stream itself; several: each segment's, packed after (_pack_stage)
     stream_path = out / "sequence.p4d" if not tag else out / "work" / f"sequence{tag}.p4d"
     if not force and stages.fresh("compress" + tag, key, stream_path):
@@ -468,22 +482,61 @@ def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progre
         from pano4d.track.color import transfer_colors
 
         t0 = time.perf_counter()
-        dec_v = decode(stream).animation.vertices
+        dec = decode(stream).animation
         skip = [n for n, fl in enumerate(tr.stats.get("flags") or []) if "decimated" in fl]
-        # the decoded vertices lie off the scan by the geometry's coding error: a wider distance
-        # test than the tracked transfer's (which decides what was seen, kept here)
-        at = transfer_colors(tr, [src / x for x in names], progress=progress, skip=skip, at=dec_v, seen=colors.seen,
-                             max_distance=DECODED_COLOR_DISTANCE_M)
-        stream, rep.color = add_colors(stream, at.colors, dataclasses.replace(opts, bpvf=color_bpvf))
-        rep.color.seconds["resample_at_decoded"] = time.perf_counter() - t0 - rep.color.seconds["total"]
-        rep.color.seconds["total"] = time.perf_counter() - t0
+        if colors.kind == "texture" and texture is not None:
+            stream, rep.texture = _texture_stage(stream, dec, tr, colors, src, names, out, tag, skip, texture, progress)
+            rep.sections["TXTR"] = rep.texture.n_bytes
+        else:
+            # the decoded vertices lie off the scan by the geometry's coding error: a wider distance
+            # test than the tracked transfer's (which decides what was seen, kept here)
+            at = transfer_colors(tr, [src / x for x in names], progress=progress, skip=skip, at=dec.vertices,
+                                 seen=colors.seen, max_distance=DECODED_COLOR_DISTANCE_M)
+            stream, rep.color = add_colors(stream, at.colors, dataclasses.replace(opts, bpvf=color_bpvf))
+            rep.color.seconds["resample_at_decoded"] = time.perf_counter() - t0 - rep.color.seconds["total"]
+            rep.color.seconds["total"] = time.perf_counter() - t0
+            rep.sections["COLR"] = rep.color.n_bytes
         rep.n_bytes, rep.bpvf = len(stream), 8 * len(stream) / (anim.n_vertices * anim.n_frames)
-        rep.sections["COLR"] = rep.color.n_bytes
     with atomic_path(stream_path) as tmp:
         tmp.write_bytes(stream)
     enc = dataclasses.asdict(rep)
     stages.done("compress" + tag, key, report=enc)
     return stream, enc
+
+
+@dataclass(frozen=True)
+class TextureSettings:
+    """How a textured capture's colour is coded: the reference atlas's side (texels), the
+    video's rate (kbit/s at the sequence's frame rate) and encoder (:mod:`pano4d.codec.video`)."""
+
+    size: int = 1024
+    kbps: float = 1500.0
+    codec: str = "libsvtav1"
+
+
+def _texture_stage(stream: bytes, dec, tr, colors, src: Path, names, out: Path, tag: str, skip, texture: TextureSettings,
+                   progress: bool):
+    """The atlas of one segment filled and coded as video (``TXTR``); returns the stream and
+    the :class:`~pano4d.codec.texture.TextureReport` (``seconds`` the whole stage's)."""
+    from pano4d.codec.texture import add_texture
+    from pano4d.io.mesh import load_mesh
+    from pano4d.ops.atlas import remap_corners
+    from pano4d.track.texture import reference_atlas, transfer_texture
+
+    t0 = time.perf_counter()
+    # charts of the tracked reference (the decoded one has the code quantisation's collapsed
+    # triangles: 18 % on a 3-bpvf wave, which fragment the charts), per decoded face corner
+    uv = remap_corners(reference_atlas(tr.vertices[tr.reference], tr.faces, texture.size), tr.faces, dec.faces)
+    store = out / "work" / f"atlas{tag}.npy"
+    tex = transfer_texture(dec.vertices, dec.faces, uv, lambda n: load_mesh(src / names[n], check_units=False),
+                           dec.n_frames, colors.seen, colors.colors, texture.size, skip=skip, store=store,
+                           progress=progress)
+    atlases = tex.frames
+    stream, rep = add_texture(stream, dec.faces, uv, lambda: iter(atlases), dec.n_frames, texture.size,
+                              kbps=texture.kbps, codec=texture.codec)
+    store.unlink(missing_ok=True)  # the stream holds it; a rerun rebuilds it
+    rep.seconds = time.perf_counter() - t0
+    return stream, rep
 
 
 def _decode_stage(stream: bytes, stream_path: Path, decoded_path: Path, fps: float):
@@ -527,13 +580,18 @@ def _evaluate_stage(src: Path, surfaces, names, segs, decs, stream: bytes, bpvf:
     color_rows: list[dict] = [{} for _ in range(N)]
     scan_colors: list | None = [] if with_colors else None
     color_seconds = 0.0
+    # a textured stream's atlas frames, decoded in order, one at a time
+    atlases = [iter(d.texture.frames()) if with_colors and d.texture is not None else None for d in decs]
     for n in it:
         k, j = _locate(segs, n)
         dec, tr = decs[k].animation, segs[k].tracked
         d = scan_distances(dec.vertices[j], dec.faces, surfaces[n], keep_closest=with_colors)
         if with_colors:
             tc = time.perf_counter()
-            color_rows[n], sc = _frame_color(src, names[n], d, dec.vertices[j], dec.faces, decs[k].colors[j], n)
+            tex = decs[k].texture
+            color_rows[n], sc = _frame_color(src, names[n], d, dec.vertices[j], dec.faces, decs[k].colors[j], n,
+                                             None if tex is None else tex.uv,
+                                             None if atlases[k] is None else next(atlases[k]))
             scan_colors.append(sc)
             color_seconds += time.perf_counter() - tc
         dist_dec.append({x: y for x, y in d.items() if not isinstance(y, np.ndarray)})

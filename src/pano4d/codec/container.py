@@ -37,6 +37,11 @@ _SECTION = struct.Struct("<4sII")  # tag, payload length, CRC32 of the payload
 COLR_HEAD = struct.Struct("<HHHBBBBffffI")
 #: The only colour space so far: BT.709 Y'CbCr of sRGB values in [0, 1].
 COLOR_SPACE_BT709 = 1
+#: Header flag: the stream has a ``TXTR`` section (texture: a UV layout and an atlas video,
+#: :mod:`pano4d.codec.texture`); a reader without textures refuses such a file.
+FLAG_TEXTURE = 1
+#: The flags this reader understands.
+KNOWN_FLAGS = FLAG_TEXTURE
 
 LIMITS = {"frames": 1_000_000, "vertices": 50_000_000, "faces": 100_000_000, "code_size": 1024,
           "hidden1": 8192, "hidden2": 8192, "n_sections": 64}
@@ -74,7 +79,7 @@ class Header:
                              f"outside [1, {MAX_Q_CODE}] / [2, 16]", source)
         if not (0 < self.fps < 10_000):
             raise InputError(f"corrupt header: fps = {self.fps}", source)
-        if self.flags != 0:
+        if self.flags & ~KNOWN_FLAGS:
             raise InputError(f"unknown header flags 0x{self.flags:x} (newer pano4d?)", source)
         if self.vertices * self.frames > MAX_VALUES // 3:
             raise InputError("corrupt header: frames x vertices too large", source)
@@ -136,6 +141,8 @@ def read_container(data: bytes, source: str | None = None) -> tuple[Header, dict
         raise InputError(f"{n - pos} trailing bytes after the last section", source)
     if version < 3 and b"COLR" in sections:
         raise InputError("a version 2 file cannot hold a COLR section", source)
+    if bool(header.flags & FLAG_TEXTURE) != (b"TXTR" in sections):
+        raise InputError("corrupt stream (the texture flag and the TXTR section disagree)", source)
     return header, sections
 
 

@@ -21,6 +21,7 @@ from pano4d.codec.container import (
 )
 from pano4d.codec.layout import DecoderLayout, unpack_weights
 from pano4d.codec.predict import Predictor
+from pano4d.codec.texture import DecodedTexture, read_texture
 from pano4d.errors import InputError
 from pano4d.io.animation import Animation
 from pano4d.ops.color import ycbcr_to_rgb
@@ -37,6 +38,8 @@ class Decoded:
     frames: tuple[int, int]
     colors: np.ndarray | None = None
     segment: int = 0
+    #: the stream's texture (UV layout and atlas video, :mod:`pano4d.codec.texture`), or ``None``
+    texture: DecodedTexture | None = None
 
 
 def _parse_frames(frames: slice | tuple[int, int] | None, n: int) -> tuple[int, int]:
@@ -139,7 +142,26 @@ def _decode_one(data: bytes, frames: slice | tuple[int, int] | None, source: str
     if not np.isfinite(res).all():
         raise InputError("corrupt stream (decoded positions overflow: weights or scale out of any real range)", source)
     colors = _colors(secs[b"COLR"], v, n, pred, order, a, b, source) if color and b"COLR" in secs else None
-    return Decoded(Animation(faces, res, hdr.fps), hdr, (a, b), colors)
+    tex = read_texture(secs[b"TXTR"], faces, n, source) if color and b"TXTR" in secs else None
+    if tex is not None and colors is None:
+        colors = _texture_vertex_colors(tex, faces, v)[a:b]
+    return Decoded(Animation(faces, res, hdr.fps), hdr, (a, b), colors, texture=tex)
+
+
+def _texture_vertex_colors(tex: DecodedTexture, faces: np.ndarray, v: int) -> np.ndarray:
+    """``(N, V, 3) float32`` per-vertex colour of a textured stream (each vertex the mean of
+    the atlas at its corners): what per-vertex clients (PLY, the glb's ``COLOR_0``) get."""
+    from pano4d.ops.color import sample_texture
+
+    corners = np.asarray(faces, np.int64).ravel()
+    cnt = np.maximum(np.bincount(corners, minlength=v), 1)[:, None]
+    uv = tex.uv.reshape(-1, 2)
+    out = np.empty((tex.n_frames, v, 3), np.float32)
+    for n, img in enumerate(tex.frames()):
+        acc = np.zeros((v, 3))
+        np.add.at(acc, corners, sample_texture(img, uv))
+        out[n] = acc / cnt
+    return out
 
 
 def color_info(data: bytes, source: str | None = None) -> dict | None:

@@ -85,6 +85,8 @@ class EncodeReport:
     rate_met: bool = True
     #: the colour's own report (its ``n_bytes`` is the COLR section), when colour was coded
     color: EncodeReport | None = None
+    #: the texture's (:class:`~pano4d.codec.texture.TextureReport`: the TXTR section), when one was coded
+    texture: object | None = None
 
 
 class RateWarning(UserWarning):

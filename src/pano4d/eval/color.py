@@ -15,7 +15,7 @@ import numpy as np
 
 from pano4d.io.mesh import Mesh
 from pano4d.ops.closest import ClosestPoint
-from pano4d.ops.color import surface_colors, yuv_psnr
+from pano4d.ops.color import sample_texture, surface_colors, yuv_psnr
 
 #: Points sampled on a textured scan (the issue's MPEG-style measure asks for at least 100k).
 TEXTURE_SAMPLES = 100_000
@@ -47,8 +47,9 @@ def scan_color_points(scan: Mesh, samples: int = TEXTURE_SAMPLES, seed: int = 0)
     return pts, surface_colors(scan, face, bary)
 
 
-def color_fidelity(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray, scan: Mesh,
-                   samples: int = TEXTURE_SAMPLES, seed: int = 0) -> dict[str, float]:
+def color_fidelity(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray | None, scan: Mesh,
+                   samples: int = TEXTURE_SAMPLES, seed: int = 0, uv: np.ndarray | None = None,
+                   texture: np.ndarray | None = None) -> dict[str, float]:
     """Y/U/V-PSNR (dB) of one decoded coloured frame against its input scan (module docstring).
 
     Parameters
@@ -56,11 +57,14 @@ def color_fidelity(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray, 
     vertices, faces
         ``(V, 3)``, ``(F, 3)`` the decoded frame, metres.
     colors
-        ``(V, 3)`` its per-vertex colour, sRGB in [0, 1].
+        ``(V, 3)`` its per-vertex colour, sRGB in [0, 1] (``None`` with a texture).
     scan
         The input scan with its colour (:func:`pano4d.io.mesh.load_mesh`).
     samples, seed
         Points sampled on a textured scan.
+    uv, texture
+        ``(F, 3, 2)`` corner UVs and the ``(S, S, 3) uint8`` image of a textured decoded
+        frame: its colour is the texture's (``colors`` is then ignored).
 
     Returns
     -------
@@ -68,5 +72,8 @@ def color_fidelity(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray, 
     """
     pts, truth = scan_color_points(scan, samples, seed)
     face, bary, _, _ = ClosestPoint(np.asarray(vertices, np.float64), np.asarray(faces)).query(pts, exact=True)
-    got = np.einsum("nk,nkj->nj", bary, np.asarray(colors, np.float64)[np.asarray(faces)[face]])
+    if texture is not None and uv is not None:
+        got = sample_texture(texture, np.einsum("nk,nkj->nj", bary, np.asarray(uv, np.float64)[face]))
+    else:
+        got = np.einsum("nk,nkj->nj", bary, np.asarray(colors, np.float64)[np.asarray(faces)[face]])
     return {**yuv_psnr(got, truth), "points": float(len(pts))}

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import struct
+from collections.abc import Iterable
 from pathlib import Path
 
 import numpy as np
@@ -401,6 +402,39 @@ def save_obj_sequence(folder: str | os.PathLike[str], anim: Animation, pattern: 
     for n in range(anim.n_frames):
         save_mesh(d / pattern.format(first + n), to_y_up(anim.vertices[n], up), anim.faces,
                   colors=None if colors is None else colors[n])
+    return d
+
+
+def save_textured_obj_sequence(folder: str | os.PathLike[str], anim: Animation, uv: np.ndarray,
+                               atlases: Iterable[np.ndarray], up: str = "z", first: int = 0,
+                               pattern: str = "frame_{:04d}.obj") -> Path:
+    """One textured OBJ per frame (OBJ + MTL + PNG, :func:`pano4d.io.mesh.save_textured_obj`),
+    +Y up: the same UV layout in every frame, each frame its own atlas image.
+
+    Parameters
+    ----------
+    folder
+        Output folder.
+    anim
+        ``N`` frames of ``(V, 3)`` positions, metres, one connectivity.
+    uv
+        ``(F, 3, 2)`` corner UVs of the faces.
+    atlases
+        ``N`` atlas images ``(S, S, 3) uint8`` in frame order (e.g. a stream's decoded video).
+    up, first, pattern
+        The animation's up axis, the first file's number, the file names.
+    """
+    from pano4d.io.mesh import save_textured_obj
+
+    d = Path(folder)
+    d.mkdir(parents=True, exist_ok=True)
+    n = -1
+    for n, img in enumerate(atlases):
+        if n >= anim.n_frames:
+            raise ValueError(f"more atlas frames than the animation's {anim.n_frames}")
+        save_textured_obj(d / pattern.format(first + n), to_y_up(anim.vertices[n], up), anim.faces, uv, img)
+    if n + 1 != anim.n_frames:
+        raise ValueError(f"{n + 1} atlas frames for an animation of {anim.n_frames}")
     return d
 
 

@@ -151,63 +151,10 @@ def texture_atlas(vertices: np.ndarray, faces: np.ndarray, rest_points: np.ndarr
         The albedo of each covered texel's surface point through the camera response; the
         gutter around the charts is filled from the nearest chart texel (no seams bleed).
     """
-    import xatlas
-    from PIL import Image, ImageDraw
-    from scipy import ndimage
+    from pano4d.ops.atlas import texel_map, uv_atlas
 
-    v = np.asarray(vertices, np.float32)
-    f = np.asarray(faces, np.uint32)
-    atlas = xatlas.Atlas()
-    atlas.add_mesh(v, f)
-    pack = xatlas.PackOptions()
-    pack.resolution = size
-    pack.padding = 4
-    pack.bilinear = True
-    pack.rotate_charts = False  # a quarter faster here, and packs as tightly
-    atlas.generate(pack_options=pack)
-    vmap, idx, uvs = atlas[0]
-    if len(idx) != len(f) or not np.array_equal(vmap[idx], f.astype(vmap.dtype)):
-        raise RuntimeError("xatlas changed the triangles")  # it keeps them in order; this guards the assumption
-    corner = uvs[idx].astype(np.float64)  # (F, 3, 2)
-    # xatlas leaves triangles of (almost) no area uncharted, all corners at (0, 0): each corner
-    # takes its vertex's UV in a charted triangle instead (they are not rasterised)
-    e1, e2 = corner[:, 1] - corner[:, 0], corner[:, 2] - corner[:, 0]
-    flat = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]) * size * size < 1e-9
-    if flat.any():
-        vuv = np.zeros((len(v), 2))
-        vuv[f[~flat].ravel()] = corner[~flat].reshape(-1, 2)
-        corner[flat] = vuv[f[flat]]
-    # rasterise each triangle's face index into the texels it covers (PIL: the polygon fill rule)
-    ids = Image.new("I", (size, size), -1)
-    draw = ImageDraw.Draw(ids)
-    px = np.stack([corner[..., 0] * size, (1.0 - corner[..., 1]) * size], -1)  # texel i spans [i, i + 1)
-    for n in np.flatnonzero(~flat):
-        tri = px[n] - 0.5  # PIL puts pixel centres at integer coordinates
-        # the outline too: the texels a chart's border crosses belong to the chart, so a
-        # bilinear lookup at a border corner reads the chart, not the gutter
-        draw.polygon([tuple(t) for t in tri], fill=int(n), outline=int(n))
-    fid = np.asarray(ids, np.int64)
-    # a ring of 3 texels around every chart continues its triangles (bilinear lookups at a
-    # chart's border corners read it); the gutter beyond copies the nearest texel
-    dist, (iy, ix) = ndimage.distance_transform_edt(fid < 0, return_indices=True)
-    own = fid >= 0
-    ring = ~own & (dist <= 3.0)
-    fid = np.where(ring, fid[iy, ix], fid)
-    yy, xx = np.nonzero(own | ring)
-    fa = fid[yy, xx]
-    # barycentric coordinates of each texel centre in its triangle, clamped into it
-    c = np.stack([(xx + 0.5), (yy + 0.5)], -1)
-    a, b, d = px[fa, 0], px[fa, 1], px[fa, 2]
-    v0, v1, v2 = b - a, d - a, c - a
-    den = v0[:, 0] * v1[:, 1] - v1[:, 0] * v0[:, 1]
-    den = np.where(np.abs(den) < 1e-12, 1e-12, den)
-    l1 = (v2[:, 0] * v1[:, 1] - v1[:, 0] * v2[:, 1]) / den
-    l2 = (v0[:, 0] * v2[:, 1] - v2[:, 0] * v0[:, 1]) / den
-    bary = np.clip(np.stack([1 - l1 - l2, l1, l2], -1), 0, 1)
-    bary /= np.maximum(bary.sum(1, keepdims=True), 1e-12)
-    pts = np.einsum("nk,nkj->nj", bary, np.asarray(rest_points, np.float64)[np.asarray(faces)[fa]])
-    img = np.zeros((size, size, 3), np.uint8)
-    img[yy, xx] = camera_response(albedo(pts, rest_height, seed, fine=True), gain, rng)
-    _, (iy, ix) = ndimage.distance_transform_edt(fid < 0, return_indices=True)
-    img = img[iy, ix]
-    return corner.astype(np.float32), img
+    corner = uv_atlas(vertices, faces, size)
+    tm = texel_map(corner, size)
+    pts = tm.points(rest_points, faces)
+    vals = camera_response(albedo(pts, rest_height, seed, fine=True), gain, rng)
+    return corner, tm.image(vals)

@@ -28,6 +28,7 @@ const LIMITS = { frames: 1e6, vertices: 5e7, faces: 1e8, code_size: 1024, hidden
   n_sections: 64 };
 const MAX_VALUES = 2e9;
 const MAX_Q_CODE = 24;
+const FLAG_TEXTURE = 1;  // pano4d.codec.container.FLAG_TEXTURE
 
 /** A stream the decoder refuses: one line saying what is wrong (the Python decoder's words). */
 export class P4DError extends Error {
@@ -77,7 +78,9 @@ export function readContainer(data) {
   if (!(h.q_code >= 1 && h.q_code <= MAX_Q_CODE && h.q_weight >= 2 && h.q_weight <= 16 && h.q_linear >= 2
         && h.q_linear <= 16)) fail(`corrupt header: quantisation bits (${h.q_code}, ${h.q_weight}, ${h.q_linear})`);
   if (!(h.fps > 0 && h.fps < 10000)) fail(`corrupt header: fps = ${h.fps}`);
-  if (h.flags !== 0) fail(`unknown header flags 0x${h.flags.toString(16)} (newer pano4d?)`);
+  // flag 1: a TXTR section (texture: UV layout + atlas video, pano4d.codec.texture); this viewer
+  // shows such a stream's geometry without its texture
+  if (h.flags & ~FLAG_TEXTURE) fail(`unknown header flags 0x${h.flags.toString(16)} (newer pano4d?)`);
   if (h.vertices * h.frames > Math.floor(MAX_VALUES / 3)) fail("corrupt header: frames x vertices too large");
   let pos = 8 + hlen + 4;
   const sections = new Map();
@@ -95,6 +98,9 @@ export function readContainer(data) {
   }
   if (pos !== n) fail(`${n - pos} trailing bytes after the last section`);
   if (version < 3 && sections.has("COLR")) fail("a version 2 file cannot hold a COLR section");
+  if (Boolean(h.flags & FLAG_TEXTURE) !== sections.has("TXTR")) {
+    fail("corrupt stream (the texture flag and the TXTR section disagree)");
+  }
   return { header: h, sections };
 }
 

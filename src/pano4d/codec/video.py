@@ -1,0 +1,177 @@
+"""Atlas frames as video (PyAV's FFmpeg: the encoders its wheels carry).
+
+A tracked segment's texture is one atlas re-filled every frame (:mod:`pano4d.track.texture`):
+the same texel shows the same body point in every frame, so a video encoder's motion search
+finds almost nothing but the lighting changing. The video lies in an MP4 container inside the
+``.p4d`` stream's ``TXTR`` section (``docs/format.md``), which a browser's ``<video>`` plays as
+it is.
+
+The codec is chosen by measurement (``bench/texture_codec.py`` ->
+``docs/benchmarks/texture_codec.md``); rate control bisects the encoder's constant-quality
+parameter until the file meets a bit rate, so a short clip meets its rate as well as a
+long one.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from pano4d.errors import InputError
+
+#: Encoders and their constant-quality option and range (best quality first), pixel format.
+CODECS: dict[str, tuple[str, int, int]] = {
+    "libx264": ("crf", 0, 51),
+    "libx265": ("crf", 0, 51),
+    "libsvtav1": ("crf", 1, 63),
+    "libvpx-vp9": ("crf", 0, 63),
+}
+#: The default (``docs/benchmarks/texture_codec.md``).
+DEFAULT_CODEC = "libsvtav1"
+#: Fixed encoder settings: single thread count so the bytes are the same on every machine
+#: with the same FFmpeg build (deterministic), a slow-enough preset.
+_OPTIONS: dict[str, dict[str, str]] = {
+    "libx264": {"preset": "medium", "threads": "2", "x264-params": "log-level=error"},
+    "libx265": {"preset": "medium", "x265-params": "log-level=error:pools=2:frame-threads=1"},
+    "libsvtav1": {"preset": "8", "svtav1-params": "lp=2"},
+    "libvpx-vp9": {"deadline": "good", "cpu-used": "4", "threads": "2", "row-mt": "1", "b:v": "0"},
+}
+MAX_SIDE = 8192
+
+
+@dataclass
+class VideoReport:
+    """What :func:`encode_video` did: codec, the quality parameter it settled on, bytes,
+    kbit/s at the frame rate, and the encodes it took."""
+
+    codec: str
+    quality: int
+    n_bytes: int
+    kbps: float
+    tries: int
+
+
+def _encode_once(frames: Callable[[], Iterable[np.ndarray]], size: int, fps: float, codec: str, quality: int) -> bytes:
+    import os
+
+    import av
+
+    os.environ.setdefault("SVT_LOG", "1")  # SVT-AV1 prints its configuration at level 3 (info)
+
+    buf = io.BytesIO()
+    with av.open(buf, "w", format="mp4") as box:
+        st = box.add_stream(codec, rate=Fraction(fps).limit_denominator(1001))
+        st.width = st.height = size
+        st.pix_fmt = "yuv420p"
+        opts = dict(_OPTIONS.get(codec, {}))
+        opts[CODECS[codec][0]] = str(quality)
+        st.options = opts
+        for img in frames():
+            fr = av.VideoFrame.from_ndarray(np.ascontiguousarray(img, np.uint8), format="rgb24")
+            for pkt in st.encode(fr):
+                box.mux(pkt)
+        for pkt in st.encode():
+            box.mux(pkt)
+    return buf.getvalue()
+
+
+def encode_video(frames: Callable[[], Iterable[np.ndarray]], n_frames: int, size: int, fps: float,
+                 codec: str = DEFAULT_CODEC, kbps: float | None = None, quality: int | None = None
+                 ) -> tuple[bytes, VideoReport]:
+    """Encode square RGB frames as an MP4 video.
+
+    Parameters
+    ----------
+    frames
+        A function returning an iterable of the ``n_frames`` ``(size, size, 3) uint8`` frames
+        (called once per rate-control try, so the frames may come from a file).
+    n_frames, size
+        Frame count and side (even, at most :data:`MAX_SIDE`).
+    fps
+        Frame rate.
+    codec
+        One of :data:`CODECS`.
+    kbps
+        Target bit rate, kbit/s: the best quality whose file is within it (bisection over the
+        constant-quality parameter; the lowest quality when none is).
+    quality
+        The constant-quality parameter itself (``kbps`` must be ``None``); default the middle
+        of the range.
+
+    Returns
+    -------
+    (mp4 bytes, VideoReport)
+    """
+    if codec not in CODECS:
+        raise InputError(f"unknown texture codec {codec!r} (one of {', '.join(CODECS)})")
+    if size % 2 or not 2 <= size <= MAX_SIDE:
+        raise InputError(f"texture side {size} must be even and at most {MAX_SIDE}")
+    _, lo, hi = CODECS[codec]
+    seconds = n_frames / fps
+
+    def rate(b: bytes) -> float:
+        return 8.0 * len(b) / seconds / 1000.0
+
+    if kbps is None:
+        q = (lo + hi) // 2 if quality is None else int(np.clip(quality, lo, hi))
+        data = _encode_once(frames, size, fps, codec, q)
+        return data, VideoReport(codec, q, len(data), rate(data), 1)
+    # the smallest quality parameter (best quality) whose file meets the rate; the file size
+    # falls with the parameter (monotone up to encoder noise, which bisection tolerates)
+    tries = 0
+    best: tuple[int, bytes] | None = None
+    a, b = lo, hi
+    while a <= b:
+        m = (a + b) // 2
+        data = _encode_once(frames, size, fps, codec, m)
+        tries += 1
+        if rate(data) <= kbps:
+            best = (m, data)
+            b = m - 1
+        else:
+            a = m + 1
+    if best is None:
+        best = (hi, _encode_once(frames, size, fps, codec, hi))
+        tries += 1
+    q, data = best
+    return data, VideoReport(codec, q, len(data), rate(data), tries)
+
+
+def decode_video(data: bytes, n_frames: int, size: int, source: str | None = None) -> Iterable[np.ndarray]:
+    """Frames of an MP4 video: ``(size, size, 3) uint8`` each, in order.
+
+    Raises
+    ------
+    InputError
+        Not a video, another size, or a frame count other than ``n_frames``.
+    """
+    import av
+
+    try:
+        box = av.open(io.BytesIO(data), "r", format="mp4")
+    except Exception as exc:  # av.error.* (FFmpeg): one line
+        raise InputError(f"corrupt TXTR section (the video does not open: {exc})", source) from None
+    with box:
+        if not box.streams.video:
+            raise InputError("corrupt TXTR section (no video stream)", source)
+        st = box.streams.video[0]
+        if st.codec_context.width != size or st.codec_context.height != size:
+            raise InputError(f"corrupt TXTR section (video {st.codec_context.width}x{st.codec_context.height}, "
+                             f"the atlas {size}x{size})", source)
+        count = 0
+        try:
+            for fr in box.decode(st):
+                if count >= n_frames:
+                    raise InputError(f"corrupt TXTR section (more than {n_frames} video frames)", source)
+                yield fr.to_ndarray(format="rgb24")
+                count += 1
+        except InputError:
+            raise
+        except Exception as exc:
+            raise InputError(f"corrupt TXTR section (video frame {count}: {exc})", source) from None
+    if count != n_frames:
+        raise InputError(f"corrupt TXTR section ({count} video frames, the stream has {n_frames})", source)
