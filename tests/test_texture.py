@@ -226,3 +226,48 @@ def test_textured_stream_exports_and_damage(textured_run, tmp_path):
         decode(bad_codec)
     # a reader without textures refuses the flag (what a pre-texture pano4d does)
     assert sample_texture(frames[0], [[0.5, 0.5]]).shape == (1, 3)
+
+
+def test_viewer_plays_the_texture_video(textured_run):
+    """In headless Chromium: the page reads the TXTR section, plays the atlas video through the
+    UV layout, every frame's atlas in the browser is the one Python decodes (within the two
+    decoders' RGB conversion), and the body on the canvas is coloured."""
+    import base64
+    import os
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    import browser
+
+    from pano4d.codec import decode
+
+    if not browser.available():
+        if os.environ.get("PANO4D_REQUIRE_BROWSER"):
+            raise AssertionError("Chromium is required here (PANO4D_REQUIRE_BROWSER)")
+        pytest.skip("needs Debian's chromium and chromium-driver")
+    _, out, _ = textured_run
+    d = decode((out / "sequence.p4d").read_bytes())
+    frames = list(d.texture.frames())
+    used = np.zeros((d.texture.size, d.texture.size), bool)
+    tm = texel_map(d.texture.uv, d.texture.size)
+    used[tm.rows, tm.cols] = True
+    with browser.chromium() as drv:
+        drv.get((out / "viewer.html").resolve().as_uri())
+        browser.wait_for(drv, "window.pano4dViewer && window.pano4dViewer.drawn > 2")
+        assert drv.execute_script("return window.pano4d.texture") == {"codec": "AV1", "size": d.texture.size}
+        assert drv.execute_script("return document.getElementById('captured').checked")
+        for n in [1, 2, 0]:
+            drv.execute_script(f"window.pano4dViewer.setFrame({n})")
+            browser.wait_for(drv, f"window.pano4dViewer.atlasFrame === {n} && window.pano4dViewer.atlasPixels() !== null")
+            raw = base64.b64decode(drv.execute_script("return window.pano4dViewer.atlasPixels()"))
+            img = np.frombuffer(raw, np.uint8).reshape(d.texture.size, d.texture.size, 4)[..., :3]
+            diff = np.abs(img.astype(int) - frames[n].astype(int))[used]
+            assert diff.mean() < 3.0, (n, diff.mean())
+        browser.wait_for(drv, "window.pano4dViewer.drawn > 10")
+        px = browser.canvas_pixels(drv).astype(np.int32)
+        body = np.abs(px - np.array([0xF4, 0xF4, 0xF4])).sum(2) > 30
+        assert body.mean() > 0.02 and px[body].std(axis=0).mean() > 3
+        drv.execute_script("document.getElementById('play').click()")  # the video's clock drives the frames
+        browser.wait_for(drv, "window.pano4dViewer.frame !== 0", timeout=20)
+        assert drv.execute_script("return window.pano4dErrors") == []

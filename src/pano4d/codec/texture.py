@@ -1,7 +1,7 @@
 """The texture of a stream: the reference atlas's UV layout and its frames as video (``TXTR``).
 
 A ``TXTR`` section (``docs/format.md``) holds the segment's one UV layout (per corner of the
-*decoded* faces, on 16 bits) and an MP4 video of the atlas frames
+*decoded* faces) and a video of the atlas frames
 (:mod:`pano4d.codec.video`). The header's flag :data:`FLAG_TEXTURE` marks it, so a reader
 that predates textures refuses the file ("newer pano4d?") instead of showing it grey.
 
@@ -141,7 +141,7 @@ def add_texture(stream: bytes, faces: np.ndarray, uv: np.ndarray, frames, n_fram
 @dataclass
 class DecodedTexture:
     """A stream's texture: ``uv (F, 3, 2) float32`` per decoded face corner, the atlas side,
-    the codec's name, and the MP4 bytes (:meth:`frames` decodes them)."""
+    the codec's name, and the video file's bytes (:meth:`frames` decodes them)."""
 
     uv: np.ndarray
     size: int

@@ -2,9 +2,9 @@
 
 A tracked segment's texture is one atlas re-filled every frame (:mod:`pano4d.track.texture`):
 the same texel shows the same body point in every frame, so a video encoder's motion search
-finds almost nothing but the lighting changing. The video lies in an MP4 container inside the
-``.p4d`` stream's ``TXTR`` section (``docs/format.md``), which a browser's ``<video>`` plays as
-it is.
+finds almost nothing but the lighting changing. The video file lies inside the ``.p4d``
+stream's ``TXTR`` section (``docs/format.md``): WebM for AV1 (the default) and VP9,
+which a browser's ``<video>`` plays as it is, MP4 for H.264 and HEVC.
 
 The codec is chosen by measurement (``bench/texture_codec.py`` ->
 ``docs/benchmarks/texture_codec.md``); rate control bisects the encoder's constant-quality
@@ -41,6 +41,11 @@ _OPTIONS: dict[str, dict[str, str]] = {
     "libvpx-vp9": {"deadline": "good", "cpu-used": "4", "threads": "2", "row-mt": "1", "b:v": "0"},
 }
 MAX_SIDE = 8192
+#: The file each codec's video goes in: WebM for the open codecs (what every browser's
+#: ``<video>`` plays: the viewer's), MP4 for H.264 / HEVC.
+CONTAINERS = {"libx264": "mp4", "libx265": "mp4", "libsvtav1": "webm", "libvpx-vp9": "webm"}
+#: Seconds between key frames (a player seeks to any frame by decoding at most this much).
+KEY_INTERVAL_S = 2.0
 
 
 @dataclass
@@ -63,10 +68,17 @@ def _encode_once(frames: Callable[[], Iterable[np.ndarray]], size: int, fps: flo
     os.environ.setdefault("SVT_LOG", "1")  # SVT-AV1 prints its configuration at level 3 (info)
 
     buf = io.BytesIO()
-    with av.open(buf, "w", format="mp4") as box:
+    # bitexact: the muxer writes no random segment UID and no date (the same bytes every run)
+    with av.open(buf, "w", format=CONTAINERS[codec], options={"fflags": "+bitexact"}) as box:
         st = box.add_stream(codec, rate=Fraction(fps).limit_denominator(1001))
         st.width = st.height = size
         st.pix_fmt = "yuv420p"
+        cc = st.codec_context
+        cc.gop_size = max(1, round(KEY_INTERVAL_S * fps))
+        # FFmpeg converts RGB with BT.601 in limited range: the stream says so, so a browser
+        # (which assumes BT.709 for untagged HD video) converts back the same way
+        cc.colorspace = cc.color_primaries = cc.color_trc = 6  # SMPTE 170M (BT.601)
+        cc.color_range = 1  # limited ("MPEG")
         opts = dict(_OPTIONS.get(codec, {}))
         opts[CODECS[codec][0]] = str(quality)
         st.options = opts
@@ -82,7 +94,7 @@ def _encode_once(frames: Callable[[], Iterable[np.ndarray]], size: int, fps: flo
 def encode_video(frames: Callable[[], Iterable[np.ndarray]], n_frames: int, size: int, fps: float,
                  codec: str = DEFAULT_CODEC, kbps: float | None = None, quality: int | None = None
                  ) -> tuple[bytes, VideoReport]:
-    """Encode square RGB frames as an MP4 video.
+    """Encode square RGB frames as a video file (:data:`CONTAINERS`).
 
     Parameters
     ----------
@@ -104,7 +116,7 @@ def encode_video(frames: Callable[[], Iterable[np.ndarray]], n_frames: int, size
 
     Returns
     -------
-    (mp4 bytes, VideoReport)
+    (the file's bytes, VideoReport)
     """
     if codec not in CODECS:
         raise InputError(f"unknown texture codec {codec!r} (one of {', '.join(CODECS)})")
@@ -142,7 +154,7 @@ def encode_video(frames: Callable[[], Iterable[np.ndarray]], n_frames: int, size
 
 
 def decode_video(data: bytes, n_frames: int, size: int, source: str | None = None) -> Iterable[np.ndarray]:
-    """Frames of an MP4 video: ``(size, size, 3) uint8`` each, in order.
+    """Frames of a video file (WebM or MP4): ``(size, size, 3) uint8`` each, in order.
 
     Raises
     ------
@@ -152,7 +164,7 @@ def decode_video(data: bytes, n_frames: int, size: int, source: str | None = Non
     import av
 
     try:
-        box = av.open(io.BytesIO(data), "r", format="mp4")
+        box = av.open(io.BytesIO(data), "r")
     except Exception as exc:  # av.error.* (FFmpeg): one line
         raise InputError(f"corrupt TXTR section (the video does not open: {exc})", source) from None
     with box:

@@ -5,6 +5,8 @@
 //   s.frames, s.vertices, s.fps, s.faces       // Uint32Array (F*3), input vertex order
 //   s.positions(n, out?)                       // Float32Array (V*3) of frame n, metres
 //   s.colors && s.colors(n, out?)              // Float32Array (V*3) sRGB in [0, 1] (version 3, COLR)
+//   s.texture                                  // null, or {codec, type, size, uv (F*3*2), video} (TXTR):
+//                                              // a <video> plays s.texture.video, frame n the atlas of frame n
 //
 // Libraries, from the npm registry (licences in ../vendor/):
 // - LZMA: the stream's sections are raw LZMA2 (Python's lzma, FORMAT_RAW).  xz-decompress
@@ -78,8 +80,7 @@ export function readContainer(data) {
   if (!(h.q_code >= 1 && h.q_code <= MAX_Q_CODE && h.q_weight >= 2 && h.q_weight <= 16 && h.q_linear >= 2
         && h.q_linear <= 16)) fail(`corrupt header: quantisation bits (${h.q_code}, ${h.q_weight}, ${h.q_linear})`);
   if (!(h.fps > 0 && h.fps < 10000)) fail(`corrupt header: fps = ${h.fps}`);
-  // flag 1: a TXTR section (texture: UV layout + atlas video, pano4d.codec.texture); this viewer
-  // shows such a stream's geometry without its texture
+  // flag 1: a TXTR section (texture: UV layout + atlas video, pano4d.codec.texture, readTexture)
   if (h.flags & ~FLAG_TEXTURE) fail(`unknown header flags 0x${h.flags.toString(16)} (newer pano4d?)`);
   if (h.vertices * h.frames > Math.floor(MAX_VALUES / 3)) fail("corrupt header: frames x vertices too large");
   let pos = 8 + hlen + 4;
@@ -567,6 +568,57 @@ async function trajectories(pred, order, cd, planes, wraw, specs, V, N, k, h1, h
 
 // BT.709 Y'CbCr -> R'G'B' (pano4d.ops.color.ycbcr_to_rgb)
 const KR = 0.2126, KB = 0.0722, KG = 1 - KR - KB;
+const TXTR_HEAD = 8;  // pano4d.codec.texture.TXTR_HEAD: <BHBI
+const TXTR_CODECS = { 1: "H.264", 2: "HEVC", 3: "AV1", 4: "VP9" };
+const TXTR_TYPES = { 1: "video/mp4", 2: "video/mp4", 3: "video/webm", 4: "video/webm" };
+
+/** The TXTR section (pano4d.codec.texture.read_texture): {codec, type, size, uv: Float32Array
+ * (F * 3 * 2, per corner of ``faces``, v = 0 at the image's bottom), video: Uint8Array (the file)}. */
+export async function readTexture(blob, faces) {
+  if (blob.length < TXTR_HEAD) fail("corrupt TXTR section (too short)");
+  const dv = new DataView(blob.buffer, blob.byteOffset, blob.byteLength);
+  const cid = dv.getUint8(0), size = dv.getUint16(1, true), bits = dv.getUint8(3), ulen = dv.getUint32(4, true);
+  if (!(cid in TXTR_CODECS)) fail(`corrupt TXTR section (unknown video codec ${cid})`);
+  if (size % 2 || size < 2 || size > 8192 || bits < 1 || bits > 16) {
+    fail(`corrupt TXTR section (atlas side ${size}, UV bits ${bits})`);
+  }
+  if (ulen > blob.length - TXTR_HEAD) fail(`corrupt TXTR section (UV layout claims ${ulen} bytes)`);
+  const ub = blob.subarray(TXTR_HEAD, TXTR_HEAD + ulen);
+  let V = 0;
+  for (let i = 0; i < faces.length; i++) if (faces[i] + 1 > V) V = faces[i] + 1;
+  const nc = faces.length;
+  if (ub.length < 8) fail("corrupt TXTR section (UV layout too short)");
+  const udv = new DataView(ub.buffer, ub.byteOffset, 8);
+  const raw8 = udv.getUint32(0, true) + 2 ** 32 * udv.getUint32(4, true);
+  const rest = raw8 - V - nc;
+  if (rest < 0 || rest % 4 || rest / 4 > 255 * V) {
+    fail(`corrupt TXTR section (UV layout of ${raw8} bytes for ${V} vertices, ${nc} corners)`);
+  }
+  const raw = await lzmaUnpack(ub, raw8, "TXTR UV");
+  const nUv = rest / 4, first = new Int32Array(V);
+  let sum = 0;
+  for (let i = 0; i < V; i++) { first[i] = sum; sum += raw[i]; }
+  if (sum !== nUv) fail("corrupt TXTR section (UV counts do not add up)");
+  // the distinct UVs: differences modulo 2^16 in two byte planes (high bytes of u then v, low bytes likewise)
+  const p = V + nc, us = new Uint16Array(2 * nUv);
+  let u = 0, v = 0;
+  for (let j = 0; j < nUv; j++) {
+    u = (u + ((raw[p + j] << 8) | raw[p + 2 * nUv + j])) & 0xffff;
+    v = (v + ((raw[p + nUv + j] << 8) | raw[p + 3 * nUv + j])) & 0xffff;
+    us[2 * j] = u;
+    us[2 * j + 1] = v;
+  }
+  const q = 2 ** bits - 1, uv = new Float32Array(2 * nc);
+  for (let i = 0; i < nc; i++) {
+    const w = raw[V + i], vert = faces[i];
+    if (w >= raw[vert]) fail("corrupt TXTR section (a corner takes a UV its vertex does not have)");
+    const j = first[vert] + w;
+    uv[2 * i] = us[2 * j] / q;
+    uv[2 * i + 1] = us[2 * j + 1] / q;
+  }
+  return { codec: TXTR_CODECS[cid], type: TXTR_TYPES[cid], size, uv, video: blob.subarray(TXTR_HEAD + ulen) };
+}
+
 function yccToRgb(ycc, out) {
   for (let i = 0; i < ycc.length; i += 3) {
     const y = ycc[i], cb = ycc[i + 1], cr = ycc[i + 2];
@@ -660,7 +712,7 @@ export async function decodeP4D(data, options = {}) {
   }
   const first = parts[0];
   const segments = segs.map((s, k) => ({ start: s.start, frames: s.frames, vertices: parts[k].vertices,
-    faces: parts[k].faces }));
+    faces: parts[k].faces, texture: parts[k].texture }));
   const T = segs[segs.length - 1].start + segs[segs.length - 1].frames;
   const segmentOf = (n) => {
     let k = segments.length - 1;
@@ -723,9 +775,12 @@ async function decodeOne(data, options) {
     colorVerify = ct.verify;
     clock("colour");
   }
+  const texture = sections.has("TXTR") ? await readTexture(sections.get("TXTR"), faces) : null;
+  if (texture) clock("texture_layout");
   const positions = geo.frame;
   const verify = () => { geo.verify(); colorVerify(); };
   if (options.verify !== false) verify();
   if (options.verify !== false) clock("overflow_check");
-  return { header: h, frames: N, vertices: V, fps: h.fps, faces, positions, colors, verify, simd: geo.simd, timings };
+  return { header: h, frames: N, vertices: V, fps: h.fps, faces, positions, colors, texture, verify, simd: geo.simd,
+    timings };
 }

@@ -95,6 +95,21 @@ function referenceTexture(p, cell = 0.08) {
   return out;
 }
 
+// three.js takes vertex colours as linear values (its output is sRGB): sRGB colours (the captured
+// ones, the scans', the correspondence texture's) are linearised first, as a texture in
+// THREE.SRGBColorSpace is, so a vertex colour and a texel of the same sRGB value look the same
+const SRGB_LUT = new Float32Array(256).map((_, i) => {
+  const c = i / 255;
+  return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
+});
+function srgbToLinear(src, out = new Float32Array(src.length)) {
+  for (let i = 0; i < src.length; i++) {
+    const c = Math.min(1, Math.max(0, src[i]));
+    out[i] = c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
+  }
+  return out;
+}
+
 function showMessage(text) {
   const el = document.getElementById("message");
   if (el !== null) {
@@ -140,12 +155,16 @@ function play(data, api, stream) {
   function textureOf(k) {
     if (textures[k] === undefined) {
       const s = segs[k], r = refs && Number.isInteger(refs[k]) ? refs[k] : (stream.segmentOf(ref) === k ? ref : s.start);
-      textures[k] = referenceTexture(stream.positions(Math.min(Math.max(r, s.start), s.start + s.frames - 1)));
+      textures[k] = srgbToLinear(referenceTexture(stream.positions(Math.min(Math.max(r, s.start), s.start + s.frames - 1))));
     }
     return textures[k];
   }
   let seg = 0, colors = textureOf(0);
-  let captured = stream.colors ? new Float32Array(3 * V) : null;  // the frame's decoded colour
+  let captured = stream.colors ? new Float32Array(3 * V) : null;  // the frame's decoded colour (sRGB)
+  let capturedLin = captured ? new Float32Array(3 * V) : null;  // ... linearised, what the mesh shows
+  const hasTexture = segs.some((s) => s.texture);  // a textured stream: an atlas video per segment
+  api.texture = hasTexture ? { codec: segs.find((s) => s.texture).texture.codec,
+    size: segs.find((s) => s.texture).texture.size } : null;
   data.fps = stream.fps;
 
   // The renderer and the scene, once the stream has decoded (made while it decodes, the
@@ -164,11 +183,67 @@ function play(data, api, stream) {
   const textured = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.8, side: THREE.DoubleSide });
   const camera = new THREE.PerspectiveCamera(35, 1, 0.01, 100);
 
+  // A segment's texture: its atlas video in a <video> (the browser's own decoder), shown through
+  // its one UV layout on a geometry with a vertex per triangle corner (seams split the UVs);
+  // frame n of the segment is the video's frame n (a seek when stepping, the video's own clock
+  // when playing).
+  const videos = {};
+  function videoOf(k) {
+    const t = segs[k].texture;
+    if (!t) return null;
+    if (videos[k] === undefined) {
+      const el = document.createElement("video");
+      el.muted = true;
+      el.playsInline = true;
+      el.preload = "auto";
+      el.src = URL.createObjectURL(new Blob([t.video], { type: t.type }));
+      const v = { el, wanted: -1, shown: -1, faces: segs[k].faces };
+      el.addEventListener("error", () => errors.push(`cannot play the texture video (${t.codec}): `
+        + (el.error ? el.error.message || el.error.code : "unknown error")));
+      el.addEventListener("seeked", () => { v.shown = v.wanted; state.atlasFrame = segs[k].start + v.shown; });
+      const tex = new THREE.VideoTexture(el);
+      tex.colorSpace = THREE.SRGBColorSpace;
+      tex.minFilter = THREE.LinearFilter;
+      tex.generateMipmaps = false;
+      v.mat = new THREE.MeshStandardMaterial({ map: tex, roughness: 0.8, side: THREE.DoubleSide });
+      const n3 = segs[k].faces.length;
+      v.geom = new THREE.BufferGeometry();
+      v.geom.setAttribute("position", new THREE.BufferAttribute(new Float32Array(3 * n3), 3));
+      v.geom.setAttribute("normal", new THREE.BufferAttribute(new Float32Array(3 * n3), 3));
+      v.geom.setAttribute("uv", new THREE.BufferAttribute(t.uv, 2));
+      videos[k] = v;
+    }
+    return videos[k];
+  }
+  function cornerCopy(v) {  // the indexed mesh's positions and normals, per triangle corner
+    if (geom.attributes.normal === undefined) geom.computeVertexNormals();
+    const p = geom.attributes.position.array, nr = geom.attributes.normal.array;
+    const cp = v.geom.attributes.position.array, cn = v.geom.attributes.normal.array, f = v.faces;
+    for (let i = 0; i < f.length; i++) {
+      const a = 3 * f[i], b = 3 * i;
+      cp[b] = p[a]; cp[b + 1] = p[a + 1]; cp[b + 2] = p[a + 2];
+      cn[b] = nr[a]; cn[b + 1] = nr[a + 1]; cn[b + 2] = nr[a + 2];
+    }
+    v.geom.attributes.position.needsUpdate = true;
+    v.geom.attributes.normal.needsUpdate = true;
+    v.geom.computeBoundingSphere();
+  }
+  function showingTexture() {
+    return hasTexture && capBox !== null && capBox.checked && videoOf(seg) !== null;
+  }
+  function seekAtlas(n) {  // the atlas of frame n (sequence index) into the segment's video
+    const v = videoOf(seg);
+    const j = n - segs[seg].start;
+    if (v.wanted === j && !state.playing) return;
+    v.wanted = j;
+    if (!v.el.paused) v.el.pause();
+    v.el.currentTime = (j + 0.5) / stream.fps;
+  }
+
   let positions = new Float32Array(V * 3);
   const geom = new THREE.BufferGeometry();
   geom.setAttribute("position", new THREE.BufferAttribute(positions, 3));
-  const colorAttr = new THREE.BufferAttribute(captured || colors, 3);
-  colorAttr.colorSpace = THREE.SRGBColorSpace;
+  const colorAttr = new THREE.BufferAttribute(capturedLin || colors, 3);
   geom.setAttribute("color", colorAttr);
   geom.setIndex(new THREE.BufferAttribute(stream.faces, 1));
   const mesh = new THREE.Mesh(geom, textured);
@@ -188,7 +263,7 @@ function play(data, api, stream) {
     g.setIndex(new THREE.BufferAttribute(u32(s.faces), 1));
     if (s.colors) {
       const c8 = bytes(s.colors), c = new Float32Array(c8.length);
-      for (let j = 0; j < c8.length; j++) c[j] = c8[j] / 255;
+      for (let j = 0; j < c8.length; j++) c[j] = SRGB_LUT[c8[j]];
       g.setAttribute("color", new THREE.BufferAttribute(c, 3));
     }
     g.computeVertexNormals();
@@ -229,12 +304,28 @@ function play(data, api, stream) {
   const scanBox = document.getElementById("scan");
   const texBox = document.getElementById("texture");
   const capBox = document.getElementById("captured");
-  if (captured && capBox) document.getElementById("captured-label").style.display = "";
+  if ((captured || hasTexture) && capBox) document.getElementById("captured-label").style.display = "";
   slider.max = String(T - 1);
   fpsIn.value = String(data.fps);
 
   const state = (window.pano4dViewer = { ready: false, frame: -1, drawn: 0, playing: false, nFrames: T,
-    setFrame, checkGLB, errors });
+    setFrame, checkGLB, errors, atlasFrame: -1, atlasPixels });
+
+  // the atlas the video shows now, as RGBA bytes (base64): for tests and for anyone checking
+  // what the browser's decoder gives
+  function atlasPixels() {
+    const v = videoOf(seg);
+    if (v === null || v.el.readyState < 2) return null;
+    const c = document.createElement("canvas");
+    c.width = v.el.videoWidth;
+    c.height = v.el.videoHeight;
+    const ctx = c.getContext("2d");
+    ctx.drawImage(v.el, 0, 0);
+    const u = ctx.getImageData(0, 0, c.width, c.height).data;
+    let out = "";
+    for (let i = 0; i < u.length; i += 8192) out += String.fromCharCode.apply(null, u.subarray(i, i + 8192));
+    return btoa(out);
+  }
 
   function showScan() {
     const g = scans[state.frame];
@@ -260,11 +351,12 @@ function play(data, api, stream) {
     geom.setIndex(new THREE.BufferAttribute(segs[k].faces, 1));
     colors = textureOf(k);
     captured = stream.colors ? new Float32Array(3 * Vk) : null;
+    capturedLin = captured ? new Float32Array(3 * Vk) : null;
     geom.deleteAttribute("color");
     paint();
   }
 
-  function setFrame(n) {
+  function setFrame(n, fromVideo = false) {
     n = Math.max(0, Math.min(T - 1, n | 0));
     if (n === state.frame) return;
     state.frame = n;
@@ -273,10 +365,14 @@ function play(data, api, stream) {
     stream.positions(n, positions);
     geom.attributes.position.needsUpdate = true;
     if (captured) {
-      stream.colors(n, captured);
-      if (geom.attributes.color.array === captured) geom.attributes.color.needsUpdate = true;
+      srgbToLinear(stream.colors(n, captured), capturedLin);
+      if (geom.attributes.color.array === capturedLin) geom.attributes.color.needsUpdate = true;
     }
     geom.computeVertexNormals();
+    if (showingTexture()) {
+      cornerCopy(videoOf(seg));
+      if (!fromVideo) seekAtlas(n);
+    }
     slider.value = String(n);
     label.textContent = `frame ${n + 1} / ${T}  ${data.names ? data.names[n] : ""}`
       + (segs.length > 1 ? `  (segment ${seg + 1} / ${segs.length})` : "");
@@ -296,21 +392,38 @@ function play(data, api, stream) {
   play.addEventListener("click", () => {
     state.playing = !state.playing;
     play.textContent = state.playing ? "pause" : "play";
+    if (showingTexture()) {  // the video's clock drives the frames while it plays
+      const v = videoOf(seg);
+      if (state.playing) {
+        v.el.playbackRate = Math.max(0.0625, Math.min(16, (Number(fpsIn.value) || data.fps) / stream.fps));
+        v.el.play().catch((e) => errors.push(String(e)));
+      } else {
+        v.el.pause();
+        seekAtlas(state.frame);
+      }
+    }
   });
   scanBox.addEventListener("change", () => { frameView(scanBox.checked); showScan(); });
   // the mesh's colour: the captured colour (a stream with colour), else the correspondence
   // texture, else plain; the two colour boxes exclude each other
   function paint() {
+    if (showingTexture()) {
+      const v = videoOf(seg);
+      cornerCopy(v);
+      seekAtlas(state.frame);
+      mesh.geometry = v.geom;
+      mesh.material = v.mat;
+      return;
+    }
+    mesh.geometry = geom;
     const cap = captured !== null && capBox !== null && capBox.checked;
-    const src = cap ? captured : colors;
+    const src = cap ? capturedLin : colors;
     if (geom.attributes.color === undefined || geom.attributes.color.array !== src) {
-      const a = new THREE.BufferAttribute(src, 3);
-      a.colorSpace = THREE.SRGBColorSpace;
-      geom.setAttribute("color", a);
+      geom.setAttribute("color", new THREE.BufferAttribute(src, 3));
     }
     mesh.material = cap || texBox.checked ? textured : plain;
   }
-  if (captured) texBox.checked = false;
+  if (captured || hasTexture) texBox.checked = false;
   texBox.addEventListener("change", () => { if (texBox.checked && capBox) capBox.checked = false; paint(); });
   if (capBox) capBox.addEventListener("change", () => { if (capBox.checked) texBox.checked = false; paint(); });
   paint();
@@ -324,7 +437,20 @@ function play(data, api, stream) {
   function tick(now) {
     if (api.error !== null) return;  // a stream refused after its first frame: stop
     const fps = Math.max(0.1, Number(fpsIn.value) || data.fps);
-    if (state.playing) {
+    if (state.playing && showingTexture()) {
+      const v = videoOf(seg), s = segs[seg];
+      if (v.el.ended) {  // the segment's end: the next segment (or the first) from its first frame
+        setFrame((s.start + s.frames) % T);
+        const w = videoOf(seg);
+        w.el.currentTime = 0.5 / stream.fps;
+        w.el.play().catch((e) => errors.push(String(e)));
+      } else if (!v.el.paused) {
+        const j = Math.min(s.frames - 1, Math.floor(v.el.currentTime * stream.fps));
+        v.wanted = v.shown = j;
+        state.atlasFrame = s.start + j;
+        setFrame(s.start + j, true);
+      }
+    } else if (state.playing) {
       acc += (now - last) / 1000;
       if (acc >= 1 / fps) {
         acc %= 1 / fps;
