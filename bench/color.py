@@ -67,7 +67,9 @@ def _scans(folder: Path) -> list:
 def _color_overhead(run: dict) -> dict:
     s = run["seconds"]
     enc = run["encode"].get("color") or {}
-    col = s.get("color", 0.0) + s.get("color_evaluate", 0.0) + float(enc.get("seconds", {}).get("total", 0.0))
+    tex = run["encode"].get("texture") or {}  # the atlas re-fill and the video's rate control
+    col = (s.get("color", 0.0) + s.get("color_evaluate", 0.0) + float(enc.get("seconds", {}).get("total", 0.0))
+           + float(tex.get("seconds", 0.0)))
     rest = s["total"] - col
     return {"color_seconds": col, "rest_seconds": rest, "share_added": col / rest}
 
@@ -76,6 +78,24 @@ def _psnr_at_scans(dec_v: np.ndarray, faces: np.ndarray, colors: np.ndarray, sca
     from pano4d.eval.color import color_fidelity
 
     return [color_fidelity(dec_v[n], faces, colors[n], scans[n], seed=n)["y"] for n in range(len(scans))]
+
+
+def rendered(run_dir: Path, scans: list) -> dict:
+    """Rendered-view Y-PSNR of the run's decoded coloured frames against the scans
+    (:func:`pano4d.eval.color.rendered_psnr`: 8 unlit views per frame, the same cameras)."""
+    from pano4d.codec import decode
+    from pano4d.eval.color import rendered_psnr
+    from pano4d.io.mesh import Mesh
+
+    d = decode((run_dir / "sequence.p4d").read_bytes())
+    a = d.animation
+    atlases = iter(d.texture.frames()) if d.texture is not None else None
+    ys = []
+    for n, s in enumerate(scans):
+        m = (Mesh(a.vertices[n], a.faces, "decoded", uv=d.texture.uv, texture=next(atlases)) if atlases is not None
+             else Mesh(a.vertices[n], a.faces, "decoded", colors=d.colors[n]))
+        ys.append(rendered_psnr(m, s)["y"])
+    return {"y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys)), "per_frame": ys}
 
 
 def draco_with_color(scans: list, target_y: float) -> dict:
@@ -89,15 +109,25 @@ def draco_with_color(scans: list, target_y: float) -> dict:
     for b in range(2, 9):
         total, ys = 0, []
         for s in scans:
-            c8 = np.rint(s.colors * 255).astype(np.int64)
-            q = ((c8 >> (8 - b)) << (8 - b)) + ((1 << (8 - b)) >> 1 if b < 8 else 0)
-            q = np.clip(q, 0, 255).astype(np.uint8)
+            q = _requantise(s.colors, b)
             total += len(DracoPy.encode(s.vertices, s.faces, quantization_bits=11, compression_level=10, colors=q))
             ys.append(yuv_psnr(q / 255.0, s.colors)["y"])
         rows[b] = {"bytes": total, "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))}
         if rows[b]["y_psnr_mean"] >= target_y:
-            return {"bits": b, **rows[b], "tried": rows}
+            from pano4d.eval.color import rendered_psnr
+            from pano4d.io.mesh import Mesh
+
+            rend = [rendered_psnr(Mesh(sc.vertices, sc.faces, "draco", colors=_requantise(sc.colors, b) / 255.0), sc)["y"]
+                    for sc in scans]
+            return {"bits": b, **rows[b], "tried": rows, "rendered_y_psnr_mean": float(np.mean(rend))}
     return {"bits": 8, **rows[8], "tried": rows, "note": "8 bits do not reach the target"}
+
+
+def _requantise(colors: np.ndarray, b: int) -> np.ndarray:
+    """``(V, 3)`` colours in [0, 1] -> ``uint8`` on ``b`` bits (each bin's centre)."""
+    c8 = np.rint(colors * 255).astype(np.int64)
+    q = ((c8 >> (8 - b)) << (8 - b)) + ((1 << (8 - b)) >> 1 if b < 8 else 0)
+    return np.clip(q, 0, 255).astype(np.uint8)
 
 
 def pca_colors(colors: np.ndarray, faces: np.ndarray, components: int) -> tuple[int, np.ndarray]:
@@ -175,6 +205,7 @@ def jpeg_draco(scans: list, qualities: list[int], samples: int = 100_000) -> lis
         flat_v = s.vertices[s.faces].reshape(-1, 3)
         geo += len(DracoPy.encode(flat_v, np.arange(len(flat_v)).reshape(-1, 3), quantization_bits=11,
                                   compression_level=10, tex_coord=s.uv.reshape(-1, 2).astype(np.float64), tex_coord_quantization_bits=12))
+    rend: list[float] = []
     for q in qualities:
         tex, ys = 0, []
         for n, s in enumerate(scans):
@@ -186,8 +217,14 @@ def jpeg_draco(scans: list, qualities: list[int], samples: int = 100_000) -> lis
             pts_mesh = Mesh(s.vertices, s.faces, s.name, uv=s.uv, texture=dec_img)
             _, got = scan_color_points(pts_mesh, samples, seed=n)
             ys.append(yuv_psnr(got, truth)["y"])
+            if q == qualities[0]:
+                from pano4d.eval.color import rendered_psnr
+
+                rend.append(rendered_psnr(pts_mesh, s)["y"])
         out.append({"quality": q, "bytes": geo + tex, "texture_bytes": tex, "geometry_bytes": geo,
                     "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))})
+        if q == qualities[0]:
+            out[-1]["rendered_y_psnr_mean"] = float(np.mean(rend))
         print(f"  JPEG q{q}: {(geo + tex) / 1024:.0f} KiB, Y {out[-1]['y_psnr_mean']:.2f} dB", flush=True)
     return out
 
@@ -220,6 +257,9 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
     print(f"{motion} ({color}): {row['bpvf']:.2f} bpvf ({row['geometry_bpvf']:.2f} + {row['color_bpvf']:.2f}), "
           f"Y {row['y_psnr_mean']:.2f} dB (worst {row['y_psnr_min']:.2f}), {row['mbit_per_s']:.2f} Mbit/s, colour adds "
           f"{100 * row['overhead']['share_added']:.0f} %", flush=True)
+    row["rendered"] = rendered(run_dir, scans)
+    print(f"  rendered views: Y {row['rendered']['y_psnr_mean']:.2f} dB (worst frame {row['rendered']['y_psnr_min']:.2f})",
+          flush=True)
     if color == "vertex":
         d = draco_with_color(scans, row["y_psnr_mean"])
         row["draco"] = d
@@ -251,15 +291,22 @@ def _md(res: dict) -> str:
              "(`pano4d synth motion --color` / `--textured`), 15-20k-vertex scans at 30 fps; `pano4d run` at "
              f"{res.get('bpvf', 1.0)} bpvf for the geometry (short clips: the connectivity alone is about 1.2 bpvf at "
              f"16 frames) and {res['color_bpvf']} bpvf for the colour. Y-PSNR: BT.709 luma on the 8-bit scale, "
-             "the decoded colour at each scan point's closest decoded point against the scan's own colour.", "",
+             "the decoded colour at each scan point's closest decoded point against the scan's own colour. "
+             "Rendered: Y-PSNR of 8 unlit views of the decoded coloured frame against the scan's, same cameras "
+             "(`pano4d.eval.color.rendered_psnr`). The textured motion's geometry rate is its own (below). Rows marked "
+             "with a date were kept from an earlier run (`--merge`).", "",
              "| motion | input | frames | stream bpvf (geometry + colour) | decoded vs scans mean mm | Mbit/s | "
-             "Y-PSNR mean / worst dB | U / V dB | Draco + colour, same Y | colour adds to run time |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "Y-PSNR mean / worst dB | U / V dB | rendered Y-PSNR mean / worst dB | Draco + colour, same Y | "
+             "colour adds to run time |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in res["motions"]:
         dr = (f"{r['draco']['bits']}-bit colour, {r['draco_over_ours']:.1f}x our bytes" if "draco" in r else "—")
-        lines.append(f"| {r['motion']} | {r['color']} | {r['frames']} | {r['bpvf']:.2f} ({r['geometry_bpvf']:.2f} + "
+        rd = (f"{r['rendered']['y_psnr_mean']:.2f} / {r['rendered']['y_psnr_min']:.2f}" if "rendered" in r
+              else "not measured")
+        when = f" ({r['measured']})" if r.get("measured") else ""
+        lines.append(f"| {r['motion']}{when} | {r['color']} | {r['frames']} | {r['bpvf']:.2f} ({r['geometry_bpvf']:.2f} + "
                      f"{r['color_bpvf']:.2f}) | {r.get('mean_mm', float('nan')):.2f} | {r['mbit_per_s']:.2f} | {r['y_psnr_mean']:.2f} / {r['y_psnr_min']:.2f} | "
-                     f"{r['u_psnr_mean']:.1f} / {r['v_psnr_mean']:.1f} | {dr} | "
+                     f"{r['u_psnr_mean']:.1f} / {r['v_psnr_mean']:.1f} | {rd} | {dr} | "
                      f"{100 * r['overhead']['share_added']:.0f} % |")
     lines.append("")
     for r in res["motions"]:
@@ -282,10 +329,14 @@ def _md(res: dict) -> str:
         if "jpeg_draco" in r:
             lines += [f"## Textured: {r['motion']}", "", f"Stream: {r['bpvf']:.2f} bpvf, {r['mbit_per_s']:.2f} Mbit/s, "
                       f"point-sampled Y-PSNR {r['y_psnr_mean']:.2f} dB ({r['texture_note']}).", "",
-                      "| per-frame JPEG atlas + Draco (UVs) | Mbit/s at 30 fps | Y-PSNR mean / worst dB |", "|---|---|---|"]
+                      "| per-frame JPEG atlas + Draco (UVs) | Mbit/s at 30 fps | Y-PSNR mean / worst dB | rendered Y dB |",
+                      "|---|---|---|---|"]
             for j in r["jpeg_draco"]:
                 lines.append(f"| JPEG quality {j['quality']} | {8 * j['bytes'] / (r['frames'] / 30.0) / 1e6:.2f} | "
-                             f"{j['y_psnr_mean']:.2f} / {j['y_psnr_min']:.2f} |")
+                             f"{j['y_psnr_mean']:.2f} / {j['y_psnr_min']:.2f} | "
+                             f"{j['rendered_y_psnr_mean']:.2f} |" if "rendered_y_psnr_mean" in j else
+                             f"| JPEG quality {j['quality']} | {8 * j['bytes'] / (r['frames'] / 30.0) / 1e6:.2f} | "
+                             f"{j['y_psnr_mean']:.2f} / {j['y_psnr_min']:.2f} | — |")
             lines.append("")
     g = res.get("goals", {})
     if g:

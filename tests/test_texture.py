@@ -271,3 +271,22 @@ def test_viewer_plays_the_texture_video(textured_run):
         drv.execute_script("document.getElementById('play').click()")  # the video's clock drives the frames
         browser.wait_for(drv, "window.pano4dViewer.frame !== 0", timeout=20)
         assert drv.execute_script("return window.pano4dErrors") == []
+
+
+def test_rendered_views_compare_what_a_camera_sees():
+    """The rendered-view PSNR: a mesh against itself is exact; its colour shifted by 8 levels
+    gives about the PSNR of that shift; a part missing counts against it."""
+    from pano4d.eval.color import render_views, rendered_psnr
+
+    v, f = _sphere(3)
+    cols = _field(v).astype(np.float32)
+    m = Mesh(v, f, "s", colors=cols)
+    assert rendered_psnr(m, m)["y"] == np.inf
+    views = render_views(m, (v.min(0), v.max(0)), size=64)
+    assert views.shape == (8, 64, 64, 3)
+    shifted = Mesh(v, f, "s", colors=np.clip(cols + 8 / 255, 0, 1).astype(np.float32))
+    y = rendered_psnr(shifted, m, size=64)["y"]
+    assert 28 < y < 31  # 20 log10(255 / 8) = 30.1 dB, less where the shift clips
+    keep = v[f].mean(1)[:, 2] < 0.15  # the sphere's top cut off
+    cut = Mesh(v, f[keep], "s", colors=cols)
+    assert rendered_psnr(cut, m, size=64)["y"] < y

@@ -5,11 +5,13 @@ A ``TXTR`` section (``docs/format.md``) holds the segment's one UV layout (per c
 (:mod:`pano4d.codec.video`). The header's flag :data:`FLAG_TEXTURE` marks it, so a reader
 that predates textures refuses the file ("newer pano4d?") instead of showing it grey.
 
-UV layout coding: the corners' UVs, on a quarter texel (:func:`pano4d.ops.atlas.uv_bits`), grouped by vertex (most vertices have one UV; a seam
-vertex one per chart it lies in): per vertex its number of UVs (u8), per corner which of its
-vertex's UVs it takes (u8), and the distinct UVs in vertex order, each as its difference
-from the previous one (neighbouring vertices of a scan's order lie in the same chart), in
-byte planes, all LZMA-packed.
+UV layout coding: the corners' UVs, on a quarter texel (:func:`pano4d.ops.atlas.uv_bits`).
+Most vertices have one UV, a seam vertex one per chart it lies in. Per corner (in face order)
+which of its vertex's UVs it takes (u8: their order of first appearance, so a rank one above
+the vertex's highest so far brings a new UV), then the new UVs in corner order, each as its
+difference from the previous one (the decoded faces follow Draco's traversal: consecutive new
+UVs are mostly neighbours in one chart), in byte planes, all LZMA-packed. Measured on a wave
+atlas (31.6k faces, 22k UVs): 57 KiB, against 81 KiB for the UVs grouped by vertex.
 """
 
 from __future__ import annotations
@@ -45,54 +47,72 @@ class TextureReport:
 
 def pack_uv(faces: np.ndarray, uv_q: np.ndarray) -> bytes:
     """``(F, 3)`` faces and ``(F, 3, 2) uint16`` corner UVs -> the UV layout (module docstring)."""
-    faces = np.asarray(faces, np.int64)
-    v = int(faces.max(initial=-1)) + 1
+    vert = np.asarray(faces, np.int64).ravel()
     q = np.asarray(uv_q, np.uint16).reshape(-1, 2).astype(np.int64)
-    vert = faces.ravel()
+    n = len(vert)
     key = (vert << 32) | (q[:, 0] << 16) | q[:, 1]
-    uniq, inv = np.unique(key, return_inverse=True)  # sorted by vertex, then UV
-    uv_vert = uniq >> 32
-    count = np.bincount(uv_vert, minlength=v)
-    if count.max(initial=0) > 255:
-        raise ValueError("a vertex with more than 255 UVs")
-    first = np.concatenate([[0], np.cumsum(count)[:-1]])
-    which = inv - first[vert]
-    uv = np.stack([(uniq >> 16) & 0xFFFF, uniq & 0xFFFF], -1)
+    # each corner's (vertex, UV) pair: its first corner is the pair's "new" one
+    _, first, inv = np.unique(key, return_index=True, return_inverse=True)
+    is_new = np.zeros(n, bool)
+    is_new[first] = True
+    # which: the rank of the corner's UV among its vertex's UVs, in order of first appearance
+    order = np.lexsort((np.arange(n), vert))  # corners by vertex, then corner order
+    sv, snew = vert[order], is_new[order]
+    start = np.r_[True, sv[1:] != sv[:-1]]
+    rank_new = np.cumsum(snew) - 1  # running count of new corners, through the groups
+    base = np.maximum.accumulate(np.where(start, np.r_[0, np.cumsum(snew)[:-1]], 0))
+    rank_sorted = np.where(snew, rank_new - base, 0)  # a new corner's rank within its vertex
+    rank = np.empty(n, np.int64)
+    rank[order] = rank_sorted
+    pair_rank = np.zeros(len(first), np.int64)
+    pair_rank[inv[first]] = rank[first]
+    which = pair_rank[inv]
+    if which.max(initial=0) > 255:
+        raise ValueError("a vertex with more than 256 UVs")
+    uv = q[np.sort(first)]  # the new UVs in corner order
     d = (np.diff(uv, axis=0, prepend=np.zeros((1, 2), np.int64)) & 0xFFFF).astype(np.uint16)
     planes = np.concatenate([(d >> 8).astype(np.uint8).ravel(order="F"), (d & 0xFF).astype(np.uint8).ravel(order="F")])
-    raw = count.astype(np.uint8).tobytes() + which.astype(np.uint8).tobytes() + planes.tobytes()
-    return lzma_pack(raw)
+    return lzma_pack(which.astype(np.uint8).tobytes() + planes.tobytes())
 
 
 def unpack_uv(blob: bytes, faces: np.ndarray, source: str | None = None) -> np.ndarray:
     """Inverse of :func:`pack_uv`: ``(F, 3, 2) uint16``; every count checked."""
-    faces = np.asarray(faces, np.int64)
-    v = int(faces.max(initial=-1)) + 1
-    n_corner = faces.size
+    vert = np.asarray(faces, np.int64).ravel()
+    n = len(vert)
     if len(blob) < 8:
         raise InputError("corrupt TXTR section (UV layout too short)", source)
     (size,) = struct.unpack_from("<Q", blob, 0)
-    # the raw length: counts (V) + corners (3F) + 4 bytes per distinct UV
-    rest = size - v - n_corner
-    if rest < 0 or rest % 4 or rest // 4 > 255 * v:
-        raise InputError(f"corrupt TXTR section (UV layout of {size} bytes for {v} vertices, {n_corner} corners)",
-                         source)
+    rest = size - n
+    if rest < 0 or rest % 4 or rest // 4 > n:
+        raise InputError(f"corrupt TXTR section (UV layout of {size} bytes for {n} corners)", source)
     raw = np.frombuffer(lzma_unpack(blob, size, "TXTR UV", source), np.uint8)
-    count = raw[:v].astype(np.int64)
-    which = raw[v : v + n_corner].astype(np.int64)
+    which = raw[:n].astype(np.int64)
     n_uv = rest // 4
-    if count.sum() != n_uv:
+    # a corner is its vertex's next new UV when its rank is one above every earlier corner's of
+    # that vertex; no rank may skip ahead
+    order = np.lexsort((np.arange(n), vert))
+    sv, sw = vert[order], which[order]
+    start = np.r_[True, sv[1:] != sv[:-1]]
+    grp = np.cumsum(start) - 1
+    shifted = sw + (grp << 9)  # ranks < 256: groups never mix in the running maximum
+    prev = np.r_[-1, np.maximum.accumulate(shifted)[:-1]]
+    prev = np.where(start, -1, prev - (grp << 9))
+    if (sw > prev + 1).any():
+        raise InputError("corrupt TXTR section (a corner takes a UV its vertex does not have yet)", source)
+    snew = sw == prev + 1
+    is_new = np.empty(n, bool)
+    is_new[order] = snew
+    if int(is_new.sum()) != n_uv:
         raise InputError("corrupt TXTR section (UV counts do not add up)", source)
-    p = raw[v + n_corner :]
-    hi = p[: 2 * n_uv].reshape(2, n_uv).T.astype(np.uint16)
-    lo = p[2 * n_uv :].reshape(2, n_uv).T.astype(np.uint16)
-    d = ((hi << 8) | lo).astype(np.int64)
-    uv = np.cumsum(d, axis=0) & 0xFFFF  # the differences wrap modulo 2^16, as written
-    vert = faces.ravel()
-    if (which >= count[vert]).any():
-        raise InputError("corrupt TXTR section (a corner takes a UV its vertex does not have)", source)
-    first = np.concatenate([[0], np.cumsum(count)[:-1]])
-    return uv[first[vert] + which].astype(np.uint16).reshape(-1, 3, 2)
+    p = raw[n:]
+    hi = p[: 2 * n_uv].reshape(2, n_uv).T.astype(np.int64)
+    lo = p[2 * n_uv :].reshape(2, n_uv).T.astype(np.int64)
+    uv = np.cumsum((hi << 8) | lo, axis=0) & 0xFFFF  # the differences wrap modulo 2^16, as written
+    # each corner's UV: the new UV of its vertex with its rank
+    new_idx = np.flatnonzero(is_new)
+    lookup = dict(zip((vert[new_idx] << 8 | which[new_idx]).tolist(), range(n_uv), strict=True))
+    idx = np.fromiter((lookup[k] for k in (vert << 8 | which).tolist()), np.int64, n)
+    return uv[idx].astype(np.uint16).reshape(-1, 3, 2)
 
 
 def add_texture(stream: bytes, faces: np.ndarray, uv: np.ndarray, frames, n_frames: int, size: int,

@@ -77,3 +77,73 @@ def color_fidelity(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray |
     else:
         got = np.einsum("nk,nkj->nj", bary, np.asarray(colors, np.float64)[np.asarray(faces)[face]])
     return {**yuv_psnr(got, truth), "points": float(len(pts))}
+
+
+#: Rendered-view measure: views around the body (azimuths, degrees) at this elevation, image side.
+VIEW_AZIMUTHS = tuple(range(0, 360, 45))
+VIEW_ELEVATION_DEG = 10.0
+VIEW_SIZE = 320
+#: What a pixel that misses the body shows (the same in both images: only the body differs).
+VIEW_BACKGROUND = (0.5, 0.5, 0.5)
+
+
+def render_views(mesh: Mesh, bounds: tuple[np.ndarray, np.ndarray], up: str = "z", size: int = VIEW_SIZE,
+                 azimuths: tuple[float, ...] = VIEW_AZIMUTHS, elevation_deg: float = VIEW_ELEVATION_DEG
+                 ) -> np.ndarray:
+    """The colour a camera sees of a coloured mesh, unlit, from views around it.
+
+    Parameters
+    ----------
+    mesh
+        A coloured mesh (per-vertex colour, or ``uv`` + ``texture``).
+    bounds
+        ``(lo (3,), hi (3,))`` the box every view frames (the same for the meshes compared).
+    up, size, azimuths, elevation_deg
+        Up axis, image side (pixels), the views' directions around the up axis and above the
+        horizon (degrees); pinhole cameras of 30°, as :func:`pano4d.viz.render.render_mesh`.
+
+    Returns
+    -------
+    ``(len(azimuths), size, size, 3) float32`` sRGB in [0, 1]; pixels missing the mesh are
+    :data:`VIEW_BACKGROUND`.
+    """
+    from pano4d.ops.raycast import RayCaster
+    from pano4d.pdm.camera import up_frame
+    from pano4d.viz.render import look_at_rays
+
+    lo, hi = (np.asarray(b, np.float64) for b in bounds)
+    c = (lo + hi) / 2
+    radius = 0.5 * float(np.linalg.norm(hi - lo))
+    upv, a, b = up_frame(up)
+    dist = radius / np.sin(np.deg2rad(30.0) / 2) * 1.05
+    rc = RayCaster(np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces, np.int64))
+    out = np.empty((len(azimuths), size, size, 3), np.float32)
+    el = np.deg2rad(elevation_deg)
+    for k, az in enumerate(np.deg2rad(np.asarray(azimuths, np.float64))):
+        eye = c + dist * (np.cos(el) * (np.cos(az) * a + np.sin(az) * b) + np.sin(el) * upv)
+        o, d = look_at_rays(eye, c, upv, size, size, 30.0)
+        face, _, uv = rc.first_hit(o, d)
+        img = np.empty((size * size, 3), np.float32)
+        img[:] = VIEW_BACKGROUND
+        hit = face >= 0
+        if hit.any():
+            bary = np.stack([1 - uv[hit, 0] - uv[hit, 1], uv[hit, 0], uv[hit, 1]], axis=1)
+            img[hit] = surface_colors(mesh, face[hit], bary)
+        out[k] = img.reshape(size, size, 3)
+    return out
+
+
+def rendered_psnr(decoded: Mesh, scan: Mesh, up: str = "z", size: int = VIEW_SIZE) -> dict[str, float]:
+    """Y/U/V-PSNR (dB) of the decoded coloured frame against its scan, both rendered unlit from
+    the same 8 views (:func:`render_views`, framed on the scan), over the pixels where either
+    shows the body (a part one of them misses counts against it).
+
+    Returns
+    -------
+    ``{"y", "u", "v"}`` dB and ``"pixels"`` (how many were compared).
+    """
+    bounds = (np.asarray(scan.vertices).min(0), np.asarray(scan.vertices).max(0))
+    got = render_views(decoded, bounds, up, size)
+    want = render_views(scan, bounds, up, size)
+    body = (np.abs(got - np.float32(VIEW_BACKGROUND)).sum(-1) > 0) | (np.abs(want - np.float32(VIEW_BACKGROUND)).sum(-1) > 0)
+    return {**yuv_psnr(got[body], want[body]), "pixels": float(body.sum())}

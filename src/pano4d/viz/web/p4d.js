@@ -584,38 +584,43 @@ export async function readTexture(blob, faces) {
   }
   if (ulen > blob.length - TXTR_HEAD) fail(`corrupt TXTR section (UV layout claims ${ulen} bytes)`);
   const ub = blob.subarray(TXTR_HEAD, TXTR_HEAD + ulen);
-  let V = 0;
-  for (let i = 0; i < faces.length; i++) if (faces[i] + 1 > V) V = faces[i] + 1;
   const nc = faces.length;
   if (ub.length < 8) fail("corrupt TXTR section (UV layout too short)");
   const udv = new DataView(ub.buffer, ub.byteOffset, 8);
   const raw8 = udv.getUint32(0, true) + 2 ** 32 * udv.getUint32(4, true);
-  const rest = raw8 - V - nc;
-  if (rest < 0 || rest % 4 || rest / 4 > 255 * V) {
-    fail(`corrupt TXTR section (UV layout of ${raw8} bytes for ${V} vertices, ${nc} corners)`);
+  const rest = raw8 - nc;
+  if (rest < 0 || rest % 4 || rest / 4 > nc) {
+    fail(`corrupt TXTR section (UV layout of ${raw8} bytes for ${nc} corners)`);
   }
   const raw = await lzmaUnpack(ub, raw8, "TXTR UV");
-  const nUv = rest / 4, first = new Int32Array(V);
-  let sum = 0;
-  for (let i = 0; i < V; i++) { first[i] = sum; sum += raw[i]; }
-  if (sum !== nUv) fail("corrupt TXTR section (UV counts do not add up)");
-  // the distinct UVs: differences modulo 2^16 in two byte planes (high bytes of u then v, low bytes likewise)
-  const p = V + nc, us = new Uint16Array(2 * nUv);
-  let u = 0, v = 0;
+  const nUv = rest / 4;
+  // per corner the rank of its UV among its vertex's (order of first appearance: one above the
+  // vertex's highest so far brings the next new UV), then the new UVs' differences modulo 2^16 in
+  // two byte planes (high bytes of u then v, low bytes likewise) -- pano4d.codec.texture.pack_uv
+  const seen = new Map();  // vertex -> [UV index of rank 0, 1, ...]
+  const q = 2 ** bits - 1, uv = new Float32Array(2 * nc), p = nc;
+  let u = 0, v = 0, next = 0;
+  const us = new Uint16Array(2 * nUv);
   for (let j = 0; j < nUv; j++) {
     u = (u + ((raw[p + j] << 8) | raw[p + 2 * nUv + j])) & 0xffff;
     v = (v + ((raw[p + nUv + j] << 8) | raw[p + 3 * nUv + j])) & 0xffff;
     us[2 * j] = u;
     us[2 * j + 1] = v;
   }
-  const q = 2 ** bits - 1, uv = new Float32Array(2 * nc);
   for (let i = 0; i < nc; i++) {
-    const w = raw[V + i], vert = faces[i];
-    if (w >= raw[vert]) fail("corrupt TXTR section (a corner takes a UV its vertex does not have)");
-    const j = first[vert] + w;
+    const w = raw[i], vert = faces[i];
+    let list = seen.get(vert);
+    if (list === undefined) seen.set(vert, (list = []));
+    if (w > list.length) fail("corrupt TXTR section (a corner takes a UV its vertex does not have yet)");
+    if (w === list.length) {
+      if (next >= nUv) fail("corrupt TXTR section (UV counts do not add up)");
+      list.push(next++);
+    }
+    const j = list[w];
     uv[2 * i] = us[2 * j] / q;
     uv[2 * i + 1] = us[2 * j + 1] / q;
   }
+  if (next !== nUv) fail("corrupt TXTR section (UV counts do not add up)");
   return { codec: TXTR_CODECS[cid], type: TXTR_TYPES[cid], size, uv, video: blob.subarray(TXTR_HEAD + ulen) };
 }
 
