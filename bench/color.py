@@ -90,12 +90,15 @@ def rendered(run_dir: Path, scans: list) -> dict:
     d = decode((run_dir / "sequence.p4d").read_bytes())
     a = d.animation
     atlases = iter(d.texture.frames()) if d.texture is not None else None
-    ys = []
+    ys, both = [], []
     for n, s in enumerate(scans):
         m = (Mesh(a.vertices[n], a.faces, "decoded", uv=d.texture.uv, texture=next(atlases)) if atlases is not None
              else Mesh(a.vertices[n], a.faces, "decoded", colors=d.colors[n]))
-        ys.append(rendered_psnr(m, s)["y"])
-    return {"y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys)), "per_frame": ys}
+        r = rendered_psnr(m, s)
+        ys.append(r["y"])
+        both.append(r["y_both"])
+    return {"y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys)), "per_frame": ys,
+            "y_both_mean": float(np.mean(both))}
 
 
 def draco_with_color(scans: list, target_y: float) -> dict:
@@ -220,7 +223,7 @@ def jpeg_draco(scans: list, qualities: list[int], samples: int = 100_000) -> lis
             if q == qualities[0]:
                 from pano4d.eval.color import rendered_psnr
 
-                rend.append(rendered_psnr(pts_mesh, s)["y"])
+                rend.append(rendered_psnr(pts_mesh, s)["y"])  # the scan's own geometry: only the colour differs
         out.append({"quality": q, "bytes": geo + tex, "texture_bytes": tex, "geometry_bytes": geo,
                     "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))})
         if q == qualities[0]:
@@ -301,8 +304,8 @@ def _md(res: dict) -> str:
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in res["motions"]:
         dr = (f"{r['draco']['bits']}-bit colour, {r['draco_over_ours']:.1f}x our bytes" if "draco" in r else "—")
-        rd = (f"{r['rendered']['y_psnr_mean']:.2f} / {r['rendered']['y_psnr_min']:.2f}" if "rendered" in r
-              else "not measured")
+        rd = (f"{r['rendered']['y_psnr_mean']:.2f} / {r['rendered']['y_psnr_min']:.2f} "
+              f"({r['rendered']['y_both_mean']:.2f} inside both silhouettes)" if "rendered" in r else "not measured")
         when = f" ({r['measured']})" if r.get("measured") else ""
         lines.append(f"| {r['motion']}{when} | {r['color']} | {r['frames']} | {r['bpvf']:.2f} ({r['geometry_bpvf']:.2f} + "
                      f"{r['color_bpvf']:.2f}) | {r.get('mean_mm', float('nan')):.2f} | {r['mbit_per_s']:.2f} | {r['y_psnr_mean']:.2f} / {r['y_psnr_min']:.2f} | "
@@ -329,7 +332,7 @@ def _md(res: dict) -> str:
         if "jpeg_draco" in r:
             lines += [f"## Textured: {r['motion']}", "", f"Stream: {r['bpvf']:.2f} bpvf, {r['mbit_per_s']:.2f} Mbit/s, "
                       f"point-sampled Y-PSNR {r['y_psnr_mean']:.2f} dB ({r['texture_note']}).", "",
-                      "| per-frame JPEG atlas + Draco (UVs) | Mbit/s at 30 fps | Y-PSNR mean / worst dB | rendered Y dB |",
+                      "| per-frame JPEG atlas + Draco (UVs) | Mbit/s at 30 fps | Y-PSNR mean / worst dB | rendered Y dB (input geometry) |",
                       "|---|---|---|---|"]
             for j in r["jpeg_draco"]:
                 lines.append(f"| JPEG quality {j['quality']} | {8 * j['bytes'] / (r['frames'] / 30.0) / 1e6:.2f} | "

@@ -290,3 +290,55 @@ def test_rendered_views_compare_what_a_camera_sees():
     keep = v[f].mean(1)[:, 2] < 0.15  # the sphere's top cut off
     cut = Mesh(v, f[keep], "s", colors=cols)
     assert rendered_psnr(cut, m, size=64)["y"] < y
+
+
+def test_the_page_refuses_damaged_texture_sections(textured_run):
+    """The browser's decoder (p4d.js) refuses the damaged TXTR sections Python refuses, with the
+    same kind of message, and reads the UV layout as Python does."""
+    import base64
+    import dataclasses
+    import os
+    import struct
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    import browser
+
+    from pano4d.codec import decode
+    from pano4d.codec.container import read_container, write_container
+
+    if not browser.available():
+        if os.environ.get("PANO4D_REQUIRE_BROWSER"):
+            raise AssertionError("Chromium is required here (PANO4D_REQUIRE_BROWSER)")
+        pytest.skip("needs Debian's chromium and chromium-driver")
+    _, out, _ = textured_run
+    data = (out / "sequence.p4d").read_bytes()
+    hdr, secs = read_container(data)
+    tx = secs[b"TXTR"]
+
+    def with_txtr(payload):
+        return write_container(hdr, [(t, payload if t == b"TXTR" else p) for t, p in secs.items()])
+
+    ulen = struct.unpack_from("<I", tx, 4)[0]
+    damaged = {
+        "no section": write_container(dataclasses.replace(hdr, n_sections=len(secs) - 1),
+                                      [(t, p) for t, p in secs.items() if t != b"TXTR"]),
+        "codec": with_txtr(struct.pack("<B", 99) + tx[1:]),
+        "layout cut": with_txtr(tx[: 8 + ulen // 2]),
+        "ranks": with_txtr(tx[:8 + 8] + bytes(b ^ 0xFF for b in tx[16 : 16 + 40]) + tx[56:]),
+    }
+    run = """const [b, done] = arguments;
+      window.pano4d.decode(b).then((s) => done({uv: s.texture ? Array.from(s.texture.uv.slice(0, 600)) : null}),
+                                   (e) => done({error: String(e.message || e)}));"""
+    with browser.chromium() as drv:
+        drv.get((out / "viewer.html").resolve().as_uri())
+        browser.wait_for(drv, "window.pano4d && window.pano4d.ready")
+        good = drv.execute_async_script(run, base64.b64encode(data).decode())
+        np.testing.assert_allclose(good["uv"], decode(data).texture.uv.reshape(-1)[:600], atol=1e-6)
+        for name, bad in damaged.items():
+            with pytest.raises(InputError) as py:
+                decode(bad)
+            got = drv.execute_async_script(run, base64.b64encode(bad).decode())
+            assert "error" in got, name
+            assert ("TXTR" in got["error"]) == ("TXTR" in py.value.message), (name, got["error"], py.value.message)

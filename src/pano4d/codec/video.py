@@ -37,7 +37,9 @@ DEFAULT_CODEC = "libsvtav1"
 _OPTIONS: dict[str, dict[str, str]] = {
     "libx264": {"preset": "medium", "threads": "2", "x264-params": "log-level=error"},
     "libx265": {"preset": "medium", "x265-params": "log-level=error:pools=2:frame-threads=1"},
-    "libsvtav1": {"preset": "8", "svtav1-params": "lp=2"},
+    # no temporal filtering: with it one frame in a mini-GOP came out 2-3 dB below the rest
+    # (wave atlas, 20 frames: worst frame 33.9 -> 35.6 dB at 5 % more rate, equal mean)
+    "libsvtav1": {"preset": "8", "svtav1-params": "lp=2:enable-tf=0"},
     "libvpx-vp9": {"deadline": "good", "cpu-used": "4", "threads": "2", "row-mt": "1", "b:v": "0"},
 }
 MAX_SIDE = 8192

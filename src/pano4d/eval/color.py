@@ -140,10 +140,14 @@ def rendered_psnr(decoded: Mesh, scan: Mesh, up: str = "z", size: int = VIEW_SIZ
 
     Returns
     -------
-    ``{"y", "u", "v"}`` dB and ``"pixels"`` (how many were compared).
+    ``{"y", "u", "v"}`` dB, ``"pixels"`` (how many were compared), and ``"y_both"``: the Y-PSNR
+    over the pixels where both show the body (the colour without the silhouettes' mismatch).
     """
     bounds = (np.asarray(scan.vertices).min(0), np.asarray(scan.vertices).max(0))
     got = render_views(decoded, bounds, up, size)
     want = render_views(scan, bounds, up, size)
-    body = (np.abs(got - np.float32(VIEW_BACKGROUND)).sum(-1) > 0) | (np.abs(want - np.float32(VIEW_BACKGROUND)).sum(-1) > 0)
-    return {**yuv_psnr(got[body], want[body]), "pixels": float(body.sum())}
+    bg = np.float32(VIEW_BACKGROUND)
+    a, b = np.abs(got - bg).sum(-1) > 0, np.abs(want - bg).sum(-1) > 0
+    body, both = a | b, a & b
+    return {**yuv_psnr(got[body], want[body]), "pixels": float(body.sum()),
+            "y_both": yuv_psnr(got[both], want[both])["y"]}
