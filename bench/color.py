@@ -396,7 +396,8 @@ def main() -> int:
     if a.merge and (a.out / "color.json").exists():
         old = json.loads((a.out / "color.json").read_text())
         ran = {(r["motion"], r["color"]) for r in res["motions"]}
-        kept = [dict(r, measured=old.get("date")) for r in old["motions"] if (r["motion"], r["color"]) not in ran]
+        kept = [dict(r, measured=r.get("measured", old.get("date"))) for r in old["motions"]
+                if (r["motion"], r["color"]) not in ran]
         res["motions"] = kept + res["motions"]
     res["goals"] = _goals(res)
     from pano4d._atomic import atomic_path

@@ -38,6 +38,12 @@ NAMES = {"libsvtav1": "AV1 (SVT-AV1, preset 8)", "libx265": "HEVC (x265, medium)
          "libx264": "H.264 (x264, medium)"}
 
 
+NOTE = ("The stream's codec must also play in the viewer's `<video>`: AV1 and VP9 decode in every Chromium "
+        "(dav1d, libvpx, in software), HEVC only where the platform has a hardware decoder (not headless Debian "
+        "Chromium), H.264 only in builds with proprietary codecs. `pano4d run` uses AV1; `pano4d.codec.video` "
+        "writes the others too.")
+
+
 def atlas_frames(folder: Path, frames: int | None):
     """The atlas frames of a finished run (as ``pano4d run`` fills them), the texel map."""
     from pano4d._atomic import load_npz
@@ -126,6 +132,7 @@ def main() -> int:
     for c in SETTINGS:
         lines.append(f"| {NAMES[c]} | {'—' if at[c] is None else f'{at[c]:.0f}'} | "
                      f"{'—' if ratio[c] is None else f'{ratio[c]:.2f}'} |")
+    lines += ["", NOTE]
     with atomic_path(a.out / "texture_codec.md") as tmp:
         tmp.write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
