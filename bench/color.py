@@ -236,7 +236,7 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
                  bpvf: float = 3.0, texture_kbps: float | None = None) -> dict:
     from pano4d.pipeline import TextureSettings, run_sequence
 
-    folder = work / f"{motion}_{color}"
+    folder = work / f"{motion}_{color}_{frames}f_{bpvf:g}bpvf"  # one per clip and geometry rate (runs resume)
     _synth(folder / "scans", motion, frames, color)
     run_dir = folder / "run"
     t = time.perf_counter()
@@ -372,7 +372,8 @@ def main() -> int:
     ap.add_argument("--texture-frames", type=int, default=20)
     ap.add_argument("--texture-kbps", type=float, default=1500.0, help="the texture video's rate (pano4d run's default)")
     ap.add_argument("--texture-bpvf", type=float, default=1.5, help="the textured motion's geometry rate")
-    ap.add_argument("--merge", action="store_true", help="keep the rows of docs/benchmarks/color.json not run now")
+    ap.add_argument("--merge", action="store_true", help="keep the rows of docs/benchmarks/color.json not run now "
+                    "(a row is a motion, its input kind and its frame count)")
     ap.add_argument("--curves", default="dance", help="motions that get the rate-PSNR curve")
     ap.add_argument("--color-bpvf", type=float, default=0.8)
     ap.add_argument("--bpvf", type=float, default=3.0, help="the geometry's rate: clips of 10-16 frames cannot be "
@@ -395,9 +396,9 @@ def main() -> int:
                                            a.texture_kbps))
     if a.merge and (a.out / "color.json").exists():
         old = json.loads((a.out / "color.json").read_text())
-        ran = {(r["motion"], r["color"]) for r in res["motions"]}
+        ran = {(r["motion"], r["color"], r["frames"]) for r in res["motions"]}
         kept = [dict(r, measured=r.get("measured", old.get("date"))) for r in old["motions"]
-                if (r["motion"], r["color"]) not in ran]
+                if (r["motion"], r["color"], r["frames"]) not in ran]
         res["motions"] = kept + res["motions"]
     res["goals"] = _goals(res)
     from pano4d._atomic import atomic_path

@@ -14,7 +14,7 @@ Writes ``docs/benchmarks/texture_codec.{json,md}``.
 
 Usage::
 
-    python bench/texture_codec.py                      # bench/work/color/wave_texture (bench/color.py first)
+    python bench/texture_codec.py                      # bench/work/color/wave_texture_20f_1.5bpvf (bench/color.py first)
     python bench/texture_codec.py --folder DIR --frames 10
 """
 
@@ -98,7 +98,7 @@ def rate_at(rows: list[dict], codec: str, psnr: float) -> float | None:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--folder", type=Path, default=ROOT / "bench" / "work" / "color" / "wave_texture")
+    ap.add_argument("--folder", type=Path, default=ROOT / "bench" / "work" / "color" / "wave_texture_20f_1.5bpvf")
     ap.add_argument("--frames", type=int, default=None)
     ap.add_argument("--out", type=Path, default=OUT)
     a = ap.parse_args()

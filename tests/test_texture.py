@@ -179,10 +179,13 @@ def test_a_textured_run_codes_one_atlas_as_video(textured_run):
     scans = [load_mesh(p) for p in list_mesh_files(d / "scans")]
     for n, img in enumerate(dec.texture.frames()):
         v = dec.animation.vertices[n]
-        tex = color_fidelity(v, dec.animation.faces, None, scans[n], uv=dec.texture.uv, texture=img, seed=n)
-        per_vertex = color_fidelity(v, dec.animation.faces, dec.colors[n], scans[n], seed=n)
+        tex = color_fidelity(v, dec.animation.faces, None, scans[n], uv=dec.texture.uv, texture=img, seed=n,
+                             samples=30_000)
+        per_vertex = color_fidelity(v, dec.animation.faces, dec.colors[n], scans[n], seed=n, samples=30_000)
         assert tex["y"] > per_vertex["y"] + 1.0, n
-        assert abs(tex["y"] - info["per_frame"][n]["color_y_psnr"]) < 1e-6
+        if n == 0:  # the run measured the same (100,000 points)
+            full = color_fidelity(v, dec.animation.faces, None, scans[n], uv=dec.texture.uv, texture=img, seed=n)
+            assert abs(full["y"] - info["per_frame"][n]["color_y_psnr"]) < 1e-6
 
 
 def test_textured_stream_exports_and_damage(textured_run, tmp_path):

@@ -244,6 +244,7 @@ def _color_section(info: dict, frame, scans, scan_colors, up: str) -> str:
             ("U / V PSNR", f"{f['color_u_psnr_mean']:.2f} / {f['color_v_psnr_mean']:.2f} dB mean"),
             ("bits", f"geometry {f['geometry_bpvf']:.3f} + colour {f['color_bpvf']:.3f} = {f['bpvf']:.3f} bpvf; "
                      f"{f['mbit_per_s']:.3f} Mbit/s"),
+            ("colour coded as", _coded_as(f, info)),
             ("colour filled from neighbouring frames", f"{100 * f['color_filled_share']:.2f} % of vertex-frames "
                                                         "(holes, merged regions, low confidence)")]
     measured = ("at every scan vertex" if f["color"] == "vertex"
@@ -253,6 +254,16 @@ def _color_section(info: dict, frame, scans, scan_colors, up: str) -> str:
 <p class="note">The decoded colour at each scan point's closest point on the decoded surface against the scan's
 own colour there ({measured}), as BT.709 Y'CbCr on the 8-bit scale.</p>
 <h3>Worst colour frame: {w} ({html.escape(pf[w]['name'])})</h3>{img}"""
+
+
+def _coded_as(f: dict, info: dict) -> str:
+    """How the stream codes the colour (texture video: codec, kbit/s, the UV layout's bytes)."""
+    t = (info.get("encode") or {}).get("texture")
+    if not t:
+        return f.get("color_coded_as", "per-vertex colour")
+    v = t["video"]
+    return (f"texture video: one atlas on the reference re-filled every frame, {v['codec']} at {v['kbps']:.0f} kbit/s "
+            f"(CRF {v['quality']}), UV layout {t['uv_bytes'] / 1024:.0f} KiB")
 
 
 def _segment_section(f: dict) -> str:
