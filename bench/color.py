@@ -291,13 +291,12 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
 
 def _md(res: dict) -> str:
     lines = ["# Colour", "", f"`python bench/color.py` on {res['machine']}, {res['date']}. Held-out coloured motions "
-             "(`pano4d synth motion --color` / `--textured`), 15-20k-vertex scans at 30 fps; `pano4d run` at "
-             f"{res.get('bpvf', 1.0)} bpvf for the geometry (short clips: the connectivity alone is about 1.2 bpvf at "
-             f"16 frames) and {res['color_bpvf']} bpvf for the colour. Y-PSNR: BT.709 luma on the 8-bit scale, "
+             "(`pano4d synth motion --color` / `--textured`), 15-20k-vertex scans at 30 fps; `pano4d run` with the "
+             "geometry at each row's rate (its stream column: clips of 10-16 frames need about 3 bpvf, the "
+             f"connectivity alone is about 1.2 bpvf at 16 frames) and {res['color_bpvf']} bpvf for the colour. Y-PSNR: BT.709 luma on the 8-bit scale, "
              "the decoded colour at each scan point's closest decoded point against the scan's own colour. "
              "Rendered: Y-PSNR of 8 unlit views of the decoded coloured frame against the scan's, same cameras "
-             "(`pano4d.eval.color.rendered_psnr`). The textured motion's geometry rate is its own (below). Rows marked "
-             "with a date were kept from an earlier run (`--merge`).", "",
+             "(`pano4d.eval.color.rendered_psnr`). Rows marked with a date were kept from an earlier run (`--merge`).", "",
              "| motion | input | frames | stream bpvf (geometry + colour) | decoded vs scans mean mm | Mbit/s | "
              "Y-PSNR mean / worst dB | U / V dB | rendered Y-PSNR mean / worst dB | Draco + colour, same Y | "
              "colour adds to run time |",
@@ -353,14 +352,14 @@ def _goals(res: dict) -> dict:
     g = {}
     if vc:
         g["vertex colour: Y-PSNR >= 38 dB with the whole stream <= 2 bpvf"] = ", ".join(
-            f"{r['motion']} {r['y_psnr_mean']:.1f} dB (worst frame {r['y_psnr_min']:.1f}) at {r['bpvf']:.2f} bpvf" for r in vc)
+            f"{r['motion']} ({r['frames']} frames) {r['y_psnr_mean']:.1f} dB (worst frame {r['y_psnr_min']:.1f}) at {r['bpvf']:.2f} bpvf" for r in vc)
         g[">= 10x fewer bytes than Draco with colour at equal Y-PSNR"] = ", ".join(
-            f"{r['motion']} {r['draco_over_ours']:.1f}x" for r in vc)
+            f"{r['motion']} ({r['frames']} frames) {r['draco_over_ours']:.1f}x" for r in vc)
     if tx:
         g["texture: <= 3 Mbit/s at point-sampled Y-PSNR >= 34 dB"] = ", ".join(
-            f"{r['motion']} {r['mbit_per_s']:.2f} Mbit/s at {r['y_psnr_mean']:.1f} dB" for r in tx)
+            f"{r['motion']} ({r['frames']} frames) {r['mbit_per_s']:.2f} Mbit/s at {r['y_psnr_mean']:.1f} dB" for r in tx)
     g["colour adds <= 30 % to the run's time"] = ", ".join(
-        f"{r['motion']} {100 * r['overhead']['share_added']:.0f} %" for r in res["motions"])
+        f"{r['motion']} ({r['frames']} frames) {100 * r['overhead']['share_added']:.0f} %" for r in res["motions"])
     return g
 
 
