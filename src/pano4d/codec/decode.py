@@ -150,17 +150,15 @@ def _decode_one(data: bytes, frames: slice | tuple[int, int] | None, source: str
 
 def _texture_vertex_colors(tex: DecodedTexture, faces: np.ndarray, v: int) -> np.ndarray:
     """``(N, V, 3) float32`` per-vertex colour of a textured stream (each vertex the mean of
-    the atlas at its corners): what per-vertex clients (PLY, the glb's ``COLOR_0``) get."""
-    from pano4d.ops.color import sample_texture
+    the atlas at its corners, :func:`pano4d.ops.color.vertex_colors`): what per-vertex clients
+    (PLY, the glb's ``COLOR_0``) get."""
+    from pano4d.io.mesh import Mesh
+    from pano4d.ops.color import vertex_colors
 
-    corners = np.asarray(faces, np.int64).ravel()
-    cnt = np.maximum(np.bincount(corners, minlength=v), 1)[:, None]
-    uv = tex.uv.reshape(-1, 2)
+    where = np.zeros((v, 3), np.float32)  # positions play no part in the lookup
     out = np.empty((tex.n_frames, v, 3), np.float32)
     for n, img in enumerate(tex.frames()):
-        acc = np.zeros((v, 3))
-        np.add.at(acc, corners, sample_texture(img, uv))
-        out[n] = acc / cnt
+        out[n] = vertex_colors(Mesh(where, faces, uv=tex.uv, texture=img))
     return out
 
 
