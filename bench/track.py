@@ -23,8 +23,9 @@ one run:
   leaves the reference's own re-meshing (fingers, face) off the frame's scan and the body's
   skin squashed at the armpits;
 - with ``--before REV``: the tracker of an earlier commit (run from a git worktree of REV
-  through its own ``pano4d track``), and ``docs/img/track_before_after.png``, the worst
-  frames of both.
+  through its own ``pano4d track``, timed in the same run: its seconds per frame include
+  its process's start-up), and ``docs/img/track_before_after.png``, the worst frames of
+  both.
 
 Accuracy: every tracked point of every frame against where the reference vertex's
 anatomical point truly is on that frame's body, cm; jitter ``mean ||D2 A - D2 A_true||``,
@@ -201,9 +202,10 @@ def _commit() -> str:
     return r.stdout.strip() + ("+changes" if dirty else "")
 
 
-def run_before(rev: str, folder: Path, fps: float, work: Path) -> np.ndarray:
+def run_before(rev: str, folder: Path, fps: float, work: Path) -> tuple[np.ndarray, float | None]:
     """The tracker of commit ``rev`` on one motion (its own ``pano4d track`` from a git
-    worktree of ``rev``, cached in ``work``); ``(N, V, 3)`` tracked vertices."""
+    worktree of ``rev``, cached in ``work``); ``(N, V, 3)`` tracked vertices and the wall
+    seconds of that process (start-up included; ``None`` if the cache predates timing)."""
     import os
     import subprocess
 
@@ -212,13 +214,17 @@ def run_before(rev: str, folder: Path, fps: float, work: Path) -> np.ndarray:
         subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "--force", str(tree), rev], check=True,
                        capture_output=True)
     out = work / f"before_{rev}_{folder.name}.npz"
+    timing = out.with_suffix(".seconds.json")
     if not out.exists():
         env = dict(os.environ, PYTHONPATH=str(tree / "src"))
+        t = time.perf_counter()
         subprocess.run([sys.executable, "-c", "from pano4d.cli import main; main()", "track", str(folder), "--out",
                         str(out), "--fps", str(fps), "--work", str(out.with_suffix(".work")), "--device", "cpu"],
                        check=True, env=env, cwd=str(tree))
+        timing.write_text(json.dumps({"seconds": time.perf_counter() - t}))
     z = np.load(out, allow_pickle=False)
-    return z["vertices"].astype(np.float64)
+    sec = json.loads(timing.read_text())["seconds"] if timing.exists() else None
+    return z["vertices"].astype(np.float64), sec
 
 
 def main() -> int:
@@ -288,8 +294,10 @@ def main() -> int:
         rows["(a) match --zoomout, vertex-snapped"]["s_per_frame"] = (
             sum(f["seconds"].get("match", 0.0) for f in tr.stats["frames"]) / max(len(seq) - 1, 1))
         if args.before:
-            Pb = run_before(args.before, folder, fps, args.data)
+            Pb, sec_before = run_before(args.before, folder, fps, args.data)
             rows[f"before ({args.before})"] = row(Pb)
+            if sec_before is not None:  # its own process, start-up included; the same machine, this run
+                rows[f"before ({args.before})"]["s_per_frame"] = sec_before / len(seq)
         if not args.no_chained:
             t = time.perf_counter()
             idx = chained(matcher, surfaces, ref, matcher.zoomout)
@@ -340,7 +348,7 @@ def main() -> int:
                 tr = SimpleNamespace(vertices=z["vertices"], faces=z["faces"], reference=int(z["reference"]))
                 seq = load_sequence(args.data / name, check_units=False)
                 surfaces = [Surface(x.vertices, x.faces, x.name, validate=False) for x in seq]
-                Pb = run_before(args.before, args.data / name, m["fps"], args.data)
+                Pb, _ = run_before(args.before, args.data / name, m["fps"], args.data)
                 worst_pairs[name] = (m["methods"][f"before ({args.before})"], tr, surfaces, Pb)
         res["motions"] = {k: res["motions"][k] for k in MOTIONS if k in res["motions"]}
         worst_pairs = {k: worst_pairs[k] for k in MOTIONS if k in worst_pairs}

@@ -169,8 +169,30 @@ class ClosestPoint:
         self._vtree = cKDTree(self.vertices)
         edge = np.linalg.norm(tri[:, 1] - tri[:, 0], axis=1)
         self._max_edge = float(edge.max()) if edge.size else 0.0
-        # every point of a triangle lies within this of its centroid (the exact pass)
-        self._reach = float(np.linalg.norm(tri - self._centroids[:, None], axis=2).max()) if tri.size else 0.0
+        # every point of a triangle lies within its radius of its centroid (the exact pass)
+        self._radius = np.linalg.norm(tri - self._centroids[:, None], axis=2).max(1) if tri.size else np.zeros(0)
+        self._reach = float(self._radius.max()) if tri.size else 0.0
+        self._buckets_cache: list | None = None
+
+    def _buckets(self) -> list[tuple[np.ndarray, cKDTree, float]]:
+        """The triangles grouped by radius (centroid to farthest corner), each group doubling
+        the last one's bound: ``(triangle ids, centroid tree, largest radius)`` per group.
+
+        The exact pass searches each group with its own reach. One global reach (the largest
+        triangle's) made every query's ball as wide as the worst sliver's: on a tracked frame
+        with a few stretched triangles (a merged contact) the exact pass took 10-50x the
+        candidate pass; per group, a ball is as wide as its triangles need."""
+        if self._buckets_cache is None:
+            r = self._radius
+            out = []
+            if len(r):
+                bound = max(2.0 * float(np.median(r)), 1e-12)
+                level = np.maximum(np.ceil(np.log2(np.maximum(r, 1e-300) / bound)), 0).astype(np.int64)
+                for lv in np.unique(level):
+                    ids = np.flatnonzero(level == lv)
+                    out.append((ids, cKDTree(self._centroids[ids]), float(r[ids].max())))
+            self._buckets_cache = out
+        return self._buckets_cache
 
     def query(self, points: np.ndarray, k: int = 8, chunk: int = 65536, rings: int = 4, exact: bool = False
               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -241,8 +263,13 @@ class ClosestPoint:
         hundred queries at a time, instead of listing the whole mesh for every query.
         """
         cur = np.einsum("ij,ijk->ik", bary, self.vertices[self.faces[face]])
-        radius = np.linalg.norm(cur - q, axis=1) * (1 + 1e-9) + self._reach + 1e-12
-        sizes = np.asarray(self._ctree.query_ball_point(q, radius, workers=-1, return_length=True), np.int64)
+        dist = np.linalg.norm(cur - q, axis=1) * (1 + 1e-9) + 1e-12
+        buckets = self._buckets()
+        # per radius group: the triangles whose centroid lies within the answer's distance
+        # plus the group's largest radius (no triangle outside can be closer)
+        sizes_b = [np.asarray(tree.query_ball_point(q, dist + reach, workers=-1, return_length=True), np.int64)
+                   for _, tree, reach in buckets]
+        sizes = np.sum(sizes_b, axis=0) if sizes_b else np.zeros(len(q), np.int64)
         # most queries need no more than their first answer: only those with other
         # triangles in reach are re-solved, grouped by ball size to bound the padding
         todo = np.flatnonzero(sizes > 1)
@@ -260,11 +287,20 @@ class ClosestPoint:
             if width > F // 2:  # nearly every triangle: test them all, without listing balls
                 cand = np.broadcast_to(np.arange(F, dtype=np.int64), (len(grp), F)).copy()
             else:
-                balls = self._ctree.query_ball_point(q[grp], radius[grp], workers=-1)
-                lens = np.fromiter((len(b) for b in balls), np.int64, len(balls))
+                rows, flat = [], []
+                for ids, tree, reach in buckets:
+                    balls = tree.query_ball_point(q[grp], dist[grp] + reach, workers=-1)
+                    lens = np.fromiter((len(b) for b in balls), np.int64, len(balls))
+                    if lens.sum():
+                        rows.append(np.repeat(np.arange(len(grp)), lens))
+                        flat.append(ids[np.concatenate([np.asarray(b, np.int64) for b in balls])])
                 cand = -np.ones((len(grp), width), np.int64)
-                flat = np.concatenate([np.asarray(b, np.int64) for b in balls])
-                cand[np.repeat(np.arange(len(grp)), lens), np.arange(len(flat)) - np.repeat(np.cumsum(lens) - lens, lens)] = flat
+                if rows:
+                    r_all, f_all = np.concatenate(rows), np.concatenate(flat)
+                    order = np.argsort(r_all, kind="stable")
+                    r_all, f_all = r_all[order], f_all[order]
+                    lens = np.bincount(r_all, minlength=len(grp))
+                    cand[r_all, np.arange(len(r_all)) - np.repeat(np.cumsum(lens) - lens, lens)] = f_all
                 cand[:, -1] = face[grp]  # the first answer stays a candidate: never worse
             f_out, b_out = np.empty(len(grp), np.int64), np.empty((len(grp), 3))
             _closest_on_candidates(np.ascontiguousarray(q[grp]), self.vertices, self.faces, cand, f_out, b_out)

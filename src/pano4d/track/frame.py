@@ -239,7 +239,7 @@ def match_frame(ctx: ReferenceContext, surface: Surface, index: int = -1, neighb
             * np.where(map_out, 0.25, 1.0) * np.where(geo_out, 0.25, 1.0)).astype(np.float32)
     nb_map = np.zeros(0, np.int64)
     if neighbour is not None:
-        nb_map = ctx.matcher.match(neighbour, surface, zoomout=st.zoomout).target_vertex.astype(np.int64)
+        nb_map = ctx.matcher.match(neighbour, surface, zoomout=st.neighbour_zoomout).target_vertex.astype(np.int64)
     t4 = time.perf_counter()
     stats = {"frame": int(index), "map_outliers": float(map_out.mean()), "geodesic_outliers": float(geo_out.mean()),
              "far": float(far.mean()), "anchors_kept": int(kept), "mean_fit_residual_cm": float(100 * r.mean()),

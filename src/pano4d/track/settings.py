@@ -29,7 +29,14 @@ class FrameSettings:
     Attributes
     ----------
     zoomout
-        The matcher's ZoomOut refinement (reference -> frame, and neighbour -> frame).
+        ZoomOut of the reference -> frame map: the matcher's default. Coarser steps were
+        as good on the tuning takes but lost on a turning one, where this map is weakest
+        (spin kick: 3.64 against 3.10 cm, ``docs/benchmarks/track_zoomout.md``).
+    neighbour_zoomout
+        ZoomOut of the neighbour -> frame map (close poses): steps of 4 up to 80 functions
+        and 16 beyond (26 iterations instead of 41), the searches local from 40 functions
+        on; 0.32-0.54x the matcher default's time for the same error on every take
+        measured there.
     neighbour_map
         Also match the neighbouring frame on the reference's side (``n - 1`` after the
         reference, ``n + 1`` before it) to this frame: a map between close poses, which the
@@ -60,6 +67,8 @@ class FrameSettings:
     """
 
     zoomout: ZoomOutSettings = field(default_factory=ZoomOutSettings)
+    neighbour_zoomout: ZoomOutSettings = field(
+        default_factory=lambda: ZoomOutSettings(step=4, fine_step=16, local_from=40))
     neighbour_map: bool = True
     fit_k: int = 160
     fit_ridge: float = 1e-4
