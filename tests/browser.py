@@ -30,6 +30,17 @@ def available() -> bool:
     return Path(CHROMIUM).exists() and Path(CHROMEDRIVER).exists()
 
 
+def require() -> None:
+    """Skip the calling test without Chromium, unless ``PANO4D_REQUIRE_BROWSER`` is set (CI,
+    which installs it): then its absence fails the test instead of skipping it."""
+    import pytest
+
+    if not available():
+        if os.environ.get("PANO4D_REQUIRE_BROWSER"):
+            raise AssertionError("Chromium is required here (PANO4D_REQUIRE_BROWSER)")
+        pytest.skip("needs Debian's chromium and chromium-driver")
+
+
 @contextlib.contextmanager
 def chromium() -> Iterator:
     """A Selenium ``webdriver.Chrome`` on the system Chromium (never a downloaded browser)."""

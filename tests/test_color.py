@@ -506,7 +506,6 @@ def test_viewer_plays_the_decoded_colour(colored_run):
     within 1/40 of an 8-bit step, the captured-colour toggle shows and switches to the
     correspondence texture and back, the canvas is coloured, and the scan beside it comes in its
     own colours."""
-    import os
     import sys
     from pathlib import Path
 
@@ -515,10 +514,7 @@ def test_viewer_plays_the_decoded_colour(colored_run):
 
     from pano4d.codec import decode
 
-    if not browser.available():
-        if os.environ.get("PANO4D_REQUIRE_BROWSER"):
-            raise AssertionError("Chromium is required here (PANO4D_REQUIRE_BROWSER)")
-        pytest.skip("needs Debian's chromium and chromium-driver")
+    browser.require()
     out, info = colored_run
     d = decode((out / "sequence.p4d").read_bytes())
     with browser.chromium() as drv:

@@ -95,7 +95,7 @@ def _frames(n=6, size=64):
 
 @pytest.mark.parametrize("codec", ["libsvtav1", "libx264"])
 def test_video_round_trip_is_deterministic_and_meets_its_rate(codec):
-    from pano4d.codec.video import decode_video, encode_video
+    from pano4d.codec.video import check_video, decode_video, encode_video
 
     fr = _frames()
     a, rep = encode_video(lambda: iter(fr), len(fr), 64, 30.0, codec, quality=None)
@@ -112,6 +112,12 @@ def test_video_round_trip_is_deterministic_and_meets_its_rate(codec):
         list(decode_video(a, len(fr) + 1, 64))
     with pytest.raises(InputError, match="TXTR"):
         list(decode_video(a[: len(a) // 3], len(fr), 64))
+    # the container check a decode makes without decoding pictures refuses the same files
+    check_video(a, len(fr), 64)
+    for bad, n, side in ((a, len(fr) + 1, 64), (a, len(fr) - 1, 64), (a[: len(a) // 3], len(fr), 64), (a, len(fr), 32),
+                         (b"not a video", len(fr), 64)):
+        with pytest.raises(InputError, match="TXTR"):
+            check_video(bad, n, side)
 
 
 def test_transfer_texture_carries_known_colours_and_fills_a_hole_in_time():
@@ -236,7 +242,6 @@ def test_viewer_plays_the_texture_video(textured_run):
     UV layout, every frame's atlas in the browser is the one Python decodes (within the two
     decoders' RGB conversion), and the body on the canvas is coloured."""
     import base64
-    import os
     import sys
     from pathlib import Path
 
@@ -245,10 +250,7 @@ def test_viewer_plays_the_texture_video(textured_run):
 
     from pano4d.codec import decode
 
-    if not browser.available():
-        if os.environ.get("PANO4D_REQUIRE_BROWSER"):
-            raise AssertionError("Chromium is required here (PANO4D_REQUIRE_BROWSER)")
-        pytest.skip("needs Debian's chromium and chromium-driver")
+    browser.require()
     _, out, _ = textured_run
     d = decode((out / "sequence.p4d").read_bytes())
     frames = list(d.texture.frames())
@@ -300,7 +302,6 @@ def test_the_page_refuses_damaged_texture_sections(textured_run):
     same kind of message, and reads the UV layout as Python does."""
     import base64
     import dataclasses
-    import os
     import struct
     import sys
     from pathlib import Path
@@ -311,10 +312,7 @@ def test_the_page_refuses_damaged_texture_sections(textured_run):
     from pano4d.codec import decode
     from pano4d.codec.container import read_container, write_container
 
-    if not browser.available():
-        if os.environ.get("PANO4D_REQUIRE_BROWSER"):
-            raise AssertionError("Chromium is required here (PANO4D_REQUIRE_BROWSER)")
-        pytest.skip("needs Debian's chromium and chromium-driver")
+    browser.require()
     _, out, _ = textured_run
     data = (out / "sequence.p4d").read_bytes()
     hdr, secs = read_container(data)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -30,16 +30,28 @@ from pano4d.ops.color import ycbcr_to_rgb
 @dataclass
 class Decoded:
     """What :func:`decode` returns: the animation, the header and the frame range (sequence
-    indices), the per-vertex colour when the stream has one (``colors (b - a, V, 3) float32``
-    sRGB in [0, 1]), and the index of the segment these frames belong to (its mesh)."""
+    indices), the per-vertex colour when the stream has one (:attr:`colors`), and the index
+    of the segment these frames belong to (its mesh)."""
 
     animation: Animation
     header: Header
     frames: tuple[int, int]
-    colors: np.ndarray | None = None
+    _colors: np.ndarray | None = field(default=None, repr=False)
     segment: int = 0
     #: the stream's texture (UV layout and atlas video, :mod:`pano4d.codec.texture`), or ``None``
     texture: DecodedTexture | None = None
+    #: frames ``(a, b)`` of the texture whose per-vertex colour :attr:`colors` gives on first use
+    _texture_frames: tuple[int, int] | None = field(default=None, repr=False)
+
+    @property
+    def colors(self) -> np.ndarray | None:
+        """``(b - a, V, 3) float32`` sRGB in [0, 1], or ``None`` without colour. A textured
+        stream's is each vertex's mean of the atlas at its corners, made on first use (it
+        decodes the atlas video, which a client of the texture itself does not need)."""
+        if self._colors is None and self.texture is not None and self._texture_frames is not None:
+            self._colors = _texture_vertex_colors(self.texture, self.animation.faces, self.header.vertices,
+                                                  *self._texture_frames)
+        return self._colors
 
 
 def _parse_frames(frames: slice | tuple[int, int] | None, n: int) -> tuple[int, int]:
@@ -143,22 +155,24 @@ def _decode_one(data: bytes, frames: slice | tuple[int, int] | None, source: str
         raise InputError("corrupt stream (decoded positions overflow: weights or scale out of any real range)", source)
     colors = _colors(secs[b"COLR"], v, n, pred, order, a, b, source) if color and b"COLR" in secs else None
     tex = read_texture(secs[b"TXTR"], faces, n, source) if color and b"TXTR" in secs else None
-    if tex is not None and colors is None:
-        colors = _texture_vertex_colors(tex, faces, v)[a:b]
-    return Decoded(Animation(faces, res, hdr.fps), hdr, (a, b), colors, texture=tex)
+    lazy = (a, b) if tex is not None and colors is None else None
+    return Decoded(Animation(faces, res, hdr.fps), hdr, (a, b), colors, texture=tex, _texture_frames=lazy)
 
 
-def _texture_vertex_colors(tex: DecodedTexture, faces: np.ndarray, v: int) -> np.ndarray:
-    """``(N, V, 3) float32`` per-vertex colour of a textured stream (each vertex the mean of
-    the atlas at its corners, :func:`pano4d.ops.color.vertex_colors`): what per-vertex clients
-    (PLY, the glb's ``COLOR_0``) get."""
+def _texture_vertex_colors(tex: DecodedTexture, faces: np.ndarray, v: int, a: int, b: int) -> np.ndarray:
+    """``(b - a, V, 3) float32`` per-vertex colour of frames ``a:b`` of a textured stream (each
+    vertex the mean of the atlas at its corners, :func:`pano4d.ops.color.vertex_colors`): what
+    per-vertex clients (PLY, the glb's ``COLOR_0``) get. The video decodes up to frame ``b``."""
     from pano4d.io.mesh import Mesh
     from pano4d.ops.color import vertex_colors
 
     where = np.zeros((v, 3), np.float32)  # positions play no part in the lookup
-    out = np.empty((tex.n_frames, v, 3), np.float32)
+    out = np.empty((b - a, v, 3), np.float32)
     for n, img in enumerate(tex.frames()):
-        out[n] = vertex_colors(Mesh(where, faces, uv=tex.uv, texture=img))
+        if n >= b:
+            break
+        if n >= a:
+            out[n - a] = vertex_colors(Mesh(where, faces, uv=tex.uv, texture=img))
     return out
 
 

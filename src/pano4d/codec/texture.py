@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pano4d.codec.container import FLAG_TEXTURE, lzma_pack, lzma_unpack, read_container, write_container
-from pano4d.codec.video import CODECS, DEFAULT_CODEC, MAX_SIDE, VideoReport, decode_video, encode_video
+from pano4d.codec.video import CODECS, DEFAULT_CODEC, MAX_SIDE, VideoReport, check_video, decode_video, encode_video
 from pano4d.errors import InputError
 from pano4d.ops.atlas import dequantize_uv, quantize_uv, uv_bits
 
@@ -186,7 +186,8 @@ def texture_info(payload: bytes, source: str | None = None) -> dict:
 
 
 def read_texture(payload: bytes, faces: np.ndarray, n_frames: int, source: str | None = None) -> DecodedTexture:
-    """A ``TXTR`` section -> :class:`DecodedTexture` (the video is decoded lazily)."""
+    """A ``TXTR`` section -> :class:`DecodedTexture` (the video's container is checked here, its
+    pictures decoded lazily)."""
     if len(payload) < TXTR_HEAD.size:
         raise InputError("corrupt TXTR section (too short)", source)
     cid, size, bits, ulen = TXTR_HEAD.unpack_from(payload)
@@ -198,7 +199,9 @@ def read_texture(payload: bytes, faces: np.ndarray, n_frames: int, source: str |
         raise InputError(f"corrupt TXTR section (UV layout claims {ulen} bytes)", source)
     uv_q = unpack_uv(payload[TXTR_HEAD.size : TXTR_HEAD.size + ulen], faces, source)
     uv = dequantize_uv(uv_q, bits)
-    return DecodedTexture(uv, int(size), CODEC_NAMES[cid], payload[TXTR_HEAD.size + ulen :], n_frames, source)
+    tex = DecodedTexture(uv, int(size), CODEC_NAMES[cid], payload[TXTR_HEAD.size + ulen :], n_frames, source)
+    check_video(tex.video, n_frames, tex.size, source)  # the container, cheaply: no picture decoded
+    return tex
 
 
 __all__ = ["CODECS", "DecodedTexture", "FLAG_TEXTURE", "TextureReport", "add_texture", "pack_uv", "read_texture", "texture_info",

@@ -155,6 +155,37 @@ def encode_video(frames: Callable[[], Iterable[np.ndarray]], n_frames: int, size
     return data, VideoReport(codec, q, len(data), rate(data), tries)
 
 
+def check_video(data: bytes, n_frames: int, size: int, source: str | None = None) -> None:
+    """Check a video file's container without decoding a picture: it opens, holds one video
+    stream of ``size x size`` and ``n_frames`` packets (demuxed only: a file cut short or
+    padded is refused here, a corrupt picture only when :func:`decode_video` reaches it).
+
+    Raises
+    ------
+    InputError
+        As :func:`decode_video`.
+    """
+    import av
+
+    try:
+        box = av.open(io.BytesIO(data), "r")
+    except Exception as exc:  # av.error.* (FFmpeg): one line
+        raise InputError(f"corrupt TXTR section (the video does not open: {exc})", source) from None
+    with box:
+        if not box.streams.video:
+            raise InputError("corrupt TXTR section (no video stream)", source)
+        st = box.streams.video[0]
+        if st.codec_context.width != size or st.codec_context.height != size:
+            raise InputError(f"corrupt TXTR section (video {st.codec_context.width}x{st.codec_context.height}, "
+                             f"the atlas {size}x{size})", source)
+        try:
+            count = sum(1 for p in box.demux(st) if p.size > 0)
+        except Exception as exc:
+            raise InputError(f"corrupt TXTR section (the video does not demux: {exc})", source) from None
+    if count != n_frames:
+        raise InputError(f"corrupt TXTR section ({count} video frames, the stream has {n_frames})", source)
+
+
 def decode_video(data: bytes, n_frames: int, size: int, source: str | None = None) -> Iterable[np.ndarray]:
     """Frames of a video file (WebM or MP4): ``(size, size, 3) uint8`` each, in order.
 
