@@ -133,11 +133,10 @@ def write_md(res: dict, path: Path) -> None:
           f"{res['samples']} frames spread over each take, the reference left out). Seconds: `Matcher.match` per map "
           "(voting + ZoomOut; descriptors and bases computed before). The tracker's settings (`FrameSettings`): "
           f"reference map **{chosen['reference']}**, neighbour map **{chosen['neighbour']}**. The neighbour "
-          "map's comes from the tuning rows (the same error as the default on every row); local searches on top "
-          "halved the time again for the same mean error, but lost the spin kick's last two frames in "
-          "`bench/track.py` (a region on the wrong limb cannot move back), so the searches stay full; "
-          "for the reference map coarser steps tied on the tuning rows but lost on the turning spin kick (an "
-          "evaluation row), where that map is already weakest, so it keeps the matcher's default. The evaluation "
+          "map: coarser schedules tied with the default on every row here (the same mean error in 0.3-0.7x the "
+          "time), but in `bench/track.py` they lost the spin kick's last two frames (the scan 86-177 mm from the "
+          "tracked surface, against 22.5 mm; `docs/track.md`), so it keeps the default; for the reference map "
+          "coarser steps lost on the turning spin kick here. The evaluation "
           "rows are `bench/track.py`'s sequences.", ""]
     for name, m in res["motions"].items():
         spec = MOTIONS[name]

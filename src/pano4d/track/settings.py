@@ -33,12 +33,13 @@ class FrameSettings:
         as good on the tuning takes but lost on a turning one, where this map is weakest
         (spin kick: 3.64 against 3.10 cm, ``docs/benchmarks/track_zoomout.md``).
     neighbour_zoomout
-        ZoomOut of the neighbour -> frame map (close poses): steps of 4 up to 80 functions
-        and 16 beyond (26 iterations instead of 41), full searches; 0.65-0.73x the matcher
-        default's time for the same error on every take measured there. Local searches
-        (from 40 functions on: 0.32-0.54x the time, the same mean error) lost the spin
-        kick's last two frames in ``bench/track.py`` (the scan 86 and 177 mm from the
-        tracked surface): a region matched to the wrong limb cannot move back.
+        ZoomOut of the neighbour -> frame map: the matcher's default too. Coarser schedules
+        gave the same mean map error in 0.3-0.7x the time (``docs/benchmarks/track_zoomout.md``),
+        but in ``bench/track.py`` both (steps of 4 then 16, with and without local searches
+        from 40 functions) lost the spin kick's last two frames (the scan 86-177 mm from the
+        tracked surface, against 22.5 mm). The local searches made the whole tracker 0.82-0.86x
+        the default's seconds per frame (dance, spin kick); the coarser steps alone were not
+        faster at all in that run (1.12x, the run also compiling its kernels).
     neighbour_map
         Also match the neighbouring frame on the reference's side (``n - 1`` after the
         reference, ``n + 1`` before it) to this frame: a map between close poses, which the
@@ -69,7 +70,7 @@ class FrameSettings:
     """
 
     zoomout: ZoomOutSettings = field(default_factory=ZoomOutSettings)
-    neighbour_zoomout: ZoomOutSettings = field(default_factory=lambda: ZoomOutSettings(step=4, fine_step=16))
+    neighbour_zoomout: ZoomOutSettings = field(default_factory=ZoomOutSettings)
     neighbour_map: bool = True
     fit_k: int = 160
     fit_ridge: float = 1e-4
