@@ -135,15 +135,20 @@ def _brute_closest(q, v, f):
     return best
 
 
-@pytest.mark.parametrize("which", ["small", "body"])
+@pytest.mark.parametrize("which", ["small", "stretched", "body"])
 def test_exact_closest_point_equals_brute_force(which, posed, body_model):
     """exact=True: the distance over all triangles, for points near, inside and far from
-    the surface; the default query is exact near the surface."""
+    the surface; the default query is exact near the surface. "stretched": a few vertices
+    pulled far out (the long triangles of a merged contact), so the triangles' radii span
+    several of the exact pass's radius groups."""
     rng = np.random.default_rng(1)
-    if which == "small":
-        m = trimesh.creation.icosphere(2)
+    if which in ("small", "stretched"):
+        m = trimesh.creation.icosphere(3 if which == "stretched" else 2)
         m.vertices = m.vertices * [1.0, 0.4, 0.2] + rng.normal(0, 0.02, m.vertices.shape)  # thin, uneven
         v, f = np.asarray(m.vertices), np.asarray(m.faces)
+        if which == "stretched":
+            v = v.copy()
+            v[rng.choice(len(v), 4, replace=False)] *= [3.0, 6.0, 9.0]
     else:
         v, f = posed[1], np.asarray(body_model.faces)
     n = 300
@@ -154,6 +159,8 @@ def test_exact_closest_point_equals_brute_force(which, posed, body_model):
     cp = ClosestPoint(v, f)
     d_exact = cp.query(q, exact=True)[3]
     np.testing.assert_allclose(d_exact, ref, rtol=0, atol=1e-12)
+    if which == "stretched":
+        assert len(cp._buckets()) >= 3
     d_fast = cp.query(q)[3]
     np.testing.assert_allclose(d_fast[:n], ref[:n], rtol=0, atol=1e-12)  # near the surface: exact
     assert np.all(d_fast >= ref - 1e-12)  # never below the truth anywhere
