@@ -266,7 +266,8 @@ def geodesic_check(ctx: ReferenceContext, surface: Surface, face: np.ndarray, ba
     Dp[~np.isfinite(Dp)] = np.inf
     Dr = ctx.geodesic.astype(np.float64)
     floor = 0.05  # metres: short distances carry no relative information
-    rel = np.abs(Dp - Dr) / np.maximum(Dr, floor)
+    with np.errstate(invalid="ignore"):  # inf - inf (unreachable on both): nan, set to 1 below
+        rel = np.abs(Dp - Dr) / np.maximum(Dr, floor)
     rel[~np.isfinite(rel)] = 1.0
     # anchors first: an anchor mapped to the wrong place distorts every distance from it
     ra = rel[a]  # (A, A)
