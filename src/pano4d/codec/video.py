@@ -155,6 +155,27 @@ def encode_video(frames: Callable[[], Iterable[np.ndarray]], n_frames: int, size
     return data, VideoReport(codec, q, len(data), rate(data), tries)
 
 
+def _open_video(data: bytes, size: int, source: str | None) -> tuple:
+    """``(container, its video stream)`` of a video file whose pictures are ``size x size``;
+    :class:`InputError` (one line) if it does not open, has no video stream or another size.
+    The caller closes the container."""
+    import av
+
+    try:
+        box = av.open(io.BytesIO(data), "r")
+    except Exception as exc:  # av.error.* (FFmpeg): one line
+        raise InputError(f"corrupt TXTR section (the video does not open: {exc})", source) from None
+    if not box.streams.video:
+        box.close()
+        raise InputError("corrupt TXTR section (no video stream)", source)
+    st = box.streams.video[0]
+    if st.codec_context.width != size or st.codec_context.height != size:
+        box.close()
+        raise InputError(f"corrupt TXTR section (video {st.codec_context.width}x{st.codec_context.height}, "
+                         f"the atlas {size}x{size})", source)
+    return box, st
+
+
 def check_video(data: bytes, n_frames: int, size: int, source: str | None = None) -> None:
     """Check a video file's container without decoding a picture: it opens, holds one video
     stream of ``size x size`` and ``n_frames`` packets (demuxed only: a file cut short or
@@ -165,19 +186,8 @@ def check_video(data: bytes, n_frames: int, size: int, source: str | None = None
     InputError
         As :func:`decode_video`.
     """
-    import av
-
-    try:
-        box = av.open(io.BytesIO(data), "r")
-    except Exception as exc:  # av.error.* (FFmpeg): one line
-        raise InputError(f"corrupt TXTR section (the video does not open: {exc})", source) from None
+    box, st = _open_video(data, size, source)
     with box:
-        if not box.streams.video:
-            raise InputError("corrupt TXTR section (no video stream)", source)
-        st = box.streams.video[0]
-        if st.codec_context.width != size or st.codec_context.height != size:
-            raise InputError(f"corrupt TXTR section (video {st.codec_context.width}x{st.codec_context.height}, "
-                             f"the atlas {size}x{size})", source)
         try:
             count = sum(1 for p in box.demux(st) if p.size > 0)
         except Exception as exc:
@@ -194,19 +204,8 @@ def decode_video(data: bytes, n_frames: int, size: int, source: str | None = Non
     InputError
         Not a video, another size, or a frame count other than ``n_frames``.
     """
-    import av
-
-    try:
-        box = av.open(io.BytesIO(data), "r")
-    except Exception as exc:  # av.error.* (FFmpeg): one line
-        raise InputError(f"corrupt TXTR section (the video does not open: {exc})", source) from None
+    box, st = _open_video(data, size, source)
     with box:
-        if not box.streams.video:
-            raise InputError("corrupt TXTR section (no video stream)", source)
-        st = box.streams.video[0]
-        if st.codec_context.width != size or st.codec_context.height != size:
-            raise InputError(f"corrupt TXTR section (video {st.codec_context.width}x{st.codec_context.height}, "
-                             f"the atlas {size}x{size})", source)
         count = 0
         try:
             for fr in box.decode(st):

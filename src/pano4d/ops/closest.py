@@ -171,7 +171,6 @@ class ClosestPoint:
         self._max_edge = float(edge.max()) if edge.size else 0.0
         # every point of a triangle lies within its radius of its centroid (the exact pass)
         self._radius = np.linalg.norm(tri - self._centroids[:, None], axis=2).max(1) if tri.size else np.zeros(0)
-        self._reach = float(self._radius.max()) if tri.size else 0.0
         self._buckets_cache: list | None = None
 
     def _buckets(self) -> list[tuple[np.ndarray, cKDTree, float]]:
