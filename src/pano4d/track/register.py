@@ -99,6 +99,11 @@ class RegisterSettings:
         Weight of the as-rigid-as-possible edges against the scan points (detail step).
     cover_fit_weight
         Weight of the moving vertices' own closest scan points (detail step).
+    agree_cm
+        Where the reference's map and the carried neighbour disagree by more than this (the
+        carried point reliable: confidence over 0.5), the reference's point is dropped for
+        that frame: a patch of the reference map sent to another limb, which the carried
+        points (close poses) do not share. 0: no test.
     smooth_ms
         Temporal smoothing (:func:`register_sequence`): the graph's results of every frame
         low-passed by a Gaussian of this width in time (milliseconds, so that it means the
@@ -129,6 +134,7 @@ class RegisterSettings:
     cover_stiffness: float = 1.0
     cover_fit_weight: float = 0.3
     smooth_ms: float = 33.0
+    agree_cm: float = 0.0
 
     def to_json(self) -> dict:
         return asdict(self)
@@ -591,13 +597,16 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
                 surfaces[prev].drop_caches()
 
     def map_priors(n: int, prev: int, prev_vertices: np.ndarray) -> list:
-        priors = [(np.asarray(points[n], np.float64), np.asarray(confidence[n], np.float64),
-                   settings.reference_weight)]
+        ref_pts, ref_conf = np.asarray(points[n], np.float64), np.asarray(confidence[n], np.float64)
+        priors = []
         m = neighbour_map(n)
         if m is not None and settings.neighbour_weight > 0:
             pts, conf = carry_points(prev_vertices, surfaces[prev], m, surfaces[n])
             priors.append((pts, conf, settings.neighbour_weight))
-        return priors
+            if settings.agree_cm > 0:
+                apart = np.linalg.norm(ref_pts - pts, axis=1) > settings.agree_cm / 100.0
+                ref_conf = np.where(apart & (conf > 0.5), 0.0, ref_conf)
+        return [(ref_pts, ref_conf, settings.reference_weight)] + priors
 
     if not smooth:
         def full(n, prev, held):
