@@ -52,7 +52,7 @@ VARIANTS = {
     "neighbour chain alone (reference weight 0)": {"reference_weight": 0.0},
     "reference map alone (neighbour weight 0)": {"neighbour_weight": 0.0},
     "agreement gate 5 cm": {"agree_cm": 5.0},
-    "agreement gate 5 cm, reference weight 1.0": {"agree_cm": 5.0, "reference_weight": 1.0},
+    "agreement gate 5 cm and reference weight 1.0": {"agree_cm": 5.0, "reference_weight": 1.0},
 }
 PATCHES = 60
 
@@ -89,6 +89,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--motions", default="spin_kick")
     ap.add_argument("--variants", default=",".join(VARIANTS), help="names from VARIANTS, comma-separated")
+    ap.add_argument("--fresh", action="store_true", help="recompute the variants cached in --work")
     ap.add_argument("--data", type=Path, default=ROOT / "bench" / "work" / "track")
     ap.add_argument("--work", type=Path, default=ROOT / "bench" / "work" / "track_register",
                     help="per-frame results, one folder per motion (reruns reuse them)")
@@ -116,8 +117,17 @@ def main() -> int:
         work = args.work / name
         rows, T, ref, where = {}, None, None, None
         for v in variants:
+            if v not in VARIANTS:
+                raise SystemExit(f"unknown variant {v!r}: one of {', '.join(VARIANTS)}")
             base = TrackSettings()
             st = dataclasses.replace(base, register=dataclasses.replace(base.register, **VARIANTS[v]))
+            # each variant's figures cached beside the per-frame results (keyed by the commit and its settings)
+            key = res["commit"] + json.dumps(st.register.to_json(), sort_keys=True)
+            done = work / "variants" / ("".join(c if c.isalnum() else "_" for c in v) + ".json")
+            if not args.fresh and done.exists() and json.loads(done.read_text()).get("key") == key:
+                rows[v] = json.loads(done.read_text())["figures"]
+                print(f"  {name} / {v}: from {done}", flush=True)
+                continue
             t0 = time.perf_counter()
             tr = track(surfaces, matcher, names=seq.names, progress=True, fps=fps, work=work, settings=st)
             sec = time.perf_counter() - t0
@@ -129,9 +139,16 @@ def main() -> int:
             m["seconds"] = sec
             m["per_frame_part_farthest_mm"] = [r["part_farthest_mm"] for r in m.pop("per_frame_visible")]
             rows[v] = m
+            done.parent.mkdir(parents=True, exist_ok=True)
+            done.write_text(json.dumps({"key": key, "figures": m}))
             print(f"  {name} / {v}: mean {m['mean_cm']:.3f} p95 {m['p95_cm']:.2f} worst {m['worst_frame_cm']:.2f} cm, "
                   f"jitter {m['jitter_mm']:.2f} mm, crumpled {100 * m['crumpled_max']:.2f} %, part farthest "
                   f"{m['part_farthest_mm_max']:.1f} mm ({sec:.0f} s)", flush=True)
+        if T is None:  # every variant from its cache: the reference and the truth for the maps' errors
+            ref = int(json.loads((work / "variants" / "reference.json").read_text())["reference"])
+            T = B.true_trajectories(gt, ref)
+        (work / "variants").mkdir(parents=True, exist_ok=True)
+        (work / "variants" / "reference.json").write_text(json.dumps({"reference": ref}))
         files = {}
         for f in work.glob("frame_*.npz"):
             files[int(f.name.split("_")[1])] = f

@@ -294,6 +294,39 @@ def test_temporal_smoothing_steadies_a_registration_the_maps_shake():
     np.testing.assert_array_equal(np.stack([slow[n].vertices for n in range(N)]), plain)
 
 
+def test_agreement_gate_drops_a_reference_patch_sent_elsewhere():
+    """The reference map sends the tube's end 20 cm along the tube on frames 2-4 (a patch on
+    another limb); the neighbour maps (nearest vertices between the scans' own tessellations)
+    are right. With the reference map weighted like the neighbour's, the patch pulls the end
+    by 1-2 mm; the agreement gate (``agree_cm``) drops it."""
+    from scipy.spatial import cKDTree
+
+    from pano4d.surface import Surface
+    from pano4d.track.register import register_sequence
+
+    v, f = _tube()
+    N = 5
+    deg = np.linspace(0.0, 40.0, N)
+    rests = [(v, f)] + [_tube(0.016 + 0.002 * (k % 3), 22 + 2 * (k % 4)) for k in range(1, N)]
+    scans = [Surface(_bend(sv, deg[k]), sf) for k, (sv, sf) in enumerate(rests)]
+    truth = np.stack([_bend(v, d) for d in deg])
+    maps = truth.copy()
+    tip = v[:, 2] > 0.15
+    for k in range(2, N):
+        maps[k][tip] = _bend(v[tip] - [0, 0, 0.2], deg[k])
+    conf = np.ones(truth.shape[:2])
+    nb = {n: cKDTree(rests[n][0]).query(rests[n - 1][0])[1] for n in range(1, N)}
+    err = {}
+    for gate in (0.0, 5.0):
+        st = RegisterSettings(reference_weight=1.0, smooth_ms=0.0, agree_cm=gate)
+        got = dict(register_sequence(scans, 0, maps.copy(), conf, lambda n: nb.get(n), st, fps=30.0))
+        err[gate] = np.linalg.norm(np.stack([got[n].vertices for n in range(N)]) - truth, axis=2)
+    pulled, gated = err[0.0][2:, tip].mean(1), err[5.0][2:, tip].mean(1)
+    assert (pulled > 0.001).all(), pulled  # measured 1.2-2.4 mm
+    assert (gated < 0.2 * pulled).all(), (gated, pulled)  # 0.08-0.12 mm
+    assert err[5.0][:, ~tip].mean() <= err[0.0][:, ~tip].mean() + 1e-4
+
+
 def test_detail_step_bends_a_finger_the_graph_left_straight():
     """A finger-sized capsule (2 cm thick, 10 cm long) whose scan bends 35 degrees at the
     middle, below the graph's node spacing: the detail step brings the tip from 23 mm to
