@@ -174,7 +174,8 @@ def write_table(res: dict, path: Path) -> None:
              "the scan's farthest point where the reference has the part (mm), as in `bench/track.py`. Below each "
              "motion: the maps themselves against the truth per frame (reference map: mean and share beyond 5 cm; "
              "the neighbour map's step, the true previous surface carried to the frame: mean error and its part "
-             "coherent over patches of about 1/60 of the body), and the default tracker's error.", ""]
+             "coherent over patches of about 1/60 of the body), and the default tracker's error. s: the variant's "
+             "seconds (the first variant run also computes the per-frame stage).", ""]
     for name, m in res["motions"].items():
         meas = m.get("measured", {})
         lines += [f"## {name} ({m['frames']} frames at {m['fps']:g} fps, reference {m['reference']}; measured at "

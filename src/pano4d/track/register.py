@@ -103,7 +103,11 @@ class RegisterSettings:
         Where the reference's map and the carried neighbour disagree by more than this (the
         carried point reliable: confidence over 0.5), the reference's point is dropped for
         that frame: a patch of the reference map sent to another limb, which the carried
-        points (close poses) do not share. 0: no test.
+        points (close poses) do not share. 0 (the default): no test. On a tube whose end the
+        reference map sends 20 cm away it removes that patch's pull (``tests/test_track.py``),
+        but on the held-out spin kick and dance it changed nothing that matters
+        (``bench/track_register.py``, ``docs/track.md``): the registration's robust weights
+        already outvote such patches, and where the tracker goes wrong both maps are wrong.
     smooth_ms
         Temporal smoothing (:func:`register_sequence`): the graph's results of every frame
         low-passed by a Gaussian of this width in time (milliseconds, so that it means the
