@@ -90,6 +90,19 @@ def ensure_motion(folder: Path, motion: str, seed: int, holes: int, noise: float
                                                                   holes=holes, noise_mm=noise), seed=seed)
 
 
+def load_motion(data: Path, name: str):
+    """Motion ``name`` of :data:`MOTIONS` from ``data / name`` (made there if missing):
+    ``(ground truth, sequence, surfaces)``, the surfaces unvalidated (the generator's own scans)."""
+    from pano4d.io import load_sequence
+    from pano4d.surface import Surface
+    from pano4d.synth import load_ground_truth
+
+    folder = data / name
+    ensure_motion(folder, *MOTIONS[name])
+    seq = load_sequence(folder, check_units=False)
+    return load_ground_truth(folder), seq, [Surface(m.vertices, m.faces, m.name, validate=False) for m in seq]
+
+
 def true_trajectories(gt, ref: int, face=None, bary=None) -> np.ndarray:
     """``(N, V, 3)``: where each reference-scan vertex (or given template points) truly is on every frame."""
     if face is None:

@@ -98,21 +98,14 @@ def main() -> int:
 
     import track as B  # bench/track.py: motions, truth, measures
 
-    from pano4d.io import load_sequence
     from pano4d.match import Matcher
-    from pano4d.surface import Surface
-    from pano4d.synth import load_ground_truth
     from pano4d.track import TrackSettings, track
 
     res: dict = {"date": time.strftime("%Y-%m-%d"), "commit": B._commit(), "motions": {}}
     variants = [v for v in args.variants.split(",") if v]
     for name in [m for m in args.motions.split(",") if m]:
-        motion, seed, holes, noise, frames, fps = B.MOTIONS[name]
-        folder = args.data / name
-        B.ensure_motion(folder, motion, seed, holes, noise, frames, fps)
-        gt = load_ground_truth(folder)
-        seq = load_sequence(folder, check_units=False)
-        surfaces = [Surface(m.vertices, m.faces, m.name, validate=False) for m in seq]
+        motion, seed, _, _, _, fps = B.MOTIONS[name]
+        gt, seq, surfaces = B.load_motion(args.data, name)
         matcher = Matcher(None, device="auto")
         work = args.work / name
         rows, T, ref, where = {}, None, None, None

@@ -73,10 +73,7 @@ def _ring_average(faces: np.ndarray, n_vertices: int):
 def main() -> int:
     from scipy.ndimage import gaussian_filter1d
 
-    from pano4d.io import load_sequence
     from pano4d.match import Matcher
-    from pano4d.surface import Surface
-    from pano4d.synth import load_ground_truth
     from pano4d.track import TrackSettings, track
     from pano4d.track.register import boundary_faces, cover_detail, mesh_edges, mesh_normals
 
@@ -94,12 +91,8 @@ def main() -> int:
     # the graph alone, one pass: no detail step and no smoothing
     st = dataclasses.replace(base, register=dataclasses.replace(base.register, cover_iterations=0, smooth_ms=0.0))
     for name in [m for m in args.motions.split(",") if m]:
-        motion, seed, holes, noise, frames, fps = bench_track.MOTIONS[name]
-        folder = args.data / name
-        bench_track.ensure_motion(folder, motion, seed, holes, noise, frames, fps)
-        gt = load_ground_truth(folder)
-        seq = load_sequence(folder, check_units=False)
-        surfaces = [Surface(m.vertices, m.faces, m.name, validate=False) for m in seq]
+        fps = bench_track.MOTIONS[name][-1]
+        gt, seq, surfaces = bench_track.load_motion(args.data, name)
         print(f"== {name}: {len(seq)} frames at {fps:g} fps", flush=True)
         tr = track(surfaces, Matcher(None, device="auto"), names=seq.names, progress=True, fps=fps,
                    work=args.work / f"w_{name}", settings=st)
