@@ -145,36 +145,48 @@ def pca_colors(colors: np.ndarray, faces: np.ndarray, components: int) -> tuple[
     return nbytes, np.clip(ycbcr_to_rgb(rec), 0, 1).astype(np.float32)
 
 
-def _colors_at_decoded(run_dir: Path, scans: list) -> np.ndarray:
-    """The scans' colour at the run's decoded vertices (what the run codes, ``pano4d.pipeline``)."""
+def _colors_at_decoded(run_dir: Path, scans: list, fit: bool = True) -> np.ndarray:
+    """The scans' colour at the run's decoded vertices (what the run codes, ``pano4d.pipeline``:
+    fitted over each scan's area; ``fit=False``: point-sampled at each vertex, before 2026-12-22)."""
     from pano4d._atomic import load_npz
+    from pano4d.pipeline import DECODED_COLOR_DISTANCE_M
     from pano4d.track import load_tracked
     from pano4d.track.color import transfer_colors
 
     tr = load_tracked(run_dir / "anim.npz")
     seen = load_npz(run_dir / "work" / "colors.npz")["seen"]
     dec = load_npz(run_dir / "decoded.npz")
-    return transfer_colors(tr, scans, at=dec["vertices"], seen=seen).colors
+    return transfer_colors(tr, scans, at=dec["vertices"], seen=seen, max_distance=DECODED_COLOR_DISTANCE_M,
+                           fit=fit).colors
 
 
 def rate_curve(run_dir: Path, scans: list, rates: list[float]) -> list[dict]:
     """The run's colour coded again at several colour rates onto the run's geometry sections,
-    measured on the run's decoded geometry."""
+    measured on the run's decoded geometry; first, the colour uncoded (the ceiling the coder
+    approaches), fitted (what the run codes) and point-sampled (before), and the point-sampled
+    colour coded at the same rates."""
     from pano4d._atomic import load_npz
     from pano4d.codec import EncodeOptions, add_colors, decode
 
-    col = _colors_at_decoded(run_dir, scans)
     base = (run_dir / "sequence.p4d").read_bytes()
     dec = load_npz(run_dir / "decoded.npz")
-    vf = col.shape[0] * col.shape[1]
     out = []
-    for r in rates:
-        stream, rep = add_colors(base, col, EncodeOptions(bpvf=r, device="cpu"))
-        d = decode(stream)
-        ys = _psnr_at_scans(dec["vertices"], dec["faces"], d.colors, scans)
-        out.append({"target_color_bpvf": r, "color_bpvf": 8.0 * rep.n_bytes / vf,
+    for fit in (True, False):
+        col = _colors_at_decoded(run_dir, scans, fit=fit)
+        vf = col.shape[0] * col.shape[1]
+        sampling = "fitted" if fit else "point-sampled"
+        ys = _psnr_at_scans(dec["vertices"], dec["faces"], col, scans)
+        out.append({"sampling": sampling, "target_color_bpvf": None, "color_bpvf": None, "uncoded": True,
                     "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))})
-        print(f"  colour at {r} bpvf: {out[-1]['color_bpvf']:.3f} bpvf, Y {out[-1]['y_psnr_mean']:.2f} dB", flush=True)
+        print(f"  colour uncoded ({sampling}): Y {out[-1]['y_psnr_mean']:.2f} dB", flush=True)
+        for r in rates:
+            stream, rep = add_colors(base, col, EncodeOptions(bpvf=r, device="cpu"))
+            d = decode(stream)
+            ys = _psnr_at_scans(dec["vertices"], dec["faces"], d.colors, scans)
+            out.append({"sampling": sampling, "target_color_bpvf": r, "color_bpvf": 8.0 * rep.n_bytes / vf,
+                        "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))})
+            print(f"  colour ({sampling}) at {r} bpvf: {out[-1]['color_bpvf']:.3f} bpvf, Y {out[-1]['y_psnr_mean']:.2f} dB",
+                  flush=True)
     return out
 
 
@@ -278,7 +290,7 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
                                f"UV layout ({row['texture']['uv_bytes'] / 1024:.0f} KiB, once per segment)"
                                if row["texture"] else "per-vertex colour sampled from each frame's texture")
     if curves:
-        cache = folder / "curves.json"
+        cache = folder / "curves_fit.json"  # curves.json: before the fitted colour
         if cache.exists():
             row.update(json.loads(cache.read_text()))
         else:
@@ -316,7 +328,12 @@ def _md(res: dict) -> str:
             lines += [f"## Rate-PSNR, {r['motion']} ({r['color']})", "", "| coder | colour bpvf | Y-PSNR mean / worst dB |",
                       "|---|---|---|"]
             for c in r["rate_curve"]:
-                lines.append(f"| pano4d colour AE (target {c['target_color_bpvf']}) | {c['color_bpvf']:.3f} | "
+                how = c.get("sampling", "point-sampled")
+                if c.get("uncoded"):
+                    lines.append(f"| uncoded colour, {how} (the ceiling) | — | "
+                                 f"{c['y_psnr_mean']:.2f} / {c['y_psnr_min']:.2f} |")
+                    continue
+                lines.append(f"| pano4d colour AE, {how} (target {c['target_color_bpvf']}) | {c['color_bpvf']:.3f} | "
                              f"{c['y_psnr_mean']:.2f} / {c['y_psnr_min']:.2f} |")
             for c in r.get("pca", []):
                 lines.append(f"| trajectory PCA, {c['components']} components | {c['color_bpvf']:.3f} | "

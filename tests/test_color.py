@@ -270,6 +270,57 @@ def test_transfer_reads_paths_one_at_a_time_and_refuses_grey_frames(tmp_path):
     np.testing.assert_allclose(got.colors[1], _field(v), atol=1 / 255)
 
 
+def _stripes(p: np.ndarray) -> np.ndarray:
+    """3-4.5 cm stripes and a check (a shirt's detail at a 10k-vertex sphere's spacing, ~1 cm)."""
+    p = np.asarray(p, np.float64)
+    return np.clip(0.5 + 0.3 * np.sin(2 * np.pi * p[:, 2] / 0.045)[:, None] * np.array([1.0, 0.8, 0.6])
+                   + 0.1 * np.sin(2 * np.pi * p[:, 0] / 0.03)[:, None], 0.0, 1.0)
+
+
+def test_fitted_vertex_colours_beat_point_sampling_everywhere_not_only_at_the_samples():
+    """Two 10k-vertex spheres, each tessellation rotated at random: the source carries striped
+    vertex colours with sensor noise, the target takes them (i) point-sampled at its vertices,
+    (ii) fitted to area samples of the source. The fit is closer to the source's colour at the
+    source's vertices (the MPEG-style measure), at 100k other points of its surface, and to the
+    noise-free pattern; and, fitted to area samples, it does not overfit the measure's points."""
+    from scipy.spatial.transform import Rotation
+
+    from pano4d.io.mesh import Mesh
+    from pano4d.ops.color import fit_vertex_colors, surface_samples
+
+    rng = np.random.default_rng(0)
+    src = trimesh.creation.icosphere(5, radius=0.15)
+    src.vertices = Rotation.random(random_state=1).apply(src.vertices)
+    dst = trimesh.creation.icosphere(5, radius=0.1503)
+    dst.vertices = Rotation.random(random_state=2).apply(dst.vertices)
+    sv, sf, dv, df = (np.asarray(x) for x in (src.vertices, src.faces, dst.vertices, dst.faces))
+    scol = np.clip(_stripes(sv) + rng.normal(0, 1.5 / 255, sv.shape), 0, 1).astype(np.float32)
+    source = Mesh(sv, sf, "source", colors=scol)
+    f, b, _, _ = ClosestPoint(sv, sf).query(dv, exact=True)
+    point = surface_colors(source, f, b)
+    pts, cols = surface_samples(source, 4 * len(sv), seed=5)
+    fitted = fit_vertex_colors(dv, df, pts, cols, point)
+    far = fit_vertex_colors(dv, df, pts + 0.05 * pts / np.linalg.norm(pts, axis=1, keepdims=True), cols, point,
+                            max_distance=0.01)
+    np.testing.assert_allclose(far, point, atol=1e-6)  # every sample 5 cm off: ignored, the prior kept
+
+    def measure(c, at, truth):
+        f2, b2, _, _ = ClosestPoint(dv, df).query(at, exact=True)
+        return yuv_psnr(np.einsum("nk,nkj->nj", b2, c[df[f2]]), truth)["y"]
+
+    other, other_col = surface_samples(source, 100_000, seed=9)
+    at_vertices = [measure(c, sv, scol) for c in (point, fitted)]
+    between = [measure(c, other, other_col) for c in (point, fitted)]
+    pattern = [measure(c, other, _stripes(other)) for c in (point, fitted)]
+    assert at_vertices[1] > at_vertices[0] + 3.0, at_vertices  # measured: 36.9 -> 41.2 dB
+    assert between[1] > between[0] + 2.5, between  # 41.7 -> 45.8
+    assert pattern[1] > pattern[0] + 3.0, pattern  # 37.1 -> 41.2
+    assert at_vertices[1] < between[1] + 1.0  # not tuned to the measure's points
+    # fitted to the source's vertices themselves, the same mesh overfits them
+    overfit = fit_vertex_colors(dv, df, sv, scol, point, prior_weight=0.01)
+    assert measure(overfit, sv, scol) > measure(overfit, other, other_col) + 10.0
+
+
 def test_fill_unseen_at_the_ends_and_never_seen():
     from pano4d.track.color import fill_unseen
 

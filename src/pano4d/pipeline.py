@@ -471,7 +471,7 @@ def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progre
         opts.iterations = iterations
     key = _digest_arrays(anim.faces, anim.vertices, *(() if colors is None else (colors.colors, colors.seen))) + json.dumps(
         {k: v for k, v in vars(opts).items() if k != "progress"}, sort_keys=True, default=str) + (
-        "" if colors is None else f"color_bpvf={color_bpvf},at-decoded") + (
+        "" if colors is None else f"color_bpvf={color_bpvf},at-decoded,fit") + (
         "" if colors is None or colors.kind != "texture" or texture is None else f",texture={texture}")
     # one segment: the run's stream itself; several: each segment's, packed after (_pack_stage)
     stream_path = out / "sequence.p4d" if not tag else out / "work" / f"sequence{tag}.p4d"
@@ -491,7 +491,7 @@ def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progre
             # the decoded vertices lie off the scan by the geometry's coding error: a wider distance
             # test than the tracked transfer's (which decides what was seen, kept here)
             at = transfer_colors(tr, [src / x for x in names], progress=progress, skip=skip, at=dec.vertices,
-                                 seen=colors.seen, max_distance=DECODED_COLOR_DISTANCE_M)
+                                 seen=colors.seen, max_distance=DECODED_COLOR_DISTANCE_M, fit=True)
             stream, rep.color = add_colors(stream, at.colors, dataclasses.replace(opts, bpvf=color_bpvf))
             rep.color.seconds["resample_at_decoded"] = time.perf_counter() - t0 - rep.color.seconds["total"]
             rep.color.seconds["total"] = time.perf_counter() - t0

@@ -130,3 +130,85 @@ def yuv_psnr(decoded: np.ndarray, truth: np.ndarray) -> dict[str, float]:
     a = rgb_to_ycbcr(np.clip(decoded, 0, 1)) * 255.0
     b = rgb_to_ycbcr(np.clip(truth, 0, 1)) * 255.0
     return {k: psnr(a[:, i], b[:, i], 255.0) for i, k in enumerate("yuv")}
+
+
+#: :func:`fit_vertex_colors`' pull towards the prior colour, per vertex, in units of one
+#: sample's weight (a vertex of a mesh as fine as the source gathers about 5 samples at
+#: :data:`FIT_SAMPLES_PER_VERTEX`): it keeps a vertex no sample reaches at its prior and damps
+#: the fit's overshoot. Measured on a held-out 48-frame dance, colour coded at 0.8 bpvf
+#: (``docs/color.md``): 0.05, 0.3, 1, 2, 4 gave 38.85 (rate control took 0.87 bpvf), 38.93,
+#: 38.70, 38.50, 38.28 dB at the scans' vertices and 40.83, 41.33, 41.30, 41.23, 41.12 dB in
+#: rendered views; point-sampling 37.67 and 40.62 dB.
+FIT_PRIOR_WEIGHT = 0.3
+#: Area samples of the source's colour per source vertex for a fit (:func:`surface_samples`).
+FIT_SAMPLES_PER_VERTEX = 4
+
+
+def surface_samples(mesh: Mesh, count: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Points drawn uniformly over a coloured mesh's area, and its colour at them.
+
+    Returns
+    -------
+    points : ``(count, 3)``
+    colors : ``(count, 3) float32`` sRGB in [0, 1] (vertex colours interpolated, or the texture).
+    """
+    rng = np.random.default_rng(seed)
+    tri = np.asarray(mesh.vertices, np.float64)[np.asarray(mesh.faces, np.int64)]
+    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    face = rng.choice(len(tri), int(count), p=area / area.sum())
+    r1, r2 = np.sqrt(rng.random(int(count))), rng.random(int(count))
+    bary = np.stack([1 - r1, r1 * (1 - r2), r1 * r2], 1)
+    return np.einsum("nk,nkj->nj", bary, tri[face]), surface_colors(mesh, face, bary)
+
+
+def fit_vertex_colors(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, colors: np.ndarray,
+                      prior: np.ndarray, prior_weight: float = FIT_PRIOR_WEIGHT, max_distance: float | None = None
+                      ) -> np.ndarray:
+    """Per-vertex colours whose barycentric interpolation best reproduces colour samples.
+
+    Each sample is tied to its closest point on the mesh (exact point-triangle distance);
+    the vertex colours ``c`` minimise ``sum_p |B_p c - s_p|^2 + w sum_v |c_v - prior_v|^2``,
+    ``B_p`` the sample's barycentric row: with samples drawn over a source surface's area
+    (:func:`surface_samples`), the least-squares projection of the source's colour onto the
+    mesh's piecewise-linear colours (what a player interpolates).
+
+    Point-sampling the source at the vertices instead interpolates twice (the source's
+    triangles, then the mesh's) and blurs the detail between vertices. Fitting to the
+    source's *vertices* alone, on a mesh with about as many vertices, overfits them: on two
+    10k-vertex spheres carrying 3-4.5 cm stripes it reached 58 dB at those vertices and 40 dB
+    between them, which area samples avoid (``tests/test_color.py``).
+
+    Parameters
+    ----------
+    vertices, faces
+        ``(V, 3)`` metres, ``(F, 3)``: the mesh that will carry the colours.
+    points, colors
+        ``(P, 3)`` sample positions (metres) and ``(P, C)`` their values.
+    prior
+        ``(V, C)`` the colours a vertex keeps where no sample reaches it (e.g. point-sampled).
+    prior_weight
+        ``w`` above, per vertex, in units of one sample's weight.
+    max_distance
+        Samples farther than this from the mesh (metres) are ignored (another surface's).
+
+    Returns
+    -------
+    ``(V, C) float32``, clipped to [0, 1].
+    """
+    import scipy.sparse as sp
+    from scipy.sparse.linalg import spsolve
+
+    from pano4d.ops.closest import ClosestPoint
+
+    v = np.asarray(vertices, np.float64)
+    f = np.asarray(faces, np.int64)
+    c0 = np.asarray(prior, np.float64)
+    face, bary, _, dist = ClosestPoint(v, f).query(np.asarray(points, np.float64), exact=True)
+    keep = np.ones(len(face), bool) if max_distance is None else dist <= max_distance
+    n_keep = int(keep.sum())
+    a = sp.csr_matrix((bary[keep].ravel(), (np.repeat(np.arange(n_keep), 3), f[face[keep]].ravel())),
+                      shape=(n_keep, len(v)))
+    w = float(prior_weight)
+    lhs = (a.T @ a + w * sp.identity(len(v))).tocsc()
+    sol = spsolve(lhs, a.T @ np.asarray(colors, np.float64)[keep] + w * c0)
+    return np.clip(np.asarray(sol).reshape(c0.shape), 0.0, 1.0).astype(np.float32)

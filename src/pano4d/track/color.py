@@ -26,7 +26,7 @@ from scipy.spatial import cKDTree
 
 from pano4d.io.mesh import Mesh, load_mesh
 from pano4d.ops.closest import ClosestPoint, barycentric_to_points
-from pano4d.ops.color import surface_colors
+from pano4d.ops.color import FIT_SAMPLES_PER_VERTEX, fit_vertex_colors, surface_colors, surface_samples
 from pano4d.track.tracker import Tracked
 
 #: A tracked vertex counts as seen in a frame when its confidence is at least this ...
@@ -112,7 +112,7 @@ def fill_unseen(colors: np.ndarray, seen: np.ndarray, points: np.ndarray | None 
 def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | Mesh] | Callable[[int], Mesh],
                     min_confidence: float = MIN_CONFIDENCE, max_distance: float = MAX_DISTANCE_M,
                     progress: bool = False, skip: Sequence[int] = (), at: np.ndarray | None = None,
-                    seen: np.ndarray | None = None) -> TrackedColors:
+                    seen: np.ndarray | None = None, fit: bool = False) -> TrackedColors:
     """The scans' colours carried by the tracked vertices (module docstring).
 
     Parameters
@@ -137,6 +137,13 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
         positions differ by the geometry's coding error).
     seen
         ``(N, V) bool`` to combine with the test above (e.g. the tracked transfer's ``seen``).
+    fit
+        Instead of the scan's colour at each vertex's point, the least-squares fit of the
+        vertex colours to the scan's colour over its area
+        (:func:`pano4d.ops.color.fit_vertex_colors`, :data:`~pano4d.ops.color.FIT_SAMPLES_PER_VERTEX`
+        samples per scan vertex, those within ``max_distance`` of the tracked surface): the
+        colours whose interpolation over the tracked (or ``at``) triangles is closest to the
+        scan's. Unseen vertices are filled from other frames as without it.
 
     Returns
     -------
@@ -179,6 +186,10 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
         else:
             f, b, _, dist = ClosestPoint(m.vertices, m.faces).query(np.asarray(at[n], np.float64), exact=True)
         colors[n] = surface_colors(m, f, b)
+        if fit:
+            pts, cols = surface_samples(m, FIT_SAMPLES_PER_VERTEX * m.n_vertices, seed=n)
+            colors[n] = fit_vertex_colors(tracked.vertices[n] if at is None else at[n], tracked.faces, pts, cols,
+                                          colors[n], max_distance=max_distance)
         ok[n] = (tracked.confidence[n] >= min_confidence) & ~tracked.outlier[n] & (dist <= max_distance)
     if seen is not None:
         ok &= np.asarray(seen, bool)
