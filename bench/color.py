@@ -4,12 +4,14 @@ what studios store today.
 For each motion (``pano4d synth motion --color``: 15-20k-vertex ``mc`` scans, 30 fps, a held-out
 subject; the albedo of :mod:`pano4d.synth.color` under a per-frame flicker and sensor noise):
 
-* ``pano4d run`` at 1 bpvf for the geometry and ``--color-bpvf`` for the colour (default 0.8):
+* ``pano4d run`` at ``--bpvf`` for the geometry (default 1.2, on 48-frame clips) and
+  ``--color-bpvf`` for the colour (default 0.8):
   Y/U/V-PSNR of the decoded colour at every scan vertex's closest decoded point against the
   scan's own colour (the worst frame too), bits by kind, Mbit/s, and the colour's share of the
   run's time (transfer + the colour's encoding + its evaluation, against the rest of the run);
-* the rate-PSNR curve: the run's colour (sampled at the decoded vertices, as the run codes it)
-  coded at several colour rates onto the run's geometry;
+* the rate-PSNR curve: the run's colour (fitted at the decoded vertices, as the run codes it,
+  and point-sampled there, as it did before) uncoded (the ceiling) and coded at several colour
+  rates onto the run's geometry;
 * baselines, in the same run: **Draco per frame with colour** (each input scan with its
   vertex colours, positions at 11 bits, the colours requantised to the fewest bits that reach
   our Y-PSNR); **trajectory PCA** of the same colours (Y'CbCr, clustered, 12-bit
@@ -25,8 +27,8 @@ Writes ``docs/benchmarks/color.{json,md}``. Runs resume (``bench/work/color``).
 
 Usage::
 
-    python bench/color.py        # dance (16 frames, with the rate-PSNR curve), boxing, kick (10), wave textured (10)
-    python bench/color.py --motions dance --textured "" --frames 8
+    python bench/color.py        # dance (with the rate-PSNR curve), boxing, kick (48 frames), wave textured (20)
+    python bench/color.py --motions dance --textured "" --frames 16 --bpvf 3
     python bench/color.py --motions "" --merge   # the textured motion alone, the other rows kept
 """
 
@@ -190,6 +192,46 @@ def rate_curve(run_dir: Path, scans: list, rates: list[float]) -> list[dict]:
     return out
 
 
+def fit_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: float, every: int = 4) -> list[dict]:
+    """The fit's prior weight (:data:`pano4d.ops.color.FIT_PRIOR_WEIGHT`) against the colour
+    uncoded and coded at ``rate``: Y-PSNR at the scans' vertices (all frames) and in rendered
+    views (every ``every``-th frame, inside both silhouettes). A weight ``< 0``: point-sampled."""
+    import functools
+
+    import pano4d.ops.color as oc
+    import pano4d.track.color as tc
+    from pano4d._atomic import load_npz
+    from pano4d.codec import EncodeOptions, add_colors, decode
+    from pano4d.eval.color import rendered_psnr
+    from pano4d.io.mesh import Mesh
+
+    dec = load_npz(run_dir / "decoded.npz")
+    base = (run_dir / "sequence.p4d").read_bytes()
+    picked = range(0, len(scans), every)
+
+    def measure(c: np.ndarray) -> dict:
+        ys = _psnr_at_scans(dec["vertices"], dec["faces"], c, scans)
+        rend = [rendered_psnr(Mesh(dec["vertices"][n], dec["faces"], "decoded", colors=c[n]), scans[n])["y_both"]
+                for n in picked]
+        return {"y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys)), "rendered_y_both": float(np.mean(rend))}
+
+    out = []
+    original = tc.fit_vertex_colors
+    try:
+        for w in weights:
+            tc.fit_vertex_colors = functools.partial(oc.fit_vertex_colors, prior_weight=w) if w >= 0 else original
+            col = _colors_at_decoded(run_dir, scans, fit=w >= 0)
+            stream, rep = add_colors(base, col, EncodeOptions(bpvf=rate, device="cpu"))
+            row = {"prior_weight": w, "uncoded": measure(col), "coded": measure(decode(stream).colors),
+                   "color_bpvf": 8.0 * rep.n_bytes / (col.shape[0] * col.shape[1]), "code_size": rep.code_size}
+            out.append(row)
+            print(f"  fit weight {w}: uncoded Y {row['uncoded']['y_psnr_mean']:.2f}, coded {row['color_bpvf']:.3f} bpvf "
+                  f"Y {row['coded']['y_psnr_mean']:.2f}, rendered {row['coded']['rendered_y_both']:.2f} dB", flush=True)
+    finally:
+        tc.fit_vertex_colors = original
+    return out
+
+
 def pca_curve(run_dir: Path, scans: list, components: list[int]) -> list[dict]:
     from pano4d._atomic import load_npz
 
@@ -245,7 +287,7 @@ def jpeg_draco(scans: list, qualities: list[int], samples: int = 100_000) -> lis
 
 
 def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: float, curves: bool,
-                 bpvf: float = 3.0, texture_kbps: float | None = None) -> dict:
+                 bpvf: float = 3.0, texture_kbps: float | None = None, fit_weights: list[float] | None = None) -> dict:
     from pano4d.pipeline import TextureSettings, run_sequence
 
     folder = work / f"{motion}_{color}_{frames}f_{bpvf:g}bpvf"  # one per clip and geometry rate (runs resume)
@@ -298,6 +340,14 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
                    "pca": pca_curve(run_dir, scans, [3, 6, 12])}
             cache.write_text(json.dumps(cur))
             row.update(cur)
+    if fit_weights:
+        cache = folder / "fit_sweep.json"
+        sw = json.loads(cache.read_text()) if cache.exists() else {}
+        if sw.get("weights") != fit_weights or sw.get("rate") != color_bpvf:
+            sw = {"weights": fit_weights, "rate": color_bpvf, "every": 4,
+                  "rows": fit_weight_sweep(run_dir, scans, fit_weights, color_bpvf)}
+            cache.write_text(json.dumps(sw))
+        row["fit_sweep"] = sw
     return row
 
 
@@ -345,6 +395,18 @@ def _md(res: dict) -> str:
                                  f"{8 * d['bytes'] / vf:.3f} per input vertex | {d['y_psnr_mean']:.2f} / "
                                  f"{d['y_psnr_min']:.2f} |")
             lines.append("")
+            if r.get("fit_sweep"):
+                sw = r["fit_sweep"]
+                lines += [f"Fit prior weight (`FIT_PRIOR_WEIGHT`), colour coded at {sw['rate']} bpvf; rendered: "
+                          f"inside both silhouettes, every {sw['every']}th frame:", "",
+                          "| prior weight | uncoded Y / rendered dB | coded bpvf (code size) | coded Y mean / worst dB | coded rendered dB |",
+                          "|---|---|---|---|---|"]
+                for w in sw["rows"]:
+                    name = "point-sampled" if w["prior_weight"] < 0 else f"{w['prior_weight']:g}"
+                    lines.append(f"| {name} | {w['uncoded']['y_psnr_mean']:.2f} / {w['uncoded']['rendered_y_both']:.2f} | "
+                                 f"{w['color_bpvf']:.3f} ({w['code_size']}) | {w['coded']['y_psnr_mean']:.2f} / "
+                                 f"{w['coded']['y_psnr_min']:.2f} | {w['coded']['rendered_y_both']:.2f} |")
+                lines.append("")
         if "jpeg_draco" in r:
             lines += [f"## Textured: {r['motion']}", "", f"Stream: {r['bpvf']:.2f} bpvf, {r['mbit_per_s']:.2f} Mbit/s, "
                       f"point-sampled Y-PSNR {r['y_psnr_mean']:.2f} dB ({r['texture_note']}).", "",
@@ -384,7 +446,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--motions", default="dance,boxing,kick")
     ap.add_argument("--textured", default="wave")
-    ap.add_argument("--frames", default="16,10,10", help="frames of each coloured motion (one number: all)")
+    ap.add_argument("--frames", default="48", help="frames of each coloured motion (one number: all)")
     ap.add_argument("--texture-frames", type=int, default=20)
     ap.add_argument("--texture-kbps", type=float, default=1500.0, help="the texture video's rate (pano4d run's default)")
     ap.add_argument("--texture-bpvf", type=float, default=1.5, help="the textured motion's geometry rate")
@@ -392,9 +454,11 @@ def main() -> int:
                     "(a row is a motion, its input kind and its frame count)")
     ap.add_argument("--curves", default="dance", help="motions that get the rate-PSNR curve")
     ap.add_argument("--color-bpvf", type=float, default=0.8)
-    ap.add_argument("--bpvf", type=float, default=3.0, help="the geometry's rate: clips of 10-16 frames cannot be "
-                    "coded at 1 bpvf (the connectivity alone costs 1.2)")
+    ap.add_argument("--bpvf", type=float, default=1.2, help="the geometry's rate: clips of 10-16 frames cannot be "
+                    "coded at 1.2 bpvf (the connectivity alone costs 1.2 at 16 frames): give them 3")
     ap.add_argument("--no-curves", action="store_true")
+    ap.add_argument("--fit-weights", default="", help="motions with curves also get a sweep of the colour fit's prior "
+                    "weight at --color-bpvf (e.g. -1,0.05,0.3,1,2,4; -1: point-sampled)")
     ap.add_argument("--work", type=Path, default=ROOT / "bench" / "work" / "color")
     ap.add_argument("--out", type=Path, default=OUT)
     a = ap.parse_args()
@@ -405,8 +469,9 @@ def main() -> int:
     fr = [int(x) for x in str(a.frames).split(",")]
     fr = fr + [fr[-1]] * (len(motions) - len(fr))
     for m, nf in zip(motions, fr):
-        res["motions"].append(bench_motion(a.work, m, nf, "vertex", a.color_bpvf,
-                                           not a.no_curves and m in a.curves.split(","), a.bpvf))
+        curves = not a.no_curves and m in a.curves.split(",")
+        res["motions"].append(bench_motion(a.work, m, nf, "vertex", a.color_bpvf, curves, a.bpvf,
+                                           fit_weights=[float(w) for w in a.fit_weights.split(",") if w] if curves else None))
     for m in [x for x in a.textured.split(",") if x]:
         res["motions"].append(bench_motion(a.work, m, a.texture_frames, "texture", a.color_bpvf, False, a.texture_bpvf,
                                            a.texture_kbps))

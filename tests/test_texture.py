@@ -93,6 +93,33 @@ def _frames(n=6, size=64):
                     * 255, 0, 255).astype(np.uint8) for t in range(n)]
 
 
+def test_rate_search_finds_the_smallest_meeting_parameter_in_few_encodes():
+    """Rate control's search over the constant-quality parameter: on falling rate curves (log-
+    linear with noise, slopes -0.03 to -0.2 a step, targets inside and outside the range) it
+    returns what a scan of every value returns, never encodes one value twice, and needs fewer
+    encodes on average than bisection's 6 over SVT-AV1's 1..63."""
+    from pano4d.codec.video import smallest_meeting
+
+    rng = np.random.default_rng(0)
+    counts = []
+    for _ in range(400):
+        slope, c, noise = rng.uniform(-0.2, -0.03), rng.uniform(5, 12), rng.uniform(0, 0.03)
+        rates = np.minimum.accumulate(np.exp(c + slope * np.arange(1, 64) + noise * rng.normal(size=63)))
+        target = float(np.exp(rng.uniform(c + slope * 70, c + 5 * -slope)))
+        calls: list[int] = []
+
+        def rate_at(q: int, calls=calls, rates=rates) -> float:
+            calls.append(q)
+            return float(rates[q - 1])
+
+        got = smallest_meeting(rate_at, 1, 63, target)
+        want = next((q for q in range(1, 64) if rates[q - 1] <= target), 63)
+        assert got == want and len(set(calls)) == len(calls)
+        counts.append(len(calls))
+    assert np.mean(counts) < 4.5 and max(counts) <= 10  # measured: 3.9 and 8
+    assert smallest_meeting(lambda q: 1.0, 1, 63, 2.0) == 1 and smallest_meeting(lambda q: 3.0, 1, 63, 2.0) == 63
+
+
 @pytest.mark.parametrize("codec", ["libsvtav1", "libx264"])
 def test_video_round_trip_is_deterministic_and_meets_its_rate(codec):
     from pano4d.codec.video import check_video, decode_video, encode_video

@@ -7,9 +7,9 @@ stream's ``TXTR`` section (``docs/format.md``): WebM for AV1 (the default) and V
 which a browser's ``<video>`` plays as it is, MP4 for H.264 and HEVC.
 
 The codec is chosen by measurement (``bench/texture_codec.py`` ->
-``docs/benchmarks/texture_codec.md``); rate control bisects the encoder's constant-quality
-parameter until the file meets a bit rate, so a short clip meets its rate as well as a
-long one.
+``docs/benchmarks/texture_codec.md``); rate control searches the encoder's constant-quality
+parameter for the best quality whose file meets a bit rate (:func:`smallest_meeting`), so a
+short clip meets its rate as well as a long one.
 """
 
 from __future__ import annotations
@@ -93,6 +93,72 @@ def _encode_once(frames: Callable[[], Iterable[np.ndarray]], size: int, fps: flo
     return buf.getvalue()
 
 
+#: The rate's fall per step of the constant-quality parameter before two files measure it:
+#: ``d ln(rate) / d q`` (SVT-AV1 and x264 on the wave atlas: about -0.08 to -0.12).
+PRIOR_LOG_SLOPE = -0.1
+
+
+def smallest_meeting(rate_at: Callable[[int], float], lo: int, hi: int, target: float) -> int:
+    """The smallest integer ``q`` in ``[lo, hi]`` with ``rate_at(q) <= target``, for a rate that
+    falls with ``q`` (``hi`` when none meets): a search that interpolates ``ln(rate)`` linearly
+    in ``q`` between the files it has (regula falsi on integers, the bracket always shrinking)
+    and stops once it holds a meeting ``q`` whose neighbour below does not. On the wave atlas
+    it takes 3-4 encodes where bisection over SVT-AV1's 63 steps took 6.
+
+    Parameters
+    ----------
+    rate_at
+        The rate of the file at ``q`` (each call may encode: the search calls it once per ``q``
+        and never for a ``q`` it already knows).
+    lo, hi
+        The parameter's range (best quality first).
+    target
+        The rate to meet.
+    """
+    import math
+
+    seen: dict[int, float] = {}
+
+    def r(q: int) -> float:
+        if q not in seen:
+            seen[q] = rate_at(q)
+        return seen[q]
+
+    ok, bad = hi + 1, lo - 1  # smallest q known to meet, largest known not to
+    q = (lo + hi) // 2
+    sides: list[bool] = []
+    while True:
+        sides.append(r(q) <= target)
+        if sides[-1]:
+            ok = min(ok, q)
+        else:
+            bad = max(bad, q)
+        if bad >= hi:
+            return hi
+        if ok == bad + 1:
+            return ok
+        two_sided = ok <= hi and bad >= lo
+        if two_sided and len(sides) >= 3 and sides[-1] == sides[-2] == sides[-3]:
+            # the interpolation keeps landing on one side (regula falsi's slow end): halve
+            nxt = (bad + ok) // 2
+        else:
+            # where ln(rate) crosses ln(target): through the bracket's two ends once both are
+            # measured, else extrapolated from the two files nearest it (the prior slope
+            # while there is one), and at least as far as the last step
+            if two_sided:
+                a, b = bad, ok
+            else:
+                near = sorted(seen, key=lambda x: abs(x - (ok if ok <= hi else bad)))[:2]
+                a, b = near[0], (near[1] if len(near) > 1 else None)
+            ra = math.log(max(seen[a], 1e-9))
+            slope = PRIOR_LOG_SLOPE if b is None else (math.log(max(seen[b], 1e-9)) - ra) / (b - a)
+            nxt = int(math.ceil(a + (math.log(target) - ra) / min(slope, -1e-6) - 1e-9))
+            if not two_sided and b is not None:
+                last = abs(a - b)
+                nxt = min(nxt, a - last) if ok <= hi else max(nxt, a + last)
+        q = min(max(nxt, bad + 1, lo), ok - 1, hi)  # strictly inside the bracket: it shrinks
+
+
 def encode_video(frames: Callable[[], Iterable[np.ndarray]], n_frames: int, size: int, fps: float,
                  codec: str = DEFAULT_CODEC, kbps: float | None = None, quality: int | None = None
                  ) -> tuple[bytes, VideoReport]:
@@ -110,8 +176,9 @@ def encode_video(frames: Callable[[], Iterable[np.ndarray]], n_frames: int, size
     codec
         One of :data:`CODECS`.
     kbps
-        Target bit rate, kbit/s: the best quality whose file is within it (bisection over the
-        constant-quality parameter; the lowest quality when none is).
+        Target bit rate, kbit/s: the best quality whose file is within it
+        (:func:`smallest_meeting` over the constant-quality parameter; the lowest quality when
+        none is).
     quality
         The constant-quality parameter itself (``kbps`` must be ``None``); default the middle
         of the range.
@@ -134,24 +201,15 @@ def encode_video(frames: Callable[[], Iterable[np.ndarray]], n_frames: int, size
         q = (lo + hi) // 2 if quality is None else int(np.clip(quality, lo, hi))
         data = _encode_once(frames, size, fps, codec, q)
         return data, VideoReport(codec, q, len(data), rate(data), 1)
-    # the smallest quality parameter (best quality) whose file meets the rate; the file size
-    # falls with the parameter (monotone up to encoder noise, which bisection tolerates)
-    tries = 0
-    best: tuple[int, bytes] | None = None
-    a, b = lo, hi
-    while a <= b:
-        m = (a + b) // 2
-        data = _encode_once(frames, size, fps, codec, m)
-        tries += 1
-        if rate(data) <= kbps:
-            best = (m, data)
-            b = m - 1
-        else:
-            a = m + 1
-    if best is None:
-        best = (hi, _encode_once(frames, size, fps, codec, hi))
-        tries += 1
-    q, data = best
+    files: dict[int, bytes] = {}
+
+    def at(q: int) -> float:
+        if q not in files:
+            files[q] = _encode_once(frames, size, fps, codec, q)
+        return rate(files[q])
+
+    q = smallest_meeting(at, lo, hi, kbps)
+    data, tries = files[q], len(files)
     return data, VideoReport(codec, q, len(data), rate(data), tries)
 
 
