@@ -166,7 +166,7 @@ def fit_vertex_colors(vertices: np.ndarray, faces: np.ndarray, points: np.ndarra
                       ) -> np.ndarray:
     """Per-vertex colours whose barycentric interpolation best reproduces colour samples.
 
-    Each sample is tied to its closest point on the mesh (exact point-triangle distance);
+    Each sample is tied to its closest point on the mesh;
     the vertex colours ``c`` minimise ``sum_p |B_p c - s_p|^2 + w sum_v |c_v - prior_v|^2``,
     ``B_p`` the sample's barycentric row: with samples drawn over a source surface's area
     (:func:`surface_samples`), the least-squares projection of the source's colour onto the
@@ -203,7 +203,10 @@ def fit_vertex_colors(vertices: np.ndarray, faces: np.ndarray, points: np.ndarra
     v = np.asarray(vertices, np.float64)
     f = np.asarray(faces, np.int64)
     c0 = np.asarray(prior, np.float64)
-    face, bary, _, dist = ClosestPoint(v, f).query(np.asarray(points, np.float64), exact=True)
+    # candidate closest points, exact for samples on or near the surface (what a fit is
+    # given): on a decoded dance frame (68k samples of its scan) the same distances as the
+    # exact pass to the last digit, in 0.26 s against 1.29
+    face, bary, _, dist = ClosestPoint(v, f).query(np.asarray(points, np.float64))
     keep = np.ones(len(face), bool) if max_distance is None else dist <= max_distance
     n_keep = int(keep.sum())
     a = sp.csr_matrix((bary[keep].ravel(), (np.repeat(np.arange(n_keep), 3), f[face[keep]].ravel())),
