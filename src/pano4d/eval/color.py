@@ -15,7 +15,7 @@ import numpy as np
 
 from pano4d.io.mesh import Mesh
 from pano4d.ops.closest import ClosestPoint
-from pano4d.ops.color import sample_texture, surface_colors, yuv_psnr
+from pano4d.ops.color import sample_texture, surface_colors, surface_samples, yuv_psnr
 
 #: Points sampled on a textured scan (the issue's MPEG-style measure asks for at least 100k).
 TEXTURE_SAMPLES = 100_000
@@ -37,14 +37,7 @@ def scan_color_points(scan: Mesh, samples: int = TEXTURE_SAMPLES, seed: int = 0)
         return scan.vertices[used], scan.colors[used].astype(np.float32)
     if scan.color_kind != "texture":
         raise ValueError(f"{scan.name or 'scan'} has no colour")
-    rng = np.random.default_rng(seed)
-    tri = scan.vertices[scan.faces]
-    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
-    face = rng.choice(scan.n_faces, samples, p=area / area.sum())
-    r1, r2 = np.sqrt(rng.random(samples)), rng.random(samples)
-    bary = np.stack([1 - r1, r1 * (1 - r2), r1 * r2], 1)
-    pts = np.einsum("nk,nkj->nj", bary, tri[face])
-    return pts, surface_colors(scan, face, bary)
+    return surface_samples(scan, samples, seed)
 
 
 def color_fidelity(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray | None, scan: Mesh,
