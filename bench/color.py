@@ -147,10 +147,12 @@ def pca_colors(colors: np.ndarray, faces: np.ndarray, components: int) -> tuple[
     return nbytes, np.clip(ycbcr_to_rgb(rec), 0, 1).astype(np.float32)
 
 
-def _colors_at_decoded(run_dir: Path, scans: list, fit: bool = True) -> np.ndarray:
+def _colors_at_decoded(run_dir: Path, scans: list, fit: bool = True, prior_weight: float | None = None) -> np.ndarray:
     """The scans' colour at the run's decoded vertices (what the run codes, ``pano4d.pipeline``:
-    fitted over each scan's area; ``fit=False``: point-sampled at each vertex, before 2026-12-22)."""
+    fitted over each scan's area; ``fit=False``: point-sampled at each vertex, before 2026-12-22;
+    ``prior_weight``: the fit's, default :data:`pano4d.ops.color.FIT_PRIOR_WEIGHT`)."""
     from pano4d._atomic import load_npz
+    from pano4d.ops.color import FIT_PRIOR_WEIGHT
     from pano4d.pipeline import DECODED_COLOR_DISTANCE_M
     from pano4d.track import load_tracked
     from pano4d.track.color import transfer_colors
@@ -158,8 +160,8 @@ def _colors_at_decoded(run_dir: Path, scans: list, fit: bool = True) -> np.ndarr
     tr = load_tracked(run_dir / "anim.npz")
     seen = load_npz(run_dir / "work" / "colors.npz")["seen"]
     dec = load_npz(run_dir / "decoded.npz")
-    return transfer_colors(tr, scans, at=dec["vertices"], seen=seen, max_distance=DECODED_COLOR_DISTANCE_M,
-                           fit=fit).colors
+    return transfer_colors(tr, scans, at=dec["vertices"], seen=seen, max_distance=DECODED_COLOR_DISTANCE_M, fit=fit,
+                           fit_prior_weight=FIT_PRIOR_WEIGHT if prior_weight is None else prior_weight).colors
 
 
 def rate_curve(run_dir: Path, scans: list, rates: list[float]) -> list[dict]:
@@ -196,10 +198,6 @@ def fit_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: flo
     """The fit's prior weight (:data:`pano4d.ops.color.FIT_PRIOR_WEIGHT`) against the colour
     uncoded and coded at ``rate``: Y-PSNR at the scans' vertices (all frames) and in rendered
     views (every ``every``-th frame, inside both silhouettes). A weight ``< 0``: point-sampled."""
-    import functools
-
-    import pano4d.ops.color as oc
-    import pano4d.track.color as tc
     from pano4d._atomic import load_npz
     from pano4d.codec import EncodeOptions, add_colors, decode
     from pano4d.eval.color import rendered_psnr
@@ -216,19 +214,14 @@ def fit_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: flo
         return {"y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys)), "rendered_y_both": float(np.mean(rend))}
 
     out = []
-    original = tc.fit_vertex_colors
-    try:
-        for w in weights:
-            tc.fit_vertex_colors = functools.partial(oc.fit_vertex_colors, prior_weight=w) if w >= 0 else original
-            col = _colors_at_decoded(run_dir, scans, fit=w >= 0)
-            stream, rep = add_colors(base, col, EncodeOptions(bpvf=rate, device="cpu"))
-            row = {"prior_weight": w, "uncoded": measure(col), "coded": measure(decode(stream).colors),
-                   "color_bpvf": 8.0 * rep.n_bytes / (col.shape[0] * col.shape[1]), "code_size": rep.code_size}
-            out.append(row)
-            print(f"  fit weight {w}: uncoded Y {row['uncoded']['y_psnr_mean']:.2f}, coded {row['color_bpvf']:.3f} bpvf "
-                  f"Y {row['coded']['y_psnr_mean']:.2f}, rendered {row['coded']['rendered_y_both']:.2f} dB", flush=True)
-    finally:
-        tc.fit_vertex_colors = original
+    for w in weights:
+        col = _colors_at_decoded(run_dir, scans, fit=w >= 0, prior_weight=max(w, 0.0))
+        stream, rep = add_colors(base, col, EncodeOptions(bpvf=rate, device="cpu"))
+        row = {"prior_weight": w, "uncoded": measure(col), "coded": measure(decode(stream).colors),
+               "color_bpvf": 8.0 * rep.n_bytes / (col.shape[0] * col.shape[1]), "code_size": rep.code_size}
+        out.append(row)
+        print(f"  fit weight {w}: uncoded Y {row['uncoded']['y_psnr_mean']:.2f}, coded {row['color_bpvf']:.3f} bpvf "
+              f"Y {row['coded']['y_psnr_mean']:.2f}, rendered {row['coded']['rendered_y_both']:.2f} dB", flush=True)
     return out
 
 

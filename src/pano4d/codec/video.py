@@ -94,7 +94,8 @@ def _encode_once(frames: Callable[[], Iterable[np.ndarray]], size: int, fps: flo
 
 
 #: The rate's fall per step of the constant-quality parameter before two files measure it:
-#: ``d ln(rate) / d q`` (SVT-AV1 and x264 on the wave atlas: about -0.08 to -0.12).
+#: ``d ln(rate) / d q``. On the wave atlas (``docs/benchmarks/texture_codec.json``) SVT-AV1
+#: falls by 0.06-0.09 a step, VP9 by 0.10-0.11, HEVC and H.264 by 0.14-0.21.
 PRIOR_LOG_SLOPE = -0.1
 
 
@@ -102,8 +103,9 @@ def smallest_meeting(rate_at: Callable[[int], float], lo: int, hi: int, target: 
     """The smallest integer ``q`` in ``[lo, hi]`` with ``rate_at(q) <= target``, for a rate that
     falls with ``q`` (``hi`` when none meets): a search that interpolates ``ln(rate)`` linearly
     in ``q`` between the files it has (regula falsi on integers, the bracket always shrinking)
-    and stops once it holds a meeting ``q`` whose neighbour below does not. On the wave atlas
-    it takes 3-4 encodes where bisection over SVT-AV1's 63 steps took 6.
+    and stops once it holds a meeting ``q`` whose neighbour below does not. On random falling
+    rate curves (its test) it takes 3.9 encodes on average, on the 20-frame wave atlas 5,
+    where bisection over SVT-AV1's 63 steps takes 6.
 
     Parameters
     ----------
@@ -201,11 +203,10 @@ def encode_video(frames: Callable[[], Iterable[np.ndarray]], n_frames: int, size
         q = (lo + hi) // 2 if quality is None else int(np.clip(quality, lo, hi))
         data = _encode_once(frames, size, fps, codec, q)
         return data, VideoReport(codec, q, len(data), rate(data), 1)
-    files: dict[int, bytes] = {}
+    files: dict[int, bytes] = {}  # smallest_meeting asks for each q once
 
     def at(q: int) -> float:
-        if q not in files:
-            files[q] = _encode_once(frames, size, fps, codec, q)
+        files[q] = _encode_once(frames, size, fps, codec, q)
         return rate(files[q])
 
     q = smallest_meeting(at, lo, hi, kbps)

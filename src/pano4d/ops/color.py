@@ -136,9 +136,9 @@ def yuv_psnr(decoded: np.ndarray, truth: np.ndarray) -> dict[str, float]:
 #: sample's weight (a vertex of a mesh as fine as the source gathers about 5 samples at
 #: :data:`FIT_SAMPLES_PER_VERTEX`): it keeps a vertex no sample reaches at its prior and damps
 #: the fit's overshoot. Measured on a held-out 48-frame dance, colour coded at 0.8 bpvf
-#: (``docs/color.md``): 0.05, 0.3, 1, 2, 4 gave 38.85 (rate control took 0.87 bpvf), 38.93,
-#: 38.70, 38.50, 38.28 dB at the scans' vertices and 40.83, 41.33, 41.30, 41.23, 41.12 dB in
-#: rendered views; point-sampling 37.67 and 40.62 dB.
+#: (``bench/color.py --fit-weights``, ``docs/benchmarks/color.md``): 0.05, 0.3, 1, 4 gave
+#: 38.85 (rate control took 0.87 bpvf), 38.92, 38.70, 38.29 dB at the scans' vertices and
+#: 40.81, 41.33, 41.31, 41.14 dB in rendered views; point-sampling 37.67 and 40.62 dB.
 FIT_PRIOR_WEIGHT = 0.3
 #: Area samples of the source's colour per source vertex for a fit (:func:`surface_samples`).
 FIT_SAMPLES_PER_VERTEX = 4

@@ -26,7 +26,13 @@ from scipy.spatial import cKDTree
 
 from pano4d.io.mesh import Mesh, load_mesh
 from pano4d.ops.closest import ClosestPoint, barycentric_to_points
-from pano4d.ops.color import FIT_SAMPLES_PER_VERTEX, fit_vertex_colors, surface_colors, surface_samples
+from pano4d.ops.color import (
+    FIT_PRIOR_WEIGHT,
+    FIT_SAMPLES_PER_VERTEX,
+    fit_vertex_colors,
+    surface_colors,
+    surface_samples,
+)
 from pano4d.track.tracker import Tracked
 
 #: A tracked vertex counts as seen in a frame when its confidence is at least this ...
@@ -112,7 +118,8 @@ def fill_unseen(colors: np.ndarray, seen: np.ndarray, points: np.ndarray | None 
 def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | Mesh] | Callable[[int], Mesh],
                     min_confidence: float = MIN_CONFIDENCE, max_distance: float = MAX_DISTANCE_M,
                     progress: bool = False, skip: Sequence[int] = (), at: np.ndarray | None = None,
-                    seen: np.ndarray | None = None, fit: bool = False) -> TrackedColors:
+                    seen: np.ndarray | None = None, fit: bool = False,
+                    fit_prior_weight: float = FIT_PRIOR_WEIGHT) -> TrackedColors:
     """The scans' colours carried by the tracked vertices (module docstring).
 
     Parameters
@@ -144,6 +151,9 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
         samples per scan vertex, those within ``max_distance`` of the tracked surface): the
         colours whose interpolation over the tracked (or ``at``) triangles is closest to the
         scan's. Unseen vertices are filled from other frames as without it.
+    fit_prior_weight
+        The fit's pull towards the point-sampled colour
+        (:data:`~pano4d.ops.color.FIT_PRIOR_WEIGHT`).
 
     Returns
     -------
@@ -189,7 +199,7 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
         if fit:
             pts, cols = surface_samples(m, FIT_SAMPLES_PER_VERTEX * m.n_vertices, seed=n)
             colors[n] = fit_vertex_colors(tracked.vertices[n] if at is None else at[n], tracked.faces, pts, cols,
-                                          colors[n], max_distance=max_distance)
+                                          colors[n], prior_weight=fit_prior_weight, max_distance=max_distance)
         ok[n] = (tracked.confidence[n] >= min_confidence) & ~tracked.outlier[n] & (dist <= max_distance)
     if seen is not None:
         ok &= np.asarray(seen, bool)
