@@ -166,7 +166,7 @@ def test_a_mesh_far_over_the_target_is_clustered_then_decimated():
     target = S[1].n_vertices
     v, f = simplify(np.asarray(big.vertices), np.asarray(big.faces), target)
     assert 0.5 * target < len(v) <= target
-    d = ClosestPoint(v, f).query(np.asarray(big.vertices), exact=True)[3]
+    d = ClosestPoint(v, f).query(np.asarray(big.vertices))[3]
     edge = float(m.edges_unique_length.mean())
     assert d.mean() < 0.1 * edge and d.max() < 1.5 * edge, (d.mean(), d.max(), edge)
     assert abs(trimesh.Trimesh(v, f, process=False).volume / m.volume - 1) < 0.05

@@ -215,7 +215,7 @@ def _tracked_on(frames: list[trimesh.Trimesh], ref: trimesh.Trimesh, offsets: li
     ff = np.zeros((N, V), np.int64)
     fb = np.zeros((N, V, 3), np.float32)
     for n, fr in enumerate(frames):
-        face, bary, _, _ = ClosestPoint(np.asarray(fr.vertices), np.asarray(fr.faces)).query(verts[n], exact=True)
+        face, bary, _, _ = ClosestPoint(np.asarray(fr.vertices), np.asarray(fr.faces)).query(verts[n])
         ff[n], fb[n] = face, bary
     return Tracked(np.asarray(ref.faces), verts, 0, ff, fb, np.ones((N, V), np.float32), np.zeros((N, V), bool),
                    [f"f{n}" for n in range(N)])
@@ -296,7 +296,7 @@ def test_fitted_vertex_colours_beat_point_sampling_everywhere_not_only_at_the_sa
     sv, sf, dv, df = (np.asarray(x) for x in (src.vertices, src.faces, dst.vertices, dst.faces))
     scol = np.clip(_stripes(sv) + rng.normal(0, 1.5 / 255, sv.shape), 0, 1).astype(np.float32)
     source = Mesh(sv, sf, "source", colors=scol)
-    f, b, _, _ = ClosestPoint(sv, sf).query(dv, exact=True)
+    f, b, _, _ = ClosestPoint(sv, sf).query(dv)
     point = surface_colors(source, f, b)
     pts, cols = surface_samples(source, 4 * len(sv), seed=5)
     fitted = fit_vertex_colors(dv, df, pts, cols, point)
@@ -305,7 +305,7 @@ def test_fitted_vertex_colours_beat_point_sampling_everywhere_not_only_at_the_sa
     np.testing.assert_allclose(far, point, atol=1e-6)  # every sample 5 cm off: ignored, the prior kept
 
     def measure(c, at, truth):
-        f2, b2, _, _ = ClosestPoint(dv, df).query(at, exact=True)
+        f2, b2, _, _ = ClosestPoint(dv, df).query(at)
         return yuv_psnr(np.einsum("nk,nkj->nj", b2, c[df[f2]]), truth)["y"]
 
     other, other_col = surface_samples(source, 100_000, seed=9)

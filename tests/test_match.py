@@ -319,22 +319,6 @@ def test_reduced_basis_matches_the_full_one(posed, body_model):
     assert laplacian_basis(v, f, 20, resolution=len(v)).sample is None  # nothing to reduce: the full basis
 
 
-def test_light_closest_point_query_near_the_surface(posed, body_model):
-    """The reduced basis' interpolation query (4 centroids, 1 vertex fan) on a decimated body."""
-    import fast_simplification
-
-    from pano4d.ops.closest import ClosestPoint
-
-    v, f = posed[0], np.asarray(body_model.faces)
-    dv, df = fast_simplification.simplify(v.astype(np.float32), f.astype(np.int32), target_reduction=0.7)
-    cp = ClosestPoint(np.asarray(dv, np.float64), np.asarray(df, np.int64))
-    full = cp.query(v)[3]
-    light = cp.query(v, k=4, rings=1)[3]
-    assert np.all(light >= full - 1e-12)  # never better than the wider search
-    excess = light - full  # metres; measured: 98.5 % exact, 99.9th percentile 3.8 mm, max 8.9 mm
-    assert np.mean(excess <= 1e-9) > 0.98 and np.percentile(excess, 99.9) < 0.005 and excess.max() < 0.015
-
-
 def test_zoomout_keeps_an_exact_map(blob):
     from pano4d.match import Correspondence, ZoomOutSettings
     from pano4d.match.zoomout import zoomout_refine

@@ -15,12 +15,10 @@ def test_closest_point_matches_trimesh(sphere, posed, body_model):
     q = np.concatenate([q, rng.normal(0, 0.4, (200, 3))])
     face, bary, point, dist = ClosestPoint(m.vertices, m.faces).query(q)
     ref_p, ref_d, _ = trimesh.proximity.closest_point(m, q)
-    # near-surface queries (what ground truth needs): never farther than trimesh's answer
-    # (trimesh's own R-tree search is itself approximate and sometimes misses a closer face)
-    near = ref_d < 0.05
-    assert np.all(dist[near] <= ref_d[near] + 1e-9)
-    assert np.mean(np.isclose(dist[near], ref_d[near], atol=1e-9)) > 0.95
-    assert np.all(dist <= ref_d + 1e-3)
+    # never farther than trimesh's answer, near the surface or far from it (trimesh's own
+    # R-tree search is itself approximate and sometimes misses a closer face)
+    assert np.all(dist <= ref_d + 1e-9)
+    assert np.mean(np.isclose(dist, ref_d, atol=1e-9)) > 0.95
     assert np.allclose(barycentric_to_points(m.vertices, m.faces, face, bary), point)
     assert np.all(bary >= -1e-9) and np.allclose(bary.sum(1), 1)
 
@@ -41,11 +39,15 @@ def test_closest_point_handles_degenerate_triangles():
     face, bary, point, dist = ClosestPoint(v, f).query(q)
     assert np.all(np.isfinite(bary)) and np.all(np.isfinite(dist))
     assert np.isclose(dist[1], 0.3) and np.isclose(dist[2], 0.0)
+    with pytest.raises(ValueError, match="without triangles"):
+        ClosestPoint(v, np.zeros((0, 3), np.int64))
+    with pytest.raises(ValueError, match="outside"):
+        ClosestPoint(v, [[0, 1, 5]])
 
 
 def test_moved_index_answers_as_a_fresh_one():
     """``ClosestPoint.moved`` (the registration's detail step re-queries a deforming mesh pass
-    after pass) shares the vertex-to-face table and answers exactly as an index built anew."""
+    after pass) shares the triangles and answers exactly as an index built anew."""
     m = trimesh.creation.icosphere(subdivisions=3)
     v, f = np.asarray(m.vertices), np.asarray(m.faces)
     rng = np.random.default_rng(0)
@@ -53,7 +55,7 @@ def test_moved_index_answers_as_a_fresh_one():
     w = v * (1 + 0.3 * v[:, :1]) + rng.normal(0, 0.01, v.shape)  # bent and noisy
     q = rng.normal(0, 0.7, (500, 3))
     moved, fresh = cp.moved(w), ClosestPoint(w, f)
-    assert moved._vf is cp._vf and moved.vertices is not cp.vertices
+    assert moved.faces is cp.faces and moved.vertices is not cp.vertices
     for a, b in zip(moved.query(q), fresh.query(q), strict=True):
         assert np.array_equal(a, b)
     assert np.array_equal(cp.query(q)[0], ClosestPoint(v, f).query(q)[0])  # the original is untouched
@@ -137,10 +139,8 @@ def _brute_closest(q, v, f):
 
 @pytest.mark.parametrize("which", ["small", "stretched", "body"])
 def test_exact_closest_point_equals_brute_force(which, posed, body_model):
-    """exact=True: the distance over all triangles, for points near, inside and far from
-    the surface; the default query is exact near the surface. "stretched": a few vertices
-    pulled far out (the long triangles of a merged contact), so the triangles' radii span
-    several of the exact pass's radius groups."""
+    """The distance over all triangles, for points near, inside and far from the surface.
+    "stretched": a few vertices pulled far out (the long triangles of a merged contact)."""
     rng = np.random.default_rng(1)
     if which in ("small", "stretched"):
         m = trimesh.creation.icosphere(3 if which == "stretched" else 2)
@@ -157,18 +157,14 @@ def test_exact_closest_point_equals_brute_force(which, posed, body_model):
     q = np.concatenate([near, far])
     ref = _brute_closest(q, v, f)
     cp = ClosestPoint(v, f)
-    d_exact = cp.query(q, exact=True)[3]
-    np.testing.assert_allclose(d_exact, ref, rtol=0, atol=1e-12)
-    if which == "stretched":
-        assert len(cp._buckets()) >= 3
-    d_fast = cp.query(q)[3]
-    np.testing.assert_allclose(d_fast[:n], ref[:n], rtol=0, atol=1e-12)  # near the surface: exact
-    assert np.all(d_fast >= ref - 1e-12)  # never below the truth anywhere
+    face, bary, point, d = cp.query(q)
+    np.testing.assert_allclose(d, ref, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(barycentric_to_points(v, f, face, bary), point, rtol=0, atol=1e-12)
 
 
-def test_exact_pass_far_from_the_mesh_is_exact_and_bounded_in_memory():
-    """A frame 10 m from its scan (a teleported frame): every triangle lies in every query's
-    ball; the exact pass tests them in bounded groups instead of listing the mesh per query."""
+def test_closest_points_far_from_the_mesh_are_exact_and_bounded_in_memory():
+    """A frame 10 m from its scan (a teleported frame): exact, and no per-query lists of the
+    mesh's triangles."""
     import tracemalloc
 
     m = trimesh.creation.icosphere(subdivisions=5, radius=0.5)  # 20k triangles
@@ -178,10 +174,10 @@ def test_exact_pass_far_from_the_mesh_is_exact_and_bounded_in_memory():
     q = rng.normal(size=(8000, 3))
     q = 10.0 * q / np.linalg.norm(q, axis=1, keepdims=True) + [10.0, 0, 0]
     tracemalloc.start()
-    face, bary, _, d = cp.query(q, exact=True)
+    face, bary, _, d = cp.query(q)
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
-    assert peak < 300e6, peak  # listing every ball would hold 8000 lists of 20,480 triangles
+    assert peak < 300e6, peak  # 8000 lists of 20,480 triangles would be 1.3 GB
     tri = v[f]
     for i in rng.choice(len(q), 24, replace=False):  # brute force over every triangle
         b = closest_point_triangles(np.repeat(q[i][None], len(f), 0), tri[:, 0], tri[:, 1], tri[:, 2])

@@ -64,7 +64,7 @@ def color_fidelity(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray |
     ``{"y", "u", "v"}`` dB and ``"points"`` (how many were compared).
     """
     pts, truth = scan_color_points(scan, samples, seed)
-    face, bary, _, _ = ClosestPoint(np.asarray(vertices, np.float64), np.asarray(faces)).query(pts, exact=True)
+    face, bary, _, _ = ClosestPoint(np.asarray(vertices, np.float64), np.asarray(faces)).query(pts)
     if texture is not None and uv is not None:
         got = sample_texture(texture, np.einsum("nk,nkj->nj", bary, np.asarray(uv, np.float64)[face]))
     else:

@@ -89,17 +89,17 @@ def scan_distances(vertices: np.ndarray, faces: np.ndarray, scan, keep_closest: 
     symmetric Hausdorff distance); metres. With ``keep_closest``, also ``scan_used`` (the
     scan's vertices a face uses, ``(V_s,) bool``) and, for those, their closest points on the
     frame: ``closest_face (U,)``, ``closest_bary (U, 3)`` (the colour measure reuses them).
-    Closest points are exact
-    (:meth:`~pano4d.ops.closest.ClosestPoint.query` with ``exact=True``): a maximum is where
-    a near-optimal triangle would show.
+    Closest points are exact over all triangles
+    (:meth:`~pano4d.ops.closest.ClosestPoint.query`): a maximum is where a near-optimal
+    triangle would show.
     """
     from pano4d.surface import Surface
 
     s = scan if isinstance(scan, Surface) else Surface(scan[0], scan[1], validate=False)
     used = np.zeros(len(vertices), bool)
     used[np.asarray(faces).ravel()] = True  # vertices no triangle uses are not on the surface
-    d_to = s.closest.query(np.asarray(vertices, np.float64)[used], exact=True)[3]
-    f_from, b_from, _, d_from = ClosestPoint(vertices, faces).query(s.vertices[s.used], exact=True)
+    d_to = s.closest.query(np.asarray(vertices, np.float64)[used])[3]
+    f_from, b_from, _, d_from = ClosestPoint(vertices, faces).query(s.vertices[s.used])
     out = {"to_scan_mean": float(d_to.mean()), "to_scan_max": float(d_to.max()),
            "from_scan_mean": float(d_from.mean()), "from_scan_max": float(d_from.max()),
            "mean": float(0.5 * (d_to.mean() + d_from.mean())), "hausdorff": float(max(d_to.max(), d_from.max()))}

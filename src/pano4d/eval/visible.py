@@ -168,7 +168,7 @@ def coverage(vertices: np.ndarray, faces: np.ndarray, scan_vertices: np.ndarray,
         keep[:] = False
         keep[np.asarray(scan_faces).ravel()] = True
     d = np.full(len(sv), np.nan)
-    d[keep] = ClosestPoint(vertices, faces).query(sv[keep], exact=True)[3]
+    d[keep] = ClosestPoint(vertices, faces).query(sv[keep])[3]
     return Coverage(d)
 
 

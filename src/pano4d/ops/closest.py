@@ -1,21 +1,21 @@
 """Closest points on a triangle mesh, as (face, barycentric coordinates).
 
-trimesh's ``closest_point`` answers the same query through an R-tree with per-query
-Python work; on a 13k-vertex body and 20k query points it takes seconds
-(``bench/synth.py`` measures both). This kernel gathers candidate triangles from a
-KD-tree on vertices and centroids and solves point-triangle distances in a compiled
-loop (numba).
-Candidates are local (nearest centroids and the fans of the nearest vertices), so the
-answer is exact for query points near a mesh of fairly uniform triangles (scans, bodies:
-what ground truth needs); far from a mesh with very large triangles it may pick a
-near-optimal face. Exactness on bodies is checked against trimesh in the tests.
+The search is libigl's AABB tree (``igl.AABB``), exact over all triangles. It replaced a
+kernel of our own (candidate triangles from KD-trees on vertices and centroids, then an
+exact pass over every triangle in reach), measured on a 15k-vertex scan: 100k surface
+points in 0.31 s against 3.2 s for our exact pass and 0.65 s for its candidate pass alone,
+the same distances to 2e-16. trimesh's ``closest_point`` (an R-tree with per-query Python
+work) takes seconds for 20k points and misses a closer face now and then.
+The barycentric coordinates of the answer come from a compiled point-triangle kernel
+(numba) on the triangle libigl names; it also answers per-row triangle lists
+(:func:`closest_point_triangles`), which no mesh library does.
 """
 
 from __future__ import annotations
 
+import igl
 import numba as nb
 import numpy as np
-from scipy.spatial import cKDTree
 
 
 @nb.njit(cache=True, inline="always")
@@ -132,92 +132,42 @@ class ClosestPoint:
     Parameters
     ----------
     vertices
-        ``(V, 3)`` positions.
+        ``(V, 3)`` positions, metres (any unit: distances come back in it).
     faces
-        ``(F, 3)`` triangles.
+        ``(F, 3)`` triangles, ``F >= 1``; degenerate ones (slivers, points) are allowed.
     """
 
     def __init__(self, vertices: np.ndarray, faces: np.ndarray) -> None:
-        self.faces = np.ascontiguousarray(faces, np.int64)
-        n_vertices = len(vertices)
-        # vertex -> incident faces, padded (CSR would be leaner; bodies have valence <= ~12)
-        order = np.argsort(self.faces.ravel(), kind="stable")
-        fv = self.faces.ravel()[order]
-        counts = np.bincount(fv, minlength=n_vertices)
-        width = int(counts.max()) if counts.size else 1
-        self._vf = -np.ones((n_vertices, width), np.int64)
-        starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-        rank = np.arange(fv.size) - starts[fv]
-        self._vf[fv, rank] = order // 3
+        self.faces = np.ascontiguousarray(faces, np.int64).reshape(-1, 3)
+        if not len(self.faces):
+            raise ValueError("closest points: a mesh without triangles")
         self._place(vertices)
 
     def moved(self, vertices: np.ndarray) -> ClosestPoint:
-        """The same mesh with its vertices at ``vertices (V, 3)``: a new index that shares
-        the connectivity's vertex-to-face table (a deforming mesh queried pass after pass)."""
-        if len(vertices) != len(self._vf):
-            raise ValueError(f"moved: {len(vertices)} vertices for a mesh of {len(self._vf)}")
+        """The same mesh with its vertices at ``vertices (V, 3)``: a new index on the same
+        triangles (a deforming mesh queried pass after pass)."""
+        if len(vertices) != len(self.vertices):
+            raise ValueError(f"moved: {len(vertices)} vertices for a mesh of {len(self.vertices)}")
         out = object.__new__(ClosestPoint)
-        out.faces, out._vf = self.faces, self._vf
+        out.faces = self.faces
         out._place(vertices)
         return out
 
     def _place(self, vertices: np.ndarray) -> None:
-        self.vertices = np.ascontiguousarray(vertices, np.float64)
-        tri = self.vertices[self.faces]
-        self._centroids = tri.mean(axis=1)
-        self._ctree = cKDTree(self._centroids)
-        self._vtree = cKDTree(self.vertices)
-        edge = np.linalg.norm(tri[:, 1] - tri[:, 0], axis=1)
-        self._max_edge = float(edge.max()) if edge.size else 0.0
-        # every point of a triangle lies within its radius of its centroid (the exact pass)
-        self._radius = np.linalg.norm(tri - self._centroids[:, None], axis=2).max(1) if tri.size else np.zeros(0)
-        self._buckets_cache: list | None = None
+        self.vertices = np.ascontiguousarray(vertices, np.float64).reshape(-1, 3)
+        if len(self.faces) and (self.faces.min() < 0 or self.faces.max() >= len(self.vertices)):
+            raise ValueError(f"closest points: a triangle names a vertex outside 0..{len(self.vertices) - 1}")
+        self._tree = igl.AABB()
+        self._tree.init(self.vertices, self.faces)
 
-    def _buckets(self) -> list[tuple[np.ndarray, cKDTree, float]]:
-        """The triangles grouped by radius (centroid to farthest corner), each group doubling
-        the last one's bound: ``(triangle ids, centroid tree, largest radius)`` per group.
-
-        The exact pass searches each group with its own reach. One global reach (the largest
-        triangle's) made every query's ball as wide as the worst sliver's: on a tracked frame
-        with a few stretched triangles (a merged contact) the exact pass took 10-50x the
-        candidate pass; per group, a ball is as wide as its triangles need."""
-        if self._buckets_cache is None:
-            r = self._radius
-            out = []
-            if len(r):
-                bound = max(2.0 * float(np.median(r)), 1e-12)
-                level = np.maximum(np.ceil(np.log2(np.maximum(r, 1e-300) / bound)), 0).astype(np.int64)
-                for lv in np.unique(level):
-                    ids = np.flatnonzero(level == lv)
-                    out.append((ids, cKDTree(self._centroids[ids]), float(r[ids].max())))
-            self._buckets_cache = out
-        return self._buckets_cache
-
-    def query(self, points: np.ndarray, k: int = 8, chunk: int = 65536, rings: int = 4, exact: bool = False
-              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Closest surface point of every query point.
-
-        Guarantee: with ``exact=True`` the answer is the closest point over all triangles
-        (up to floating-point ties; tested against brute force). Without it, the closest
-        point over the candidates below: exact for points on or near the surface (tested:
-        ground truth and scan distances query such points), possibly a near-optimal
-        triangle for points far from it.
+    def query(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The closest surface point of every query point, exact over all triangles (up to
+        floating-point ties; tested against brute force near, inside and far from the mesh).
 
         Parameters
         ----------
         points
             ``(N, 3)`` query points.
-        k
-            Candidate triangles from the ``k`` nearest centroids, plus the triangles around
-            the ``rings`` nearest vertices.
-        rings
-            Number of nearest vertices whose incident triangles are candidates (fewer:
-            faster, still exact for points on or very near the surface).
-        exact
-            A second pass over every triangle whose centroid lies within the first pass's
-            distance plus the largest centroid-to-corner distance: no triangle outside that
-            ball can be closer, so the result is the true closest point. Costs little near
-            the surface (the ball holds a few triangles) and up to all triangles far from it.
 
         Returns
         -------
@@ -231,79 +181,15 @@ class ClosestPoint:
             Euclidean distance to it.
         """
         q = np.ascontiguousarray(np.asarray(points, np.float64).reshape(-1, 3))
-        n = q.shape[0]
-        face = np.empty(n, np.int64)
-        bary = np.empty((n, 3))
-        for s in range(0, n, chunk):
-            e = min(n, s + chunk)
-            qq = q[s:e]
-            _, ic = self._ctree.query(qq, k=min(k, len(self._centroids)), workers=-1)
-            ic = np.atleast_2d(ic.reshape(len(qq), -1))
-            _, iv = self._vtree.query(qq, k=min(max(rings, 1), len(self.vertices)), workers=-1)
-            iv = np.atleast_2d(iv.reshape(len(qq), -1))
-            cand = np.ascontiguousarray(np.concatenate([ic, self._vf[iv].reshape(len(qq), -1)], axis=1))
-            _closest_on_candidates(qq, self.vertices, self.faces, cand, face[s:e], bary[s:e])
-            if exact:
-                self._exact_pass(qq, face[s:e], bary[s:e])
+        if not len(q):
+            return np.zeros(0, np.int64), np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0)
+        _, face, _ = self._tree.squared_distance(self.vertices, self.faces, q)
+        face = np.ascontiguousarray(face, np.int64).reshape(-1)
+        bary = np.empty((len(q), 3))
+        # the coordinates on libigl's triangle (the same point, and defined on slivers)
+        _closest_on_candidates(q, self.vertices, self.faces, face[:, None].copy(), face, bary)
         point = np.einsum("ij,ijk->ik", bary, self.vertices[self.faces[face]])
         return face, bary, point, np.linalg.norm(point - q, axis=1)
-
-
-    #: candidate (query, triangle) pairs one group of the exact pass may hold (32 MB of indices)
-    EXACT_BUDGET = 4_000_000
-
-    def _exact_pass(self, q: np.ndarray, face: np.ndarray, bary: np.ndarray) -> None:
-        """Re-solve each query over all triangles that could beat its current answer.
-
-        Memory is bounded whatever the distances: the balls' sizes are counted first
-        (``return_length``, no lists), and queries are re-solved in groups of at most
-        :attr:`EXACT_BUDGET` candidate pairs. A query far from the mesh (a frame 10 m from its
-        scan) has every triangle in its ball; it is then tested against all of them, a few
-        hundred queries at a time, instead of listing the whole mesh for every query.
-        """
-        cur = np.einsum("ij,ijk->ik", bary, self.vertices[self.faces[face]])
-        dist = np.linalg.norm(cur - q, axis=1) * (1 + 1e-9) + 1e-12
-        buckets = self._buckets()
-        # per radius group: the triangles whose centroid lies within the answer's distance
-        # plus the group's largest radius (no triangle outside can be closer)
-        sizes_b = [np.asarray(tree.query_ball_point(q, dist + reach, workers=-1, return_length=True), np.int64)
-                   for _, tree, reach in buckets]
-        sizes = np.sum(sizes_b, axis=0) if sizes_b else np.zeros(len(q), np.int64)
-        # most queries need no more than their first answer: only those with other
-        # triangles in reach are re-solved, grouped by ball size to bound the padding
-        todo = np.flatnonzero(sizes > 1)
-        if not len(todo):
-            return
-        F = len(self.faces)
-        todo = todo[np.argsort(sizes[todo], kind="stable")]
-        start = 0
-        while start < len(todo):
-            width = int(sizes[todo[min(len(todo) - 1, start + 4095)]]) + 1
-            n = max(1, min(4096, self.EXACT_BUDGET // width, len(todo) - start))
-            grp = todo[start:start + n]
-            start += n
-            width = int(sizes[grp].max()) + 1
-            if width > F // 2:  # nearly every triangle: test them all, without listing balls
-                cand = np.broadcast_to(np.arange(F, dtype=np.int64), (len(grp), F)).copy()
-            else:
-                rows, flat = [], []
-                for ids, tree, reach in buckets:
-                    balls = tree.query_ball_point(q[grp], dist[grp] + reach, workers=-1)
-                    lens = np.fromiter((len(b) for b in balls), np.int64, len(balls))
-                    if lens.sum():
-                        rows.append(np.repeat(np.arange(len(grp)), lens))
-                        flat.append(ids[np.concatenate([np.asarray(b, np.int64) for b in balls])])
-                cand = -np.ones((len(grp), width), np.int64)
-                if rows:
-                    r_all, f_all = np.concatenate(rows), np.concatenate(flat)
-                    order = np.argsort(r_all, kind="stable")
-                    r_all, f_all = r_all[order], f_all[order]
-                    lens = np.bincount(r_all, minlength=len(grp))
-                    cand[r_all, np.arange(len(r_all)) - np.repeat(np.cumsum(lens) - lens, lens)] = f_all
-                cand[:, -1] = face[grp]  # the first answer stays a candidate: never worse
-            f_out, b_out = np.empty(len(grp), np.int64), np.empty((len(grp), 3))
-            _closest_on_candidates(np.ascontiguousarray(q[grp]), self.vertices, self.faces, cand, f_out, b_out)
-            face[grp], bary[grp] = f_out, b_out
 
 
 def barycentric_to_points(vertices: np.ndarray, faces: np.ndarray, face: np.ndarray, bary: np.ndarray

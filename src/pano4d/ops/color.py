@@ -203,9 +203,6 @@ def fit_vertex_colors(vertices: np.ndarray, faces: np.ndarray, points: np.ndarra
     v = np.asarray(vertices, np.float64)
     f = np.asarray(faces, np.int64)
     c0 = np.asarray(prior, np.float64)
-    # candidate closest points, exact for samples on or near the surface (what a fit is
-    # given): on a decoded dance frame (68k samples of its scan) the same distances as the
-    # exact pass to the last digit, in 0.26 s against 1.29
     face, bary, _, dist = ClosestPoint(v, f).query(np.asarray(points, np.float64))
     keep = np.ones(len(face), bool) if max_distance is None else dist <= max_distance
     n_keep = int(keep.sum())

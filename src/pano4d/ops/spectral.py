@@ -88,10 +88,8 @@ def _reduced_basis(v: np.ndarray, f: np.ndarray, k: int, resolution: int) -> Spe
         b = _full_basis(dv, df, k)
     except ValueError:
         return None
-    # Candidates: the 4 nearest centroids and the fan of the nearest vertex. The query points
-    # lie on the original surface, a fraction of an edge from the decimated one, so this is
-    # nearly exact and faster than a wider query (docs/design-notes.md, reduced-basis-query).
-    face, bary, _, _ = ClosestPoint(dv, df).query(v, k=4, rings=1)
+    # each vertex's closest point on the decimated surface (exact)
+    face, bary, _, _ = ClosestPoint(dv, df).query(v)
     # as a sparse (V, V_d) interpolation matrix: an order of magnitude faster than the einsum
     # over the gathered (V, 3, K) corner vectors, the same values (reduced-basis-query)
     W = sp.csr_matrix((bary.ravel(), (np.repeat(np.arange(len(v)), 3), df[face].ravel())), shape=(len(v), len(dv)))

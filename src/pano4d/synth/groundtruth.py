@@ -41,7 +41,7 @@ def scan_ground_truth(scan_vertices: np.ndarray, template_vertices: np.ndarray, 
     distance : ``(S,) float64``
         Scan-to-template distance, metres.
     """
-    face, bary, _, dist = ClosestPoint(template_vertices, template_faces).query(scan_vertices, exact=True)
+    face, bary, _, dist = ClosestPoint(template_vertices, template_faces).query(scan_vertices)
     return face, bary, dist
 
 

@@ -194,7 +194,7 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
             pts = barycentric_to_points(m.vertices, m.faces, f, b)
             dist = np.linalg.norm(pts - tracked.vertices[n], axis=1)
         else:
-            f, b, _, dist = ClosestPoint(m.vertices, m.faces).query(np.asarray(at[n], np.float64), exact=True)
+            f, b, _, dist = ClosestPoint(m.vertices, m.faces).query(np.asarray(at[n], np.float64))
         colors[n] = surface_colors(m, f, b)
         if fit:
             pts, cols = surface_samples(m, FIT_SAMPLES_PER_VERTEX * m.n_vertices, seed=n)

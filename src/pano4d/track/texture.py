@@ -143,9 +143,7 @@ def transfer_texture(points: Callable[[int], np.ndarray] | np.ndarray, faces: np
             continue
         scan = frames(n)
         p = tm.points(get_points(n), faces)
-        # points on the decoded surface, near the scan: local candidates suffice (on the wave
-        # atlas, 1M texels, 3e-6 of them 0.9 mm farther than the exact answer; 1.0 s vs 7.5 s)
-        f, b, _, dist = ClosestPoint(scan.vertices, scan.faces).query(p, k=4, rings=2)
+        f, b, _, dist = ClosestPoint(scan.vertices, scan.faces).query(p)
         vals[n] = np.rint(np.clip(surface_colors(scan, f, b), 0, 1) * 255).astype(np.uint8)
         seen[n] = tri_seen[n] & (dist <= max_distance)
     never = ~seen.any(axis=0)
