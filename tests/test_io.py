@@ -104,3 +104,27 @@ def test_outputs_get_the_permissions_of_the_users_umask(tmp_path, sphere):
         mode = stat.S_IMODE(os.stat(tmp_path / name).st_mode)
         assert mode == 0o666 & ~_atomic._umask(), oct(mode)  # not mkstemp's 0600
         assert mode & stat.S_IRGRP or _atomic._umask() & stat.S_IRGRP  # readable by others unless umask says no
+
+
+def test_save_npz_writes_what_numpy_reads_stored_or_deflated(tmp_path):
+    """``save_npz`` writes numpy's own ``.npz`` (read back by ``np.load`` without pickles),
+    deflated or stored (the tracker's per-frame files); object arrays are refused and leave
+    no file."""
+    from pano4d._atomic import load_npz, save_npz
+
+    rng = np.random.default_rng(0)
+    arrays = {"a": rng.normal(size=(300, 3)).astype(np.float32), "b": np.arange(7, dtype=np.int64),
+              "s": np.array('{"k": 1}'), "e": np.zeros((0, 3))}
+    sizes = {}
+    for name, kw in {"deflated": {}, "stored": {"compressed": False}}.items():
+        save_npz(tmp_path / f"{name}.npz", **kw, **arrays)
+        with np.load(tmp_path / f"{name}.npz", allow_pickle=False) as z:
+            assert sorted(z.files) == sorted(arrays)
+            for k, v in arrays.items():
+                assert z[k].dtype == v.dtype and np.array_equal(z[k], v)
+        sizes[name] = (tmp_path / f"{name}.npz").stat().st_size
+    assert sizes["stored"] > sizes["deflated"]
+    assert load_npz(tmp_path / "stored.npz", ["b"])["b"].tolist() == list(range(7))
+    with pytest.raises(TypeError, match="refusing to pickle"):
+        save_npz(tmp_path / "obj.npz", o=np.array([{}, 1], dtype=object))
+    assert not (tmp_path / "obj.npz").exists() and not list(tmp_path.glob(".obj*"))

@@ -228,7 +228,7 @@ class FrameStore:
 
     def neighbour_map(self, n: int, n_vertices: int) -> np.ndarray | None:
         """Frame ``n``'s ``(V_prev,) int64`` map from its neighbour's scan, read alone (the file's
-        distance fields stay compressed); ``None`` as :meth:`get` gives it, or when the file
+        distance fields are not read); ``None`` as :meth:`get` gives it, or when the file
         holds no map from this store's neighbour of ``n``."""
         if self.neighbours[n] < 0:
             return None
@@ -241,7 +241,10 @@ class FrameStore:
         return z["neighbour_map"].astype(np.int64)
 
     def put(self, n: int, r: FrameResult) -> None:
-        save_npz(self.path(n), stats=np.array(json.dumps(r.stats)), **r.arrays())
+        # stored, not deflated: floats barely compress (a 19k-vertex march frame 6.3 MB stored,
+        # 5.4 MB at the default level, 5.5 at level 1) and deflating took 0.38 s (level 1: 0.22)
+        # against 0.01 s per frame
+        save_npz(self.path(n), compressed=False, stats=np.array(json.dumps(r.stats)), **r.arrays())
 
     def frame_geodesic(self) -> _LazyField:
         """A sequence whose item ``n`` reads frame ``n``'s distance fields from its file."""
