@@ -10,7 +10,9 @@ sequence stages (outlier re-solve, registration, smoothing) run once per variant
   alone, anchored only by the start at the reference);
 - the neighbour map's weight at 0 (the reference map alone, with the closest points);
 - the agreement gate (``agree_cm``): the reference map's points dropped where they are over
-  5 cm from the carried neighbour's, alone and with the reference weight at 1.0.
+  5 cm from the carried neighbour's, alone and with the reference weight at 1.0;
+- re-anchoring (``reanchor_share``) and releasing (``release_cm``) alone, and neither (the
+  tracker before 2026-12-22).
 
 Beside them, the two maps themselves against the truth, per frame:
 
@@ -53,6 +55,9 @@ VARIANTS = {
     "reference map alone (neighbour weight 0)": {"neighbour_weight": 0.0},
     "agreement gate 5 cm": {"agree_cm": 5.0},
     "agreement gate 5 cm and reference weight 1.0": {"agree_cm": 5.0, "reference_weight": 1.0},
+    "re-anchored 0.15": {"reanchor_share": 0.15, "release_cm": 0.0},
+    "released 5 cm": {"release_cm": 5.0, "reanchor_share": 0.0},
+    "neither (before 2026-12-22)": {"release_cm": 0.0, "reanchor_share": 0.0},
 }
 PATCHES = 60
 

@@ -327,6 +327,147 @@ def test_agreement_gate_drops_a_reference_patch_sent_elsewhere():
     assert err[5.0][:, ~tip].mean() <= err[0.0][:, ~tip].mean() + 1e-4
 
 
+def test_reanchoring_replaces_a_reference_map_that_lost_the_body():
+    """Frames 3-4's reference map sends 60 % of the tube elsewhere (a pose the descriptor did
+    not recognise), frame 2's only its end (15 %); the neighbour maps are right. With
+    ``reanchor_share`` 0.3 the map is solved again from the carried points on frames 3-4
+    alone (the callback is asked for those frames, the share recorded in the fit's stats),
+    and those frames land closer to the truth; with 0 it is never asked."""
+    from scipy.spatial import cKDTree
+
+    from pano4d.surface import Surface
+    from pano4d.track.register import register_sequence
+
+    v, f = _tube()
+    N = 5
+    deg = np.linspace(0.0, 40.0, N)
+    rests = [(v, f)] + [_tube(0.016 + 0.002 * (k % 3), 22 + 2 * (k % 4)) for k in range(1, N)]
+    scans = [Surface(_bend(sv, deg[k]), sf) for k, (sv, sf) in enumerate(rests)]
+    truth = np.stack([_bend(v, d) for d in deg])
+    maps = truth.copy()
+    rng = np.random.default_rng(0)
+    lost = {2: v[:, 2] > 0.21, 3: rng.random(len(v)) < 0.6, 4: rng.random(len(v)) < 0.6}
+    for k, m in lost.items():
+        maps[k][m] = truth[k][rng.permutation(np.flatnonzero(m))]  # sent to other parts of the tube
+    conf = np.ones(truth.shape[:2])
+    nb = {n: cKDTree(rests[n][0]).query(rests[n - 1][0])[1] for n in range(1, N)}
+    asked: list[int] = []
+
+    def reanchor(n, pts, c):
+        asked.append(n)
+        return truth[n], np.ones(len(pts))
+
+    err, stats = {}, {}
+    for share in (0.0, 0.3):
+        asked.clear()
+        st = RegisterSettings(smooth_ms=0.0, reanchor_share=share)
+        got = dict(register_sequence(scans, 0, maps.copy(), conf, lambda n: nb.get(n), st, fps=30.0,
+                                     reanchor=reanchor))
+        err[share] = np.linalg.norm(np.stack([got[n].vertices for n in range(N)]) - truth, axis=2).mean(1)
+        stats[share] = {n: got[n].stats.get("reanchored", 0.0) for n in range(1, N)}
+        if share == 0.0:
+            assert asked == []
+    assert sorted(asked) == [3, 4], asked
+    assert stats[0.3][1] == stats[0.3][2] == 0.0 and stats[0.3][3] > 0.3 and stats[0.3][4] > 0.3, stats
+    assert (err[0.3][3:] < err[0.0][3:]).all(), err
+    np.testing.assert_allclose(err[0.3][:3], err[0.0][:3], atol=1e-9)  # the other frames untouched
+
+
+def test_release_frees_a_part_the_chain_glued_elsewhere():
+    """Frames 1-2's scans lack the tube's last 10 cm and both maps put it on the tube's middle
+    (a hand merged into the thigh it touches); from frame 3 the end is scanned again and the
+    reference maps are right, but the chain carries the end along the middle. Without
+    releasing, the closest points bring it back over two frames (measured: 2.0 cm off on
+    frame 3, 0.45 on frame 4); with ``release_cm`` the lost part follows the reference's map
+    at once (0.17 and 0.12 cm), the released share is in frame 3's stats, and the frames
+    before are untouched."""
+    from scipy.spatial import cKDTree
+
+    from pano4d.surface import Surface
+    from pano4d.track.register import register_sequence
+
+    v, f = _tube()
+    N = 5
+    deg = np.linspace(0.0, 40.0, N)
+    rests = [(v, f)] + [_tube(0.016 + 0.002 * (k % 3), 22 + 2 * (k % 4)) for k in range(1, N)]
+    for k in (1, 2):  # the end not scanned
+        rv, rf = rests[k]
+        keep = ~(rv[rf][:, :, 2] > 0.2).any(1)
+        m = trimesh.Trimesh(rv, rf[keep], process=False)
+        m.remove_unreferenced_vertices()
+        rests[k] = (np.asarray(m.vertices), np.asarray(m.faces, np.int64))
+    scans = [Surface(_bend(sv, deg[k]), sf) for k, (sv, sf) in enumerate(rests)]
+    truth = np.stack([_bend(v, d) for d in deg])
+    tip = v[:, 2] > 0.2
+    maps = truth.copy()
+    for k in (1, 2):
+        maps[k][tip] = scans[k].closest.query(_bend(v[tip] - [0, 0, 0.25], deg[k]))[2]
+    conf = np.ones(truth.shape[:2])
+    nb = {n: cKDTree(rests[n][0]).query(rests[n - 1][0])[1] for n in range(1, N)}
+    gone = rests[0][0][:, 2] > 0.2
+    nb[1][gone] = cKDTree(rests[1][0]).query(rests[0][0][gone] - [0, 0, 0.25])[1]
+    err, released = {}, {}
+    for cm in (0.0, 5.0):
+        st = RegisterSettings(smooth_ms=0.0, release_cm=cm)
+        got = dict(register_sequence(scans, 0, maps.copy(), conf, lambda n: nb.get(n), st, fps=30.0))
+        err[cm] = np.linalg.norm(np.stack([got[n].vertices for n in range(N)]) - truth, axis=2)
+        released[cm] = [got[n].stats["released"] for n in range(1, N)]
+    glued, freed = err[0.0][3:, tip].mean(1), err[5.0][3:, tip].mean(1)
+    assert glued[0] > 0.01, glued  # the end left on the middle
+    assert (freed < 0.4 * glued).all() and freed.max() < 0.003, (freed, glued)
+    assert released[0.0] == [0.0] * (N - 1) and released[5.0][:2] == [0.0, 0.0] and released[5.0][2] > 0.05, released
+    np.testing.assert_allclose(err[5.0][:3], err[0.0][:3], atol=1e-9)
+
+
+def test_lost_parts_are_whole_graph_cells_off_the_carried_surface():
+    """``lost_parts``: reference-map points more than ``far`` from the carried surface mark
+    their graph cells lost when most of a cell's vertices do; a few stray points do not,
+    points with no confidence do not count, and a map that scatters the part (shuffled over
+    it: the right place, not the part's shape) releases nothing."""
+    from pano4d.track.deform import build_graph
+    from pano4d.track.register import lost_parts
+
+    v, f = _tube()
+    g = build_graph(v, f, 0.05, 4)
+    carried = v.copy()
+    tip = v[:, 2] > 0.2
+    carried[tip] -= [0, 0, 0.25]  # the chain put the end on the middle
+    ref = v.copy()
+    assert not lost_parts(ref, np.ones(len(v)), v, f, g.cell, 0.05, v).any()
+    lost = lost_parts(ref, np.ones(len(v)), carried, f, g.cell, 0.05, v)
+    assert lost[v[:, 2] > 0.27].all() and not lost[v[:, 2] < 0.2].any()  # the end, 5-10 cm off
+    stray = ref.copy()
+    rng = np.random.default_rng(0)
+    few = rng.choice(np.flatnonzero(~tip), 20, replace=False)
+    stray[few] += [0.2, 0, 0]  # 20 scattered map points sent 20 cm away
+    assert not lost_parts(stray, np.ones(len(v)), v, f, g.cell, 0.05, v).any()
+    assert not lost_parts(ref, np.zeros(len(v)), carried, f, g.cell, 0.05, v).any()
+    scattered = ref.copy()
+    scattered[tip] = ref[tip][rng.permutation(int(tip.sum()))]  # the end's points shuffled over the end
+    assert not lost_parts(scattered, np.ones(len(v)), carried, f, g.cell, 0.05, v)[v[:, 2] > 0.27].any()
+
+
+def test_reanchor_map_recovers_a_body_map_from_a_damaged_seed(posed, body_model):
+    """``reanchor_map``: ZoomOut seeded by a map of which 30 % points at random vertices, from
+    one pose of a body to another (the same connectivity: the identity is the truth), lands
+    far nearer the truth than its seed."""
+    from pano4d.match import ZoomOutSettings
+    from pano4d.surface import Surface
+    from pano4d.track.tracker import reanchor_map
+
+    f = np.asarray(body_model.faces)
+    a, b = Surface(posed[0], f), Surface(posed[1], f)
+    rng = np.random.default_rng(0)
+    seed = b.vertices.copy()
+    bad = rng.random(len(seed)) < 0.3
+    seed[bad] = b.vertices[rng.integers(0, len(seed), bad.sum())]
+    pts, conf = reanchor_map(a, b, seed, np.ones(len(seed)), ZoomOutSettings())
+    before = np.linalg.norm(seed - b.vertices, axis=1).mean()
+    after = np.linalg.norm(pts - b.vertices, axis=1).mean()
+    assert pts.shape == seed.shape and conf.shape == (len(seed),)
+    assert after < 0.2 * before, (before, after)
+
+
 def test_detail_step_bends_a_finger_the_graph_left_straight():
     """A finger-sized capsule (2 cm thick, 10 cm long) whose scan bends 35 degrees at the
     middle, below the graph's node spacing: the detail step brings the tip from 23 mm to

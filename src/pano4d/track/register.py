@@ -108,6 +108,25 @@ class RegisterSettings:
         but on the held-out spin kick and dance it changed nothing that matters
         (``bench/track_register.py``, ``docs/track.md``): the registration's robust weights
         already outvote such patches, and where the tracker goes wrong both maps are wrong.
+    reanchor_share
+        Re-anchoring (:func:`register_sequence`): where over this share of the carried
+        neighbour's reliable points (confidence over 0.5) lie more than 5 cm from the
+        reference's map, that map failed on the frame (a pose the descriptor does not
+        recognise: the body turned away, a limb in contact), and it is solved again for that
+        frame: ZoomOut from the reference to the frame seeded by the carried points (the
+        caller's ``reanchor``). 0: never. Chosen, not tuned: on a tuning spin kick (another
+        subject than the benchmark's) the map lost 28-37 % of the body on frames 29-35 and
+        this share re-anchored those 7 frames alone (16-22 % disagreeing); a tuning dance had
+        none (``docs/track.md``).
+    release_cm
+        Releasing a part the chain lost (:func:`register_sequence`): the reference's map
+        points farther than this from the carried neighbour's surface land on scan the
+        chain does not cover (a hand carried along a thigh it touched, after the contact
+        ends); where most of a graph node's vertices do, the node's vertices follow the
+        reference's map instead of the chain (with the chain's weight, robust about their
+        common motion). 0: never. On the tuning spin kick the hand that slapped the thigh
+        stayed on it after the contact (the scan's hand 200-306 mm from the tracked surface
+        on frames 37-39); released at 5 cm: 13-25 mm (``docs/track.md``).
     smooth_ms
         Temporal smoothing (:func:`register_sequence`): the graph's results of every frame
         low-passed by a Gaussian of this width in time (milliseconds, so that it means the
@@ -139,9 +158,17 @@ class RegisterSettings:
     cover_fit_weight: float = 0.3
     smooth_ms: float = 33.0
     agree_cm: float = 0.0
+    reanchor_share: float = 0.15
+    release_cm: float = 5.0
 
     def to_json(self) -> dict:
         return asdict(self)
+
+
+#: a carried point this far from the reference's map disagrees with it (re-anchoring), metres
+REANCHOR_APART_M = 0.05
+#: a lost part is released only when the reference's map keeps its shape within this (RMS), metres
+LOST_RIGID_M = 0.02
 
 
 def _cauchy(r: np.ndarray, c: float) -> np.ndarray:
@@ -200,7 +227,10 @@ def register_frame(graph: DeformationGraph, faces: np.ndarray, R: np.ndarray, t:
     priors
         ``(points (V, 3), confidence (V,), weight)`` per map: where each reference vertex
         goes on this frame by that map (the reference's, the previous frame's), metres; 0
-        confidence ignores a vertex; ``weight`` scales the whole map.
+        confidence ignores a vertex; ``weight`` scales the whole map. A fourth element
+        ``True`` marks a part that moves as one (a released limb, :func:`register_sequence`):
+        its robust weights measure each point's residual less the part's median residual, so
+        the whole part may move far while a stray point in it is still outvoted.
     sample
         ``(S,)`` reference vertices used by the data terms.
     rim
@@ -220,8 +250,16 @@ def register_frame(graph: DeformationGraph, faces: np.ndarray, R: np.ndarray, t:
 
     def map_terms(x: np.ndarray, c: float, scale: float) -> list[PointTerm]:
         out = []
-        for pts, conf, weight in priors:
-            w = np.asarray(conf, np.float64)[sample] * _cauchy(np.linalg.norm(x[sample] - pts[sample], axis=1), c)
+        for prior in priors:
+            pts, conf, weight = prior[:3]
+            conf = np.asarray(conf, np.float64)[sample]
+            r = pts[sample] - x[sample]
+            if len(prior) > 3 and prior[3]:  # a released part: robust about its common motion
+                on = conf > 0
+                if not on.any():
+                    continue
+                r = r - np.median(r[on], axis=0)
+            w = conf * _cauchy(np.linalg.norm(r, axis=1), c)
             out.append(PointTerm(sample, pts[sample], None, scale * weight * w / max(w.sum(), 1e-12)))
         return out
 
@@ -366,6 +404,41 @@ def cover_detail(x: np.ndarray, faces: np.ndarray, edges: np.ndarray, scan: Surf
             rhs = np.vstack([sv[ok], st.cover_fit_weight * ps[okf], w * rij]) - fixed_part
             out[idx] = lu.solve(np.asarray(Ap.T @ rhs))
     return out, pulled
+
+
+def lost_parts(ref_points: np.ndarray, ref_conf: np.ndarray, carried: np.ndarray, faces: np.ndarray,
+               cell: np.ndarray, far: float, rest: np.ndarray, rigid: float = LOST_RIGID_M) -> np.ndarray:
+    """``(V,) bool``: the reference vertices whose part the chain lost.
+
+    A reference-map point (``ref_points (V, 3)``, ``ref_conf (V,)`` above 0) farther than
+    ``far`` (metres) from the carried surface (``carried (V, 3)`` on the reference's
+    ``faces``) lands on scan that the chain does not cover. A part is a graph node's cell
+    (``cell (V,)``, each vertex's nearest node); it is lost when most of its vertices' points
+    are, and when those points keep the cell's shape on the reference (``rest (V, 3)``): the
+    rigid motion that best carries them there leaves under ``rigid`` (metres, RMS). A few stray
+    map points release nothing, nor does a map that scatters a part (a featureless ball, whose
+    descriptor matches any of its points)."""
+    from pano4d.ops.closest import ClosestPoint
+
+    d = ClosestPoint(carried, faces).query(ref_points)[3]
+    sure = np.asarray(ref_conf) > 0
+    out = (d > far) & sure
+    k = int(cell.max()) + 1
+    share = np.bincount(cell, out.astype(np.float64), k) / np.maximum(np.bincount(cell, minlength=k), 1)
+    for c in np.flatnonzero(share > 0.5):
+        idx = np.flatnonzero((cell == c) & sure)
+        if len(idx) < 3 or _rigid_rms(rest[idx], ref_points[idx]) > rigid:
+            share[c] = 0.0
+    return share[cell] > 0.5
+
+
+def _rigid_rms(a: np.ndarray, b: np.ndarray) -> float:
+    """RMS residual of the best rigid motion ``a (n, 3) -> b (n, 3)`` (Kabsch), metres."""
+    a0, b0 = a - a.mean(0), b - b.mean(0)
+    u, _, vt = np.linalg.svd(a0.T @ b0)
+    if np.linalg.det(u @ vt) < 0:
+        u[:, -1] *= -1
+    return float(np.sqrt(np.mean(np.sum((a0 @ (u @ vt) - b0) ** 2, axis=1))))
 
 
 def carry_points(points: np.ndarray, scan_prev: Surface, scan_map: np.ndarray, scan_next: Surface,
@@ -522,7 +595,7 @@ def smooth_in_time(x: np.ndarray, sigma: float, reference: int, skip=frozenset()
 
 def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: np.ndarray,
                       neighbour_map, settings: RegisterSettings, progress: bool = False, skip=frozenset(),
-                      fps: float = 30.0) -> Iterator[tuple[int, FrameFit]]:
+                      fps: float = 30.0, reanchor=None) -> Iterator[tuple[int, FrameFit]]:
     """Register every frame, from the reference outwards in both directions.
 
     Frame ``n`` starts from the node transforms of frame ``n -/+ 1`` (already tracked) and
@@ -560,6 +633,10 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
         the smoothing gives it no weight.
     fps
         Frame rate (the smoothing's width is in milliseconds).
+    reanchor
+        ``(n, points (V, 3), confidence (V,)) -> (points (V, 3), confidence (V,))``: the
+        reference's map of frame ``n`` solved again from the carried neighbour's points,
+        called where ``settings.reanchor_share`` says the given map failed (``None``: never).
 
     Yields
     ------
@@ -607,14 +684,40 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
         if m is not None and settings.neighbour_weight > 0:
             pts, conf = carry_points(prev_vertices, surfaces[prev], m, surfaces[n])
             priors.append((pts, conf, settings.neighbour_weight))
+            # release (below) reads the per-frame stage's map: a map ZoomOut re-solved from
+            # the chain's points inherits what the chain lost (a featureless ball's points,
+            # tests/test_segments.py)
+            map_pts, map_conf = ref_pts, ref_conf
+            if reanchor is not None and settings.reanchor_share > 0:
+                sure = conf > 0.5
+
+                def lost(p: np.ndarray) -> float:
+                    return float((np.linalg.norm(p - pts, axis=1) > REANCHOR_APART_M)[sure].mean())
+
+                if sure.any() and lost(ref_pts) > settings.reanchor_share:
+                    reanchored[n] = lost(ref_pts)
+                    ref_pts, ref_conf = reanchor(n, pts, conf)
             if settings.agree_cm > 0:
                 apart = np.linalg.norm(ref_pts - pts, axis=1) > settings.agree_cm / 100.0
                 ref_conf = np.where(apart & (conf > 0.5), 0.0, ref_conf)
+            if settings.release_cm > 0:
+                free = lost_parts(map_pts, map_conf, pts, reg.faces, reg.graph.cell, settings.release_cm / 100.0,
+                                  reg.graph.rest)
+                if free.any():
+                    priors[0] = (pts, np.where(free, 0.0, conf), settings.neighbour_weight)
+                    priors.append((map_pts, np.where(free, map_conf, 0.0), settings.neighbour_weight, True))
+                    released[n] = float(free.mean())
         return [(ref_pts, ref_conf, settings.reference_weight)] + priors
+
+    released: dict[int, float] = {}  # frame -> the share of vertices released from the chain
+
+    reanchored: dict[int, float] = {}  # frame -> the share of carried points the map had lost
 
     if not smooth:
         def full(n, prev, held):
             state, fit = reg.fit(held[0], surfaces[n], map_priors(n, prev, held[1]), n)
+            fit.stats["reanchored"] = reanchored.get(n, 0.0)
+            fit.stats["released"] = released.get(n, 0.0)
             return state, fit.vertices, fit
 
         yield from chain(full)
@@ -636,6 +739,8 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
         def again(n, prev, held):
             state, fit = reg.fit(held[0], surfaces[n], [(np.asarray(target[n], np.float64), ones, 1.0)], n)
             fit.stats["smoothed_ms"] = float(settings.smooth_ms)
+            fit.stats["reanchored"] = reanchored.get(n, 0.0)
+            fit.stats["released"] = released.get(n, 0.0)
             return state, fit.vertices, fit
 
         yield from chain(again)

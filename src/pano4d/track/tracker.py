@@ -11,6 +11,7 @@ from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -18,6 +19,7 @@ from pano4d._atomic import load_npz, save_npz
 from pano4d.errors import InputError
 from pano4d.io.animation import Animation
 from pano4d.io.mesh import Mesh
+from pano4d.match.zoomout import ZoomOutSettings
 from pano4d.surface import Surface, SurfaceFiles, Topology
 from pano4d.track.checks import check_frames, limit_size
 from pano4d.track.frame import FrameResult, ReferenceContext, match_frame
@@ -25,6 +27,9 @@ from pano4d.track.reference import pick_reference
 from pano4d.track.register import register_sequence
 from pano4d.track.settings import FrameSettings, RefineSettings, TrackSettings
 from pano4d.track.temporal import resolve_outliers, temporal_outliers
+
+if TYPE_CHECKING:
+    import torch
 
 #: Keys of a tracked ``.npz`` (``pano4d track --out``).
 TRACKED_KEYS: tuple[str, ...] = ("faces", "vertices", "reference", "frame_face", "frame_bary", "confidence",
@@ -527,6 +532,26 @@ def _refine_maps(surfaces: list[Surface], maps: _Maps, store: FrameStore, ctx: R
     return flagged, info
 
 
+def reanchor_map(reference: Surface, surface: Surface, points: np.ndarray, confidence: np.ndarray,
+                 settings: ZoomOutSettings, device: str | torch.device = "cpu") -> tuple[np.ndarray, np.ndarray]:
+    """The reference's map of one frame solved again from a seed: ZoomOut from ``reference``
+    to ``surface`` (the per-frame stage's ``settings`` and both surfaces' cached bases),
+    seeded by the frame vertex nearest each of ``points (V, 3)`` (the carried neighbour),
+    weighted by ``confidence (V,)``.
+
+    Returns ``(V, 3)`` the mapped frame vertices and ``(V,)`` their confidence (ZoomOut's:
+    the seed's, halved where the map moved far from it)."""
+    from pano4d.match.voting import Correspondence
+    from pano4d.match.zoomout import zoomout_refine
+
+    seed = surface.kdtree.query(np.asarray(points, np.float64))[1].astype(np.int64)
+    corr = Correspondence(seed, np.asarray(confidence, np.float32), np.ones(len(seed), bool))
+    out = zoomout_refine(reference.vertices, reference.faces, surface.vertices, surface.faces, corr, settings,
+                         src_basis=reference.basis(settings.k, settings.resolution),
+                         tgt_basis=surface.basis(settings.k, settings.resolution), device=device)
+    return surface.vertices[out.target_vertex], np.asarray(out.confidence, np.float64)
+
+
 def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matcher=None, reference: int | None = None,
           settings: TrackSettings | None = None, names: Sequence[str] | None = None, work: str | os.PathLike[str] | None = None,
           progress: bool = False, refine: bool = True, fps: float = 30.0, client=None,
@@ -640,7 +665,9 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
             visible = [{} for _ in range(N)]
             # each frame's map row is read before that frame is yielded: the result takes its place
             for n, fit in register_sequence(surfaces, reference, P, weights, lambda n: store.neighbour_map(n, V),
-                                            st.register, progress, fps=fps, skip=foreign):
+                                            st.register, progress, fps=fps, skip=foreign,
+                                            reanchor=lambda n, pts, conf: reanchor_map(ctx.surface, surfaces[n], pts, conf, st.frame.zoomout,
+                                                                                         matcher.descriptor.device)):
                 P[n], face[n], bary[n] = fit.vertices, fit.face, fit.bary
                 conf[n] = fit.confidence * np.where(outlier[n], 0.75, 1.0)
                 visible[n] = fit.stats
