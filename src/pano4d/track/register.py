@@ -126,7 +126,7 @@ class RegisterSettings:
         reference's map instead of the chain (with the chain's weight, robust about their
         common motion). 0: never. On the tuning spin kick the hand that slapped the thigh
         stayed on it after the contact (the scan's hand 200-306 mm from the tracked surface
-        on frames 37-39); released at 5 cm: 13-25 mm (``docs/track.md``).
+        on frames 37-39); with the defaults 13-30 mm (``docs/track.md``).
     smooth_ms
         Temporal smoothing (:func:`register_sequence`): the graph's results of every frame
         low-passed by a Gaussian of this width in time (milliseconds, so that it means the
