@@ -114,10 +114,13 @@ class RegisterSettings:
         reference's map, that map failed on the frame (a pose the descriptor does not
         recognise: the body turned away, a limb in contact), and it is solved again for that
         frame: ZoomOut from the reference to the frame seeded by the carried points (the
-        caller's ``reanchor``). 0: never. Chosen, not tuned: on a tuning spin kick (another
-        subject than the benchmark's) the map lost 28-37 % of the body on frames 29-35 and
-        this share re-anchored those 7 frames alone (16-22 % disagreeing); a tuning dance had
-        none (``docs/track.md``).
+        caller's ``reanchor``). 0 (the default): never. At 0.15, on a tuning spin kick
+        (another subject than the benchmark's) it re-anchored the 7 frames whose map had lost
+        28-37 % of the body and took the mean from 1.196 to 1.121 cm with releasing; but on
+        the held-out spin kick it left a hand inside a merged contact crumpled and 45-48 mm
+        off on two frames (10-20 mm without): ZoomOut's map is unreliable inside a contact
+        (``docs/track.md``), so it is off until a re-anchored point is trusted only near the
+        carried one.
     release_cm
         Releasing a part the chain lost (:func:`register_sequence`): the reference's map
         points farther than this from the carried neighbour's surface land on scan the
@@ -126,7 +129,7 @@ class RegisterSettings:
         reference's map instead of the chain (with the chain's weight, robust about their
         common motion). 0: never. On the tuning spin kick the hand that slapped the thigh
         stayed on it after the contact (the scan's hand 200-306 mm from the tracked surface
-        on frames 37-39); with the defaults 13-30 mm (``docs/track.md``).
+        on frames 37-39); released at 5 cm: 13-25 mm (``docs/track.md``).
     smooth_ms
         Temporal smoothing (:func:`register_sequence`): the graph's results of every frame
         low-passed by a Gaussian of this width in time (milliseconds, so that it means the
@@ -158,7 +161,7 @@ class RegisterSettings:
     cover_fit_weight: float = 0.3
     smooth_ms: float = 33.0
     agree_cm: float = 0.0
-    reanchor_share: float = 0.15
+    reanchor_share: float = 0.0
     release_cm: float = 5.0
 
     def to_json(self) -> dict:
