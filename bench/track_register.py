@@ -11,8 +11,9 @@ sequence stages (outlier re-solve, registration, smoothing) run once per variant
 - the neighbour map's weight at 0 (the reference map alone, with the closest points);
 - the agreement gate (``agree_cm``): the reference map's points dropped where they are over
   5 cm from the carried neighbour's, alone and with the reference weight at 1.0;
-- re-anchoring (``reanchor_share``) and releasing (``release_cm``) alone, and neither (the
-  tracker before 2026-12-22).
+- re-anchoring (``reanchor_share``, off by default) alone and with the default's releasing
+  (``release_cm``), and neither (the tracker before 2026-12-22); the default is releasing
+  alone.
 
 Beside them, the two maps themselves against the truth, per frame:
 
@@ -55,8 +56,8 @@ VARIANTS = {
     "reference map alone (neighbour weight 0)": {"neighbour_weight": 0.0},
     "agreement gate 5 cm": {"agree_cm": 5.0},
     "agreement gate 5 cm and reference weight 1.0": {"agree_cm": 5.0, "reference_weight": 1.0},
-    "re-anchored 0.15": {"reanchor_share": 0.15, "release_cm": 0.0},
-    "released 5 cm": {"release_cm": 5.0, "reanchor_share": 0.0},
+    "re-anchored 0.15 (no release)": {"reanchor_share": 0.15, "release_cm": 0.0},
+    "re-anchored 0.15 and released": {"reanchor_share": 0.15},
     "neither (before 2026-12-22)": {"release_cm": 0.0, "reanchor_share": 0.0},
 }
 PATCHES = 60

@@ -294,28 +294,41 @@ def test_temporal_smoothing_steadies_a_registration_the_maps_shake():
     np.testing.assert_array_equal(np.stack([slow[n].vertices for n in range(N)]), plain)
 
 
+def _bending_tube(n: int = 5):
+    """``n`` frames of the tube bending 0-40 degrees, each frame's scan its own tessellation:
+    the reference's ``(v, f)``, the bend per frame ``(n,)`` degrees, the scans' rest meshes
+    (frame 0 the reference's) and ``(n, V, 3)`` where the reference's vertices truly are."""
+    v, f = _tube()
+    deg = np.linspace(0.0, 40.0, n)
+    rests = [(v, f)] + [_tube(0.016 + 0.002 * (k % 3), 22 + 2 * (k % 4)) for k in range(1, n)]
+    return v, f, deg, rests, np.stack([_bend(v, d) for d in deg])
+
+
+def _nearest_maps(rests) -> dict[int, np.ndarray]:
+    """Neighbour maps ``n -> (V_{n-1},)`` between consecutive rest meshes: nearest vertices."""
+    from scipy.spatial import cKDTree
+
+    return {n: cKDTree(rests[n][0]).query(rests[n - 1][0])[1] for n in range(1, len(rests))}
+
+
 def test_agreement_gate_drops_a_reference_patch_sent_elsewhere():
     """The reference map sends the tube's end 20 cm along the tube on frames 2-4 (a patch on
     another limb); the neighbour maps (nearest vertices between the scans' own tessellations)
     are right. With the reference map weighted like the neighbour's, the patch pulls the end
     by 1-2 mm; the agreement gate (``agree_cm``) drops it."""
-    from scipy.spatial import cKDTree
 
     from pano4d.surface import Surface
     from pano4d.track.register import register_sequence
 
-    v, f = _tube()
     N = 5
-    deg = np.linspace(0.0, 40.0, N)
-    rests = [(v, f)] + [_tube(0.016 + 0.002 * (k % 3), 22 + 2 * (k % 4)) for k in range(1, N)]
+    v, f, deg, rests, truth = _bending_tube(N)
     scans = [Surface(_bend(sv, deg[k]), sf) for k, (sv, sf) in enumerate(rests)]
-    truth = np.stack([_bend(v, d) for d in deg])
     maps = truth.copy()
     tip = v[:, 2] > 0.15
     for k in range(2, N):
         maps[k][tip] = _bend(v[tip] - [0, 0, 0.2], deg[k])
     conf = np.ones(truth.shape[:2])
-    nb = {n: cKDTree(rests[n][0]).query(rests[n - 1][0])[1] for n in range(1, N)}
+    nb = _nearest_maps(rests)
     err = {}
     for gate in (0.0, 5.0):
         st = RegisterSettings(reference_weight=1.0, smooth_ms=0.0, agree_cm=gate)
@@ -333,24 +346,20 @@ def test_reanchoring_replaces_a_reference_map_that_lost_the_body():
     ``reanchor_share`` 0.3 the map is solved again from the carried points on frames 3-4
     alone (the callback is asked for those frames, the share recorded in the fit's stats),
     and those frames land closer to the truth; with 0 it is never asked."""
-    from scipy.spatial import cKDTree
 
     from pano4d.surface import Surface
     from pano4d.track.register import register_sequence
 
-    v, f = _tube()
     N = 5
-    deg = np.linspace(0.0, 40.0, N)
-    rests = [(v, f)] + [_tube(0.016 + 0.002 * (k % 3), 22 + 2 * (k % 4)) for k in range(1, N)]
+    v, f, deg, rests, truth = _bending_tube(N)
     scans = [Surface(_bend(sv, deg[k]), sf) for k, (sv, sf) in enumerate(rests)]
-    truth = np.stack([_bend(v, d) for d in deg])
     maps = truth.copy()
     rng = np.random.default_rng(0)
     lost = {2: v[:, 2] > 0.21, 3: rng.random(len(v)) < 0.6, 4: rng.random(len(v)) < 0.6}
     for k, m in lost.items():
         maps[k][m] = truth[k][rng.permutation(np.flatnonzero(m))]  # sent to other parts of the tube
     conf = np.ones(truth.shape[:2])
-    nb = {n: cKDTree(rests[n][0]).query(rests[n - 1][0])[1] for n in range(1, N)}
+    nb = _nearest_maps(rests)
     asked: list[int] = []
 
     def reanchor(n, pts, c):
@@ -386,10 +395,8 @@ def test_release_frees_a_part_the_chain_glued_elsewhere():
     from pano4d.surface import Surface
     from pano4d.track.register import register_sequence
 
-    v, f = _tube()
     N = 5
-    deg = np.linspace(0.0, 40.0, N)
-    rests = [(v, f)] + [_tube(0.016 + 0.002 * (k % 3), 22 + 2 * (k % 4)) for k in range(1, N)]
+    v, f, deg, rests, truth = _bending_tube(N)
     for k in (1, 2):  # the end not scanned
         rv, rf = rests[k]
         keep = ~(rv[rf][:, :, 2] > 0.2).any(1)
@@ -397,13 +404,12 @@ def test_release_frees_a_part_the_chain_glued_elsewhere():
         m.remove_unreferenced_vertices()
         rests[k] = (np.asarray(m.vertices), np.asarray(m.faces, np.int64))
     scans = [Surface(_bend(sv, deg[k]), sf) for k, (sv, sf) in enumerate(rests)]
-    truth = np.stack([_bend(v, d) for d in deg])
     tip = v[:, 2] > 0.2
     maps = truth.copy()
     for k in (1, 2):
         maps[k][tip] = scans[k].closest.query(_bend(v[tip] - [0, 0, 0.25], deg[k]))[2]
     conf = np.ones(truth.shape[:2])
-    nb = {n: cKDTree(rests[n][0]).query(rests[n - 1][0])[1] for n in range(1, N)}
+    nb = _nearest_maps(rests)
     gone = rests[0][0][:, 2] > 0.2
     nb[1][gone] = cKDTree(rests[1][0]).query(rests[0][0][gone] - [0, 0, 0.25])[1]
     err, released = {}, {}

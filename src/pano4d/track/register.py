@@ -680,6 +680,9 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
             if prev != reference:
                 surfaces[prev].drop_caches()
 
+    reanchored: dict[int, float] = {}  # frame -> the share of carried points the map had lost
+    released: dict[int, float] = {}  # frame -> the share of vertices released from the chain
+
     def map_priors(n: int, prev: int, prev_vertices: np.ndarray) -> list:
         ref_pts, ref_conf = np.asarray(points[n], np.float64), np.asarray(confidence[n], np.float64)
         priors = []
@@ -691,18 +694,15 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
             # the chain's points inherits what the chain lost (a featureless ball's points,
             # tests/test_segments.py)
             map_pts, map_conf = ref_pts, ref_conf
-            if reanchor is not None and settings.reanchor_share > 0:
-                sure = conf > 0.5
-
-                def lost(p: np.ndarray) -> float:
-                    return float((np.linalg.norm(p - pts, axis=1) > REANCHOR_APART_M)[sure].mean())
-
-                if sure.any() and lost(ref_pts) > settings.reanchor_share:
-                    reanchored[n] = lost(ref_pts)
+            sure = conf > 0.5
+            if reanchor is not None and settings.reanchor_share > 0 and sure.any():
+                lost = float((np.linalg.norm(ref_pts - pts, axis=1) > REANCHOR_APART_M)[sure].mean())
+                if lost > settings.reanchor_share:
+                    reanchored[n] = lost
                     ref_pts, ref_conf = reanchor(n, pts, conf)
             if settings.agree_cm > 0:
                 apart = np.linalg.norm(ref_pts - pts, axis=1) > settings.agree_cm / 100.0
-                ref_conf = np.where(apart & (conf > 0.5), 0.0, ref_conf)
+                ref_conf = np.where(apart & sure, 0.0, ref_conf)
             if settings.release_cm > 0:
                 free = lost_parts(map_pts, map_conf, pts, reg.faces, reg.graph.cell, settings.release_cm / 100.0,
                                   reg.graph.rest)
@@ -712,16 +712,16 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
                     released[n] = float(free.mean())
         return [(ref_pts, ref_conf, settings.reference_weight)] + priors
 
-    released: dict[int, float] = {}  # frame -> the share of vertices released from the chain
-
-    reanchored: dict[int, float] = {}  # frame -> the share of carried points the map had lost
+    def marked(n: int, fit: FrameFit) -> FrameFit:
+        """``fit`` with the frame's re-anchored and released shares in its stats."""
+        fit.stats["reanchored"] = reanchored.get(n, 0.0)
+        fit.stats["released"] = released.get(n, 0.0)
+        return fit
 
     if not smooth:
         def full(n, prev, held):
             state, fit = reg.fit(held[0], surfaces[n], map_priors(n, prev, held[1]), n)
-            fit.stats["reanchored"] = reanchored.get(n, 0.0)
-            fit.stats["released"] = released.get(n, 0.0)
-            return state, fit.vertices, fit
+            return state, fit.vertices, marked(n, fit)
 
         yield from chain(full)
     else:
@@ -742,9 +742,7 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
         def again(n, prev, held):
             state, fit = reg.fit(held[0], surfaces[n], [(np.asarray(target[n], np.float64), ones, 1.0)], n)
             fit.stats["smoothed_ms"] = float(settings.smooth_ms)
-            fit.stats["reanchored"] = reanchored.get(n, 0.0)
-            fit.stats["released"] = released.get(n, 0.0)
-            return state, fit.vertices, fit
+            return state, fit.vertices, marked(n, fit)
 
         yield from chain(again)
     if bar is not None:

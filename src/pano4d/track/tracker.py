@@ -19,7 +19,8 @@ from pano4d._atomic import load_npz, save_npz
 from pano4d.errors import InputError
 from pano4d.io.animation import Animation
 from pano4d.io.mesh import Mesh
-from pano4d.match.zoomout import ZoomOutSettings
+from pano4d.match.zoomout import ZoomOutSettings, zoomout_refine
+from pano4d.ops.nn import nearest_vertices
 from pano4d.surface import Surface, SurfaceFiles, Topology
 from pano4d.track.checks import check_frames, limit_size
 from pano4d.track.frame import FrameResult, ReferenceContext, match_frame
@@ -542,9 +543,8 @@ def reanchor_map(reference: Surface, surface: Surface, points: np.ndarray, confi
     Returns ``(V, 3)`` the mapped frame vertices and ``(V,)`` their confidence (ZoomOut's:
     the seed's, halved where the map moved far from it)."""
     from pano4d.match.voting import Correspondence
-    from pano4d.match.zoomout import zoomout_refine
 
-    seed = surface.kdtree.query(np.asarray(points, np.float64))[1].astype(np.int64)
+    seed = nearest_vertices(surface.vertices, points, surface.kdtree)
     corr = Correspondence(seed, np.asarray(confidence, np.float32), np.ones(len(seed), bool))
     out = zoomout_refine(reference.vertices, reference.faces, surface.vertices, surface.faces, corr, settings,
                          src_basis=reference.basis(settings.k, settings.resolution),
