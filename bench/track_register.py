@@ -11,9 +11,9 @@ sequence stages (outlier re-solve, registration, smoothing) run once per variant
 - the neighbour map's weight at 0 (the reference map alone, with the closest points);
 - the agreement gate (``agree_cm``): the reference map's points dropped where they are over
   5 cm from the carried neighbour's, alone and with the reference weight at 1.0;
-- re-anchoring (``reanchor_share``, off by default) alone and with the default's releasing
-  (``release_cm``), and neither (the tracker before 2026-12-22); the default is releasing
-  alone.
+- re-anchoring (``reanchor_share``) without the default's releasing (``release_cm``),
+  releasing without re-anchoring, and neither (the tracker before 2026-12-22); the default
+  does both.
 
 Beside them, the two maps themselves against the truth, per frame:
 
@@ -56,8 +56,8 @@ VARIANTS = {
     "reference map alone (neighbour weight 0)": {"neighbour_weight": 0.0},
     "agreement gate 5 cm": {"agree_cm": 5.0},
     "agreement gate 5 cm and reference weight 1.0": {"agree_cm": 5.0, "reference_weight": 1.0},
-    "re-anchored 0.15 (no release)": {"reanchor_share": 0.15, "release_cm": 0.0},
-    "re-anchored 0.15 and released": {"reanchor_share": 0.15},
+    "re-anchored, not released": {"release_cm": 0.0},
+    "released, not re-anchored": {"reanchor_share": 0.0},
     "neither (before 2026-12-22)": {"release_cm": 0.0, "reanchor_share": 0.0},
 }
 PATCHES = 60

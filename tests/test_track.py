@@ -382,6 +382,48 @@ def test_reanchoring_replaces_a_reference_map_that_lost_the_body():
     np.testing.assert_allclose(err[0.3][:3], err[0.0][:3], atol=1e-9)  # the other frames untouched
 
 
+def test_reanchored_points_far_from_the_chain_are_not_trusted():
+    """Frames 3-4's reference map lost 60 % of the tube; the re-solve is right except the
+    tube's last 4 cm, which it sends to the base, over 15 cm away (ZoomOut inside a merged
+    contact). Those points are over 5 cm from the carried ones, so the frame keeps its own
+    map there: the fit equals that of a re-solve that left the end as the first map had it,
+    and the other frames are untouched."""
+    from pano4d.surface import Surface
+    from pano4d.track.register import register_sequence
+
+    N = 5
+    v, f, deg, rests, truth = _bending_tube(N)
+    scans = [Surface(_bend(sv, deg[k]), sf) for k, (sv, sf) in enumerate(rests)]
+    maps = truth.copy()
+    rng = np.random.default_rng(0)
+    for k in (3, 4):
+        m = rng.random(len(v)) < 0.6
+        maps[k][m] = truth[k][rng.permutation(np.flatnonzero(m))]
+    conf = np.ones(truth.shape[:2])
+    nb = _nearest_maps(rests)
+    tip = v[:, 2] > v[:, 2].max() - 0.04
+    base = np.argsort(v[:, 2])[: tip.sum()]
+
+    def wrong_end(n, pts, c):
+        out = truth[n].copy()
+        out[tip] = truth[n][base]
+        assert (np.linalg.norm(out[tip] - pts[tip], axis=1) > 0.05).all()
+        return out, np.ones(len(pts))
+
+    def first_map_end(n, pts, c):
+        out = truth[n].copy()
+        out[tip] = maps[n][tip]
+        return out, np.ones(len(pts))
+
+    st = RegisterSettings(smooth_ms=0.0, reanchor_share=0.3)
+    got = {}
+    for name, fn in (("wrong", wrong_end), ("first", first_map_end)):
+        fits = dict(register_sequence(scans, 0, maps.copy(), conf, lambda n: nb.get(n), st, fps=30.0, reanchor=fn))
+        got[name] = np.stack([fits[n].vertices for n in range(N)])
+        assert fits[3].stats["reanchored"] > 0.3 and fits[4].stats["reanchored"] > 0.3
+    np.testing.assert_allclose(got["wrong"], got["first"], atol=1e-9)
+
+
 def test_release_frees_a_part_the_chain_glued_elsewhere():
     """Frames 1-2's scans lack the tube's last 10 cm and both maps put it on the tube's middle
     (a hand merged into the thigh it touches); from frame 3 the end is scanned again and the

@@ -114,13 +114,14 @@ class RegisterSettings:
         reference's map, that map failed on the frame (a pose the descriptor does not
         recognise: the body turned away, a limb in contact), and it is solved again for that
         frame: ZoomOut from the reference to the frame seeded by the carried points (the
-        caller's ``reanchor``). 0 (the default): never. At 0.15, on a tuning spin kick
-        (another subject than the benchmark's) it re-anchored the 7 frames whose map had lost
-        28-37 % of the body and took the mean from 1.196 to 1.121 cm with releasing; but on
-        the held-out spin kick it left a hand inside a merged contact crumpled and 45-48 mm
-        off on two frames (10-20 mm without): ZoomOut's map is unreliable inside a contact
-        (``docs/track.md``), so it is off until a re-anchored point is trusted only near the
-        carried one.
+        caller's ``reanchor``). Only the re-solved points within 5 cm of the carried ones
+        replace the map's: a far move is the releasing's to judge (ZoomOut's map is
+        unreliable inside a merged contact: trusted everywhere, it pulled a hand into one on
+        the held-out spin kick, 45-48 mm off on two frames). 0: never. At 0.15 (the
+        default), on a tuning spin kick (another subject than the benchmark's) it
+        re-anchored the 7 frames whose map had lost 28-37 % of the body: mean 1.196 ->
+        1.127 cm, worst frame 2.39 -> 2.13 cm with releasing; on the held-out spin kick 1.318
+        -> 1.271 cm, the part farthest 21.8 -> 22.7 mm (``docs/track.md``).
     release_cm
         Releasing a part the chain lost (:func:`register_sequence`): the reference's map
         points farther than this from the carried neighbour's surface land on scan the
@@ -161,7 +162,7 @@ class RegisterSettings:
     cover_fit_weight: float = 0.3
     smooth_ms: float = 33.0
     agree_cm: float = 0.0
-    reanchor_share: float = 0.0
+    reanchor_share: float = 0.15
     release_cm: float = 5.0
 
     def to_json(self) -> dict:
@@ -699,7 +700,12 @@ def register_sequence(surfaces, reference: int, points: np.ndarray, confidence: 
                 lost = float((np.linalg.norm(ref_pts - pts, axis=1) > REANCHOR_APART_M)[sure].mean())
                 if lost > settings.reanchor_share:
                     reanchored[n] = lost
-                    ref_pts, ref_conf = reanchor(n, pts, conf)
+                    new_pts, new_conf = reanchor(n, pts, conf)
+                    # trusted only near the chain: a far move is the release's to judge (a
+                    # re-solve that pulls a hand into a merged contact crumples it)
+                    near = (np.linalg.norm(new_pts - pts, axis=1) <= REANCHOR_APART_M)[:, None]
+                    ref_pts = np.where(near, new_pts, ref_pts)
+                    ref_conf = np.where(near[:, 0], new_conf, ref_conf)
             if settings.agree_cm > 0:
                 apart = np.linalg.norm(ref_pts - pts, axis=1) > settings.agree_cm / 100.0
                 ref_conf = np.where(apart & sure, 0.0, ref_conf)
