@@ -368,16 +368,25 @@ def main() -> int:
     # overall: every point of every motion
     methods = list(dict.fromkeys(k for m in res["motions"].values() for k in m["methods"]))
     res["overall"] = {}
-    for k in methods:
-        ms = [m["methods"][k] for m in res["motions"].values() if k in m["methods"]]
-        res["overall"][k] = {q: float(np.mean([r[q] for r in ms])) for q in
+    groups = []  # (label, method, motions): a method run on some motions only is averaged
+    for k in methods:  # over those, beside the tracker on the same motions
+        have = [nm for nm, m in res["motions"].items() if k in m["methods"]]
+        if len(have) == len(res["motions"]):
+            groups.append((k, k, have))
+        else:
+            groups.append((f"{k}, on {', '.join(have)} only", k, have))
+            if "pano4d track" in methods:
+                groups.append((f"pano4d track, on {', '.join(have)} only", "pano4d track", have))
+    for label, k, have in groups:
+        ms = [res["motions"][nm]["methods"][k] for nm in have if k in res["motions"][nm]["methods"]]
+        res["overall"][label] = {q: float(np.mean([r[q] for r in ms])) for q in
                              ("mean_cm", "median_cm", "p95_cm", "share_over_5cm", "jitter_mm")}
         for q in ("worst_frame_cm", "crumpled_max", "scan_farthest_mm_max", "uncovered_5mm_max", "uncovered_10mm_max",
                   "part_farthest_mm_max", "part_uncovered_5mm_max"):
             if all(q in r for r in ms):
-                res["overall"][k][q] = float(max(r[q] for r in ms))
+                res["overall"][label][q] = float(max(r[q] for r in ms))
         if all("s_per_frame" in r for r in ms):
-            res["overall"][k]["s_per_frame"] = float(np.mean([r["s_per_frame"] for r in ms]))
+            res["overall"][label]["s_per_frame"] = float(np.mean([r["s_per_frame"] for r in ms]))
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "track.json").write_text(json.dumps(res, indent=1))
     write_table(res, args.out / "track.md")
