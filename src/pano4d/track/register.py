@@ -169,7 +169,8 @@ class RegisterSettings:
         return asdict(self)
 
 
-#: a carried point this far from the reference's map disagrees with it (re-anchoring), metres
+#: a carried point this far from the reference's map disagrees with it, and a re-solved point this far
+#: from the carried one is not trusted (re-anchoring), metres
 REANCHOR_APART_M = 0.05
 #: a lost part is released only when the reference's map keeps its shape within this (RMS), metres
 LOST_RIGID_M = 0.02
