@@ -24,6 +24,10 @@ CHROMEDRIVER = os.environ.get("PANO4D_CHROMEDRIVER", "/usr/bin/chromedriver")
 FLAGS = ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync",
          "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--window-size=1000,700")
+#: a browser session longer than this is killed and its test fails (seconds): a Chromium that
+#: stops answering must not hold CI for ever (one did, once, on 2026-12-22: its browser process
+#: no longer answered DevTools while the renderer spun, 30 minutes into the texture-video test)
+WATCHDOG_S = float(os.environ.get("PANO4D_BROWSER_WATCHDOG_S", "300"))
 
 
 def available() -> bool:
@@ -53,11 +57,35 @@ def chromium() -> Iterator:
     for a in (*FLAGS, f"--user-data-dir={profile}"):
         opts.add_argument(a)
     opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=opts)
+    service = Service(CHROMEDRIVER)
+    driver = webdriver.Chrome(service=service, options=opts)
+    driver.set_page_load_timeout(120)
+    driver.set_script_timeout(60)
+    fired = threading.Event()
+
+    def kill() -> None:
+        import psutil
+
+        fired.set()
+        root = psutil.Process(service.process.pid)
+        for p in [*root.children(recursive=True), root]:
+            with contextlib.suppress(psutil.Error):
+                p.kill()
+
+    watchdog = threading.Timer(WATCHDOG_S, kill)
+    watchdog.daemon = True
+    watchdog.start()
     try:
         yield driver
+    except Exception as e:
+        if fired.is_set():
+            raise AssertionError(f"Chromium did not finish within {WATCHDOG_S:.0f} s: killed by the test's watchdog "
+                                 "(PANO4D_BROWSER_WATCHDOG_S)") from e
+        raise
     finally:
-        driver.quit()
+        watchdog.cancel()
+        with contextlib.suppress(Exception):
+            driver.quit()
         shutil.rmtree(profile, ignore_errors=True)
 
 

@@ -151,3 +151,14 @@ def test_report_opens_offline_with_its_pictures(finished_run):
             d.set_window_size(1000, 2400)
             d.save_screenshot(str(Path(SHOTS) / "report.png"))
         assert browser.severe_console_messages(d) == []
+
+
+def test_a_hung_browser_fails_its_test_instead_of_holding_ci(monkeypatch):
+    """A page that never yields (a script spinning for ever): the watchdog kills Chromium and
+    the session ends in one clear failure naming the watchdog (before WebDriver's own script
+    timeout, 60 s, whose error would not)."""
+    browser.require()
+    monkeypatch.setattr(browser, "WATCHDOG_S", 3.0)
+    with pytest.raises(AssertionError, match="watchdog"):
+        with browser.chromium() as drv:
+            drv.execute_script("while (true) {}")
