@@ -75,10 +75,44 @@ def test_frames_equal_slice_of_full_decode(encoded):
         decode(stream, frames=(10, 100))
 
 
-def test_rate_control_lands_within_10_percent(small_anim):
+def test_rate_control_lands_at_most_its_target_and_within_1_percent(small_anim):
+    """The stream never exceeds the budget asked for and lands within 1 % under it: the codes'
+    precision is fractional (whole bits moved the stream by k / N bpvf, 2-5 % over the target
+    on 48-frame runs); the header's q_code is the whole bits that precision needs, and the
+    decoder reads the stream back to the encoder's own reconstruction."""
+    from pano4d.codec.rate import modulus_bits
+
     for target in (1.5, 4.0):
         stream, rep = encode(small_anim, EncodeOptions(bpvf=target, iterations=200, finetune_iterations=50))
-        assert abs(rep.bpvf / target - 1) <= 0.10, (target, rep.bpvf)
+        assert 0.99 * target <= rep.bpvf <= target, (target, rep.bpvf)
+        assert rep.q_code == modulus_bits(rep.code_bits) == decode(stream).header.q_code
+        err = np.linalg.norm(decode(stream).animation.vertices - small_anim.vertices, axis=-1)
+        assert np.median(err) < 0.005
+
+
+def test_land_under_finds_the_finest_precision_within_the_budget():
+    """On a known size curve (bytes growing with the bits): the search returns the largest
+    precision whose size is not above the target, within the tolerance; over-budget at every
+    precision gives the smallest stream; an exact start is kept without rebuilding."""
+    from pano4d.codec.rate import MIN_Q_NUDGE, land_under
+
+    calls = []
+
+    def build(b: float):
+        calls.append(b)
+        return bytes(int(1000 * b)), {"CODE": int(1000 * b)}
+
+    stream, _, bits = land_under(7321.0, 10.0, build)
+    assert 7321 * 0.99 <= len(stream) <= 7321 and bits == pytest.approx(len(stream) / 1000, abs=1e-3)
+    stream, _, bits = land_under(7321.0, 5.0, build)  # from below
+    assert 7321 * 0.99 <= len(stream) <= 7321
+    stream, _, bits = land_under(100.0, 9.0, build)  # nothing fits: the coarsest allowed
+    assert bits == MIN_Q_NUDGE and len(stream) == 1000 * MIN_Q_NUDGE
+    calls.clear()
+    first = build(7.3)
+    calls.clear()
+    stream, _, bits = land_under(7321.0, 7.3, build, first)
+    assert bits == 7.3 and calls == []
 
 
 def test_beats_pca_at_equal_byte_budget(small_anim, encoded):

@@ -394,6 +394,24 @@ def test_stream_round_trip_carries_colour_and_leaves_geometry_alone(colored_anim
     np.testing.assert_allclose(part.colors, d.colors[3:7], atol=1e-6)
 
 
+def test_colour_rate_control_lands_at_most_its_own_target(colored_anim):
+    """Geometry and colour each land at most their own rate and within 1 % under it, so the
+    whole stream keeps within the sum of the two (a 2-bpvf budget is not 2.04)."""
+    from pano4d.codec import EncodeOptions, decode, encode
+
+    anim, cols = colored_anim
+    v, n = anim.n_vertices, anim.n_frames
+    stream, rep = encode(anim, EncodeOptions(bpvf=24.0, iterations=200, finetune_iterations=30, device="cpu"),
+                         colors=cols,
+                         color_options=EncodeOptions(bpvf=8.0, iterations=200, finetune_iterations=30, device="cpu"))
+    assert rep.color is not None and rep.color.rate_met
+    color_bpvf = 8 * rep.color.n_bytes / (v * n)
+    assert 0.99 * 8.0 <= color_bpvf <= 8.0, color_bpvf
+    assert 0.99 * 24.0 <= rep.bpvf - color_bpvf <= 24.0, rep.bpvf - color_bpvf
+    d = decode(stream)
+    assert yuv_psnr(d.colors.reshape(-1, 3), cols.reshape(-1, 3))["y"] > 35.0
+
+
 def test_version_2_files_still_read_and_cannot_hold_colour(coded):
     import struct
     import zlib

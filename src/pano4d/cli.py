@@ -398,7 +398,7 @@ def track_cmd(
 def compress_cmd(
     anim: Annotated[Path, typer.Argument(help="Animation: .npz with faces (F,3) and vertices (N,V,3), or a folder of frames sharing one connectivity.")],
     out: Annotated[Path, typer.Option("--out", help="Output .p4d.")],
-    bpvf: Annotated[Optional[float], typer.Option("--bpvf", help="Target bits per vertex per frame (rate control, within 10%).")] = None,
+    bpvf: Annotated[Optional[float], typer.Option("--bpvf", help="Target bits per vertex per frame (rate control: at most this, within 1% under it).")] = None,
     code_size: Annotated[Optional[int], typer.Option("--code-size", help="Code entries per vertex (no rate control).")] = None,
     iterations: Annotated[int, typer.Option("--iterations", min=1, help="Training iterations.")] = 1500,
     seed: Seed = 0,

@@ -129,8 +129,9 @@ def fake_quant_sym(w: torch.Tensor, bits: int) -> torch.Tensor:
     return w + (torch.round(w / scale).clamp(-qmax, qmax) * scale - w).detach()
 
 
-def code_step(c: torch.Tensor | np.ndarray, bits: int) -> float:
-    """One quantisation step for every code entry: the widest entry's range over ``2^bits - 1``.
+def code_step(c: torch.Tensor | np.ndarray, bits: float) -> float:
+    """One quantisation step for every code entry: the widest entry's range over ``2^bits - 1``
+    (``bits`` may be fractional: rate control's fine precision, :func:`pano4d.codec.rate.land_under`).
 
     A common step spends bits where the codes vary (low-variance entries cost little after
     entropy coding), like reverse water-filling for orthonormal PCA coefficients.
@@ -219,7 +220,7 @@ def _full_mse(model: TrajectoryAE, data: torch.Tensor) -> float:
     return tot / data.numel()
 
 
-def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, layout: DecoderLayout, iterations: int = 600,
+def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: float, layout: DecoderLayout, iterations: int = 600,
                        lr: float = 2e-4, seed: int = 0, progress: bool = False) -> torch.Tensor:
     """Quantisation-aware fine-tuning: decoder weights and the codes themselves.
 
@@ -228,7 +229,8 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: int, layout: 
 
     Returns
     -------
-    ``(V, k)`` float codes (to be quantised with ``q_code`` bits); the model's decoder is
+    ``(V, k)`` float codes (to be quantised with ``q_code`` bits, possibly fractional:
+    :func:`code_step`); the model's decoder is
     updated in place.
     """
     from tqdm import tqdm

@@ -22,7 +22,7 @@ from pano4d.codec.connectivity import encode_connectivity
 from pano4d.codec.container import COLOR_SPACE_BT709, COLR_HEAD, MAX_Q_CODE, Header, lzma_pack, write_container
 from pano4d.codec.layout import DecoderLayout, pack_weights
 from pano4d.codec.predict import Predictor
-from pano4d.codec.rate import MIN_Q_NUDGE, entropy_bytes, plan_rate
+from pano4d.codec.rate import entropy_bytes, land_under, modulus_bits, plan_rate
 from pano4d.errors import InputError
 from pano4d.io.animation import Animation, validate_animation
 from pano4d.ops.color import rgb_to_ycbcr
@@ -37,7 +37,8 @@ class EncodeOptions:
     code_size
         Code entries per vertex ``k`` (ignored when ``bpvf`` is set).
     bpvf
-        Target rate; picks ``k``, widths and quantisation to land within 10 %.
+        Target rate; picks ``k``, widths and the codes' precision so that the stream lands
+        at most the target and within 1 % under it (where any plan fits the budget).
     hidden
         Decoder widths ``(h1, h2)``; chosen from the rate when ``None``.
     q_code, q_weight, q_linear
@@ -87,6 +88,9 @@ class EncodeReport:
     color: EncodeReport | None = None
     #: the texture's (:class:`~pano4d.codec.texture.TextureReport`: the TXTR section), when one was coded
     texture: object | None = None
+    #: the codes' precision in bits, ``2^code_bits - 1`` steps over the widest entry (rate control
+    #: makes it fractional; ``q_code`` is the whole bits the stream's header carries)
+    code_bits: float = 0.0
 
 
 class RateWarning(UserWarning):
@@ -255,48 +259,48 @@ def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fix
     model, log = train_autoencoder(x, k, hidden, opt.iterations, opt.batch, opt.lr, opt.seed, opt.device, opt.progress)
     times["train"] = time.perf_counter() - t0
 
-    def build(codes: torch.Tensor, qc: int) -> tuple[bytes, dict[str, int]]:
+    w_cache: list[bytes] = []  # the decoder weights do not change with the codes' precision
+
+    def build(codes: torch.Tensor, bits: float) -> tuple[bytes, dict[str, int]]:
         c = codes.cpu().numpy().astype(np.float64)
         lo = c.min(0)
-        step = np.full(k, code_step(c, qc))
+        step = np.full(k, code_step(c, bits))
         qi = np.round((c - lo) / step).astype(np.int64)
+        qc = modulus_bits(bits)
         code_sec = np.concatenate([lo, step]).astype(np.float32).tobytes() + pack_codes(qi, qc, pred)
-        w_sec = lzma_pack(pack_weights({nm: p.detach().cpu().numpy() for nm, p in model.decoder_tensors()}, layout))
-        return make(code_sec, w_sec, k, tuple(hidden), qc, q_weight, q_linear)
+        if not w_cache:
+            w_cache.append(lzma_pack(pack_weights({nm: p.detach().cpu().numpy() for nm, p in model.decoder_tensors()},
+                                                  layout)))
+        return make(code_sec, w_cache[0], k, tuple(hidden), qc, q_weight, q_linear)
 
     t0 = time.perf_counter()
     with torch.no_grad():
         dev = next(model.parameters()).device
         xt = torch.from_numpy(x).to(dev)
         raw_codes = torch.cat([model.encode(xt[s : s + 8192]) for s in range(0, v, 8192)])
+    bits = float(q_code)
     if opt.bpvf is not None and rate_met:
-        # pick the code quantisation whose stream lands closest to the target
+        # the code precision whose stream the code entropy puts closest under the target, on a
+        # quarter-bit grid (the stored step need not be a power of two: the stream carries it)
         target = opt.bpvf * v * n / 8
-        # estimate each candidate's size from the code entropy (LZMA only for the final stream)
         c = raw_codes.cpu().numpy().astype(np.float64)
         base = len(build(raw_codes, q_code)[0])
+        w_cache.clear()  # the fine-tuning below changes the weights
         est_q = entropy_bytes(np.round((c - c.min(0)) / code_step(c, q_code)).astype(np.int64), pred, 2**q_code)
         sizes = {}
-        for qc in range(max(3, q_code - 3), min(MAX_Q_CODE, q_code + 3) + 1):
-            e = entropy_bytes(np.round((c - c.min(0)) / code_step(c, qc)).astype(np.int64), pred, 2**qc)
-            sizes[qc] = base + (e - est_q)
-        q_code = min(sizes, key=lambda qc: abs(sizes[qc] - target))
-    codes = finetune_quantised(model, x, q_code, layout, opt.finetune_iterations, seed=opt.seed,
+        for b in np.arange(max(3, q_code - 3), min(MAX_Q_CODE, q_code + 3) + 1e-9, 0.25):
+            e = entropy_bytes(np.round((c - c.min(0)) / code_step(c, b)).astype(np.int64), pred,
+                              2 ** modulus_bits(b))
+            sizes[float(b)] = base + (e - est_q)
+        under = [b for b, sz in sizes.items() if sz <= target]
+        bits = max(under) if under else min(sizes)
+    codes = finetune_quantised(model, x, bits, layout, opt.finetune_iterations, seed=opt.seed,
                                progress=opt.progress)
-    stream, secs = build(codes, q_code)
+    stream, secs = build(codes, bits)
     if opt.bpvf is not None and rate_met:
-        target = opt.bpvf * v * n / 8
-        for _ in range(4):  # final nudge within +-10 % without retraining
-            ratio = len(stream) / target
-            if abs(ratio - 1) <= 0.1:
-                break
-            nq = q_code - 1 if ratio > 1 else q_code + 1
-            if not MIN_Q_NUDGE <= nq <= MAX_Q_CODE:
-                break
-            q_code = nq
-            stream, secs = build(codes, q_code)
+        stream, secs, bits = land_under(opt.bpvf * v * n / 8, bits, lambda b: build(codes, b), (stream, secs))
     times["quantise_finetune"] = time.perf_counter() - t0
     times["total"] = sum(times.values())
-    report = EncodeReport(len(stream), 8 * len(stream) / (v * n), secs, k, tuple(hidden), q_code, q_weight, times,
-                          log.losses[-1] if log.losses else 0.0, rate_met)
+    report = EncodeReport(len(stream), 8 * len(stream) / (v * n), secs, k, tuple(hidden), modulus_bits(bits), q_weight,
+                          times, log.losses[-1] if log.losses else 0.0, rate_met, code_bits=bits)
     return stream, report

@@ -2,14 +2,84 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from pano4d.codec.container import MAX_Q_CODE
 from pano4d.codec.layout import DecoderLayout
 from pano4d.codec.predict import Predictor
 
-#: the rate nudge never quantises codes coarser than this (coarser ruins the stream)
+#: rate control never quantises codes coarser than this many bits (coarser ruins the stream)
 MIN_Q_NUDGE = 4
+#: rate control's last search stops once the stream lies this share under the target, or closer
+LAND_TOLERANCE = 0.01
+
+
+def modulus_bits(bits: float) -> int:
+    """The whole bits a code precision of ``bits`` needs in the stream (the header's ``q_code``).
+
+    The codes are quantised with ``2^bits - 1`` steps over the widest entry's range, and
+    ``bits`` need not be whole: the stream carries the step itself, and its ``q_code`` is
+    the modulus of the predicted residuals, which must exceed every quantised value.
+    """
+    return max(1, int(np.ceil(bits - 1e-9)))
+
+
+def land_under(target: float, bits: float, build: Callable[[float], tuple[bytes, dict[str, int]]],
+               first: tuple[bytes, dict[str, int]] | None = None, tolerance: float = LAND_TOLERANCE,
+               iterations: int = 8) -> tuple[bytes, dict[str, int], float]:
+    """The finest code precision whose stream is not larger than ``target`` bytes.
+
+    Brackets the precision a bit at a time from ``bits``, then bisects on it (fractional
+    bits) until the stream lies within ``tolerance`` under the target; ``build(bits) ->
+    (stream, sections)`` packs the already fine-tuned codes at that precision (no
+    retraining). Where even :data:`MIN_Q_NUDGE` bits are over the target, that smallest
+    stream is returned. Whole-bit steps moved the stream by ``k / N`` bits per vertex per
+    frame (about 0.3 bpvf for 16 entries over 48 frames): rate control used to land 2-5 %
+    over its target, which put a 2-bpvf colour stream over its budget.
+
+    Returns
+    -------
+    stream : bytes
+    sections : dict
+    bits : float
+        The precision chosen (``modulus_bits(bits)`` is the header's ``q_code``).
+    """
+    made: dict[float, tuple[bytes, dict[str, int]]] = {} if first is None else {bits: first}
+
+    def size(b: float) -> int:
+        if b not in made:
+            made[b] = build(b)
+        return len(made[b][0])
+
+    lo, hi = min(float(MIN_Q_NUDGE), bits), float(MAX_Q_CODE)
+    under, over = (bits, None) if size(bits) <= target else (None, bits)
+    while under is None:  # coarser, a bit at a time
+        b = max(lo, over - 1.0)
+        if b == over:
+            return (*made[over], over)
+        if size(b) <= target:
+            under = b
+        else:
+            over = b
+    while over is None and size(under) < target * (1 - tolerance):  # finer, a bit at a time
+        b = min(hi, under + 1.0)
+        if b == under:
+            break
+        if size(b) <= target:
+            under = b
+        else:
+            over = b
+    for _ in range(iterations):
+        if over is None or size(under) >= target * (1 - tolerance):
+            break
+        mid = 0.5 * (under + over)
+        if size(mid) <= target:
+            under = mid
+        else:
+            over = mid
+    return (*made[under], under)
 
 
 def entropy_bytes(q: np.ndarray, pred: Predictor, hi: int) -> float:

@@ -1,0 +1,152 @@
+"""Rate control: the stream's size against the ``--bpvf`` asked for, and what it costs.
+
+For each motion (ground-truth animations of ``pano4d.synth``, 13,348 vertices, the same as
+``bench/codec.py``) and each target rate, one ``encode`` at the default settings: the rate it
+lands at (its ratio to the target, and whether it is over), the KG error, the mean symmetric
+Hausdorff distance over 10 frames and the encode seconds. With ``--before REV`` the encoder
+of commit ``REV`` runs the same points in the same run (this script in a process that
+imports ``pano4d`` from a git worktree of ``REV``), so the ratios compare.
+
+Writes ``docs/benchmarks/rate_control.{json,md}``.
+
+Usage::
+
+    python bench/rate_control.py --before 7dc083c
+    python bench/rate_control.py --motions boxing --targets 1.2 --frames 24   # a quick look
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from codec import make_animation, point  # noqa: E402  (bench/codec.py: the same animations and measures)
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "docs" / "benchmarks"
+
+
+def measure(motions: list[str], targets: list[float], frames: int) -> dict:
+    """Every (motion, target) point with the ``pano4d`` this process imports."""
+    import torch
+
+    from pano4d.codec import EncodeOptions, decode, encode
+
+    torch.set_num_threads(2)
+    out: dict = {}
+    for m in motions:
+        anim = make_animation(m, frames)
+        rows = []
+        for t in targets:
+            t0 = time.perf_counter()
+            stream, rep = encode(anim, EncodeOptions(bpvf=t, device="cpu"))
+            sec = time.perf_counter() - t0
+            dec = decode(stream).animation.vertices
+            p = point(anim, dec, len(stream), target_bpvf=t, code_size=rep.code_size, q_code=rep.q_code,
+                      code_bits=float(getattr(rep, "code_bits", rep.q_code)), encode_s=sec)
+            rows.append(p)
+            print(f"  {m} at {t:g}: {p['bpvf']:.3f} bpvf ({p['bpvf'] / t:.3f}x), KG {p['kg']:.4f}, "
+                  f"Hausdorff {p['hausdorff_mm']:.3f} mm, {sec:.0f} s", flush=True)
+        out[m] = rows
+    return out
+
+
+def run_before(rev: str, motions: list[str], targets: list[float], frames: int, work: Path) -> dict:
+    """:func:`measure` with the encoder of commit ``rev`` (a worktree in ``work``)."""
+    tree = work / f"before_{rev}"
+    if not (tree / "src" / "pano4d").is_dir():
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "--force", str(tree), rev], check=True,
+                       capture_output=True)
+    with tempfile.TemporaryDirectory() as d:
+        js = Path(d) / "before.json"
+        subprocess.run([sys.executable, __file__, "--measure-only", str(js), "--motions", ",".join(motions),
+                        "--targets", ",".join(f"{t:g}" for t in targets), "--frames", str(frames)],
+                       check=True, env=dict(os.environ, PYTHONPATH=str(tree / "src")), cwd=str(tree))
+        return json.loads(js.read_text())
+
+
+def summary(rows: list[dict]) -> dict:
+    r = np.array([p["bpvf"] / p["target_bpvf"] for p in rows])
+    return {"max_ratio": float(r.max()), "mean_abs_miss": float(np.abs(r - 1).mean()), "over": int((r > 1).sum()),
+            "points": len(rows)}
+
+
+def table(res: dict) -> str:
+    before = res.get("before")
+    lines = ["# Rate control", "",
+             f"`python bench/rate_control.py{' --before ' + before if before else ''}` on {res['machine']}, "
+             f"{res['date']}, {res['frames']} frames at 30 fps per motion (ground-truth animations, 13,348 vertices), "
+             "default encoder settings. Got: the whole stream's bpvf (every byte the decoder reads) over the "
+             "target; KG error over all frames; Hausdorff: mean symmetric distance over 10 frames. "
+             + (f"Before: commit {before}'s encoder, in the same run." if before else ""), ""]
+    head = "| motion | target bpvf | got bpvf (x target) | KG | Hausdorff mm | code bits | encode s |"
+    if before:
+        head = ("| motion | target bpvf | before: got (x target) | before: KG / Hausdorff mm | now: got (x target) | "
+                "now: KG / Hausdorff mm | now: code bits | encode s now / before |")
+    lines += [head, "|" + "---|" * (head.count("|") - 1)]
+    for m, rows in res["now"].items():
+        for i, p in enumerate(rows):
+            t = p["target_bpvf"]
+            if before:
+                b = res["before_points"][m][i]
+                lines.append(f"| {m} | {t:g} | {b['bpvf']:.3f} ({b['bpvf'] / t:.3f}) | {b['kg']:.4f} / "
+                             f"{b['hausdorff_mm']:.3f} | {p['bpvf']:.3f} ({p['bpvf'] / t:.3f}) | {p['kg']:.4f} / "
+                             f"{p['hausdorff_mm']:.3f} | {p['code_bits']:.2f} | {p['encode_s'] / b['encode_s']:.2f} |")
+            else:
+                lines.append(f"| {m} | {t:g} | {p['bpvf']:.3f} ({p['bpvf'] / t:.3f}) | {p['kg']:.4f} | "
+                             f"{p['hausdorff_mm']:.3f} | {p['code_bits']:.2f} | {p['encode_s']:.0f} |")
+    lines.append("")
+    for who in ("before", "now") if before else ("now",):
+        s = res["summary"][who]
+        lines.append(f"- {who}: {s['over']} of {s['points']} points over their target, at most "
+                     f"{s['max_ratio']:.3f}x it; mean |got / target - 1| = {100 * s['mean_abs_miss']:.1f} %")
+    return "\n".join(lines) + "\n"
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--motions", default="jumping_jacks,boxing,dance")
+    ap.add_argument("--targets", default="0.8,1.2,2,4")
+    ap.add_argument("--frames", type=int, default=48)
+    ap.add_argument("--before", default=None, help="an earlier commit whose encoder runs beside this one")
+    ap.add_argument("--work", type=Path, default=ROOT / "bench" / "work" / "rate_control")
+    ap.add_argument("--out", type=Path, default=OUT)
+    ap.add_argument("--measure-only", type=Path, default=None, help=argparse.SUPPRESS)
+    a = ap.parse_args()
+    motions = [m for m in a.motions.split(",") if m]
+    targets = [float(t) for t in a.targets.split(",") if t]
+    if a.measure_only is not None:  # the --before process
+        a.measure_only.write_text(json.dumps(measure(motions, targets, a.frames)))
+        return 0
+    from pano4d._atomic import write_text
+
+    res = {"machine": f"{platform.node() or 'vm'} ({os.cpu_count()} cores)", "date": time.strftime("%Y-%m-%d"),
+           "python": platform.python_version(), "frames": a.frames, "targets": targets, "before": a.before}
+    if a.before:
+        a.work.mkdir(parents=True, exist_ok=True)
+        print(f"before ({a.before}):", flush=True)
+        res["before_points"] = run_before(a.before, motions, targets, a.frames, a.work)
+    print("now:", flush=True)
+    res["now"] = measure(motions, targets, a.frames)
+    res["summary"] = {"now": summary([p for r in res["now"].values() for p in r])}
+    if a.before:
+        res["summary"]["before"] = summary([p for r in res["before_points"].values() for p in r])
+    a.out.mkdir(parents=True, exist_ok=True)
+    write_text(a.out / "rate_control.json", json.dumps(res, indent=1))
+    write_text(a.out / "rate_control.md", table(res))
+    print(table(res))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
