@@ -75,6 +75,17 @@ def run_before(rev: str, motions: list[str], targets: list[float], frames: int, 
         return json.loads(js.read_text())
 
 
+def at_rate(rows: list[dict], rate: float, key: str = "kg") -> float | None:
+    """``key`` of ``rows`` interpolated at ``rate`` (log-log between the two points around it;
+    ``None`` outside their range): a measure compared at equal rate."""
+    pts = sorted((p["bpvf"], p[key]) for p in rows)
+    for (r0, k0), (r1, k1) in zip(pts, pts[1:]):
+        if r0 <= rate <= r1 and k0 > 0 and k1 > 0:
+            t = (np.log(rate) - np.log(r0)) / max(np.log(r1) - np.log(r0), 1e-12)
+            return float(np.exp(np.log(k0) + t * (np.log(k1) - np.log(k0))))
+    return None
+
+
 def summary(rows: list[dict]) -> dict:
     r = np.array([p["bpvf"] / p["target_bpvf"] for p in rows])
     return {"max_ratio": float(r.max()), "mean_abs_miss": float(np.abs(r - 1).mean()), "over": int((r > 1).sum()),
@@ -92,16 +103,18 @@ def table(res: dict) -> str:
     head = "| motion | target bpvf | got bpvf (x target) | KG | Hausdorff mm | code bits | encode s |"
     if before:
         head = ("| motion | target bpvf | before: got (x target) | before: KG / Hausdorff mm | now: got (x target) | "
-                "now: KG / Hausdorff mm | now: code bits | encode s now / before |")
+                "now: KG / Hausdorff mm | before's KG at now's rate | now: code bits | encode s now / before |")
     lines += [head, "|" + "---|" * (head.count("|") - 1)]
     for m, rows in res["now"].items():
         for i, p in enumerate(rows):
             t = p["target_bpvf"]
             if before:
                 b = res["before_points"][m][i]
+                eq = at_rate(res["before_points"][m], p["bpvf"])
                 lines.append(f"| {m} | {t:g} | {b['bpvf']:.3f} ({b['bpvf'] / t:.3f}) | {b['kg']:.4f} / "
                              f"{b['hausdorff_mm']:.3f} | {p['bpvf']:.3f} ({p['bpvf'] / t:.3f}) | {p['kg']:.4f} / "
-                             f"{p['hausdorff_mm']:.3f} | {p['code_bits']:.2f} | {p['encode_s'] / b['encode_s']:.2f} |")
+                             f"{p['hausdorff_mm']:.3f} | {'—' if eq is None else f'{eq:.4f}'} | {p['code_bits']:.2f} | "
+                             f"{p['encode_s'] / b['encode_s']:.2f} |")
             else:
                 lines.append(f"| {m} | {t:g} | {p['bpvf']:.3f} ({p['bpvf'] / t:.3f}) | {p['kg']:.4f} | "
                              f"{p['hausdorff_mm']:.3f} | {p['code_bits']:.2f} | {p['encode_s']:.0f} |")
@@ -110,6 +123,12 @@ def table(res: dict) -> str:
         s = res["summary"][who]
         lines.append(f"- {who}: {s['over']} of {s['points']} points over their target, at most "
                      f"{s['max_ratio']:.3f}x it; mean |got / target - 1| = {100 * s['mean_abs_miss']:.1f} %")
+    if before:
+        r = [p["kg"] / eq for m, rows in res["now"].items() for p in rows
+             if (eq := at_rate(res["before_points"][m], p["bpvf"])) is not None]
+        if r:
+            lines.append(f"- KG now / before's at the same rate (log-log between before's points): geometric mean "
+                         f"{float(np.exp(np.mean(np.log(r)))):.3f} over {len(r)} points (range {min(r):.2f}-{max(r):.2f})")
     return "\n".join(lines) + "\n"
 
 
@@ -122,6 +141,7 @@ def main() -> int:
     ap.add_argument("--work", type=Path, default=ROOT / "bench" / "work" / "rate_control")
     ap.add_argument("--out", type=Path, default=OUT)
     ap.add_argument("--measure-only", type=Path, default=None, help=argparse.SUPPRESS)
+    ap.add_argument("--table-only", action="store_true", help="rebuild the Markdown table from --out's JSON")
     a = ap.parse_args()
     motions = [m for m in a.motions.split(",") if m]
     targets = [float(t) for t in a.targets.split(",") if t]
@@ -130,6 +150,9 @@ def main() -> int:
         return 0
     from pano4d._atomic import write_text
 
+    if a.table_only:
+        write_text(a.out / "rate_control.md", table(json.loads((a.out / "rate_control.json").read_text())))
+        return 0
     res = {"machine": f"{platform.node() or 'vm'} ({os.cpu_count()} cores)", "date": time.strftime("%Y-%m-%d"),
            "python": platform.python_version(), "frames": a.frames, "targets": targets, "before": a.before}
     if a.before:
