@@ -225,6 +225,32 @@ def fit_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: flo
     return out
 
 
+def luma_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: float) -> list[dict]:
+    """The run's fitted colour coded again at ``rate`` with the training's luma weight ``w``
+    (branch weights ``(w, 1, 1)`` on Y', Cb, Cr; the run's own is
+    :data:`pano4d.codec.encode.LUMA_WEIGHT`): Y, U, V and the 6:1:1 YUV PSNR (MPEG's weighting of
+    luma over chroma) at the scans' vertices."""
+    from pano4d._atomic import load_npz
+    from pano4d.codec import EncodeOptions, add_colors, decode
+    from pano4d.eval.color import color_fidelity
+
+    dec = load_npz(run_dir / "decoded.npz")
+    base = (run_dir / "sequence.p4d").read_bytes()
+    col = _colors_at_decoded(run_dir, scans)
+    out = []
+    for w in weights:
+        stream, rep = add_colors(base, col, EncodeOptions(bpvf=rate, device="cpu", channel_weight=(w, 1.0, 1.0)))
+        got = decode(stream).colors
+        f = [color_fidelity(dec["vertices"][n], dec["faces"], got[n], scans[n], seed=n) for n in range(len(scans))]
+        y, u, v = (np.array([q[c] for q in f]) for c in "yuv")
+        out.append({"luma_weight": w, "color_bpvf": 8.0 * rep.n_bytes / (col.shape[0] * col.shape[1]),
+                    "y_psnr_mean": float(y.mean()), "y_psnr_min": float(y.min()), "u_psnr_mean": float(u.mean()),
+                    "v_psnr_mean": float(v.mean()), "yuv611_psnr_mean": float(((6 * y + u + v) / 8).mean())})
+        print(f"  luma weight {w:g}: {out[-1]['color_bpvf']:.3f} bpvf, Y {y.mean():.2f} (worst {y.min():.2f}), "
+              f"U {u.mean():.2f}, V {v.mean():.2f} dB", flush=True)
+    return out
+
+
 def pca_curve(run_dir: Path, scans: list, components: list[int]) -> list[dict]:
     from pano4d._atomic import load_npz
 
@@ -280,7 +306,8 @@ def jpeg_draco(scans: list, qualities: list[int], samples: int = 100_000) -> lis
 
 
 def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: float, curves: bool,
-                 bpvf: float = 3.0, texture_kbps: float | None = None, fit_weights: list[float] | None = None) -> dict:
+                 bpvf: float = 3.0, texture_kbps: float | None = None, fit_weights: list[float] | None = None,
+                 luma_weights: list[float] | None = None) -> dict:
     from pano4d.pipeline import TextureSettings, run_sequence
 
     folder = work / f"{motion}_{color}_{frames}f_{bpvf:g}bpvf"  # one per clip and geometry rate (runs resume)
@@ -341,6 +368,14 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
                   "rows": fit_weight_sweep(run_dir, scans, fit_weights, color_bpvf)}
             cache.write_text(json.dumps(sw))
         row["fit_sweep"] = sw
+    if luma_weights and color == "vertex":
+        cache = folder / "luma_sweep.json"
+        sw = json.loads(cache.read_text()) if cache.exists() else {}
+        if sw.get("weights") != luma_weights or sw.get("rate") != color_bpvf:
+            sw = {"weights": luma_weights, "rate": color_bpvf,
+                  "rows": luma_weight_sweep(run_dir, scans, luma_weights, color_bpvf)}
+            cache.write_text(json.dumps(sw))
+        row["luma_sweep"] = sw
     return row
 
 
@@ -400,6 +435,20 @@ def _md(res: dict) -> str:
                                  f"{w['color_bpvf']:.3f} ({w['code_size']}) | {w['coded']['y_psnr_mean']:.2f} / "
                                  f"{w['coded']['y_psnr_min']:.2f} | {w['coded']['rendered_y_both']:.2f} |")
                 lines.append("")
+    sweeps = [r for r in res["motions"] if r.get("luma_sweep")]
+    if sweeps:
+        lines += [f"## Luma weight of the colour's training, colour coded at {sweeps[0]['luma_sweep']['rate']} bpvf", "",
+                  "The run's fitted colour coded again with branch weights (w, 1, 1) on Y', Cb, Cr "
+                  "(`EncodeOptions.channel_weight`; the default, `LUMA_WEIGHT`, is what the rows above ran). "
+                  "YUV 6:1:1: MPEG's weighted PSNR.", "",
+                  "| motion | luma weight | colour bpvf | Y mean / worst dB | U / V dB | YUV 6:1:1 dB |", "|---|---|---|---|---|---|"]
+        for r in sweeps:
+            for w in r["luma_sweep"]["rows"]:
+                lines.append(f"| {r['motion']} | {w['luma_weight']:g} | {w['color_bpvf']:.3f} | {w['y_psnr_mean']:.2f} / "
+                             f"{w['y_psnr_min']:.2f} | {w['u_psnr_mean']:.2f} / {w['v_psnr_mean']:.2f} | "
+                             f"{w['yuv611_psnr_mean']:.2f} |")
+        lines.append("")
+    for r in res["motions"]:
         if "jpeg_draco" in r:
             lines += [f"## Textured: {r['motion']}", "", f"Stream: {r['bpvf']:.2f} bpvf, {r['mbit_per_s']:.2f} Mbit/s, "
                       f"point-sampled Y-PSNR {r['y_psnr_mean']:.2f} dB ({r['texture_note']}).", "",
@@ -452,6 +501,8 @@ def main() -> int:
     ap.add_argument("--no-curves", action="store_true")
     ap.add_argument("--fit-weights", default="", help="motions with curves also get a sweep of the colour fit's prior "
                     "weight at --color-bpvf (e.g. -1,0.05,0.3,1,2,4; -1: point-sampled)")
+    ap.add_argument("--luma-weights", default="1,4", help="every vertex-colour motion also gets its colour coded "
+                    "again at --color-bpvf with these luma weights (Y' against Cb, Cr: 1 is equal; '' for none)")
     ap.add_argument("--work", type=Path, default=ROOT / "bench" / "work" / "color")
     ap.add_argument("--out", type=Path, default=OUT)
     a = ap.parse_args()
@@ -464,7 +515,8 @@ def main() -> int:
     for m, nf in zip(motions, fr):
         curves = not a.no_curves and m in a.curves.split(",")
         res["motions"].append(bench_motion(a.work, m, nf, "vertex", a.color_bpvf, curves, a.bpvf,
-                                           fit_weights=[float(w) for w in a.fit_weights.split(",") if w] if curves else None))
+                                           fit_weights=[float(w) for w in a.fit_weights.split(",") if w] if curves else None,
+                                           luma_weights=[float(w) for w in a.luma_weights.split(",") if w]))
     for m in [x for x in a.textured.split(",") if x]:
         res["motions"].append(bench_motion(a.work, m, a.texture_frames, "texture", a.color_bpvf, False, a.texture_bpvf,
                                            a.texture_kbps))

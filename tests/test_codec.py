@@ -115,6 +115,41 @@ def test_land_under_finds_the_finest_precision_within_the_budget():
     assert bits == 7.3 and calls == []
 
 
+def test_weighted_pca_start_minimises_the_weighted_error():
+    """The autoencoder's linear start under branch weights is the PCA of the weighted
+    trajectories mapped back: its weighted error is at most the unweighted start's, the
+    heavy branch comes out better, and equal weights give the unweighted start."""
+    import torch
+
+    from pano4d.codec.autoencoder import TrajectoryAE, channel_weights
+
+    rng = np.random.default_rng(3)
+    v, n, k = 600, 12, 4
+    t = np.linspace(0, 1, n)
+    # each branch moves along its own few directions, the first (small) one least
+    x = np.stack([0.3 * rng.normal(size=(v, 3)) @ np.stack([np.sin(3 * t), t, t**2]),
+                  rng.normal(size=(v, 3)) @ np.stack([np.cos(2 * t), 1 - t, np.sin(7 * t)]),
+                  rng.normal(size=(v, 3)) @ np.stack([t**3, np.cos(5 * t), np.sin(t)])], 1).astype(np.float32)
+    data = torch.from_numpy(x)
+
+    def start_error(weights):
+        m = TrajectoryAE(n, k, (8, 8))
+        m.init_from_pca(data, weights)
+        with torch.no_grad():
+            m.merge.weight.zero_()  # the linear paths alone
+            err = ((m(data) - data) ** 2).mean(dim=(0, 2))  # (3,) per branch
+        return err.numpy()
+
+    w = (8.0, 1.0, 1.0)
+    ww = channel_weights(w).view(3).numpy()
+    plain, weighted = start_error(None), start_error(w)
+    assert (ww * weighted).sum() < (ww * plain).sum() * 0.95
+    assert weighted[0] < plain[0] * 0.5
+    np.testing.assert_allclose(start_error((2.0, 2.0, 2.0)), plain, rtol=1e-4, atol=1e-7)
+    with pytest.raises(ValueError):
+        channel_weights((1.0, 0.0, 1.0))
+
+
 def test_beats_pca_at_equal_byte_budget(small_anim, encoded):
     """The stream against trajectory PCA given at least as many bytes (the smallest PCA
     stream that is no smaller than ours), and against per-frame PCA likewise."""

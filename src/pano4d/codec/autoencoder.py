@@ -65,21 +65,30 @@ class TrajectoryAE(nn.Module):
         self.lin = BranchLinear(code_size, n_frames)
 
     @torch.no_grad()
-    def init_from_pca(self, x: torch.Tensor) -> None:
-        """Set the linear paths to the PCA of ``x (V, 3, N)``; zero the nonlinear outputs."""
+    def init_from_pca(self, x: torch.Tensor, channel_weight: tuple[float, float, float] | None = None) -> None:
+        """Set the linear paths to the PCA of ``x (V, 3, N)``; zero the nonlinear outputs.
+
+        ``channel_weight`` ``(3,)``: the PCA of the branches' trajectories scaled by the
+        square roots of these weights (the directions that minimise the weighted error the
+        training then minimises); the paths are mapped back to unscaled values.
+        """
         v = x.shape[0]
+        n = self.n_frames
         flat = x.reshape(v, -1).double()
-        mu_np, _, vh_np = principal_directions(flat.numpy())
-        mu, vh = torch.from_numpy(mu_np), torch.from_numpy(vh_np)
+        d = torch.ones(flat.shape[1], dtype=torch.float64)
+        if channel_weight is not None:
+            d = torch.tensor(channel_weight, dtype=torch.float64).sqrt().repeat_interleave(n)
+        mu_np, _, vh_np = principal_directions((flat * d).numpy())
+        mu, vh = torch.from_numpy(mu_np) / d, torch.from_numpy(vh_np)
         k = min(self.code_size, vh.shape[0])
         basis = torch.zeros(self.code_size, flat.shape[1], dtype=torch.float64)
         basis[:k] = vh[:k]
-        self.skip.weight.copy_(basis.float())
-        self.skip.bias.copy_(-(basis @ mu).float())
+        # code = (basis * d) . (x - mu); x ~ mu + code (basis / d): the scaled PCA, unscaled
+        self.skip.weight.copy_((basis * d).float())
+        self.skip.bias.copy_(-((basis * d) @ mu).float())
         self.merge.weight.mul_(1e-3)
         self.merge.bias.zero_()
-        n = self.n_frames
-        self.lin.weight.copy_(basis.reshape(self.code_size, 3, n).permute(1, 0, 2).float())
+        self.lin.weight.copy_((basis / d).reshape(self.code_size, 3, n).permute(1, 0, 2).float())
         self.lin.bias.copy_(mu.reshape(3, n).float())
         self.dec3.weight.zero_()
         self.dec3.bias.zero_()
@@ -148,7 +157,8 @@ class TrainLog:
 
 def train_autoencoder(x: np.ndarray, code_size: int, hidden: tuple[int, int] = (64, 64), iterations: int = 3000,
                       batch: int = 512, lr: float = 2e-3, seed: int = 0, device: str = "auto",
-                      progress: bool = False) -> tuple[TrajectoryAE, TrainLog]:
+                      progress: bool = False, channel_weight: tuple[float, float, float] | None = None
+                      ) -> tuple[TrajectoryAE, TrainLog]:
     """Fit the autoencoder to one sequence.
 
     Parameters
@@ -160,6 +170,9 @@ def train_autoencoder(x: np.ndarray, code_size: int, hidden: tuple[int, int] = (
         learning rate (one-cycle schedule).
     seed
         Seeds initialisation and batch order (deterministic given the seed).
+    channel_weight
+        ``(3,)`` weights of the three branches' squared errors (normalised to mean 1;
+        ``None``: equal): colour weighs its luma above its chroma (:func:`channel_weights`).
     """
     import time
 
@@ -170,9 +183,10 @@ def train_autoencoder(x: np.ndarray, code_size: int, hidden: tuple[int, int] = (
     torch.manual_seed(seed)
     model = TrajectoryAE(x.shape[2], code_size, hidden)
     data = torch.from_numpy(np.ascontiguousarray(x, np.float32))
-    model.init_from_pca(data)
+    model.init_from_pca(data, channel_weight)
     model = model.to(dev)
     data = data.to(dev)
+    w = channel_weights(channel_weight, dev)
     # The linear (PCA) paths start at the optimum of their own kind: move them gently, and
     # let the nonlinear layers learn the residual at the full rate.
     linear = [p for n, p in model.named_parameters() if n.startswith(("skip", "lin"))]
@@ -181,7 +195,7 @@ def train_autoencoder(x: np.ndarray, code_size: int, hidden: tuple[int, int] = (
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=[lr, lr * 0.02], total_steps=iterations, pct_start=0.1)
     init_state = {k: t.detach().clone() for k, t in model.state_dict().items()}
     with torch.no_grad():
-        init_mse = _full_mse(model, data)
+        init_mse = _full_mse(model, data, w)
     v = data.shape[0]
     b = min(batch, v)
     losses: list[float] = []
@@ -196,7 +210,7 @@ def train_autoencoder(x: np.ndarray, code_size: int, hidden: tuple[int, int] = (
         idx = perm[pos : pos + b]
         pos += b
         xb = data[idx]
-        loss = torch.mean((model(xb) - xb) ** 2)
+        loss = torch.mean(w * (model(xb) - xb) ** 2)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
@@ -205,27 +219,40 @@ def train_autoencoder(x: np.ndarray, code_size: int, hidden: tuple[int, int] = (
             losses.append(float(loss.detach()))
             it.set_postfix(mse=f"{losses[-1]:.2e}")
     with torch.no_grad():
-        final_mse = _full_mse(model, data)
+        final_mse = _full_mse(model, data, w)
     if final_mse > init_mse:  # never end worse than the PCA start
         model.load_state_dict(init_state)
         losses.append(init_mse)
     return model, TrainLog(losses, time.perf_counter() - t0)
 
 
-def _full_mse(model: TrajectoryAE, data: torch.Tensor) -> float:
+def channel_weights(channel_weight: tuple[float, float, float] | None, device: torch.device | str = "cpu"
+                    ) -> torch.Tensor:
+    """``(1, 3, 1)`` per-branch weights of the squared error, normalised to mean 1 (ones for ``None``)."""
+    if channel_weight is None:
+        return torch.ones(1, 3, 1, device=device)
+    w = torch.tensor(channel_weight, dtype=torch.float32)
+    if w.shape != (3,) or not bool((w > 0).all()):
+        raise ValueError(f"channel weights must be three positive numbers, got {channel_weight}")
+    return (w / w.mean()).view(1, 3, 1).to(device)
+
+
+def _full_mse(model: TrajectoryAE, data: torch.Tensor, w: torch.Tensor) -> float:
     tot = 0.0
     for s in range(0, data.shape[0], 8192):
         xb = data[s : s + 8192]
-        tot += float(((model(xb) - xb) ** 2).sum())
+        tot += float((w * (model(xb) - xb) ** 2).sum())
     return tot / data.numel()
 
 
 def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: float, layout: DecoderLayout, iterations: int = 600,
-                       lr: float = 2e-4, seed: int = 0, progress: bool = False) -> torch.Tensor:
+                       lr: float = 2e-4, seed: int = 0, progress: bool = False,
+                       channel_weight: tuple[float, float, float] | None = None) -> torch.Tensor:
     """Quantisation-aware fine-tuning: decoder weights and the codes themselves.
 
     The codes become free parameters (the decoder never needs the encoder), optimised
-    with the decoder through straight-through fake quantisation of both.
+    with the decoder through straight-through fake quantisation of both, on the error
+    weighted by ``channel_weight`` as in :func:`train_autoencoder`.
 
     Returns
     -------
@@ -237,6 +264,7 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: float, layout
 
     dev = next(model.parameters()).device
     data = torch.from_numpy(np.ascontiguousarray(x, np.float32)).to(dev)
+    w = channel_weights(channel_weight, dev)
     with torch.no_grad():
         codes0 = torch.cat([model.encode(data[s : s + 8192]) for s in range(0, data.shape[0], 8192)])
     # The codes as a sparse embedding: each step touches only its batch's rows (lazy Adam),
@@ -255,7 +283,7 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: float, layout
             params = _fake_quantised(model, layout)
             tot = 0.0
             for s in range(0, v, 8192):
-                tot += float(((_decode_with(params, cq[s : s + 8192]) - data[s : s + 8192]) ** 2).sum())
+                tot += float((w * (_decode_with(params, cq[s : s + 8192]) - data[s : s + 8192]) ** 2).sum())
             return tot / data.numel()
 
     v = data.shape[0]
@@ -276,7 +304,7 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: float, layout
         cq = cb + (torch.round((cb - lo) / step) * step + lo - cb).detach()
         params = _fake_quantised(model, layout)
         y = _decode_with(params, cq)
-        loss = torch.mean((y - data[idx]) ** 2)
+        loss = torch.mean(w * (y - data[idx]) ** 2)
         opt.zero_grad(set_to_none=True)
         opt_codes.zero_grad(set_to_none=True)
         loss.backward()

@@ -27,6 +27,13 @@ from pano4d.errors import InputError
 from pano4d.io.animation import Animation, validate_animation
 from pano4d.ops.color import rgb_to_ycbcr
 
+#: The colour's default branch weights (Y', Cb, Cr) of the squared error in training and
+#: fine-tuning: luma above chroma, as video coders spend fewer bits on chroma (the eye resolves
+#: luma finer; MPEG's weighted PSNR is 6:1:1). Measured on held-out 48-frame motions at 0.8
+#: colour bpvf against equal weights (same runs, docs/benchmarks/color.md): Y +0.2-0.3 dB,
+#: U/V -0.1-0.5 dB, YUV 6:1:1 +0.1 dB; 2 gains nothing, 8 no more than 4.
+LUMA_WEIGHT: tuple[float, float, float] = (4.0, 1.0, 1.0)
+
 
 @dataclass
 class EncodeOptions:
@@ -51,6 +58,9 @@ class EncodeOptions:
     min_code_size
         Rate control's smallest ``k`` (colour: 3, one per channel; below that a colour
         cannot be told from its neighbours' in another hue).
+    channel_weight
+        Weights of the three branches' squared errors in training (``None``: equal; the
+        colour's default is :data:`LUMA_WEIGHT`); the decoder does not need them.
     """
 
     code_size: int = 16
@@ -67,6 +77,7 @@ class EncodeOptions:
     device: str = "auto"
     progress: bool = False
     min_code_size: int = 2
+    channel_weight: tuple[float, float, float] | None = None
 
 
 @dataclass
@@ -184,6 +195,8 @@ def add_colors(stream: bytes, colors: np.ndarray, options: EncodeOptions | None 
 
     opt = dataclasses.replace(options or EncodeOptions(bpvf=1.0))
     opt.min_code_size = max(3, opt.min_code_size)
+    if opt.channel_weight is None:
+        opt.channel_weight = LUMA_WEIGHT
     hdr, secs = read_container(stream)
     v, n = hdr.vertices, hdr.frames
     c = np.asarray(colors, np.float64)
@@ -256,7 +269,8 @@ def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fix
         raise InputError(f"code size must be in [1, 1024], got {k}")
     layout = DecoderLayout(k, tuple(hidden), n, q_weight, q_linear)
     t0 = time.perf_counter()
-    model, log = train_autoencoder(x, k, hidden, opt.iterations, opt.batch, opt.lr, opt.seed, opt.device, opt.progress)
+    model, log = train_autoencoder(x, k, hidden, opt.iterations, opt.batch, opt.lr, opt.seed, opt.device, opt.progress,
+                                   channel_weight=opt.channel_weight)
     times["train"] = time.perf_counter() - t0
 
     w_cache: list[bytes] = []  # the decoder weights do not change with the codes' precision
@@ -295,7 +309,7 @@ def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fix
         under = [b for b, sz in sizes.items() if sz <= target]
         bits = max(under) if under else min(sizes)
     codes = finetune_quantised(model, x, bits, layout, opt.finetune_iterations, seed=opt.seed,
-                               progress=opt.progress)
+                               progress=opt.progress, channel_weight=opt.channel_weight)
     stream, secs = build(codes, bits)
     if opt.bpvf is not None and rate_met:
         stream, secs, bits = land_under(opt.bpvf * v * n / 8, bits, lambda b: build(codes, b), (stream, secs))
