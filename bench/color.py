@@ -76,10 +76,15 @@ def _color_overhead(run: dict) -> dict:
     return {"color_seconds": col, "rest_seconds": rest, "share_added": col / rest}
 
 
-def _psnr_at_scans(dec_v: np.ndarray, faces: np.ndarray, colors: np.ndarray, scans: list) -> list[float]:
+def _fidelity_at_scans(dec_v: np.ndarray, faces: np.ndarray, colors: np.ndarray, scans: list) -> list[dict]:
+    """Per frame, :func:`pano4d.eval.color.color_fidelity` (Y, U, V PSNR) of ``colors`` on the decoded frames."""
     from pano4d.eval.color import color_fidelity
 
-    return [color_fidelity(dec_v[n], faces, colors[n], scans[n], seed=n)["y"] for n in range(len(scans))]
+    return [color_fidelity(dec_v[n], faces, colors[n], scans[n], seed=n) for n in range(len(scans))]
+
+
+def _psnr_at_scans(dec_v: np.ndarray, faces: np.ndarray, colors: np.ndarray, scans: list) -> list[float]:
+    return [f["y"] for f in _fidelity_at_scans(dec_v, faces, colors, scans)]
 
 
 def rendered(run_dir: Path, scans: list) -> dict:
@@ -232,7 +237,6 @@ def luma_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: fl
     luma over chroma) at the scans' vertices."""
     from pano4d._atomic import load_npz
     from pano4d.codec import EncodeOptions, add_colors, decode
-    from pano4d.eval.color import color_fidelity
 
     dec = load_npz(run_dir / "decoded.npz")
     base = (run_dir / "sequence.p4d").read_bytes()
@@ -240,8 +244,7 @@ def luma_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: fl
     out = []
     for w in weights:
         stream, rep = add_colors(base, col, EncodeOptions(bpvf=rate, device="cpu", channel_weight=(w, 1.0, 1.0)))
-        got = decode(stream).colors
-        f = [color_fidelity(dec["vertices"][n], dec["faces"], got[n], scans[n], seed=n) for n in range(len(scans))]
+        f = _fidelity_at_scans(dec["vertices"], dec["faces"], decode(stream).colors, scans)
         y, u, v = (np.array([q[c] for q in f]) for c in "yuv")
         out.append({"luma_weight": w, "color_bpvf": 8.0 * rep.n_bytes / (col.shape[0] * col.shape[1]),
                     "y_psnr_mean": float(y.mean()), "y_psnr_min": float(y.min()), "u_psnr_mean": float(u.mean()),
@@ -361,22 +364,22 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
             cache.write_text(json.dumps(cur))
             row.update(cur)
     if fit_weights:
-        cache = folder / "fit_sweep.json"
-        sw = json.loads(cache.read_text()) if cache.exists() else {}
-        if sw.get("weights") != fit_weights or sw.get("rate") != color_bpvf:
-            sw = {"weights": fit_weights, "rate": color_bpvf, "every": 4,
-                  "rows": fit_weight_sweep(run_dir, scans, fit_weights, color_bpvf)}
-            cache.write_text(json.dumps(sw))
-        row["fit_sweep"] = sw
+        row["fit_sweep"] = _cached_sweep(folder / "fit_sweep.json", fit_weights, color_bpvf,
+                                         lambda: fit_weight_sweep(run_dir, scans, fit_weights, color_bpvf), every=4)
     if luma_weights and color == "vertex":
-        cache = folder / "luma_sweep.json"
-        sw = json.loads(cache.read_text()) if cache.exists() else {}
-        if sw.get("weights") != luma_weights or sw.get("rate") != color_bpvf:
-            sw = {"weights": luma_weights, "rate": color_bpvf,
-                  "rows": luma_weight_sweep(run_dir, scans, luma_weights, color_bpvf)}
-            cache.write_text(json.dumps(sw))
-        row["luma_sweep"] = sw
+        row["luma_sweep"] = _cached_sweep(folder / "luma_sweep.json", luma_weights, color_bpvf,
+                                          lambda: luma_weight_sweep(run_dir, scans, luma_weights, color_bpvf))
     return row
+
+
+def _cached_sweep(cache: Path, weights: list[float], rate: float, rows, **extra) -> dict:
+    """``{"weights", "rate", **extra, "rows": rows()}``, kept in ``cache`` and recomputed when
+    the weights or the rate differ from the cached ones."""
+    sw = json.loads(cache.read_text()) if cache.exists() else {}
+    if sw.get("weights") != weights or sw.get("rate") != rate:
+        sw = {"weights": weights, "rate": rate, **extra, "rows": rows()}
+        cache.write_text(json.dumps(sw))
+    return sw
 
 
 def _md(res: dict) -> str:

@@ -412,19 +412,19 @@ def test_colour_rate_control_lands_at_most_its_own_target(colored_anim):
     assert yuv_psnr(d.colors.reshape(-1, 3), cols.reshape(-1, 3))["y"] > 35.0
 
 
-def test_colour_weighs_luma_above_chroma(colored_anim):
+def test_colour_weighs_luma_above_chroma(colored_anim, coded):
     """By default the colour's training weighs Y' above Cb and Cr (:data:`LUMA_WEIGHT`): at
     the same code size its luma comes out better than with equal weights."""
-    from pano4d.codec import EncodeOptions, decode, encode
+    from pano4d.codec import EncodeOptions, add_colors, decode
     from pano4d.codec.encode import LUMA_WEIGHT
 
-    anim, cols = colored_anim
+    _, cols = colored_anim
+    grey = coded[0]
     assert LUMA_WEIGHT[0] > LUMA_WEIGHT[1] == LUMA_WEIGHT[2]
     got = {}
     for w in (None, (1.0, 1.0, 1.0)):
-        stream, _ = encode(anim, EncodeOptions(code_size=6, iterations=200, finetune_iterations=30, device="cpu"),
-                           colors=cols, color_options=EncodeOptions(code_size=3, iterations=300, finetune_iterations=40,
-                                                                    device="cpu", channel_weight=w))
+        stream, _ = add_colors(grey, cols, EncodeOptions(code_size=3, iterations=300, finetune_iterations=40,
+                                                         device="cpu", channel_weight=w))
         got[w] = yuv_psnr(decode(stream).colors.reshape(-1, 3), cols.reshape(-1, 3))
     assert got[None]["y"] > got[(1.0, 1.0, 1.0)]["y"] + 0.3, got
 

@@ -181,12 +181,12 @@ def train_autoencoder(x: np.ndarray, code_size: int, hidden: tuple[int, int] = (
     dev = resolve_device(device)
     g = torch.Generator().manual_seed(seed)
     torch.manual_seed(seed)
+    w = channel_weights(channel_weight, dev)  # checked before the PCA start uses them
     model = TrajectoryAE(x.shape[2], code_size, hidden)
     data = torch.from_numpy(np.ascontiguousarray(x, np.float32))
     model.init_from_pca(data, channel_weight)
     model = model.to(dev)
     data = data.to(dev)
-    w = channel_weights(channel_weight, dev)
     # The linear (PCA) paths start at the optimum of their own kind: move them gently, and
     # let the nonlinear layers learn the residual at the full rate.
     linear = [p for n, p in model.named_parameters() if n.startswith(("skip", "lin"))]

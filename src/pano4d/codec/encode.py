@@ -59,8 +59,9 @@ class EncodeOptions:
         Rate control's smallest ``k`` (colour: 3, one per channel; below that a colour
         cannot be told from its neighbours' in another hue).
     channel_weight
-        Weights of the three branches' squared errors in training (``None``: equal; the
-        colour's default is :data:`LUMA_WEIGHT`); the decoder does not need them.
+        Weights of the three branches' squared errors in training; ``None``: equal for the
+        geometry, :data:`LUMA_WEIGHT` for the colour (``(1, 1, 1)`` asks for equal there).
+        The decoder does not need them.
     """
 
     code_size: int = 16
