@@ -52,6 +52,18 @@ def point(anim: Animation, dec: np.ndarray, n_bytes: int, faces_dec: np.ndarray 
             "max_error_mm": max_vertex_error(anim.vertices, dec) * 1e3, **extra}
 
 
+def decoded_crumpling(anim: Animation, dec: np.ndarray) -> dict:
+    """What a person sees of the code's error: per frame, the share of the decoded triangles
+    crumpled against the input frame's own (area outside [1/3, 3]x or the normal flipped:
+    :func:`pano4d.eval.visible.crumpling`, as the tracker is measured); the mean and the worst
+    frame, in per cent. Coarse codes put neighbouring vertices on one point (a collapsed
+    triangle renders as a dark speck in flat shading)."""
+    from pano4d.eval.visible import crumpling
+
+    share = [crumpling(anim.vertices[i], anim.faces, dec[i]).share for i in range(anim.n_frames)]
+    return {"crumpled_mean_pct": 100 * float(np.mean(share)), "crumpled_worst_pct": 100 * float(np.max(share))}
+
+
 def speed_test(iterations: int) -> dict:
     """300 frames x ~25k vertices: a subdivided-and-decimated body, barycentrically animated."""
     import fast_simplification

@@ -90,6 +90,23 @@ def test_rate_control_lands_at_most_its_target_and_within_1_percent(small_anim):
         assert np.median(err) < 0.005
 
 
+def test_rate_control_keeps_the_better_of_two_code_sizes(small_anim):
+    """Rate control trains the PCA model's code size and a smaller one (the decoder's
+    nonlinearity counted as AE_EXTRA_MODES more components) and keeps the stream nearer the
+    input: the report lists both plans, both within the budget, the stream is the lesser
+    error's, and that error is the decoded stream's own (in the stream's normalised units)."""
+    stream, rep = encode(small_anim, EncodeOptions(bpvf=0.8, iterations=200, finetune_iterations=50))
+    assert len(rep.plans) == 2 and rep.plans[1]["code_size"] < rep.plans[0]["code_size"]
+    kept = min(rep.plans, key=lambda p: p["mse"])
+    assert (rep.code_size, rep.n_bytes) == (kept["code_size"], kept["bytes"]) == (kept["code_size"], len(stream))
+    assert all(p["bytes"] <= 0.8 * small_anim.n_vertices * small_anim.n_frames / 8 for p in rep.plans)
+    _, secs = read_container(stream)
+    scale = float(np.frombuffer(secs[b"NORM"], np.float32)[3])
+    dec = decode(stream).animation.vertices.astype(np.float64)
+    mse = float(np.mean((dec - small_anim.vertices) ** 2)) / scale**2
+    assert mse == pytest.approx(kept["mse"], rel=0.02)
+
+
 def test_land_under_finds_the_finest_precision_within_the_budget():
     """On a known size curve (bytes growing with the bits): the search returns the largest
     precision whose size is not above the target, within the tolerance; over-budget at every

@@ -276,15 +276,7 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: float, layout
     dec_params = [p for _, p in model.decoder_tensors()]
 
     def quantised_mse() -> float:
-        with torch.no_grad():
-            lo = codes.amin(dim=0)
-            step = ((codes.amax(dim=0) - lo).max() / (2**q_code - 1)).clamp_min(1e-12)
-            cq = torch.round((codes - lo) / step) * step + lo
-            params = _fake_quantised(model, layout)
-            tot = 0.0
-            for s in range(0, v, 8192):
-                tot += float((w * (_decode_with(params, cq[s : s + 8192]) - data[s : s + 8192]) ** 2).sum())
-            return tot / data.numel()
+        return _quantised_mse(model, codes, q_code, layout, data, w)
 
     v = data.shape[0]
     start_mse = quantised_mse()
@@ -316,6 +308,30 @@ def finetune_quantised(model: TrajectoryAE, x: np.ndarray, q_code: float, layout
         model.load_state_dict(start_state[0])
         return start_state[1]
     return codes.detach()
+
+
+def quantised_error(model: TrajectoryAE, codes: torch.Tensor, bits: float, layout: DecoderLayout, x: np.ndarray,
+                    channel_weight: tuple[float, float, float] | None = None) -> float:
+    """Mean squared error of the stream as it is stored: ``codes (V, k)`` quantised at ``bits``
+    (:func:`code_step` over the widest entry, each entry from its minimum), the decoder's
+    weights at the layout's bits, against ``x (V, 3, N)``; each branch's error weighted by
+    ``channel_weight`` (normalised, :func:`channel_weights`). In ``x``'s units squared."""
+    dev = next(model.parameters()).device
+    data = torch.from_numpy(np.ascontiguousarray(x, np.float32)).to(dev)
+    return _quantised_mse(model, codes.to(dev), bits, layout, data, channel_weights(channel_weight, dev))
+
+
+def _quantised_mse(model: TrajectoryAE, codes: torch.Tensor, bits: float, layout: DecoderLayout, data: torch.Tensor,
+                   w: torch.Tensor) -> float:
+    with torch.no_grad():
+        lo = codes.amin(dim=0)
+        step = ((codes.amax(dim=0) - lo).max() / (2**bits - 1)).clamp_min(1e-12)
+        cq = torch.round((codes - lo) / step) * step + lo
+        params = _fake_quantised(model, layout)
+        tot = 0.0
+        for s in range(0, data.shape[0], 8192):
+            tot += float((w * (_decode_with(params, cq[s : s + 8192]) - data[s : s + 8192]) ** 2).sum())
+        return tot / data.numel()
 
 
 def _fake_quantised(model: TrajectoryAE, layout: DecoderLayout) -> dict[str, torch.Tensor]:

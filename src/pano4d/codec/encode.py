@@ -22,7 +22,7 @@ from pano4d.codec.connectivity import encode_connectivity
 from pano4d.codec.container import COLOR_SPACE_BT709, COLR_HEAD, MAX_Q_CODE, Header, lzma_pack, write_container
 from pano4d.codec.layout import DecoderLayout, pack_weights
 from pano4d.codec.predict import Predictor
-from pano4d.codec.rate import entropy_bytes, land_under, modulus_bits, plan_rate
+from pano4d.codec.rate import entropy_bytes, land_under, modulus_bits, rate_plans
 from pano4d.errors import InputError
 from pano4d.io.animation import Animation, validate_animation
 from pano4d.ops.color import rgb_to_ycbcr
@@ -103,6 +103,9 @@ class EncodeReport:
     #: the codes' precision in bits, ``2^code_bits - 1`` steps over the widest entry (rate control
     #: makes it fractional; ``q_code`` is the whole bits the stream's header carries)
     code_bits: float = 0.0
+    #: rate control's plans as trained (``code_size``, ``hidden``, ``bytes``, ``mse``: the stored
+    #: stream's weighted squared error in normalised units); the stream is the least ``mse``'s
+    plans: list[dict] = field(default_factory=list)
 
 
 class RateWarning(UserWarning):
@@ -238,36 +241,63 @@ def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fix
     """Train, quantise and rate-control one set of trajectories.
 
     ``x (V, 3, N)`` normalised, in stream order; ``make(code_sec, w_sec, k, hidden, q_code,
-    q_weight, q_linear) -> (bytes, sections)`` builds what is written and counted.
+    q_weight, q_linear) -> (bytes, sections)`` builds what is written and counted. Under rate
+    control each of :func:`~pano4d.codec.rate.rate_plans`' plans (one or two code sizes) is
+    trained and landed on the budget, and the one whose stored stream is nearer ``x``
+    (weighted as the training weighs it) is kept; the report's ``plans`` lists them all.
     """
+    if opt.bpvf is None:
+        k = int(opt.code_size)
+        if not 1 <= k <= 1024:
+            raise InputError(f"code size must be in [1, 1024], got {k}")
+        stream, report, _ = _fit_plan(x, pred, n, v, opt, make, k, opt.hidden or (64, 64), opt.q_code, opt.q_linear,
+                                      None)
+        return stream, report
+    if opt.bpvf <= 0:
+        raise InputError("--bpvf must be > 0")
+    # The linear path's weight precision sets a floor (~0.25 mm at 14 bits on a body):
+    # worth 16 bits once the budget is generous.
+    q_linear = 16 if opt.bpvf >= 1.5 else opt.q_linear
+    target = opt.bpvf * v * n / 8
+    plans, rate_met = rate_plans(x, target, fixed_bytes, opt.q_weight, q_linear, pred, opt.min_code_size)
+    if not rate_met:
+        warnings.warn(RateWarning(f"a {opt.bpvf:g} bpvf budget ({target / 1024:.1f} KiB for {n} frames x "
+                                  f"{v} vertices) is below the smallest stream (connectivity and decoder alone); "
+                                  "spending it on the motion, the connectivity on top: the stream will be larger "
+                                  "than asked"),
+                      stacklevel=3)
+    if opt.hidden is not None:
+        plans = list(dict.fromkeys((k, tuple(opt.hidden), q) for k, _, q in plans))
+    best: tuple[bytes, EncodeReport, float] | None = None
+    tried: list[dict] = []
+    seconds: dict[str, float] = {}
+    for k, hidden, q_code in plans:
+        got = _fit_plan(x, pred, n, v, opt, make, k, hidden, q_code, q_linear, target if rate_met else None)
+        tried.append({"code_size": k, "hidden": list(hidden), "bytes": len(got[0]), "mse": got[2]})
+        for key, sec in got[1].seconds.items():
+            seconds[key] = seconds.get(key, 0.0) + sec
+        if best is None or got[2] < best[2]:
+            best = got
+    assert best is not None
+    stream, report, _ = best
+    report.rate_met, report.seconds, report.plans = rate_met, seconds, tried
+    return stream, report
+
+
+def _fit_plan(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, make, k: int,
+              hidden: tuple[int, int], q_code: int, q_linear: int, target: float | None
+              ) -> tuple[bytes, EncodeReport, float]:
+    """:func:`_fit` for one plan: train ``k`` entries and widths ``hidden``, fine-tune at the
+    codes' precision (``q_code`` bits, or under a ``target`` byte budget the precision whose
+    stream the code entropy puts closest under it) and pack; with a ``target`` the stream is
+    landed on it (:func:`~pano4d.codec.rate.land_under`). Returns the stream, its report and
+    its weighted mean squared error against ``x`` as stored."""
     import torch
 
-    from pano4d.codec.autoencoder import code_step, finetune_quantised, train_autoencoder
+    from pano4d.codec.autoencoder import code_step, finetune_quantised, quantised_error, train_autoencoder
 
     times: dict[str, float] = {}
-    q_code, q_weight, q_linear = opt.q_code, opt.q_weight, opt.q_linear
-    if opt.bpvf is not None:
-        if opt.bpvf <= 0:
-            raise InputError("--bpvf must be > 0")
-        # The linear path's weight precision sets a floor (~0.25 mm at 14 bits on a body):
-        # worth 16 bits once the budget is generous.
-        q_linear = 16 if opt.bpvf >= 1.5 else opt.q_linear
-        k, hidden, q_code, rate_met = plan_rate(x, opt.bpvf * v * n / 8, fixed_bytes, q_weight, q_linear, pred,
-                                                opt.min_code_size)
-        if not rate_met:
-            warnings.warn(RateWarning(f"a {opt.bpvf:g} bpvf budget ({opt.bpvf * v * n / 8 / 1024:.1f} KiB for {n} frames x "
-                                      f"{v} vertices) is below the smallest stream (connectivity and decoder alone); "
-                                      "spending it on the motion, the connectivity on top: the stream will be larger "
-                                      "than asked"),
-                          stacklevel=3)
-        if opt.hidden is not None:
-            hidden = opt.hidden
-    else:
-        k = int(opt.code_size)
-        hidden = opt.hidden or (64, 64)
-        rate_met = True
-    if not 1 <= k <= 1024:
-        raise InputError(f"code size must be in [1, 1024], got {k}")
+    q_weight = opt.q_weight
     layout = DecoderLayout(k, tuple(hidden), n, q_weight, q_linear)
     t0 = time.perf_counter()
     model, log = train_autoencoder(x, k, hidden, opt.iterations, opt.batch, opt.lr, opt.seed, opt.device, opt.progress,
@@ -294,10 +324,9 @@ def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fix
         xt = torch.from_numpy(x).to(dev)
         raw_codes = torch.cat([model.encode(xt[s : s + 8192]) for s in range(0, v, 8192)])
     bits = float(q_code)
-    if opt.bpvf is not None and rate_met:
+    if target is not None:
         # the code precision whose stream the code entropy puts closest under the target, on a
         # quarter-bit grid (the stored step need not be a power of two: the stream carries it)
-        target = opt.bpvf * v * n / 8
         c = raw_codes.cpu().numpy().astype(np.float64)
         base = len(build(raw_codes, q_code)[0])
         w_cache.clear()  # the fine-tuning below changes the weights
@@ -312,10 +341,11 @@ def _fit(x: np.ndarray, pred: Predictor, n: int, v: int, opt: EncodeOptions, fix
     codes = finetune_quantised(model, x, bits, layout, opt.finetune_iterations, seed=opt.seed,
                                progress=opt.progress, channel_weight=opt.channel_weight)
     stream, secs = build(codes, bits)
-    if opt.bpvf is not None and rate_met:
-        stream, secs, bits = land_under(opt.bpvf * v * n / 8, bits, lambda b: build(codes, b), (stream, secs))
+    if target is not None:
+        stream, secs, bits = land_under(target, bits, lambda b: build(codes, b), (stream, secs))
+    err = quantised_error(model, codes, bits, layout, x, opt.channel_weight)
     times["quantise_finetune"] = time.perf_counter() - t0
     times["total"] = sum(times.values())
     report = EncodeReport(len(stream), 8 * len(stream) / (v * n), secs, k, tuple(hidden), modulus_bits(bits), q_weight,
-                          times, log.losses[-1] if log.losses else 0.0, rate_met, code_bits=bits)
-    return stream, report
+                          times, log.losses[-1] if log.losses else 0.0, True, code_bits=bits)
+    return stream, report, err

@@ -14,6 +14,14 @@ from pano4d.codec.predict import Predictor
 MIN_Q_NUDGE = 4
 #: rate control's last search stops once the stream lies this share under the target, or closer
 LAND_TOLERANCE = 0.01
+#: Rate control's second plan models the autoencoder as worth this many principal components
+#: more than its code size (its nonlinear decoder captures what a linear basis needs more
+#: entries for). On 48-frame ground-truth motions at 0.8-1.2 bpvf the code sizes it picks
+#: (0.5-0.65x the PCA model's) had 1.5-2.8x less KG error and 5-8x fewer crumpled
+#: triangles; at 4 bpvf, or at 1.2-2 bpvf over 150 frames, the PCA model's larger codes
+#: were better (the decoder's fit, not the tail, limits them there): hence two plans, and
+#: the encoder keeps the one it measures better (``docs/codec.md``, two plans).
+AE_EXTRA_MODES = 8
 
 
 def modulus_bits(bits: float) -> int:
@@ -155,15 +163,16 @@ def _column_bits(r: np.ndarray) -> np.ndarray:
 
 
 def plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int,
-               pred: Predictor, min_k: int = 2) -> tuple[int, tuple[int, int], int, bool]:
+               pred: Predictor, min_k: int = 2, extra_modes: int = 0) -> tuple[int, tuple[int, int], int, bool]:
     """Rate-distortion plan for a byte budget, using PCA codes as a proxy for the AE's.
 
     For code sizes ``k`` on a grid and code quantisations ``q``, the stream size is
     estimated from the quantised PCA coefficients (the autoencoder starts from them) and
     the decoder weights; the distortion by the PCA tail energy
     plus the quantisation noise ``step^2 / 12`` per entry (sizes from the entropy of the
-    predicted entries' residuals, :func:`entropy_bytes`). Returns ``(k, hidden, q_code)``
-    of least distortion within the budget, and whether any plan fits it. When none does
+    predicted entries' residuals, :func:`entropy_bytes`); with ``extra_modes`` the tail is
+    that of ``k + extra_modes`` components (:data:`AE_EXTRA_MODES`, :func:`rate_plans`).
+    Returns ``(k, hidden, q_code)`` of least distortion within the budget, and whether any plan fits it. When none does
     (the connectivity alone is over the budget: a short clip, e.g. a segment of a few
     frames), the plan is the best one for the budget spent on the motion alone, the
     connectivity on top (``False``, which the caller must report): the smallest plan, ``min_k``
@@ -179,18 +188,60 @@ def plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: 
     per-tensor scale of the linear path; that is why this range was once capped.)
     """
 
-    got = _plan(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k)
+    plans, met = _plans(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, (extra_modes,))
+    return (*plans[0], met)
+
+
+def rate_plans(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int,
+               pred: Predictor, min_k: int = 2) -> tuple[list[tuple[int, tuple[int, int], int]], bool]:
+    """The plans rate control trains, best guess first, and whether they fit the budget.
+
+    :func:`plan_rate` models the trained autoencoder by PCA, which is right where the
+    decoder's fit limits the stream (high rates, long clips) and pessimistic where the tail
+    does (a nonlinear decoder with ``k`` entries does as well as many more components); the
+    second plan models it as :data:`AE_EXTRA_MODES` components more, among code sizes below
+    the first's (on tracked, noisy trajectories the two models often agree, and the next
+    smaller code was the better one: the held-out spin kick at 1.2 bpvf, k 12 against 15, KG
+    1.07 against 1.27, crumpled triangles 3.5 % against 5.0 % in the worst frame). Both are
+    measured (``pano4d.codec.encode``), the better kept; where the first is the smallest code
+    size, or no plan fits the budget, there is one.
+
+    Returns
+    -------
+    plans : list of ``(k, hidden, q_code)``, one or two, distinct in ``(k, hidden)``
+    rate_met : bool
+    """
+    plans, met = _plans(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, (0, AE_EXTRA_MODES))
+    if not met or plans[0][0] <= min_k:
+        return plans[:1], met
+    if plans[1][0] >= plans[0][0]:
+        smaller = _plan(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, (AE_EXTRA_MODES,),
+                        below=plans[0][0])
+        if smaller is None:
+            return plans[:1], met
+        plans[1] = smaller[0]
+    return plans, met
+
+
+def _plans(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int, pred: Predictor,
+           min_k: int, extras: tuple[int, ...]) -> tuple[list[tuple[int, tuple[int, int], int]], bool]:
+    """One plan per tail model in ``extras`` (:func:`_plan`), and whether they fit the budget
+    (else spent on the motion alone, as :func:`plan_rate` says)."""
+    got = _plan(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, extras)
     if got is not None:
-        return (*got, True)
-    got = _plan(x, target_bytes + fixed_bytes, fixed_bytes, q_weight, q_linear, pred, min_k)
+        return got, True
+    got = _plan(x, target_bytes + fixed_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, extras)
     if got is not None:
-        return (*got, False)
-    return min_k, (16, 16), 8, False
+        return got, False
+    return [(min_k, (16, 16), 8)] * len(extras), False
 
 
 def _plan(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int, pred: Predictor,
-          min_k: int) -> tuple[int, tuple[int, int], int] | None:
-    """:func:`plan_rate`'s search: the least-distortion plan within ``target_bytes``, or ``None``."""
+          min_k: int, extras: tuple[int, ...] = (0,), below: int | None = None
+          ) -> list[tuple[int, tuple[int, int], int]] | None:
+    """:func:`plan_rate`'s search: the least-distortion plan within ``target_bytes`` for each
+    tail model (the tail of ``k + extra`` components for each ``extra`` in ``extras``), code
+    sizes under ``below`` only when given; ``None`` where none fits."""
     from pano4d.codec.autoencoder import principal_directions
 
     v, _, n = x.shape
@@ -204,22 +255,26 @@ def _plan(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int,
     lo = proj.min(0)
     ranges = proj.max(0) - lo
     sizes = _CodeSizes(proj, lo, pred)
-    best = None
+    best: list = [None] * len(extras)
     for k in sorted({max(min_k, int(round(x_))) for x_ in np.geomspace(2, kmax, 18)}):
+        if below is not None and k >= below:
+            break
         wbytes = DecoderLayout(k, (h, h), n, q_weight, q_linear).estimated_bytes()
-        tail = float(energy[k:].sum())
+        tails = [float(energy[min(k + e, len(energy)):].sum()) for e in extras]
         width = float(ranges[:k].max())
         for q in range(6, MAX_Q_CODE + 1):
             step = max(width / (2**q - 1), 1e-12)  # = code_step(proj[:, :k], q)
             size = fixed_bytes + wbytes + sizes.bits(width, q, k).sum() / 8 + 8 * k
             if size > target_bytes:
                 break
-            dist = max(tail + v * k * step**2 / 12, floor)
-            # least distortion; where it is flat (saturated), spend the budget anyway
-            if best is None or dist < best[0] * 0.98 or (dist <= best[0] * 1.02 and size > best[4]):
-                best = (dist, k, (h, h), q, size)
-        if best is not None and best[1] < k and size > target_bytes and q == 6:
+            for j, tail in enumerate(tails):
+                dist = max(tail + v * k * step**2 / 12, floor)
+                # least distortion; where it is flat (saturated), spend the budget anyway
+                b = best[j]
+                if b is None or dist < b[0] * 0.98 or (dist <= b[0] * 1.02 and size > b[4]):
+                    best[j] = (dist, k, (h, h), q, size)
+        if all(b is not None and b[1] < k for b in best) and size > target_bytes and q == 6:
             break
-    if best is None:
+    if best[0] is None:
         return None
-    return best[1], best[2], best[3]
+    return [(b[1], b[2], b[3]) for b in best]
