@@ -162,3 +162,31 @@ def test_a_hung_browser_fails_its_test_instead_of_holding_ci(monkeypatch):
     with pytest.raises(AssertionError, match="watchdog"):
         with browser.chromium() as drv:
             drv.execute_script("while (true) {}")
+
+
+def test_report_renderer_shades_smooth_like_the_viewer():
+    """render_mesh shades with area-weighted vertex normals (three.js computeVertexNormals, what
+    the viewer shows): on a coarse sphere the vertex normals are radial, and its picture is
+    nearer a fine sphere's than the facets of face normals (smooth=False) are; a collapsed
+    triangle changes no normal."""
+    import trimesh
+
+    from pano4d.viz.render import render_mesh, vertex_normals
+
+    s = trimesh.creation.icosphere(subdivisions=2, radius=0.5)
+    vn = vertex_normals(s.vertices, s.faces)
+    radial = s.vertices / np.linalg.norm(s.vertices, axis=1, keepdims=True)
+    assert np.allclose(np.linalg.norm(vn, axis=1), 1) and np.einsum("ij,ij->i", vn, radial).min() > 0.995
+
+    box = (np.full(3, -0.5), np.full(3, 0.5))
+    fine = trimesh.creation.icosphere(subdivisions=6, radius=0.5)  # the sphere itself, near enough
+    truth = render_mesh(fine.vertices, fine.faces, 120, 120, bounds=box).astype(float)
+
+    def off(smooth: bool) -> float:
+        img = render_mesh(s.vertices, s.faces, 120, 120, bounds=box, smooth=smooth).astype(float)
+        both = (truth.mean(-1) < 250) & (img.mean(-1) < 250)
+        return float(np.abs(img - truth).mean(-1)[both].mean())
+
+    assert off(True) < 0.5 * off(False)  # measured 2.2 against 5.6 grey levels
+    faces = np.vstack([s.faces, [[0, 0, 1]]])  # a collapsed triangle, as coarse codes make
+    assert np.array_equal(vertex_normals(s.vertices, faces), vn)

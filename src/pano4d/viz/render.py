@@ -1,7 +1,10 @@
 """Pictures of meshes without a display: Embree ray casting with simple shading.
 
 Used for the demo, the data documentation and reports. Perspective camera, Lambert
-shading with a head light, optional per-vertex colours.
+shading with a head light (smooth by default: area-weighted vertex normals interpolated over
+each triangle, as the viewer's three.js ``computeVertexNormals`` shades; a decoded stream's
+collapsed triangles, whose face normals are noise, rendered there as dark specks), optional
+per-vertex colours.
 """
 
 from __future__ import annotations
@@ -36,7 +39,7 @@ def look_at_rays(eye: np.ndarray, target: np.ndarray, up: np.ndarray, width: int
 def render_mesh(vertices: np.ndarray, faces: np.ndarray, width: int = 240, height: int = 360,
                 azimuth_deg: float = 0.0, elevation_deg: float = 10.0, colors: np.ndarray | None = None,
                 up: str = "z", bounds: tuple[np.ndarray, np.ndarray] | None = None,
-                background: tuple[int, int, int] = (255, 255, 255)) -> np.ndarray:
+                background: tuple[int, int, int] = (255, 255, 255), smooth: bool = True) -> np.ndarray:
     """Shaded image of a mesh seen from the front (azimuth 0 looks at a body facing -Y).
 
     Parameters
@@ -56,6 +59,11 @@ def render_mesh(vertices: np.ndarray, faces: np.ndarray, width: int = 240, heigh
     bounds
         ``(lo (3,), hi (3,))`` box to frame (the mesh's bounding box by default); pass the
         same box for every frame of a sequence to keep the framing fixed.
+    background
+        RGB of the pixels no triangle covers.
+    smooth
+        Shade with area-weighted vertex normals interpolated over each triangle (as the
+        viewer does); ``False``: each triangle's own normal (facets).
 
     Returns
     -------
@@ -83,6 +91,13 @@ def render_mesh(vertices: np.ndarray, faces: np.ndarray, width: int = 240, heigh
         tri = v[f[face[hit]]]
         n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
         n /= np.linalg.norm(n, axis=1, keepdims=True) + 1e-12
+        if smooth and len(f):
+            vn = vertex_normals(v, f)[f[face[hit]]]  # (H, 3, 3)
+            w = np.stack([1 - uv[hit, 0] - uv[hit, 1], uv[hit, 0], uv[hit, 1]], axis=1)
+            ns = np.einsum("ij,ijk->ik", w, vn)
+            norm = np.linalg.norm(ns, axis=1, keepdims=True)
+            ok = norm[:, 0] > 1e-6  # corners whose normals cancel keep the facet's
+            n[ok] = ns[ok] / norm[ok]
         lam = np.abs(np.einsum("ij,ij->i", n, d[hit]))
         shade = 0.25 + 0.75 * lam
         if colors is None:
@@ -92,6 +107,26 @@ def render_mesh(vertices: np.ndarray, faces: np.ndarray, width: int = 240, heigh
             base = np.einsum("ij,ijk->ik", w, np.asarray(colors, np.float64)[f[face[hit]]])
         img[hit] = np.clip(base * shade[:, None], 0, 1)
     return (img.reshape(height, width, 3) * 255 + 0.5).astype(np.uint8)
+
+
+def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """``(V, 3)`` unit vertex normals: the sum of the adjacent triangles' area-weighted
+    normals (three.js ``computeVertexNormals``; zero for a vertex no triangle with area uses).
+
+    Parameters
+    ----------
+    vertices
+        ``(V, 3)`` positions, metres.
+    faces
+        ``(F, 3)`` triangles.
+    """
+    v = np.asarray(vertices, np.float64)
+    f = np.asarray(faces, np.int64)
+    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])  # twice the area, along the normal
+    idx = f.ravel()
+    out = np.stack([np.bincount(idx, np.repeat(fn[:, a], 3), minlength=len(v)) for a in range(3)], axis=1)
+    norm = np.linalg.norm(out, axis=1, keepdims=True)
+    return np.divide(out, norm, out=np.zeros_like(out), where=norm > 0)
 
 
 def image_grid(images: Sequence[np.ndarray], labels: Sequence[str] | None = None, columns: int = 5,
