@@ -105,6 +105,13 @@ def test_rate_control_keeps_the_better_of_two_code_sizes(small_anim):
     dec = decode(stream).animation.vertices.astype(np.float64)
     mse = float(np.mean((dec - small_anim.vertices) ** 2)) / scale**2
     assert mse == pytest.approx(kept["mse"], rel=0.02)
+    # where the first plan's expected error is already small (the decoder's fit limits it),
+    # the second is not trained
+    from pano4d.codec.rate import SECOND_PLAN_MIN_KG
+
+    stream8, rep8 = encode(small_anim, EncodeOptions(bpvf=8.0, iterations=50, finetune_iterations=10))
+    assert len(rep8.plans) == 1
+    assert kg_error(small_anim.vertices, decode(stream8).animation.vertices) < 5 * SECOND_PLAN_MIN_KG
 
 
 def test_land_under_finds_the_finest_precision_within_the_budget():

@@ -22,6 +22,11 @@ LAND_TOLERANCE = 0.01
 #: were better (the decoder's fit, not the tail, limits them there): hence two plans, and
 #: the encoder keeps the one it measures better (``docs/codec.md``, two plans).
 AE_EXTRA_MODES = 8
+#: ... and trains it only where the first plan's estimated KG error is at least this: below it
+#: the decoder's own fit limits the stream and the smaller code lost every time it was tried
+#: (4 bpvf on 48 frames, 1.2-2 bpvf on 150, the 300-frame x 25k speed clip at 1 bpvf: KG
+#: 0.002-0.015), at twice the encoding time
+SECOND_PLAN_MIN_KG = 0.02
 
 
 def modulus_bits(bits: float) -> int:
@@ -189,7 +194,7 @@ def plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: 
     """
 
     plans, met = _plans(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, (extra_modes,))
-    return (*plans[0], met)
+    return (*plans[0][:3], met)
 
 
 def rate_plans(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int,
@@ -204,7 +209,8 @@ def rate_plans(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight:
     smaller code was the better one: the held-out spin kick at 1.2 bpvf, k 12 against 15, KG
     1.07 against 1.27, crumpled triangles 3.5 % against 5.0 % in the worst frame). Both are
     measured (``pano4d.codec.encode``), the better kept; where the first is the smallest code
-    size, or no plan fits the budget, there is one.
+    size, or its estimated KG error is below :data:`SECOND_PLAN_MIN_KG`, or no plan fits the
+    budget, there is one.
 
     Returns
     -------
@@ -212,19 +218,21 @@ def rate_plans(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight:
     rate_met : bool
     """
     plans, met = _plans(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, (0, AE_EXTRA_MODES))
-    if not met or plans[0][0] <= min_k:
+    kg = [p[3] for p in plans]
+    plans = [p[:3] for p in plans]
+    if not met or plans[0][0] <= min_k or kg[0] < SECOND_PLAN_MIN_KG:
         return plans[:1], met
     if plans[1][0] >= plans[0][0]:
         smaller = _plan(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, (AE_EXTRA_MODES,),
                         below=plans[0][0])
         if smaller is None:
             return plans[:1], met
-        plans[1] = smaller[0]
+        plans[1] = smaller[0][:3]
     return plans, met
 
 
 def _plans(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int, pred: Predictor,
-           min_k: int, extras: tuple[int, ...]) -> tuple[list[tuple[int, tuple[int, int], int]], bool]:
+           min_k: int, extras: tuple[int, ...]) -> tuple[list[tuple[int, tuple[int, int], int, float]], bool]:
     """One plan per tail model in ``extras`` (:func:`_plan`), and whether they fit the budget
     (else spent on the motion alone, as :func:`plan_rate` says)."""
     got = _plan(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, extras)
@@ -233,15 +241,16 @@ def _plans(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int
     got = _plan(x, target_bytes + fixed_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, extras)
     if got is not None:
         return got, False
-    return [(min_k, (16, 16), 8)] * len(extras), False
+    return [(min_k, (16, 16), 8, float("inf"))] * len(extras), False
 
 
 def _plan(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int, pred: Predictor,
           min_k: int, extras: tuple[int, ...] = (0,), below: int | None = None
-          ) -> list[tuple[int, tuple[int, int], int]] | None:
-    """:func:`plan_rate`'s search: the least-distortion plan within ``target_bytes`` for each
-    tail model (the tail of ``k + extra`` components for each ``extra`` in ``extras``), code
-    sizes under ``below`` only when given; ``None`` where none fits."""
+          ) -> list[tuple[int, tuple[int, int], int, float]] | None:
+    """:func:`plan_rate`'s search: the least-distortion plan ``(k, hidden, q_code, KG)`` within
+    ``target_bytes`` for each tail model (the tail of ``k + extra`` components for each
+    ``extra`` in ``extras``; KG: the error the model expects), code sizes under ``below`` only
+    when given; ``None`` where none fits."""
     from pano4d.codec.autoencoder import principal_directions
 
     v, _, n = x.shape
@@ -277,4 +286,4 @@ def _plan(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int,
             break
     if best[0] is None:
         return None
-    return [(b[1], b[2], b[3]) for b in best]
+    return [(b[1], b[2], b[3], 100 * float(np.sqrt(b[0] / max(motion, 1e-300)))) for b in best]
