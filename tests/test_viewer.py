@@ -171,10 +171,11 @@ def test_report_renderer_shades_smooth_like_the_viewer():
     triangle changes no normal."""
     import trimesh
 
-    from pano4d.viz.render import render_mesh, vertex_normals
+    from pano4d.ops.normals import mesh_normals
+    from pano4d.viz.render import render_mesh
 
     s = trimesh.creation.icosphere(subdivisions=2, radius=0.5)
-    vn = vertex_normals(s.vertices, s.faces)
+    vn = mesh_normals(s.vertices, s.faces)[1]
     radial = s.vertices / np.linalg.norm(s.vertices, axis=1, keepdims=True)
     assert np.allclose(np.linalg.norm(vn, axis=1), 1) and np.einsum("ij,ij->i", vn, radial).min() > 0.995
 
@@ -189,4 +190,4 @@ def test_report_renderer_shades_smooth_like_the_viewer():
 
     assert off(True) < 0.5 * off(False)  # measured 2.2 against 5.6 grey levels
     faces = np.vstack([s.faces, [[0, 0, 1]]])  # a collapsed triangle, as coarse codes make
-    assert np.array_equal(vertex_normals(s.vertices, faces), vn)
+    assert np.array_equal(mesh_normals(s.vertices, faces)[1], vn)

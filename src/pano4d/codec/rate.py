@@ -193,8 +193,10 @@ def plan_rate(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: 
     per-tensor scale of the linear path; that is why this range was once capped.)
     """
 
-    plans, met = _plans(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, (extra_modes,))
-    return (*plans[0][:3], met)
+    cands, met = _plans(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, (extra_modes,))
+    best = _best(cands[0])
+    assert best is not None
+    return (*best[:3], met)
 
 
 def rate_plans(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int,
@@ -217,23 +219,18 @@ def rate_plans(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight:
     plans : list of ``(k, hidden, q_code)``, one or two, distinct in ``(k, hidden)``
     rate_met : bool
     """
-    plans, met = _plans(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, (0, AE_EXTRA_MODES))
-    kg = [p[3] for p in plans]
-    plans = [p[:3] for p in plans]
-    if not met or plans[0][0] <= min_k or kg[0] < SECOND_PLAN_MIN_KG:
-        return plans[:1], met
-    if plans[1][0] >= plans[0][0]:
-        smaller = _plan(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, (AE_EXTRA_MODES,),
-                        below=plans[0][0])
-        if smaller is None:
-            return plans[:1], met
-        plans[1] = smaller[0][:3]
-    return plans, met
+    cands, met = _plans(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, (0, AE_EXTRA_MODES))
+    first = _best(cands[0])
+    assert first is not None
+    if not met or first[0] <= min_k or first[3] < SECOND_PLAN_MIN_KG:
+        return [first[:3]], met
+    second = _best(cands[1], below=first[0])
+    return ([first[:3]] if second is None else [first[:3], second[:3]]), met
 
 
 def _plans(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int, pred: Predictor,
-           min_k: int, extras: tuple[int, ...]) -> tuple[list[tuple[int, tuple[int, int], int, float]], bool]:
-    """One plan per tail model in ``extras`` (:func:`_plan`), and whether they fit the budget
+           min_k: int, extras: tuple[int, ...]) -> tuple[list[list[tuple]], bool]:
+    """:func:`_plan`'s candidates per tail model in ``extras``, and whether they fit the budget
     (else spent on the motion alone, as :func:`plan_rate` says)."""
     got = _plan(x, target_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, extras)
     if got is not None:
@@ -241,16 +238,28 @@ def _plans(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int
     got = _plan(x, target_bytes + fixed_bytes, fixed_bytes, q_weight, q_linear, pred, min_k, extras)
     if got is not None:
         return got, False
-    return [(min_k, (16, 16), 8, float("inf"))] * len(extras), False
+    return [[(float("inf"), min_k, (16, 16), 8, 0.0, float("inf"))] for _ in extras], False
+
+
+def _best(cands: list[tuple], below: int | None = None) -> tuple[int, tuple[int, int], int, float] | None:
+    """The plan ``(k, hidden, q_code, KG)`` of least distortion among :func:`_plan`'s candidates
+    (in their search order), of code sizes under ``below`` when given; ``None`` where none is.
+    Where the distortion is flat (saturated, within 2 %), the larger stream: spend the budget."""
+    best = None
+    for c in cands:
+        if below is not None and c[1] >= below:
+            continue
+        if best is None or c[0] < best[0] * 0.98 or (c[0] <= best[0] * 1.02 and c[4] > best[4]):
+            best = c
+    return None if best is None else (best[1], best[2], best[3], best[5])
 
 
 def _plan(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int, q_linear: int, pred: Predictor,
-          min_k: int, extras: tuple[int, ...] = (0,), below: int | None = None
-          ) -> list[tuple[int, tuple[int, int], int, float]] | None:
-    """:func:`plan_rate`'s search: the least-distortion plan ``(k, hidden, q_code, KG)`` within
-    ``target_bytes`` for each tail model (the tail of ``k + extra`` components for each
-    ``extra`` in ``extras``; KG: the error the model expects), code sizes under ``below`` only
-    when given; ``None`` where none fits."""
+          min_k: int, extras: tuple[int, ...] = (0,)) -> list[list[tuple]] | None:
+    """:func:`plan_rate`'s search: for each tail model (the tail of ``k + extra`` components for
+    each ``extra`` in ``extras``) every plan within ``target_bytes``, in search order, as
+    ``(distortion, k, hidden, q_code, bytes, KG)`` (KG: the error the model expects), for
+    :func:`_best`; ``None`` where none fits."""
     from pano4d.codec.autoencoder import principal_directions
 
     v, _, n = x.shape
@@ -264,10 +273,9 @@ def _plan(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int,
     lo = proj.min(0)
     ranges = proj.max(0) - lo
     sizes = _CodeSizes(proj, lo, pred)
-    best: list = [None] * len(extras)
+    cands: list[list[tuple]] = [[] for _ in extras]
+    fits_at: int | None = None  # the largest code size with a plan in the budget
     for k in sorted({max(min_k, int(round(x_))) for x_ in np.geomspace(2, kmax, 18)}):
-        if below is not None and k >= below:
-            break
         wbytes = DecoderLayout(k, (h, h), n, q_weight, q_linear).estimated_bytes()
         tails = [float(energy[min(k + e, len(energy)):].sum()) for e in extras]
         width = float(ranges[:k].max())
@@ -276,14 +284,10 @@ def _plan(x: np.ndarray, target_bytes: float, fixed_bytes: float, q_weight: int,
             size = fixed_bytes + wbytes + sizes.bits(width, q, k).sum() / 8 + 8 * k
             if size > target_bytes:
                 break
+            fits_at = k
             for j, tail in enumerate(tails):
                 dist = max(tail + v * k * step**2 / 12, floor)
-                # least distortion; where it is flat (saturated), spend the budget anyway
-                b = best[j]
-                if b is None or dist < b[0] * 0.98 or (dist <= b[0] * 1.02 and size > b[4]):
-                    best[j] = (dist, k, (h, h), q, size)
-        if all(b is not None and b[1] < k for b in best) and size > target_bytes and q == 6:
+                cands[j].append((dist, k, (h, h), q, size, 100 * float(np.sqrt(dist / max(motion, 1e-300)))))
+        if fits_at is not None and fits_at < k and size > target_bytes and q == 6:
             break
-    if best[0] is None:
-        return None
-    return [(b[1], b[2], b[3], 100 * float(np.sqrt(b[0] / max(motion, 1e-300)))) for b in best]
+    return cands if fits_at is not None else None

@@ -45,6 +45,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
+from pano4d.ops.normals import mesh_normals
 from pano4d.surface import Surface
 from pano4d.track.deform import DeformationGraph, PointTerm, gauss_newton_step
 
@@ -178,17 +179,6 @@ LOST_RIGID_M = 0.02
 
 def _cauchy(r: np.ndarray, c: float) -> np.ndarray:
     return 1.0 / (1.0 + (r / c) ** 2)
-
-
-def mesh_normals(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``(F, 3)`` unit face normals and ``(V, 3)`` area-weighted unit vertex normals."""
-    tri = vertices[faces]
-    c = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-    # per-axis bincounts: np.add.at over the corners was most of this function's time
-    V, idx = len(vertices), np.asarray(faces).ravel()
-    vn = np.stack([np.bincount(idx, weights=np.repeat(c[:, a], 3), minlength=V) for a in range(3)], axis=1)
-    fn = c / np.maximum(np.linalg.norm(c, axis=1, keepdims=True), 1e-300)
-    return fn, vn / np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-300)
 
 
 def boundary_faces(faces: np.ndarray, n_vertices: int) -> np.ndarray:

@@ -1,8 +1,9 @@
 """Pictures of meshes without a display: Embree ray casting with simple shading.
 
 Used for the demo, the data documentation and reports. Perspective camera, Lambert
-shading with a head light (smooth by default: area-weighted vertex normals interpolated over
-each triangle, as the viewer's three.js ``computeVertexNormals`` shades; a decoded stream's
+shading with a head light (smooth by default: area-weighted vertex normals,
+:func:`pano4d.ops.normals.mesh_normals`, interpolated over each triangle, as the viewer's
+three.js ``computeVertexNormals`` shades; a decoded stream's
 collapsed triangles, whose face normals are noise, rendered there as dark specks), optional
 per-vertex colours.
 """
@@ -16,6 +17,7 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 from pano4d._atomic import atomic_path
+from pano4d.ops.normals import mesh_normals
 from pano4d.ops.raycast import RayCaster
 
 
@@ -91,9 +93,9 @@ def render_mesh(vertices: np.ndarray, faces: np.ndarray, width: int = 240, heigh
         tri = v[f[face[hit]]]
         n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
         n /= np.linalg.norm(n, axis=1, keepdims=True) + 1e-12
+        w = np.stack([1 - uv[hit, 0] - uv[hit, 1], uv[hit, 0], uv[hit, 1]], axis=1)  # barycentric, (H, 3)
         if smooth and len(f):
-            vn = vertex_normals(v, f)[f[face[hit]]]  # (H, 3, 3)
-            w = np.stack([1 - uv[hit, 0] - uv[hit, 1], uv[hit, 0], uv[hit, 1]], axis=1)
+            vn = mesh_normals(v, f)[1][f[face[hit]]]  # (H, 3, 3)
             ns = np.einsum("ij,ijk->ik", w, vn)
             norm = np.linalg.norm(ns, axis=1, keepdims=True)
             ok = norm[:, 0] > 1e-6  # corners whose normals cancel keep the facet's
@@ -103,30 +105,9 @@ def render_mesh(vertices: np.ndarray, faces: np.ndarray, width: int = 240, heigh
         if colors is None:
             base = np.array([0.78, 0.80, 0.86])[None]
         else:
-            w = np.stack([1 - uv[hit, 0] - uv[hit, 1], uv[hit, 0], uv[hit, 1]], axis=1)
             base = np.einsum("ij,ijk->ik", w, np.asarray(colors, np.float64)[f[face[hit]]])
         img[hit] = np.clip(base * shade[:, None], 0, 1)
     return (img.reshape(height, width, 3) * 255 + 0.5).astype(np.uint8)
-
-
-def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """``(V, 3)`` unit vertex normals: the sum of the adjacent triangles' area-weighted
-    normals (three.js ``computeVertexNormals``; zero for a vertex no triangle with area uses).
-
-    Parameters
-    ----------
-    vertices
-        ``(V, 3)`` positions, metres.
-    faces
-        ``(F, 3)`` triangles.
-    """
-    v = np.asarray(vertices, np.float64)
-    f = np.asarray(faces, np.int64)
-    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])  # twice the area, along the normal
-    idx = f.ravel()
-    out = np.stack([np.bincount(idx, np.repeat(fn[:, a], 3), minlength=len(v)) for a in range(3)], axis=1)
-    norm = np.linalg.norm(out, axis=1, keepdims=True)
-    return np.divide(out, norm, out=np.zeros_like(out), where=norm > 0)
 
 
 def image_grid(images: Sequence[np.ndarray], labels: Sequence[str] | None = None, columns: int = 5,
