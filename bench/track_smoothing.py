@@ -71,11 +71,8 @@ def _ring_average(faces: np.ndarray, n_vertices: int):
 
 
 def main() -> int:
-    from scipy.ndimage import gaussian_filter1d
-
     from pano4d.match import Matcher
     from pano4d.track import TrackSettings, track
-    from pano4d.track.register import boundary_faces, cover_detail, mesh_edges, mesh_normals
 
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--data", type=Path, default=ROOT / "bench" / "work" / "track")
@@ -83,6 +80,12 @@ def main() -> int:
     ap.add_argument("--motions", default="dance,spin_kick")
     ap.add_argument("--sigma-ms", type=float, default=33.0)
     ap.add_argument("--out", type=Path, default=ROOT / "docs" / "benchmarks")
+    ap.add_argument("--track-smooth-ms", default=None,
+                    help="comma-separated RegisterSettings.smooth_ms values for the pano4d track rows "
+                         "(default: 0 and the shipped value)")
+    ap.add_argument("--track-only", action="store_true",
+                    help="only the pano4d track rows (no graph-alone and detail-step variants)")
+    ap.add_argument("--name", default="track_smoothing", help="output file stem in --out")
     args = ap.parse_args()
 
     res: dict = {"platform": {"python": platform.python_version()}, "commit": bench_track._commit(),
@@ -94,48 +97,25 @@ def main() -> int:
         fps = bench_track.MOTIONS[name][-1]
         gt, seq, surfaces = bench_track.load_motion(args.data, name)
         print(f"== {name}: {len(seq)} frames at {fps:g} fps", flush=True)
-        tr = track(surfaces, Matcher(None, device="auto"), names=seq.names, progress=True, fps=fps,
-                   work=args.work / f"w_{name}", settings=st)
-        G, F, ref = tr.vertices.astype(np.float64), tr.faces, tr.reference
-        T = bench_track.true_trajectories(gt, ref)
-        where = bench_track.part_masks(T, F, surfaces)
-        E = mesh_edges(F)
-        rim_vertex = np.zeros(len(G[0]), bool)
-        rim_vertex[F[boundary_faces(F, len(G[0]))].ravel()] = True
-        smooth = gaussian_filter1d(G, args.sigma_ms / 1000.0 * fps, axis=0, mode="nearest")
-        smooth[ref] = G[ref]
-        tangential = G.copy()
-        A = _ring_average(F, len(G[0]))
-        for n in range(len(G)):
-            nrm = mesh_normals(G[n], F)[1]
-            for _ in range(20):
-                nrm = A @ nrm
-            nrm /= np.maximum(np.linalg.norm(nrm, axis=1, keepdims=True), 1e-12)
-            d = smooth[n] - G[n]
-            tangential[n] = G[n] + d - nrm * np.einsum("va,va->v", nrm, d)[:, None]
-        variants = {"graph + detail (no smoothing)": (G, base.register),
-                    f"smoothed graph ({args.sigma_ms:g} ms) + detail": (smooth, base.register),
-                    f"smoothed graph ({args.sigma_ms:g} ms) + detail, stiffness 3":
-                        (smooth, dataclasses.replace(base.register, cover_stiffness=3.0)),
-                    f"tangentially smoothed graph ({args.sigma_ms:g} ms) + detail": (tangential, base.register)}
-        rows = {"graph alone (no detail step)": bench_track.metrics(G, T, F, ref, surfaces, where)}
-        for label, (X, rs) in variants.items():
-            Q = X.copy()
-            t = time.perf_counter()
-            for n in range(len(Q)):
-                if n != ref:
-                    Q[n] = cover_detail(X[n], F, E, surfaces[n], rim_vertex, rs)[0]
-                surfaces[n].drop_caches()
-            sec = (time.perf_counter() - t) / max(len(Q) - 1, 1)
-            rows[label] = {**bench_track.metrics(Q, T, F, ref, surfaces, where), "s_per_frame": sec}
-            print(label, {k: round(v, 4) for k, v in rows[label].items() if isinstance(v, float)}, flush=True)
-        for label, smooth_ms in (("pano4d track, smooth_ms 0", 0.0), ("pano4d track", base.register.smooth_ms)):
+        rows: dict = {}
+        if not args.track_only:
+            trs = track(surfaces, Matcher(None, device="auto"), names=seq.names, progress=True, fps=fps,
+                        work=args.work / f"w_{name}", settings=st)
+            rows, ref = _graph_variants(args, base, trs, gt, surfaces, fps)
+        values = ([0.0, base.register.smooth_ms] if args.track_smooth_ms is None
+                  else [float(v) for v in args.track_smooth_ms.split(",") if v])
+        for smooth_ms in values:
+            label = ("pano4d track" if smooth_ms == base.register.smooth_ms
+                     else f"pano4d track, smooth_ms {smooth_ms:g}")
             stn = dataclasses.replace(base, register=dataclasses.replace(base.register, smooth_ms=smooth_ms))
             t = time.perf_counter()
             trn = track(surfaces, Matcher(None, device="auto"), names=seq.names, progress=True, fps=fps,
                         work=args.work / f"w_{name}", settings=stn)
             sec = time.perf_counter() - t
-            rows[label] = {**bench_track.metrics(trn.vertices.astype(np.float64), T, F, ref, surfaces, where),
+            ref = trn.reference
+            T = bench_track.true_trajectories(gt, ref)
+            where = bench_track.part_masks(T, trn.faces, surfaces)
+            rows[label] = {**bench_track.metrics(trn.vertices.astype(np.float64), T, trn.faces, ref, surfaces, where),
                            "register_s_per_frame": trn.stats["seconds"]["register"] / max(len(seq) - 1, 1),
                            "s_per_frame": sec / len(seq)}
             print(label, {k: round(v, 4) for k, v in rows[label].items() if isinstance(v, float)}, flush=True)
@@ -144,18 +124,63 @@ def main() -> int:
         res["motions"][name] = {"frames": len(seq), "fps": fps, "reference": int(ref), "rows": rows}
 
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "track_smoothing.json").write_text(json.dumps(res, indent=1))
+    (args.out / f"{args.name}.json").write_text(json.dumps(res, indent=1))
     md = ["# Temporal smoothing of the registration (`bench/track_smoothing.py`)", "",
-          f"Measured at {res['commit']} on {res['date']}; a Gaussian of {args.sigma_ms:g} ms in time on the graph's "
-          "results before the detail step. Measures as in `bench/track.py` (worst frame for the visible ones).", ""]
+          f"Measured at {res['commit']} on {res['date']}; " + (
+              "`pano4d track` with `RegisterSettings.smooth_ms` at each row's value, from the same per-frame results."
+              if args.track_only else
+              f"a Gaussian of {args.sigma_ms:g} ms in time on the graph's results before the detail step.")
+          + " Measures as in `bench/track.py` (worst frame for the visible ones).", ""]
     for name, m in res["motions"].items():
         md += [f"## {name} ({m['frames']} frames at {m['fps']:g} fps, reference {m['reference']})", "",
                "| variant | " + " | ".join(c[1] for c in COLUMNS) + " |", "|---" * (len(COLUMNS) + 1) + "|"]
         for label, r in m["rows"].items():
             md.append(f"| {label} | " + " | ".join(fmt.format(r[k]) if k in r else "" for k, _, fmt in COLUMNS) + " |")
         md.append("")
-    (args.out / "track_smoothing.md").write_text("\n".join(md))
+    (args.out / f"{args.name}.md").write_text("\n".join(md))
     return 0
+
+
+def _graph_variants(args, base, tr, gt, surfaces, fps: float) -> tuple[dict, int]:
+    """The graph-alone result ``tr`` and the detail step on it, plain and smoothed in time."""
+    from scipy.ndimage import gaussian_filter1d
+
+    from pano4d.track.register import boundary_faces, cover_detail, mesh_edges, mesh_normals
+
+    G, F, ref = tr.vertices.astype(np.float64), tr.faces, tr.reference
+    T = bench_track.true_trajectories(gt, ref)
+    where = bench_track.part_masks(T, F, surfaces)
+    E = mesh_edges(F)
+    rim_vertex = np.zeros(len(G[0]), bool)
+    rim_vertex[F[boundary_faces(F, len(G[0]))].ravel()] = True
+    smooth = gaussian_filter1d(G, args.sigma_ms / 1000.0 * fps, axis=0, mode="nearest")
+    smooth[ref] = G[ref]
+    tangential = G.copy()
+    A = _ring_average(F, len(G[0]))
+    for n in range(len(G)):
+        nrm = mesh_normals(G[n], F)[1]
+        for _ in range(20):
+            nrm = A @ nrm
+        nrm /= np.maximum(np.linalg.norm(nrm, axis=1, keepdims=True), 1e-12)
+        d = smooth[n] - G[n]
+        tangential[n] = G[n] + d - nrm * np.einsum("va,va->v", nrm, d)[:, None]
+    variants = {"graph + detail (no smoothing)": (G, base.register),
+                f"smoothed graph ({args.sigma_ms:g} ms) + detail": (smooth, base.register),
+                f"smoothed graph ({args.sigma_ms:g} ms) + detail, stiffness 3":
+                    (smooth, dataclasses.replace(base.register, cover_stiffness=3.0)),
+                f"tangentially smoothed graph ({args.sigma_ms:g} ms) + detail": (tangential, base.register)}
+    rows = {"graph alone (no detail step)": bench_track.metrics(G, T, F, ref, surfaces, where)}
+    for label, (X, rs) in variants.items():
+        Q = X.copy()
+        t = time.perf_counter()
+        for n in range(len(Q)):
+            if n != ref:
+                Q[n] = cover_detail(X[n], F, E, surfaces[n], rim_vertex, rs)[0]
+            surfaces[n].drop_caches()
+        sec = (time.perf_counter() - t) / max(len(Q) - 1, 1)
+        rows[label] = {**bench_track.metrics(Q, T, F, ref, surfaces, where), "s_per_frame": sec}
+        print(label, {k: round(v, 4) for k, v in rows[label].items() if isinstance(v, float)}, flush=True)
+    return rows, ref
 
 
 if __name__ == "__main__":
