@@ -60,6 +60,75 @@ def test_reference_is_lowest_genus_then_fewest_holes():
     assert choose_reference([fr.topology for fr in frames[:2]]) == 1
 
 
+def _arm_body(angle_deg: float) -> tuple[np.ndarray, np.ndarray]:
+    """A figure of boxes: a 1.6 m torso-and-legs column with two 0.7 m arms raised
+    ``angle_deg`` sideways from hanging down (0) to straight up (180), metres."""
+    parts = [trimesh.creation.box(extents=(0.3, 0.2, 1.6))]
+    for side in (1.0, -1.0):
+        arm = trimesh.creation.box(extents=(0.12, 0.12, 0.7))
+        arm.apply_translation((0.0, 0.0, -0.35))  # its top at the origin: the shoulder
+        arm.apply_transform(trimesh.transformations.rotation_matrix(side * np.radians(angle_deg), (0, 1, 0)))
+        arm.apply_translation((side * 0.22, 0.0, 0.7))
+        parts.append(arm)
+    m = trimesh.util.concatenate(parts).subdivide().subdivide()
+    return np.asarray(m.vertices), np.asarray(m.faces)
+
+
+def test_d2_distribution_tells_poses_apart_and_ignores_rigid_motion_and_meshing():
+    from pano4d.ops.shape import D2_BINS, d2_distance, d2_distribution
+
+    v, f = _arm_body(30.0)
+    a = d2_distribution(v, f)
+    assert a.shape == (D2_BINS,) and np.all(np.diff(a) >= 0) and 0.99 < a[-1] <= 1.0
+    assert np.array_equal(a, d2_distribution(v, f))  # deterministic
+    R = Rotation.from_euler("xyz", (0.3, -1.1, 2.0)).as_matrix()
+    moved = d2_distance(a, d2_distribution(v @ R.T + (0.5, -2.0, 1.0), f))
+    m = trimesh.Trimesh(v, f).subdivide()  # the same surface, meshed four times finer
+    remeshed = d2_distance(a, d2_distribution(np.asarray(m.vertices), np.asarray(m.faces)))
+    raised = d2_distance(a, d2_distribution(*_arm_body(150.0)))
+    assert raised > 10 * max(moved, remeshed), (moved, remeshed, raised)
+    # the distance grows with the pose's difference
+    d = [float(d2_distance(a, d2_distribution(*_arm_body(x)))) for x in (60.0, 100.0, 150.0)]
+    assert d[0] < d[1] < d[2], d
+    assert np.all(d2_distribution(np.zeros((3, 3)), np.array([[0, 1, 2]])) == 0)  # no area
+
+
+def test_reference_is_the_middle_pose_among_frames_of_about_the_lowest_genus():
+    from pano4d.track.reference import GENUS_SLACK, genus_slack
+
+    angles = [0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0]
+    dist = [d2_distribution_of(a) for a in angles]
+    # marching-cubes-like genus: noisy, median above the slack; frame 0 has the lowest
+    noisy = [Topology(g, 0, 1, 1000) for g in (3, 5, 4, 6, 6, 7, 6)]
+    assert genus_slack(noisy, range(7)) == GENUS_SLACK
+    assert choose_reference(noisy) == 0  # lowest genus alone: the pose at one end
+    assert choose_reference(noisy, distributions=dist) == 2  # of frames 0-2 (genus 3-5), the nearest the middle
+    # frame 3 (90 degrees, the middle pose) is a candidate once its genus is within the slack
+    noisy[3] = Topology(4, 0, 1, 1000)
+    assert choose_reference(noisy, distributions=dist) == 3
+    # excluded frames are neither chosen nor averaged over: the take's middle moves
+    assert choose_reference(noisy, exclude=[0, 1, 2, 6], distributions=dist) == 4
+    # holes still count before the pose: the middle frame with a hole loses to a closed one
+    noisy[3] = Topology(4, 1, 1, 1000)
+    assert choose_reference(noisy, distributions=dist) == 2
+    # clean captures (median genus at most the slack): the genus counts contacts, only the lowest are candidates
+    clean = [Topology(g, 0, 1, 1000) for g in (0, 1, 1, 1, 0, 1, 0)]
+    assert genus_slack(clean, range(7)) == 0
+    assert choose_reference(clean, distributions=dist) == 4  # the middle of frames 0, 4 and 6
+    # the same pose twice: the lower genus, then the earlier frame
+    same = [dist[3], dist[0], dist[3], dist[6], dist[3]]
+    tied = [Topology(g, 0, 1, 1000) for g in (5, 9, 3, 9, 4)]
+    assert choose_reference(tied, distributions=same) == 2
+    with pytest.raises(ValueError):
+        choose_reference(clean, distributions=dist[:3])
+
+
+def d2_distribution_of(angle_deg: float) -> np.ndarray:
+    from pano4d.ops.shape import d2_distribution
+
+    return d2_distribution(*_arm_body(angle_deg))
+
+
 def test_surface_caches_derived_structures():
     s = trimesh.creation.icosphere(subdivisions=3)
     surf = Surface(s.vertices, s.faces)

@@ -326,7 +326,7 @@ def _echo_flags(names: list[str], details: list[list[str]]) -> None:
 def track_cmd(
     frames: Annotated[list[Path], typer.Argument(help="A folder of per-frame meshes (natural sort) or the mesh files in order.")],
     out: Annotated[Path, typer.Option("--out", help="Output .npz: faces, vertices (N,V,3), reference, frame_face, frame_bary, confidence, outlier, frames.")],
-    reference: Annotated[Optional[int], typer.Option("--reference", help="Reference frame index (default: lowest genus).")] = None,
+    reference: Annotated[Optional[int], typer.Option("--reference", help="Reference frame index (default: low genus, the pose in the middle of the take).")] = None,
     frame_range: Annotated[Optional[str], typer.Option("--frames", help="Only frames a:b (Python slice of the sorted files).")] = None,
     up: Annotated[Up, typer.Option("--up", help="The meshes' up axis.")] = Up.z,
     png: Annotated[Optional[Path], typer.Option("--png", help="Also draw a strip of tracked frames coloured by a fixed texture on the reference.")] = None,
@@ -570,7 +570,7 @@ def run_cmd(
     scans: Annotated[Path, typer.Argument(help="Folder of per-frame scans (natural sort), metres.")],
     out: Annotated[Path, typer.Option("--out", help="Output folder (anim.npz, sequence.p4d, decoded.npz, report.html, viewer.html, sequence.glb, sequence.pc2 + sequence.obj, sequence.usdc, run.json; work/ to resume).")],
     bpvf: Annotated[float, typer.Option("--bpvf", min=0.01, help="Target rate of the stream, bits per vertex per frame.")] = 1.0,
-    reference: Annotated[Optional[int], typer.Option("--reference", help="Reference frame index (default: lowest genus).")] = None,
+    reference: Annotated[Optional[int], typer.Option("--reference", help="Reference frame index (default: low genus, the pose in the middle of the take).")] = None,
     up: Annotated[Up, typer.Option("--up", help="The scans' up axis.")] = Up.z,
     fps: Annotated[float, typer.Option("--fps", min=0.001, help="Frame rate of the sequence.")] = 30.0,
     scheduler: Scheduler = "local",

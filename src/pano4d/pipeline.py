@@ -192,7 +192,7 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     bpvf
         Target rate of the stream, bits per vertex per frame.
     reference
-        Reference frame (default: lowest genus).
+        Reference frame (default: low genus, the pose in the middle of the take: :func:`pano4d.track.pick_reference`).
     up
         The scans' up axis.
     fps

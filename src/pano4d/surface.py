@@ -255,6 +255,14 @@ class Surface:
         return mesh_topology(self.faces, self.n_vertices)
 
     @cached_property
+    def shape_distribution(self) -> np.ndarray:
+        """``(D2_BINS,)`` the D2 shape distribution (:func:`pano4d.ops.shape.d2_distribution`):
+        a correspondence-free signature of the pose, for choosing the reference."""
+        from pano4d.ops.shape import d2_distribution
+
+        return d2_distribution(self.vertices, self.faces)
+
+    @cached_property
     def diagonal(self) -> float:
         """Bounding-box diagonal."""
         return float(np.linalg.norm(self.vertices.max(0) - self.vertices.min(0)))
@@ -354,7 +362,8 @@ class SurfaceFiles(Sequence):
     their caches, so a stage that goes frame by frame and looks back one frame reads each
     file once), the frames :meth:`pin`-ned stay, and every other frame is read again when
     it is next asked for (a binary ``.ply`` of 20k vertices reads in about 4 ms), with its
-    small summaries (:attr:`Surface.topology`, :attr:`Surface.diagonal`, the colour kind)
+    small summaries (:attr:`Surface.topology`, :attr:`Surface.diagonal`,
+    :attr:`Surface.shape_distribution`, the colour kind)
     remembered.
 
     Parameters
@@ -373,7 +382,7 @@ class SurfaceFiles(Sequence):
     in place of the file (a frame simplified before tracking).
     """
 
-    _SUMMARY = ("topology", "diagonal")
+    _SUMMARY = ("topology", "diagonal", "shape_distribution")
 
     def __init__(self, paths: Sequence[str | os.PathLike[str]], keep: int = 3) -> None:
         from collections import OrderedDict

@@ -15,7 +15,7 @@ partly uncovered, whatever the tracker does. The split rule (``docs/track.md``):
    runs shorter than it (:func:`failing_runs`): a few short failures do not split.
 4. The run nearest the reference on each side starts a new segment, reaching from the run
    to that end of the sequence (the frames beyond a run were chained through it); its
-   reference is the lowest-genus frame *of the run* (a frame that has the new part). The
+   reference is chosen among the frames *of the run* (a frame that has the new part), by the same rule. The
    frames between keep the reference and its tracking.
 5. Track each new segment and go back to 2 on it. A new segment is kept only when it
    covers its run's frames better than its parent did (fewer failing frames); otherwise the

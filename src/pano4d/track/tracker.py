@@ -573,7 +573,8 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     matcher
         A :class:`~pano4d.match.Matcher` (``None``: the shipped model on ``auto``, up ``z``).
     reference
-        Reference frame index (``None``: lowest genus, :func:`~pano4d.track.reference.pick_reference`).
+        Reference frame index (``None``: low genus and the pose in the middle of the take,
+        :func:`~pano4d.track.reference.pick_reference`).
     settings
         :class:`~pano4d.track.settings.TrackSettings`.
     names
@@ -625,9 +626,13 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     t_start = time.perf_counter()
     surfaces, simplified = limit_size(surfaces)
     checks = check_frames(surfaces, nm, fps, getattr(matcher, "up", "z"), simplified)
-    topo = [s.topology for s in surfaces]
+    topo, shapes = [], []
+    for s in surfaces:  # one read of each frame for both summaries
+        topo.append(s.topology)
+        if reference is None:
+            shapes.append(s.shape_distribution)
     if reference is None:
-        reference = pick_reference(topo, checks, candidates)
+        reference = pick_reference(topo, checks, candidates, distributions=shapes)
     if not 0 <= reference < len(surfaces):
         raise InputError(f"reference frame {reference} out of range (0..{len(surfaces) - 1})")
     if isinstance(surfaces, SurfaceFiles):
