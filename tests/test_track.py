@@ -773,7 +773,7 @@ def test_permuted_remesh_with_a_hole_is_tracked(small_body):
 
     v, f = small_body
     rng = np.random.default_rng(0)
-    frames, truths = [(v, f)], [v]
+    frames, perms = [(v, f)], [np.arange(len(v))]
     for k in (1, 2, 3):
         perm = rng.permutation(len(v))
         inv = np.argsort(perm)
@@ -783,9 +783,11 @@ def test_permuted_remesh_with_a_hole_is_tracked(small_body):
             centre = vv[np.argmax(vv[:, 0])]
             ff = ff[np.linalg.norm(vv[ff].mean(1) - centre, axis=1) > 0.06]
         frames.append((vv, ff))
-        truths.append(_rigid(v, k))
+        perms.append(perm)
     tr = track(frames, Matcher(None, device="cpu"))
-    assert tr.reference == 0  # the holed frame is never the reference
+    # the holed frame is never the reference (the others are one pose: any of them)
+    assert tr.reference != 2
+    truths = [_rigid(v, k)[perms[tr.reference]] for k in range(4)]  # in the reference's vertex order
     err = np.linalg.norm(tr.vertices - np.stack(truths), axis=2)
     assert np.median(err) < 0.003, np.median(err)
     hole = np.linalg.norm(truths[2] - truths[2][np.argmax(truths[2][:, 0])], axis=1) < 0.04

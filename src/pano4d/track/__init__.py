@@ -1,6 +1,7 @@
 """Stage ``track``: a sequence of uncorrelated meshes -> one tracked animation.
 
-The paper's correspondence refinement: a reference frame of lowest genus, the map from
+The paper's correspondence refinement: a reference frame of low genus (here: of about the
+lowest, the pose in the middle of the take, :mod:`pano4d.track.reference`), the map from
 it to every frame (not chained, which drifts), the trajectory matrix ``A`` as surface
 points, outliers by geodesic and temporal consistency re-solved with
 ``E_temporal + E_geodesic``; then every frame registered from its tracked neighbour with a
