@@ -626,13 +626,12 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     t_start = time.perf_counter()
     surfaces, simplified = limit_size(surfaces)
     checks = check_frames(surfaces, nm, fps, getattr(matcher, "up", "z"), simplified)
-    topo, shapes = [], []
-    for s in surfaces:  # one read of each frame for both summaries
-        topo.append(s.topology)
-        if reference is None:
-            shapes.append(s.shape_distribution)
+    # one read of each frame for both summaries (a comprehension: no loop variable keeps the
+    # last frame alive afterwards)
+    summaries = [(s.topology, s.shape_distribution if reference is None else None) for s in surfaces]
+    topo = [t for t, _ in summaries]
     if reference is None:
-        reference = pick_reference(topo, checks, candidates, distributions=shapes)
+        reference = pick_reference(topo, checks, candidates, distributions=[d for _, d in summaries])
     if not 0 <= reference < len(surfaces):
         raise InputError(f"reference frame {reference} out of range (0..{len(surfaces) - 1})")
     if isinstance(surfaces, SurfaceFiles):
