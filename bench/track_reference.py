@@ -76,6 +76,8 @@ def main() -> int:
         H = np.stack(dist)
         picks = {"lowest genus": choose_reference(topo), "middle pose": choose_reference(topo, distributions=dist)}
         print(f"== {name}: {len(seq)} frames at {fps:g} fps, references {picks}", flush=True)
+        head = {ref: {"reference": ref, "genus": topo[ref].genus,
+                      "spread_cm": 100.0 * float(d2_distance(H, H[ref]).mean())} for ref in set(picks.values())}
         done: dict[int, dict] = {}
         rows = {}
         prev = earlier.get(name)
@@ -84,8 +86,7 @@ def main() -> int:
                 r = dict(prev["methods"]["pano4d track"])
                 for k in ("per_frame_visible", "seconds", "s_per_frame"):
                     r.pop(k, None)
-                done[ref] = {"reference": ref, "genus": topo[ref].genus,
-                             "spread_cm": 100.0 * float(d2_distance(H, H[ref]).mean()), **r,
+                done[ref] = {**head[ref], **r,
                              "from": f"{args.lowest_genus_from.name}, measured at {prev.get('measured', {}).get('commit', '?')}"}
             if ref not in done:
                 with tempfile.TemporaryDirectory() as work:
@@ -95,8 +96,7 @@ def main() -> int:
                 where = bench_track.part_masks(T, tr.faces, surfaces)
                 r = bench_track.metrics(tr.vertices.astype(np.float64), T, tr.faces, ref, surfaces, where)
                 r.pop("per_frame_visible", None)
-                done[ref] = {"reference": ref, "genus": topo[ref].genus,
-                             "spread_cm": 100.0 * float(d2_distance(H, H[ref]).mean()), **r}
+                done[ref] = {**head[ref], **r}
             rows[label] = done[ref]
             print(label, {k: round(v, 4) for k, v in rows[label].items() if isinstance(v, float)}, flush=True)
         res["motions"][name] = {"frames": len(seq), "fps": fps, "rows": rows}
