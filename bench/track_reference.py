@@ -102,7 +102,6 @@ def main() -> int:
         res["motions"][name] = {"frames": len(seq), "fps": fps, "rows": rows}
 
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "track_reference.json").write_text(json.dumps(res, indent=1))
     md = ["# The reference frame's choice (`bench/track_reference.py`)", "",
           f"Measured at {res['commit']} on {res['date']}. `pano4d track` from the reference each rule picks; "
           "measures as in `bench/track.py` (visible ones: the worst frame, the reference left out). Rows marked * "

@@ -89,24 +89,23 @@ def motion_figures(data: Path, name: str) -> tuple[dict, dict]:
         nrm += float(np.abs(np.einsum("va,va->v", d, normals)).mean())
     err, nrm = err / len(T), nrm / len(T)
     where = B.part_masks(T, F, surfaces)
-    best = (-1.0, 0, 0)
+    best = (-1.0, 0, 0, None)
     for n, s in enumerate(surfaces):
         if n == ref:
             continue
         d = np.where(where[n], coverage(P[n], F, s.vertices, s.faces).distance, np.nan)
         if np.isfinite(d).any() and np.nanmax(d) > best[0]:
-            best = (float(np.nanmax(d)), n, int(np.nanargmax(d)))
-    far, n, i = best
+            best = (float(np.nanmax(d)), n, int(np.nanargmax(d)), d)
+    far, n, i, part_d = best
     s = surfaces[n]
     row = {"reference": ref, "mean_cm": 100 * err, "normal_cm": 100 * nrm, "normal_share": nrm / err,
            "tracker": crumple_split(P, P[ref], F, ref), "ground_truth": crumple_split(T, T[ref], F, ref),
            "part_farthest_mm": 1000 * far, "part_farthest_frame": n,
            "part_farthest_point": s.vertices[i].tolist()}
-    return row, {"P": P, "T": T, "F": F, "scan": s, "frame": n, "point": s.vertices[i], "where": where[n]}
+    return row, {"P": P, "T": T, "F": F, "scan": s, "frame": n, "point": s.vertices[i], "part_distance": part_d}
 
 
 def figure(items: list[tuple[str, dict]], path: Path) -> None:
-    from pano4d.eval.visible import coverage
     from pano4d.viz.render import image_grid, render_mesh, save_png
 
     def red(x: np.ndarray, scale: float) -> np.ndarray:
@@ -116,7 +115,7 @@ def figure(items: list[tuple[str, dict]], path: Path) -> None:
     tiles, labels = [], []
     for name, it in items:
         s, n, c = it["scan"], it["frame"], it["point"]
-        d = np.where(it["where"], coverage(it["P"][n], it["F"], s.vertices, s.faces).distance, 0.0)
+        d = np.nan_to_num(it["part_distance"])  # the scan's distance to the tracked surface, 0 off the part
         e = np.linalg.norm(it["P"][n] - it["T"][n], axis=1)
         box = (c - 0.1, c + 0.1)
         for az in (0, 180):

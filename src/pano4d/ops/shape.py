@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 import trimesh
+from scipy.spatial.distance import cdist
 
 #: Distances binned over ``[0, D2_RANGE_M]`` metres (a body with its arms overhead spans under 2.5 m).
 D2_RANGE_M = 2.5
@@ -48,8 +49,7 @@ def d2_distribution(vertices: np.ndarray, faces: np.ndarray, samples: int = D2_S
         return np.zeros(D2_BINS)
     pts, _ = trimesh.sample.sample_surface(mesh, int(samples), seed=seed)
     half = len(pts) // 2
-    a, b = pts[:half], pts[half:2 * half]
-    d = np.sqrt(np.maximum((a * a).sum(1)[:, None] + (b * b).sum(1)[None, :] - 2.0 * a @ b.T, 0.0))
+    d = cdist(pts[:half], pts[half:2 * half])
     hist, _ = np.histogram(d, bins=D2_BINS, range=(0.0, D2_RANGE_M))
     return np.cumsum(hist) / float(d.size)
 

@@ -68,9 +68,9 @@ def choose_reference(topologies: Sequence[Topology], exclude: Sequence[int] = ()
     if not topologies:
         raise ValueError("no frames")
     skip = set(int(n) for n in exclude)
-    candidates = [n for n in range(len(topologies)) if n not in skip] or list(range(len(topologies)))
+    allowed = [n for n in range(len(topologies)) if n not in skip] or list(range(len(topologies)))
     shun = set(int(n) for n in avoid)
-    candidates = [n for n in candidates if n not in shun] or candidates
+    candidates = [n for n in allowed if n not in shun] or allowed
 
     def key(n: int) -> tuple:
         t = topologies[n]
@@ -86,8 +86,7 @@ def choose_reference(topologies: Sequence[Topology], exclude: Sequence[int] = ()
     pool = [n for n in pool if (topologies[n].boundaries, topologies[n].components) == holes]
     from pano4d.ops.shape import d2_distance
 
-    others = [n for n in range(len(topologies)) if n not in skip] or list(range(len(topologies)))
-    H = np.stack([np.asarray(distributions[n], np.float64) for n in others])
+    H = np.stack([np.asarray(distributions[n], np.float64) for n in allowed])  # the take, exclusions left out
     spread = {n: float(d2_distance(H, np.asarray(distributions[n], np.float64)).mean()) for n in pool}
     return min(pool, key=lambda n: (spread[n],) + key(n))
 
