@@ -103,10 +103,14 @@ def load_motion(data: Path, name: str):
     return load_ground_truth(folder), seq, [Surface(m.vertices, m.faces, m.name, validate=False) for m in seq]
 
 
-def true_trajectories(gt, ref: int, face=None, bary=None) -> np.ndarray:
-    """``(N, V, 3)``: where each reference-scan vertex (or given template points) truly is on every frame."""
+def true_trajectories(gt, ref: int, face=None, bary=None, kept=None) -> np.ndarray:
+    """``(N, V, 3)``: where each reference-scan vertex (or given template points) truly is on every frame;
+    ``kept``: only those scan vertices (a tracked result's ``scan_vertices()``: the reference's
+    needle edges collapsed)."""
     if face is None:
         face, bary = gt.scan(ref)
+        if kept is not None:
+            face, bary = face[kept], bary[kept]
     return np.stack([gt.points_on(n, face, bary) for n in range(len(gt))]).astype(np.float64)
 
 
@@ -283,7 +287,7 @@ def main() -> int:
         tr = track(surfaces, matcher, names=seq.names, progress=True, fps=fps, work=frames_work.name)
         sec_track = time.perf_counter() - t0
         ref = tr.reference
-        T = true_trajectories(gt, ref)
+        T = true_trajectories(gt, ref, kept=tr.scan_vertices())
         faces = tr.faces
         where = part_masks(T, faces, surfaces)
 
@@ -331,7 +335,7 @@ def main() -> int:
         # per-motion cache: a later run of other motions (or --motions "") rebuilds the tables from it
         (cache / f"{name}.json").write_text(json.dumps({"before": args.before, **res["motions"][name]}))
         np.savez_compressed(cache / f"{name}_tracked.npz", vertices=tr.vertices, faces=tr.faces,
-                            reference=np.int64(ref))
+                            reference=np.int64(ref), reference_vertices=tr.scan_vertices())
         for k, r in rows.items():
             print(f"  {k:50s} mean {r['mean_cm']:.2f} p95 {r['p95_cm']:.2f} worst {r['worst_frame_cm']:.2f} cm, "
                   f"jitter {r['jitter_mm']:.1f} mm | crumpled {100 * r['crumpled_max']:.2f} %, scan farthest "

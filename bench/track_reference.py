@@ -92,7 +92,7 @@ def main() -> int:
                 with tempfile.TemporaryDirectory() as work:
                     tr = track(surfaces, Matcher(None, device="auto"), reference=ref, names=seq.names, progress=True,
                                fps=fps, work=work)
-                T = bench_track.true_trajectories(gt, ref)
+                T = bench_track.true_trajectories(gt, ref, kept=tr.scan_vertices())
                 where = bench_track.part_masks(T, tr.faces, surfaces)
                 r = bench_track.metrics(tr.vertices.astype(np.float64), T, tr.faces, ref, surfaces, where)
                 r.pop("per_frame_visible", None)

@@ -131,8 +131,8 @@ def main() -> int:
             tr = track(surfaces, matcher, names=seq.names, progress=True, fps=fps, work=work, settings=st)
             sec = time.perf_counter() - t0
             if T is None:
-                ref = tr.reference
-                T = B.true_trajectories(gt, ref)
+                ref, kept = tr.reference, tr.scan_vertices()
+                T = B.true_trajectories(gt, ref, kept=kept)
                 where = B.part_masks(T, tr.faces, surfaces)
             m = B.metrics(np.asarray(tr.vertices, np.float64), T, tr.faces, ref, surfaces, where)
             m["seconds"] = sec
@@ -144,10 +144,12 @@ def main() -> int:
                   f"jitter {m['jitter_mm']:.2f} mm, crumpled {100 * m['crumpled_max']:.2f} %, part farthest "
                   f"{m['part_farthest_mm_max']:.1f} mm ({sec:.0f} s)", flush=True)
         if T is None:  # every variant from its cache: the reference and the truth for the maps' errors
-            ref = int(json.loads((work / "variants" / "reference.json").read_text())["reference"])
-            T = B.true_trajectories(gt, ref)
+            head = json.loads((work / "variants" / "reference.json").read_text())
+            ref, kept = int(head["reference"]), head.get("reference_vertices")
+            T = B.true_trajectories(gt, ref, kept=None if kept is None else np.asarray(kept, np.int64))
         (work / "variants").mkdir(parents=True, exist_ok=True)
-        (work / "variants" / "reference.json").write_text(json.dumps({"reference": ref}))
+        (work / "variants" / "reference.json").write_text(json.dumps({"reference": ref, "reference_vertices":
+                                                                      np.asarray(kept).tolist()}))
         files = {}
         for f in work.glob("frame_*.npz"):
             files[int(f.name.split("_")[1])] = f

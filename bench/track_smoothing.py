@@ -113,7 +113,7 @@ def main() -> int:
                         work=args.work / f"w_{name}", settings=stn)
             sec = time.perf_counter() - t
             ref = trn.reference
-            T = bench_track.true_trajectories(gt, ref)
+            T = bench_track.true_trajectories(gt, ref, kept=trn.scan_vertices())
             where = bench_track.part_masks(T, trn.faces, surfaces)
             rows[label] = {**bench_track.metrics(trn.vertices.astype(np.float64), T, trn.faces, ref, surfaces, where),
                            "register_s_per_frame": trn.stats["seconds"]["register"] / max(len(seq) - 1, 1),
@@ -148,7 +148,7 @@ def _graph_variants(args, base, tr, gt, surfaces, fps: float) -> tuple[dict, int
     from pano4d.track.register import boundary_faces, cover_detail, mesh_edges, mesh_normals
 
     G, F, ref = tr.vertices.astype(np.float64), tr.faces, tr.reference
-    T = bench_track.true_trajectories(gt, ref)
+    T = bench_track.true_trajectories(gt, ref, kept=tr.scan_vertices())
     where = bench_track.part_masks(T, F, surfaces)
     E = mesh_edges(F)
     rim_vertex = np.zeros(len(G[0]), bool)

@@ -183,3 +183,60 @@ def test_closest_points_far_from_the_mesh_are_exact_and_bounded_in_memory():
         b = closest_point_triangles(np.repeat(q[i][None], len(f), 0), tri[:, 0], tri[:, 1], tri[:, 2])
         best = np.linalg.norm(np.einsum("fc,fca->fa", b, tri) - q[i], axis=1).min()
         assert d[i] == pytest.approx(best, abs=1e-12)
+
+
+def _needled_sphere(n_needles: int = 12, seed: int = 0):
+    """An icosphere with ``n_needles`` vertices moved next to a neighbour (1 % of the edge along
+    it, as marching cubes leaves them near a grid corner), and the moved vertices."""
+    s = trimesh.creation.icosphere(subdivisions=3, radius=0.5)
+    v, f = np.array(s.vertices), np.array(s.faces)
+    rng = np.random.default_rng(seed)
+    edges = s.edges_unique
+    moved: list[int] = []
+    for k in rng.permutation(len(edges)):
+        a, b = map(int, edges[k])
+        if len(moved) == n_needles:
+            break
+        if {a, b} & set(moved) or any(np.linalg.norm(v[a] - v[m]) < 0.25 for m in moved):
+            continue  # needles apart from each other
+        v[b] = v[a] + 0.01 * (v[b] - v[a])
+        moved.append(b)
+    return v, f, np.array(moved)
+
+
+def test_collapse_short_edges_removes_needles_keeps_the_rest_in_place():
+    from pano4d.ops.clean import collapse_short_edges
+
+    v, f, moved = _needled_sphere()
+    kept, f2 = collapse_short_edges(v, f)
+    assert len(kept) == len(v) - len(moved) and len(f2) == len(f) - 2 * len(moved)
+    # each needle lost one of its two ends (whichever folds its triangles least)
+    assert np.all(np.diff(kept) > 0) and len(np.setdiff1d(np.arange(len(v)), kept)) == len(moved)
+    m = trimesh.Trimesh(v[kept], f2, process=False)
+    assert m.is_watertight and m.is_winding_consistent and m.euler_number == 2  # still a sphere
+    assert len(np.unique(np.sort(f2, axis=1), axis=0)) == len(f2)
+    # every kept vertex is where the input has it, every triangle faces out, none degenerate
+    n = m.face_normals
+    assert (np.einsum("ij,ij->i", n, m.triangles_center) > 0).all() and m.area_faces.min() > 1e-6
+    e = m.edges_unique_length
+    assert e.min() > 0.1 * np.median(e)
+
+
+def test_collapse_short_edges_leaves_good_meshes_and_boundaries_alone():
+    from pano4d.ops.clean import collapse_short_edges
+
+    s = trimesh.creation.icosphere(subdivisions=3, radius=0.5)
+    kept, f2 = collapse_short_edges(s.vertices, s.faces)
+    assert np.array_equal(kept, np.arange(len(s.vertices))) and np.array_equal(f2, s.faces)
+    kept, f2 = collapse_short_edges(s.vertices, s.faces, ratio=0.0)
+    assert len(kept) == len(s.vertices)
+    # an open hemisphere whose needles all touch its rim: the rim stays as it is
+    v, f, _ = _needled_sphere(0)
+    keep = v[f].mean(1)[:, 2] > 0.0
+    f = f[keep]
+    edges = trimesh.Trimesh(v, f, process=False).edges_sorted
+    uniq, cnt = np.unique(edges, axis=0, return_counts=True)
+    a, b = uniq[cnt == 1][0]
+    v[b] = v[a] + 0.01 * (v[b] - v[a])
+    kept, f2 = collapse_short_edges(v, f)
+    assert a in kept and b in kept

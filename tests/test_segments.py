@@ -170,7 +170,9 @@ def test_an_object_appearing_half_way_gets_its_own_segment_and_is_covered(ball_f
     segs = track_segments(ball_frames, m, settings=st, fps=10.0, work=tmp_path / "work")
     assert [(s.start, s.stop) for s in segs] == [(0, BALL_FROM), (BALL_FROM, N_FRAMES)]
     assert segs[0].reference < BALL_FROM <= segs[1].reference
-    assert segs[1].tracked.n_vertices == len(ball_frames[BALL_FROM][0])  # the ball is in the new reference
+    # the ball is in the new reference: its scan's vertices, the ball's last among them
+    kept = segs[1].tracked.scan_vertices()
+    assert kept[-1] == len(ball_frames[BALL_FROM][0]) - 1 and segs[1].tracked.n_vertices > segs[0].tracked.n_vertices
     why = segs[1].tracked.stats["segment"]
     assert why["run"] == [BALL_FROM, N_FRAMES] and why["failing_before"] == N_FRAMES - BALL_FROM
     assert why["failing_after"] == 0

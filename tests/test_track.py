@@ -744,26 +744,53 @@ def _rigid(v: np.ndarray, k: int) -> np.ndarray:
     return (v - c) @ R.T + c + np.array([0.01 * k, 0.005 * k, 0.0])
 
 
+def _with_needles(v: np.ndarray, f: np.ndarray, count: int = 6) -> tuple[np.ndarray, np.ndarray]:
+    """``v`` with ``count`` vertices moved next to a neighbour (1 % of their edge from it, the
+    needle triangles of a marching-cubes scan), far from each other; and ``(count, 2)`` the
+    needles' short edges."""
+    v = v.copy()
+    edges = trimesh.Trimesh(v, f, process=False).edges_unique
+    moved: list[int] = []
+    pairs: list[tuple[int, int]] = []
+    for a, b in edges[np.random.default_rng(1).permutation(len(edges))]:
+        if len(moved) == count:
+            break
+        if all(np.linalg.norm(v[b] - v[m]) > 0.1 for m in moved):
+            v[b] = v[a] + 0.01 * (v[b] - v[a])
+            moved.append(int(b))
+            pairs.append((int(a), int(b)))
+    return v, np.array(pairs)
+
+
 @pytest.mark.slow
-def test_rigid_motion_is_tracked_to_the_surface(small_body):
+def test_rigid_motion_is_tracked_to_the_surface(small_body, tmp_path):
     from pano4d.match import Matcher
-    from pano4d.track import track
+    from pano4d.track import load_tracked, track
 
     v, f = small_body
+    v, needles = _with_needles(v, f)
     frames = [(_rigid(v, k), f) for k in range(5)]
     tr = track(frames, Matcher(None, device="cpu"), reference=0)
-    assert tr.vertices.shape == (5, len(v), 3) and tr.vertices.dtype == np.float32
-    np.testing.assert_array_equal(tr.vertices[0], frames[0][0].astype(np.float32))  # the reference scan itself
-    truth = np.stack([_rigid(v, k) for k in range(5)])
+    # the reference's needle edges are collapsed: one end of each goes, the rest are the scan's vertices
+    kept = tr.scan_vertices()
+    assert np.all(np.diff(kept) > 0) and len(kept) <= len(v) - len(needles)
+    assert (np.isin(needles, kept).sum(axis=1) == 1).all()  # each needle lost one end
+    assert tr.vertices.shape == (5, len(kept), 3) and tr.vertices.dtype == np.float32 and tr.faces.max() < len(kept)
+    np.testing.assert_array_equal(tr.vertices[0], frames[0][0][kept].astype(np.float32))  # the reference scan itself
+    truth = np.stack([_rigid(v, k)[kept] for k in range(5)])
     err = np.linalg.norm(tr.vertices - truth, axis=2)
     assert err.mean() < 0.002 and np.median(err) < 0.001, (err.mean(), np.median(err))
-    for n in range(5):  # face + barycentrics name each vertex's closest point on the frame, within a millimetre
+    for n in range(5):  # face + barycentrics name each vertex's closest point on the frame's own faces
         p = barycentric_to_points(frames[n][0], f, tr.frame_face[n], tr.frame_bary[n])
         d = np.linalg.norm(p - tr.vertices[n], axis=1)
         assert np.median(d) < 5e-4 and d.max() < 3e-3, (np.median(d), d.max())
+        if n == 0:
+            assert d.max() < 1e-6  # the reference's own vertices, on the scan's faces
     vis = tr.stats["visible"]
     assert len(vis) == 5 and max(r["crumpled"] for r in vis) < 0.002
     assert max(r["scan_farthest_mm"] for r in vis) < 5.0
+    tr.save(tmp_path / "t.npz")
+    assert np.array_equal(load_tracked(tmp_path / "t.npz").scan_vertices(), kept)
 
 
 @pytest.mark.slow
@@ -787,7 +814,7 @@ def test_permuted_remesh_with_a_hole_is_tracked(small_body):
     tr = track(frames, Matcher(None, device="cpu"))
     # the holed frame is never the reference (the others are one pose: any of them)
     assert tr.reference != 2
-    truths = [_rigid(v, k)[perms[tr.reference]] for k in range(4)]  # in the reference's vertex order
+    truths = [_rigid(v, k)[perms[tr.reference]][tr.scan_vertices()] for k in range(4)]  # the reference's vertices
     err = np.linalg.norm(tr.vertices - np.stack(truths), axis=2)
     assert np.median(err) < 0.003, np.median(err)
     hole = np.linalg.norm(truths[2] - truths[2][np.argmax(truths[2][:, 0])], axis=1) < 0.04
@@ -817,7 +844,7 @@ def test_nonrigid_motion_registration_beats_the_maps_it_starts_from(body_model, 
              for k, b in enumerate(bodies)]
     tr = track([(s.vertices, s.faces) for s in scans], Matcher(None, device="cpu"), fps=10.0)
     ref = tr.reference
-    f, b, _ = scan_ground_truth(scans[ref].vertices, bodies[ref], body_model.faces)
+    f, b, _ = scan_ground_truth(scans[ref].vertices[tr.scan_vertices()], bodies[ref], body_model.faces)
     tri = body_model.faces[f]
     truth = np.stack([np.einsum("vc,vca->va", b, body[tri]) for body in bodies])
     err = np.linalg.norm(tr.vertices - truth, axis=2)
@@ -866,9 +893,11 @@ def test_frames_read_from_files_track_as_in_memory_and_only_a_few_are_held(small
     real_register = tracker.register_sequence
 
     def register(*a, **k):
-        # every frame but the reference reaches the registration with its neighbour map
+        # every frame but the reference reaches the registration with its neighbour map, over the
+        # neighbour's vertices (the reference's: its needles collapsed)
         got = [a[4](n) for n in range(1, 4)]
-        assert all(m is not None and len(m) == len(v) + n - 1 for n, m in enumerate(got, 1))
+        sizes = [in_memory.n_vertices, len(v) + 1, len(v) + 2]
+        assert all(m is not None and len(m) == size for m, size in zip(got, sizes, strict=True))
         for item in real_register(*a, **k):
             gc.collect()
             held.append(sum(1 for s in alive if s.name.startswith("scan_")))

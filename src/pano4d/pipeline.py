@@ -608,6 +608,8 @@ def _evaluate_stage(src: Path, surfaces, names, segs, decs, stream: bytes, bpvf:
             gt_dec = np.empty(N)
             for k, sg in enumerate(segs):
                 f, b = gt.scan(sg.reference)
+                kept = sg.tracked.scan_vertices()  # the reference's needle edges are collapsed
+                f, b = f[kept], b[kept]
                 for j in range(sg.tracked.n_frames):
                     truth = gt.points_on(sg.start + j, f, b)
                     gt_err[sg.start + j] = 100.0 * np.linalg.norm(sg.tracked.vertices[j] - truth, axis=1).mean()

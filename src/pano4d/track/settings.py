@@ -67,6 +67,11 @@ class FrameSettings:
     far_cm
         A point farther than this from the frame's surface before projection has no
         counterpart there (a merged or missing region): low confidence.
+    reference_collapse
+        The reference's edges shorter than this times its median edge are collapsed before
+        anything is matched to it (:func:`pano4d.ops.clean.collapse_short_edges`: needle
+        triangles of a marching-cubes or Poisson scan, whose shape flips when a vertex moves
+        a hair, removed; every kept vertex stays the scan's). ``0``: the reference as read.
     """
 
     zoomout: ZoomOutSettings = field(default_factory=ZoomOutSettings)
@@ -80,8 +85,11 @@ class FrameSettings:
     anchors: int = 32
     geodesic_outlier: float = 0.25
     far_cm: float = 2.0
+    reference_collapse: float = 0.1
 
     def __post_init__(self) -> None:
+        if not 0.0 <= self.reference_collapse < 1.0:
+            raise ValueError("reference_collapse must be in [0, 1)")
         if self.fit_k < 2 or self.anchors < 3:
             raise ValueError(f"invalid frame settings {self}")
         if self.fit_ridge < 0:

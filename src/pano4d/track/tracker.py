@@ -48,7 +48,7 @@ class Tracked:
     vertices
         ``(N, V, 3) float32`` metres: the reference mesh deformed onto each frame (it hugs
         the frame's surface, but is not projected onto it); ``vertices[reference]`` is the
-        reference scan.
+        reference scan's vertices :attr:`reference_vertices`.
     reference
         Index of the reference frame.
     frame_face
@@ -75,6 +75,11 @@ class Tracked:
         (for comparisons), or ``None``.
     matched
         ``(N, V) int64`` the matcher's vertex-to-vertex map per frame (baseline (a)).
+    reference_vertices
+        ``(V,) int64`` the reference scan's vertex each tracked vertex is (increasing): the
+        reference's needle edges are collapsed before tracking
+        (:attr:`~pano4d.track.settings.FrameSettings.reference_collapse`), so ``V`` can be
+        below the scan's vertex count. ``None``: all of them, in order.
     """
 
     faces: np.ndarray
@@ -90,6 +95,13 @@ class Tracked:
     raw: np.ndarray | None = None
     matched: np.ndarray | None = None
     fps: float = 30.0
+    reference_vertices: np.ndarray | None = None
+
+    def scan_vertices(self) -> np.ndarray:
+        """``(V,) int64`` :attr:`reference_vertices`, ``arange(V)`` where it is ``None``."""
+        if self.reference_vertices is None:
+            return np.arange(self.n_vertices, dtype=np.int64)
+        return np.asarray(self.reference_vertices, np.int64)
 
     @property
     def n_frames(self) -> int:
@@ -116,7 +128,7 @@ class Tracked:
         return Tracked(self.faces, self.vertices[a:b], self.reference - a, self.frame_face[a:b], self.frame_bary[a:b],
                        self.confidence[a:b], self.outlier[a:b], self.frames[a:b], self.topology[a:b], stats,
                        None if self.raw is None else self.raw[a:b],
-                       None if self.matched is None else self.matched[a:b], self.fps)
+                       None if self.matched is None else self.matched[a:b], self.fps, self.reference_vertices)
 
     def arrays(self, prefix: str = "") -> dict[str, np.ndarray]:
         """What :meth:`save` writes: :data:`TRACKED_KEYS` plus ``fps`` and ``stats``, each key prefixed."""
@@ -125,12 +137,13 @@ class Tracked:
                "frame_bary": self.frame_bary.astype(np.float32, copy=False),
                "confidence": self.confidence.astype(np.float32, copy=False),
                "outlier": self.outlier.astype(bool, copy=False), "frames": np.array(self.frames, dtype=str),
-               "fps": np.float64(self.fps),
+               "fps": np.float64(self.fps), "reference_vertices": self.scan_vertices(),
                "stats": np.array(json.dumps({"topology": [t.to_json() for t in self.topology], **self.stats}))}
         return {prefix + k: v for k, v in got.items()}
 
     def save(self, path: str | os.PathLike[str]) -> None:
-        """Write the ``.npz`` with exactly :data:`TRACKED_KEYS` (plus ``fps``, ``stats``), atomically."""
+        """Write the ``.npz`` with exactly :data:`TRACKED_KEYS` (plus ``fps``, ``reference_vertices``,
+        ``stats``), atomically."""
         save_npz(path, **self.arrays())
 
 
@@ -149,7 +162,9 @@ def tracked_from(z: dict[str, np.ndarray], prefix: str = "", path=None) -> Track
     return Tracked(z[prefix + "faces"].astype(np.int64), z[prefix + "vertices"], int(z[prefix + "reference"]),
                    z[prefix + "frame_face"].astype(np.int64), z[prefix + "frame_bary"], z[prefix + "confidence"],
                    z[prefix + "outlier"].astype(bool), [str(s) for s in z[prefix + "frames"]], topo, stats,
-                   fps=float(z[prefix + "fps"]) if prefix + "fps" in z else 30.0)
+                   fps=float(z[prefix + "fps"]) if prefix + "fps" in z else 30.0,
+                   reference_vertices=(z[prefix + "reference_vertices"].astype(np.int64)
+                                       if prefix + "reference_vertices" in z else None))
 
 
 def _as_surfaces(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], names: Sequence[str] | None
@@ -637,6 +652,14 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     if isinstance(surfaces, SurfaceFiles):
         surfaces = surfaces.copy()  # this call's pins only
         surfaces.pin(reference)  # every stage comes back to it, with its caches
+    else:
+        surfaces = list(surfaces)  # the reference is replaced below, not the caller's list
+    scan = surfaces[reference]
+    kept = _collapse_reference(surfaces, reference, st.frame.reference_collapse)
+    # the reference frame's points on the scan's own faces, for whoever reads the file (the
+    # scan itself is not held: only the frames a stage needs are)
+    scan_corners = _scan_corners(scan, kept) if kept is not None else None
+    del scan
     t0 = time.perf_counter()
     ctx = ReferenceContext(surfaces[reference], matcher, st.frame)
     t_ref = time.perf_counter() - t0
@@ -677,7 +700,8 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
                 visible[n] = fit.stats
         t_register = time.perf_counter() - t2
     # the reference frame is the reference scan itself
-    P[reference], face[reference], bary[reference] = ident.points, ident.face, ident.bary
+    P[reference] = ident.points
+    face[reference], bary[reference] = scan_corners if scan_corners is not None else (ident.face, ident.bary)
     conf[reference], outlier[reference] = ident.confidence, False
     stats = {"reference": int(reference), "frames": maps.stats, "visible": visible,
              "flags": [c.flags for c in checks], "flag_details": [c.details for c in checks],
@@ -686,4 +710,36 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
              "refine": refine_stats, "settings": st.to_json()}
     return Tracked(np.asarray(ctx.surface.faces, np.int64), P.astype(np.float32), int(reference), face,
                    bary.astype(np.float32), conf.astype(np.float32), outlier, list(nm), topo, stats, raw,
-                   maps.matched, fps)
+                   maps.matched, fps, kept)
+
+
+def _collapse_reference(surfaces, reference: int, ratio: float) -> np.ndarray | None:
+    """Put the reference scan with its needle edges collapsed in place of ``surfaces[reference]``
+    (:func:`~pano4d.ops.clean.collapse_short_edges`); the scan's vertices kept, or ``None``
+    where nothing was collapsed."""
+    from pano4d.ops.clean import collapse_short_edges
+
+    s = surfaces[reference]
+    kept, faces = collapse_short_edges(s.vertices, s.faces, ratio)
+    if len(kept) == s.n_vertices:
+        return None
+    surfaces[reference] = Surface(s.vertices[kept], faces, s.name, validate=False)
+    return kept
+
+
+def _scan_corners(scan: Surface, kept: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The reference frame's ``(V,)`` faces and ``(V, 3)`` barycentrics on the reference scan's
+    own faces: a face of the scan at each kept vertex, a corner of weight one (an
+    unreferenced vertex: its closest point on the scan)."""
+    face = np.full(scan.n_vertices, -1, np.int64)
+    corner = np.zeros(scan.n_vertices, np.int64)
+    for j in range(3):
+        face[scan.faces[:, j]] = np.arange(scan.n_faces)
+        corner[scan.faces[:, j]] = j
+    f, c = face[kept], corner[kept]
+    bary = np.zeros((len(kept), 3))
+    bary[np.arange(len(kept)), c] = 1.0
+    loose = f < 0
+    if loose.any():
+        f[loose], bary[loose], _, _ = scan.closest.query(scan.vertices[kept[loose]])
+    return f, bary
