@@ -219,10 +219,10 @@ def _commit() -> str:
     return r.stdout.strip() + ("+changes" if dirty else "")
 
 
-def run_before(rev: str, folder: Path, fps: float, work: Path) -> tuple[np.ndarray, float | None]:
+def run_before(rev: str, folder: Path, fps: float, work: Path):
     """The tracker of commit ``rev`` on one motion (its own ``pano4d track`` from a git
-    worktree of ``rev``, cached in ``work``); ``(N, V, 3)`` tracked vertices and the wall
-    seconds of that process (start-up included; ``None`` if the cache predates timing)."""
+    worktree of ``rev``, cached in ``work``): :class:`Before` (its wall seconds: start-up
+    included; ``None`` if the cache predates timing)."""
     import os
     import subprocess
 
@@ -241,7 +241,37 @@ def run_before(rev: str, folder: Path, fps: float, work: Path) -> tuple[np.ndarr
         timing.write_text(json.dumps({"seconds": time.perf_counter() - t}))
     z = np.load(out, allow_pickle=False)
     sec = json.loads(timing.read_text())["seconds"] if timing.exists() else None
-    return z["vertices"].astype(np.float64), sec
+    return Before(f"before ({rev})", z["vertices"].astype(np.float64), z["faces"].astype(np.int64),
+                  z["reference_vertices"].astype(np.int64) if "reference_vertices" in z else None, sec)
+
+
+@dataclasses.dataclass
+class Before:
+    """An earlier tracker's result on one motion: its label, ``(N, V_b, 3)`` vertices, faces,
+    the reference scan's vertices it kept (``None``: all) and seconds (``None``: unknown)."""
+
+    label: str
+    vertices: np.ndarray
+    faces: np.ndarray
+    kept: np.ndarray | None
+    seconds: float | None
+    row: dict | None = None  # its figures, where a cached run gives them
+
+
+def cached_before(folder: Path, name: str) -> Before | None:
+    """The tracked result an earlier ``bench/track.py`` run left in ``folder`` (its
+    ``{name}_tracked.npz`` and ``{name}.json``: the ``--before-cache`` baseline, deterministic,
+    so not run again), labelled with the commit that measured it; ``None`` where it has none."""
+    f, j = folder / f"{name}_tracked.npz", folder / f"{name}.json"
+    if not (f.exists() and j.exists()):
+        return None
+    z = np.load(f)
+    m = json.loads(j.read_text())
+    row = m["methods"]["pano4d track"]
+    return Before(f"before ({m['measured']['commit']}, cached)", z["vertices"].astype(np.float64),
+                  z["faces"].astype(np.int64),
+                  z["reference_vertices"].astype(np.int64) if "reference_vertices" in z else None,
+                  row.get("s_per_frame", 0.0) * m["frames"] if "s_per_frame" in row else None, row)
 
 
 def main() -> int:
@@ -252,6 +282,9 @@ def main() -> int:
     ap.add_argument("--no-nricp", action="store_true")
     ap.add_argument("--no-ablation", action="store_true", help="skip the row without the registration's detail step")
     ap.add_argument("--before", default=None, help="an earlier commit whose tracker runs beside this one")
+    ap.add_argument("--before-cache", type=Path, default=None,
+                    help="instead of --before: an earlier run's DATA/results folder (copied aside), whose tracked "
+                         "results are the baseline (rows and before/after figure; its seconds are from its own run)")
     ap.add_argument("--out", type=Path, default=OUT)
     ap.add_argument("--fresh", action="store_true",
                     help="only the motions run now in the tables (default: motions not run now are taken from their "
@@ -310,11 +343,13 @@ def main() -> int:
         frames_work.cleanup()
         rows["(a) match --zoomout, vertex-snapped"]["s_per_frame"] = (
             sum(f["seconds"].get("match", 0.0) for f in tr.stats["frames"]) / max(len(seq) - 1, 1))
-        if args.before:
-            Pb, sec_before = run_before(args.before, folder, fps, args.data)
-            rows[f"before ({args.before})"] = row(Pb)
-            if sec_before is not None:  # its own process, start-up included; the same machine, this run
-                rows[f"before ({args.before})"]["s_per_frame"] = sec_before / len(seq)
+        bf = (run_before(args.before, folder, fps, args.data) if args.before
+              else cached_before(args.before_cache, name) if args.before_cache else None)
+        if bf is not None:
+            Tb = true_trajectories(gt, ref, kept=bf.kept)
+            rows[bf.label] = metrics(bf.vertices, Tb, bf.faces, ref, surfaces, part_masks(Tb, bf.faces, surfaces))
+            if bf.seconds is not None:  # its own process, start-up included (--before: the same machine, this run)
+                rows[bf.label]["s_per_frame"] = bf.seconds / len(seq)
         if not args.no_chained:
             t = time.perf_counter()
             idx = chained(matcher, surfaces, ref, matcher.zoomout)
@@ -327,7 +362,7 @@ def main() -> int:
         rows["ground truth (the floor of the visible measures)"] = row(T)
         topo = [t.to_json() for t in tr.topology]
         res["motions"][name] = {"motion": motion, "seed": seed, "holes": holes, "noise_mm": noise, "fps": fps,
-                                "frames": len(seq), "reference": ref, "topology": topo,
+                                "frames": len(seq), "reference": ref, "tracked_vertices": tr.n_vertices, "topology": topo,
                                 "vertices": [m.n_vertices for m in seq],
                                 "true_acceleration_mm": float(1000 * np.linalg.norm(T[2:] - 2 * T[1:-1] + T[:-2],
                                                                                      axis=2).mean()),
@@ -341,8 +376,8 @@ def main() -> int:
                   f"jitter {r['jitter_mm']:.1f} mm | crumpled {100 * r['crumpled_max']:.2f} %, scan farthest "
                   f"{r['scan_farthest_mm_max']:.1f} mm, uncovered {100 * r['uncovered_5mm_max']:.2f} / "
                   f"{100 * r['uncovered_10mm_max']:.2f} %, {r.get('s_per_frame', float('nan')):.2f} s/frame", flush=True)
-        if args.before:
-            worst_pairs[name] = (rows[f"before ({args.before})"], tr, surfaces, Pb)
+        if bf is not None:
+            worst_pairs[name] = (rows[bf.label], tr, surfaces, bf)
         if name == run_now[0]:
             from pano4d.viz.track import reference_texture, track_strip
 
@@ -359,14 +394,24 @@ def main() -> int:
                 continue
             m = json.loads(f.read_text())
             before = m.pop("before", None)
+            if "tracked_vertices" not in m and (cache / f"{name}_tracked.npz").exists():  # runs before it was kept
+                m["tracked_vertices"] = int(np.load(cache / f"{name}_tracked.npz")["vertices"].shape[1])
             res["motions"][name] = m
-            if args.before and before == args.before and (cache / f"{name}_tracked.npz").exists():
+            bf = None
+            if args.before and before == args.before:
+                bf = run_before(args.before, args.data / name, m["fps"], args.data)
+                bf.row = m["methods"][bf.label]
+            elif args.before_cache:
+                bf = cached_before(args.before_cache, name)
+                if bf is not None:
+                    m["methods"][bf.label] = {**bf.row, **({} if bf.seconds is None else
+                                                          {"s_per_frame": bf.seconds / m["frames"]})}
+            if bf is not None and (cache / f"{name}_tracked.npz").exists():
                 z = np.load(cache / f"{name}_tracked.npz")
                 tr = SimpleNamespace(vertices=z["vertices"], faces=z["faces"], reference=int(z["reference"]))
                 seq = load_sequence(args.data / name, check_units=False)
                 surfaces = [Surface(x.vertices, x.faces, x.name, validate=False) for x in seq]
-                Pb, _ = run_before(args.before, args.data / name, m["fps"], args.data)
-                worst_pairs[name] = (m["methods"][f"before ({args.before})"], tr, surfaces, Pb)
+                worst_pairs[name] = (bf.row, tr, surfaces, bf)
         res["motions"] = {k: res["motions"][k] for k in MOTIONS if k in res["motions"]}
         worst_pairs = {k: worst_pairs[k] for k in MOTIONS if k in worst_pairs}
     # overall: every point of every motion
@@ -396,7 +441,7 @@ def main() -> int:
     write_table(res, args.out / "track.md")
     figure(res, strip_img if "strip_motion" in res else None, IMG / "track_error.png")
     if worst_pairs:
-        before_after(worst_pairs, args.before, IMG / "track_before_after.png")
+        before_after(worst_pairs, IMG / "track_before_after.png")
     print(f"wrote {args.out / 'track.json'}, {args.out / 'track.md'}, {IMG / 'track_error.png'}")
     return 0
 
@@ -409,7 +454,7 @@ def _worst(vis: list[dict], ref: int) -> int:
     return worst_visible_frame(v)
 
 
-def before_after(pairs: dict, rev: str, path: Path) -> None:
+def before_after(pairs: dict, path: Path) -> None:
     """Per motion, the earlier tracker's worst frame (by the visible measures) and the same
     frame tracked now, each beside its scan coloured by the distance to the tracked surface."""
     from PIL import Image, ImageDraw
@@ -417,22 +462,23 @@ def before_after(pairs: dict, rev: str, path: Path) -> None:
     from pano4d.viz.failures import failure_views
 
     tiles = []
-    for name, (before, tr, surfaces, Pb) in pairs.items():
+    for name, (before, tr, surfaces, bf) in pairs.items():
         ref = tr.reference
         n = _worst(before["per_frame_visible"], ref)
         s = surfaces[n]
-        a = failure_views(Pb[n], tr.faces, Pb[ref], s.vertices, s.faces, size=150, label=f"{name} {n} before")
+        a = failure_views(bf.vertices[n], bf.faces, bf.vertices[ref], s.vertices, s.faces, size=150,
+                          label=f"{name} {n} before")
         b = failure_views(tr.vertices[n], tr.faces, tr.vertices[ref], s.vertices, s.faces, size=150,
                           label=f"{name} {n} now")
-        tiles.append((name, n, a, b))
+        tiles.append((name, n, a, b, bf.label))
         s.drop_caches()
     W = max(t[2].width for t in tiles) * 2 + 12
     H = sum(max(t[2].height, t[3].height) + 22 for t in tiles)
     im = Image.new("RGB", (W, H), "white")
     d = ImageDraw.Draw(im)
     y = 0
-    for name, n, a, b in tiles:
-        d.text((4, y + 4), f"{name}, frame {n}: before ({rev}) | now", fill=(0, 0, 0))
+    for name, n, a, b, label in tiles:
+        d.text((4, y + 4), f"{name}, frame {n}: {label} | now", fill=(0, 0, 0))
         im.paste(a, (0, y + 20))
         im.paste(b, (a.width + 12, y + 20))
         y += max(a.height, b.height) + 22
@@ -473,7 +519,9 @@ def write_table(res: dict, path: Path) -> None:
         g = [t["genus"] for t in m["topology"]]
         head = (f"## {name} ({m['motion']}, seed {m['seed']}, holes {m['holes']}, {m['frames']} frames at {m['fps']:g} fps, "
                 f"{min(m['vertices'])}-{max(m['vertices'])} vertices, genus {min(g)}-{max(g)}, "
-                f"reference {m['reference']}, true acceleration {m['true_acceleration_mm']:.1f} mm"
+                f"reference {m['reference']}"
+                + (f" ({m['tracked_vertices']} tracked vertices)" if "tracked_vertices" in m else "")
+                + f", true acceleration {m['true_acceleration_mm']:.1f} mm"
                 + (f"; measured at {m['measured']['commit']}, {m['measured']['date']}" if "measured" in m else "") + ")")
         lines += [head, "", HEADER, "|---" * COLUMNS + "|"]
         for k, r in m["methods"].items():

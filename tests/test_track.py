@@ -777,6 +777,7 @@ def test_rigid_motion_is_tracked_to_the_surface(small_body, tmp_path):
     assert (np.isin(needles, kept).sum(axis=1) == 1).all()  # each needle lost one end
     assert tr.vertices.shape == (5, len(kept), 3) and tr.vertices.dtype == np.float32 and tr.faces.max() < len(kept)
     np.testing.assert_array_equal(tr.vertices[0], frames[0][0][kept].astype(np.float32))  # the reference scan itself
+    np.testing.assert_array_equal(tr.matched[0], kept)  # the vertex maps name each frame's scan vertices
     truth = np.stack([_rigid(v, k)[kept] for k in range(5)])
     err = np.linalg.norm(tr.vertices - truth, axis=2)
     assert err.mean() < 0.002 and np.median(err) < 0.001, (err.mean(), np.median(err))

@@ -702,6 +702,8 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     # the reference frame is the reference scan itself
     P[reference] = ident.points
     face[reference], bary[reference] = scan_corners if scan_corners is not None else (ident.face, ident.bary)
+    if kept is not None and maps.matched is not None:
+        maps.matched[reference] = kept  # the map's values are the frame's scan vertices, the reference's too
     conf[reference], outlier[reference] = ident.confidence, False
     stats = {"reference": int(reference), "frames": maps.stats, "visible": visible,
              "flags": [c.flags for c in checks], "flag_details": [c.details for c in checks],
