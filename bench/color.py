@@ -269,6 +269,24 @@ def pca_curve(run_dir: Path, scans: list, components: list[int]) -> list[dict]:
     return out
 
 
+def uv_layout_bytes(stream: Path) -> dict:
+    """The stream's UV layouts (every segment's) as written, and the same UVs in the layout
+    without prediction (differences from the previous new UV, files without
+    ``FLAG_UV_PREDICTED``): bytes of each, measured on the same atlas in the same run."""
+    from pano4d.codec import decode_segments
+    from pano4d.codec.texture import pack_uv
+    from pano4d.ops.atlas import uv_bits
+
+    got = {"predicted": 0, "differences": 0}
+    for d in decode_segments(stream.read_bytes()):
+        if d.texture is None:
+            continue
+        q = np.rint(d.texture.uv * (2 ** uv_bits(d.texture.size) - 1)).astype(np.uint16)
+        got["predicted"] += len(pack_uv(d.animation.faces, q, predicted=True))
+        got["differences"] += len(pack_uv(d.animation.faces, q, predicted=False))
+    return got
+
+
 def jpeg_draco(scans: list, qualities: list[int], samples: int = 100_000) -> list[dict]:
     """Per-frame JPEG atlas + Draco geometry with UVs (what studios ship), point-sampled."""
     import DracoPy
@@ -350,6 +368,10 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
         row["jpeg_draco"] = jpeg_draco(scans, [50, 75, 90])
         row["texture"] = run["encode"].get("texture")
         row["color_mbit_per_s"] = f.get("color_mbit_per_s")
+        if row["texture"]:
+            row["uv_layout"] = uv_layout_bytes(run_dir / "sequence.p4d")
+            print(f"  UV layout {row['uv_layout']['predicted'] / 1024:.1f} KiB predicted, "
+                  f"{row['uv_layout']['differences'] / 1024:.1f} KiB as differences", flush=True)
         row["texture_note"] = (f"{f.get('color_coded_as', 'per-vertex colour')}: one {row['texture']['video']['codec']} "
                                f"atlas video on the reference ({row['texture']['video']['kbps']:.0f} kbit/s) and its "
                                f"UV layout ({row['texture']['uv_bytes'] / 1024:.0f} KiB, once per segment)"
@@ -454,7 +476,10 @@ def _md(res: dict) -> str:
     for r in res["motions"]:
         if "jpeg_draco" in r:
             lines += [f"## Textured: {r['motion']}", "", f"Stream: {r['bpvf']:.2f} bpvf, {r['mbit_per_s']:.2f} Mbit/s, "
-                      f"point-sampled Y-PSNR {r['y_psnr_mean']:.2f} dB ({r['texture_note']}).", "",
+                      f"point-sampled Y-PSNR {r['y_psnr_mean']:.2f} dB ({r['texture_note']})."
+                      + (f" UV layout predicted (the stream's): {r['uv_layout']['predicted'] / 1024:.1f} KiB; the same "
+                         f"UVs as differences from the previous new UV: {r['uv_layout']['differences'] / 1024:.1f} KiB."
+                         if "uv_layout" in r else ""), "",
                       "| per-frame JPEG atlas + Draco (UVs) | Mbit/s at 30 fps | Y-PSNR mean / worst dB | rendered Y dB (input geometry) |",
                       "|---|---|---|---|"]
             for j in r["jpeg_draco"]:

@@ -79,11 +79,40 @@ def test_uv_layout_round_trip_and_damage():
     q = quantize_uv(uv_atlas(v, f, 512), uv_bits(512))
     blob = pack_uv(f, q)
     np.testing.assert_array_equal(unpack_uv(blob, f), q)
-    assert len(blob) < q.nbytes / 2  # one UV per vertex and chart, differences: far below the raw corners
+    old = pack_uv(f, q, predicted=False)  # the layout of files without FLAG_UV_PREDICTED
+    np.testing.assert_array_equal(unpack_uv(old, f, predicted=False), q)
+    assert len(old) < q.nbytes / 2  # one UV per vertex and chart, differences: far below the raw corners
+    assert len(blob) < 0.9 * len(old)  # a chart's triangles tile: the parallelogram predicts them
+    with pytest.raises(AssertionError):  # the two layouts are not each other's
+        np.testing.assert_array_equal(unpack_uv(blob, f, predicted=False), q)
     with pytest.raises(InputError, match="TXTR"):
         unpack_uv(blob[:-5], f)
     with pytest.raises(InputError, match="TXTR"):
         unpack_uv(blob, f[:-1])
+
+
+def test_uv_predictors_take_only_uvs_decoded_before():
+    from pano4d.codec.texture import uv_predictors
+    from pano4d.ops.atlas import quantize_uv
+
+    # two triangles sharing the edge of UVs 1, 2, then a third with a new UV on the edge 2, 3
+    cu = np.array([[0, 1, 2], [2, 1, 3], [3, 4, 2]])
+    pred = uv_predictors(cu, 5)
+    np.testing.assert_array_equal(pred, [[-1, -1, -1],  # the first: nothing before it
+                                         [0, -1, -1],  # UV 1: its face's corner 0 only is known
+                                         [0, 1, -1],  # UV 2: both known, no other face on 0-1
+                                         [2, 1, 0],  # UV 3: 1-2 is face 0's edge too, its third UV 0
+                                         [2, 3, 1]])  # UV 4: on edge 2-3 of face 1, its third UV 1
+    v, f = _sphere(3)
+    q = quantize_uv(uv_atlas(v, f, 512), uv_bits(512))
+    key = (f.ravel().astype(np.int64) << 32) | (q.reshape(-1, 2)[:, 0].astype(np.int64) << 16) | q.reshape(-1, 2)[:, 1]
+    _, first, inv = np.unique(key, return_index=True, return_inverse=True)
+    rank = np.empty(len(first), np.int64)
+    rank[np.argsort(first)] = np.arange(len(first))
+    pred = uv_predictors(rank[inv].reshape(-1, 3), len(first))
+    j = np.arange(len(first))
+    assert ((pred < j[:, None]) | (pred == -1)).all()
+    assert (pred[:, 2] >= 0).mean() > 0.5  # most UVs have a parallelogram
 
 
 def _frames(n=6, size=64):
@@ -337,7 +366,8 @@ def test_the_page_refuses_damaged_texture_sections(textured_run):
     import browser
 
     from pano4d.codec import decode
-    from pano4d.codec.container import read_container, write_container
+    from pano4d.codec.container import FLAG_UV_PREDICTED, read_container, write_container
+    from pano4d.codec.texture import pack_uv
 
     browser.require()
     _, out, _ = textured_run
@@ -355,15 +385,37 @@ def test_the_page_refuses_damaged_texture_sections(textured_run):
         "codec": with_txtr(struct.pack("<B", 99) + tx[1:]),
         "layout cut": with_txtr(tx[: 8 + ulen // 2]),
         "ranks": with_txtr(tx[:8 + 8] + bytes(b ^ 0xFF for b in tx[16 : 16 + 40]) + tx[56:]),
+        "prediction flag without a texture": write_container(
+            dataclasses.replace(hdr, n_sections=len(secs) - 1, flags=FLAG_UV_PREDICTED),
+            [(t, p) for t, p in secs.items() if t != b"TXTR"]),
     }
+    # the layout files without FLAG_UV_PREDICTED hold (differences from the previous new UV): read the same
+    assert hdr.flags & FLAG_UV_PREDICTED
+    dec = decode(data)
+    faces = dec.animation.faces
+    q = np.rint(dec.texture.uv.reshape(-1, 2) * (2 ** tx[3] - 1)).astype(np.uint16).reshape(-1, 3, 2)
+    old_layout = pack_uv(faces, q, predicted=False)
+    old = write_container(dataclasses.replace(hdr, flags=hdr.flags & ~FLAG_UV_PREDICTED),
+                          [(t, (tx[:4] + struct.pack("<I", len(old_layout)) + old_layout + tx[8 + ulen:]) if t == b"TXTR"
+                            else p) for t, p in secs.items()])
+    np.testing.assert_array_equal(decode(old).texture.uv, dec.texture.uv)
     run = """const [b, done] = arguments;
-      window.pano4d.decode(b).then((s) => done({uv: s.texture ? Array.from(s.texture.uv.slice(0, 600)) : null}),
+      const b64 = (a) => { const u = new Uint8Array(a.buffer, a.byteOffset, a.byteLength); let s = "";
+        for (let i = 0; i < u.length; i += 8192) s += String.fromCharCode.apply(null, u.subarray(i, i + 8192));
+        return btoa(s); };
+      window.pano4d.decode(b).then((s) => done({uv: s.texture ? b64(s.texture.uv) : null}),
                                    (e) => done({error: String(e.message || e)}));"""
+
+    def page_uv(got):
+        return np.frombuffer(base64.b64decode(got["uv"]), np.float32)
+
     with browser.chromium() as drv:
         drv.get((out / "viewer.html").resolve().as_uri())
         browser.wait_for(drv, "window.pano4d && window.pano4d.ready")
         good = drv.execute_async_script(run, base64.b64encode(data).decode())
-        np.testing.assert_allclose(good["uv"], decode(data).texture.uv.reshape(-1)[:600], atol=1e-6)
+        np.testing.assert_allclose(page_uv(good), dec.texture.uv.reshape(-1), atol=1e-6)  # every corner's UV
+        got_old = drv.execute_async_script(run, base64.b64encode(old).decode())
+        np.testing.assert_allclose(page_uv(got_old), dec.texture.uv.reshape(-1), atol=1e-6)
         for name, bad in damaged.items():
             with pytest.raises(InputError) as py:
                 decode(bad)

@@ -40,8 +40,13 @@ COLOR_SPACE_BT709 = 1
 #: Header flag: the stream has a ``TXTR`` section (texture: a UV layout and an atlas video,
 #: :mod:`pano4d.codec.texture`); a reader without textures refuses such a file.
 FLAG_TEXTURE = 1
+#: Header flag (with :data:`FLAG_TEXTURE`): the ``TXTR`` UV layout's new UVs are predicted from
+#: their face's corners decoded before them (parallelogram) and coded as zigzag residuals
+#: (:func:`pano4d.codec.texture.pack_uv`); without it, as differences from the previous new UV
+#: (what textured files written before it hold; still read).
+FLAG_UV_PREDICTED = 2
 #: The flags this reader understands.
-KNOWN_FLAGS = FLAG_TEXTURE
+KNOWN_FLAGS = FLAG_TEXTURE | FLAG_UV_PREDICTED
 
 LIMITS = {"frames": 1_000_000, "vertices": 50_000_000, "faces": 100_000_000, "code_size": 1024,
           "hidden1": 8192, "hidden2": 8192, "n_sections": 64}
@@ -143,6 +148,8 @@ def read_container(data: bytes, source: str | None = None) -> tuple[Header, dict
         raise InputError("a version 2 file cannot hold a COLR section", source)
     if bool(header.flags & FLAG_TEXTURE) != (b"TXTR" in sections):
         raise InputError("corrupt stream (the texture flag and the TXTR section disagree)", source)
+    if header.flags & FLAG_UV_PREDICTED and not header.flags & FLAG_TEXTURE:
+        raise InputError("corrupt stream (a UV-prediction flag without a texture)", source)
     return header, sections
 
 

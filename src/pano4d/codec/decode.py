@@ -11,6 +11,7 @@ from pano4d.codec.connectivity import decode_connectivity
 from pano4d.codec.container import (
     COLOR_SPACE_BT709,
     COLR_HEAD,
+    FLAG_UV_PREDICTED,
     LIMITS,
     MAX_Q_CODE,
     Header,
@@ -154,7 +155,8 @@ def _decode_one(data: bytes, frames: slice | tuple[int, int] | None, source: str
     if not np.isfinite(res).all():
         raise InputError("corrupt stream (decoded positions overflow: weights or scale out of any real range)", source)
     colors = _colors(secs[b"COLR"], v, n, pred, order, a, b, source) if color and b"COLR" in secs else None
-    tex = read_texture(secs[b"TXTR"], faces, n, source) if color and b"TXTR" in secs else None
+    tex = (read_texture(secs[b"TXTR"], faces, n, source, predicted=bool(hdr.flags & FLAG_UV_PREDICTED))
+           if color and b"TXTR" in secs else None)
     lazy = (a, b) if tex is not None and colors is None else None
     return Decoded(Animation(faces, res, hdr.fps), hdr, (a, b), colors, texture=tex, _texture_frames=lazy)
 

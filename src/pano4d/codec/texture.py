@@ -9,9 +9,15 @@ UV layout coding: the corners' UVs, on a quarter texel (:func:`pano4d.ops.atlas.
 Most vertices have one UV, a seam vertex one per chart it lies in. Per corner (in face order)
 which of its vertex's UVs it takes (u8: their order of first appearance, so a rank one above
 the vertex's highest so far brings a new UV), then the new UVs in corner order, each as its
-difference from the previous one (the decoded faces follow Draco's traversal: consecutive new
-UVs are mostly neighbours in one chart), in byte planes, all LZMA-packed. Measured on a wave
-atlas (31.6k faces, 22k UVs): 57 KiB, against 81 KiB for the UVs grouped by vertex.
+residual from a prediction (header flag :data:`~pano4d.codec.container.FLAG_UV_PREDICTED`),
+in byte planes, all LZMA-packed. The prediction uses only the UVs decoded before it, chosen by
+the ranks alone (:func:`uv_predictors`): where the new UV's two face neighbours are known and
+another face on their edge has its third corner known, the parallelogram ``a + b - c`` (a
+chart is a near-isometric flattening: its triangles tile like the mesh's); with the two known
+only, their midpoint; with one, that one; else the previous new UV. Residuals are zigzag
+coded modulo 2^16. Measured on the wave's atlas (37.1k faces, 26.8k UVs): 56 KiB against
+70.5 KiB for differences from the previous new UV (files without the flag, still read), and
+81 KiB for the UVs grouped by vertex.
 """
 
 from __future__ import annotations
@@ -23,7 +29,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pano4d.codec.container import FLAG_TEXTURE, lzma_pack, lzma_unpack, read_container, write_container
+from pano4d.codec.container import (
+    FLAG_TEXTURE,
+    FLAG_UV_PREDICTED,
+    lzma_pack,
+    lzma_unpack,
+    read_container,
+    write_container,
+)
 from pano4d.codec.video import CODECS, DEFAULT_CODEC, MAX_SIDE, VideoReport, check_video, decode_video, encode_video
 from pano4d.errors import InputError
 from pano4d.ops.atlas import dequantize_uv, quantize_uv, uv_bits
@@ -45,8 +58,71 @@ class TextureReport:
     seconds: float = 0.0
 
 
-def pack_uv(faces: np.ndarray, uv_q: np.ndarray) -> bytes:
-    """``(F, 3)`` faces and ``(F, 3, 2) uint16`` corner UVs -> the UV layout (module docstring)."""
+def uv_predictors(corner_uv: np.ndarray, n_uv: int) -> np.ndarray:
+    """``(n_uv, 3) int64``: per new UV ``j`` the UVs its prediction takes (``-1``: none), from
+    the corners' UV indices alone (``corner_uv (F, 3)``, numbered in order of first appearance),
+    so the decoder knows them before any UV value. ``j`` first appears at corner ``k`` of face
+    ``f``; ``a, b`` are that face's other two corners' UVs (``f``'s corners ``k + 1, k + 2``).
+    Both below ``j``: ``(a, b, c)``, ``c`` the third corner of the first other face (in face
+    order) holding ``a`` and ``b`` whose third UV is below ``j``, or ``-1``; only ``a`` (or
+    ``b``) below ``j``: ``(a, -1, -1)``; neither: ``(-1, -1, -1)``."""
+    cu = np.asarray(corner_uv, np.int64).reshape(-1, 3)
+    flat = cu.ravel()
+    first = np.full(n_uv, -1, np.int64)
+    order = np.arange(len(flat) - 1, -1, -1)
+    first[flat[order]] = order  # the last write is the earliest corner
+    if (first < 0).any():
+        raise ValueError("a UV index no corner takes")
+    edges: dict[tuple[int, int], list[tuple[int, int]]] = {}
+    for g, (x, y, z) in enumerate(cu.tolist()):
+        for p, q, t in ((x, y, z), (y, z, x), (z, x, y)):
+            edges.setdefault((p, q) if p < q else (q, p), []).append((g, t))
+    out = np.full((n_uv, 3), -1, np.int64)
+    for j, i in enumerate(first.tolist()):
+        f, k = divmod(i, 3)
+        a, b = int(cu[f, (k + 1) % 3]), int(cu[f, (k + 2) % 3])
+        if a < j and b < j:
+            c = next((t for g, t in edges[(a, b) if a < b else (b, a)] if g != f and t < j), -1)
+            out[j] = (a, b, c)
+        elif a < j or b < j:
+            out[j, 0] = a if a < j else b
+    return out
+
+
+def _predict(uv: np.ndarray, pred: np.ndarray, j: np.ndarray | slice) -> np.ndarray:
+    """The predictions of new UVs ``j`` (``uv (n_uv, 2) int64`` decoded so far, ``pred`` from
+    :func:`uv_predictors`): ``(len(j), 2) int64``, not wrapped."""
+    a, b, c = pred[j, 0], pred[j, 1], pred[j, 2]
+    jj = np.arange(len(pred))[j]
+    prev = np.where(jj[:, None] > 0, uv[np.maximum(jj - 1, 0)], 0)
+    one = np.where((a >= 0)[:, None], uv[np.maximum(a, 0)], prev)
+    mid = (uv[np.maximum(a, 0)] + uv[np.maximum(b, 0)]) >> 1
+    para = uv[np.maximum(a, 0)] + uv[np.maximum(b, 0)] - uv[np.maximum(c, 0)]
+    return np.where((c >= 0)[:, None], para, np.where((b >= 0)[:, None], mid, one))
+
+
+def _zigzag(r: np.ndarray) -> np.ndarray:
+    s = (r & 0xFFFF) - ((r & 0x8000) << 1)  # the residual modulo 2^16, as a signed 16-bit value
+    return ((s << 1) ^ (s >> 15)) & 0xFFFF
+
+
+def _unzigzag(z: np.ndarray) -> np.ndarray:
+    return (z >> 1) ^ -(z & 1)
+
+
+def _corner_uv_ids(vert: np.ndarray, which: np.ndarray) -> tuple[np.ndarray, int]:
+    """``(n,)`` each corner's new-UV index (order of first appearance) from its vertex and rank."""
+    key = vert << 8 | which
+    _, first, inv = np.unique(key, return_index=True, return_inverse=True)
+    rank = np.empty(len(first), np.int64)
+    rank[np.argsort(first, kind="stable")] = np.arange(len(first))
+    return rank[inv], len(first)
+
+
+def pack_uv(faces: np.ndarray, uv_q: np.ndarray, predicted: bool = True) -> bytes:
+    """``(F, 3)`` faces and ``(F, 3, 2) uint16`` corner UVs -> the UV layout (module docstring);
+    ``predicted=False``: the new UVs as differences from the previous one (the layout of files
+    without :data:`~pano4d.codec.container.FLAG_UV_PREDICTED`)."""
     vert = np.asarray(faces, np.int64).ravel()
     q = np.asarray(uv_q, np.uint16).reshape(-1, 2).astype(np.int64)
     n = len(vert)
@@ -70,12 +146,17 @@ def pack_uv(faces: np.ndarray, uv_q: np.ndarray) -> bytes:
     if which.max(initial=0) > 255:
         raise ValueError("a vertex with more than 256 UVs")
     uv = q[np.sort(first)]  # the new UVs in corner order
-    d = (np.diff(uv, axis=0, prepend=np.zeros((1, 2), np.int64)) & 0xFFFF).astype(np.uint16)
+    if predicted:
+        ids, n_uv = _corner_uv_ids(vert, which)
+        d = _zigzag(uv - _predict(uv, uv_predictors(ids, n_uv), slice(None)))
+    else:
+        d = np.diff(uv, axis=0, prepend=np.zeros((1, 2), np.int64)) & 0xFFFF
+    d = d.astype(np.uint16)
     planes = np.concatenate([(d >> 8).astype(np.uint8).ravel(order="F"), (d & 0xFF).astype(np.uint8).ravel(order="F")])
     return lzma_pack(which.astype(np.uint8).tobytes() + planes.tobytes())
 
 
-def unpack_uv(blob: bytes, faces: np.ndarray, source: str | None = None) -> np.ndarray:
+def unpack_uv(blob: bytes, faces: np.ndarray, source: str | None = None, predicted: bool = True) -> np.ndarray:
     """Inverse of :func:`pack_uv`: ``(F, 3, 2) uint16``; every count checked."""
     vert = np.asarray(faces, np.int64).ravel()
     n = len(vert)
@@ -107,12 +188,29 @@ def unpack_uv(blob: bytes, faces: np.ndarray, source: str | None = None) -> np.n
     p = raw[n:]
     hi = p[: 2 * n_uv].reshape(2, n_uv).T.astype(np.int64)
     lo = p[2 * n_uv :].reshape(2, n_uv).T.astype(np.int64)
-    uv = np.cumsum((hi << 8) | lo, axis=0) & 0xFFFF  # the differences wrap modulo 2^16, as written
-    # each corner's UV: the new UV of its vertex with its rank
-    new_idx = np.flatnonzero(is_new)
-    lookup = dict(zip((vert[new_idx] << 8 | which[new_idx]).tolist(), range(n_uv), strict=True))
-    idx = np.fromiter((lookup[k] for k in (vert << 8 | which).tolist()), np.int64, n)
-    return uv[idx].astype(np.uint16).reshape(-1, 3, 2)
+    d = (hi << 8) | lo
+    ids, _ = _corner_uv_ids(vert, which)
+    if predicted:
+        # one new UV after the other: each prediction takes UVs decoded before it (plain ints:
+        # a numpy call per UV is ten times slower)
+        pred = uv_predictors(ids, n_uv).tolist()
+        s = _unzigzag(d).tolist()
+        out: list[list[int]] = []
+        pu = pv = 0
+        for j, ((a, b, c), (su, sv_)) in enumerate(zip(pred, s, strict=True)):
+            if c >= 0:
+                pu, pv = out[a][0] + out[b][0] - out[c][0], out[a][1] + out[b][1] - out[c][1]
+            elif b >= 0:
+                pu, pv = (out[a][0] + out[b][0]) >> 1, (out[a][1] + out[b][1]) >> 1
+            elif a >= 0:
+                pu, pv = out[a]
+            elif j > 0:
+                pu, pv = out[j - 1]
+            out.append([(pu + su) & 0xFFFF, (pv + sv_) & 0xFFFF])
+        uv = np.array(out, np.int64).reshape(-1, 2)
+    else:
+        uv = np.cumsum(d, axis=0) & 0xFFFF  # the differences wrap modulo 2^16, as written
+    return uv[ids].astype(np.uint16).reshape(-1, 3, 2)
 
 
 def add_texture(stream: bytes, faces: np.ndarray, uv: np.ndarray, frames, n_frames: int, size: int,
@@ -150,11 +248,11 @@ def add_texture(stream: bytes, faces: np.ndarray, uv: np.ndarray, frames, n_fram
     if np.asarray(uv).shape != (hdr.faces, 3, 2):
         raise InputError(f"UVs of shape {np.asarray(uv).shape} for a stream of {hdr.faces} faces")
     bits = uv_bits(size)
-    uv_blob = pack_uv(faces, quantize_uv(uv, bits))
+    uv_blob = pack_uv(faces, quantize_uv(uv, bits), predicted=True)
     video, vrep = encode_video(frames, n_frames, size, hdr.fps, codec, kbps, quality)
     payload = TXTR_HEAD.pack(CODEC_IDS[codec], size, bits, len(uv_blob)) + uv_blob + video
     rest = [(t, p) for t, p in secs.items() if t != b"TXTR"] + [(b"TXTR", payload)]
-    out = write_container(dataclasses.replace(hdr, n_sections=len(rest), flags=hdr.flags | FLAG_TEXTURE), rest)
+    out = write_container(dataclasses.replace(hdr, n_sections=len(rest), flags=hdr.flags | FLAG_TEXTURE | FLAG_UV_PREDICTED), rest)
     return out, TextureReport(len(payload), len(uv_blob), vrep, time.perf_counter() - t0)
 
 
@@ -185,9 +283,11 @@ def texture_info(payload: bytes, source: str | None = None) -> dict:
             "video_bytes": len(payload) - TXTR_HEAD.size - ulen, "bytes": len(payload)}
 
 
-def read_texture(payload: bytes, faces: np.ndarray, n_frames: int, source: str | None = None) -> DecodedTexture:
+def read_texture(payload: bytes, faces: np.ndarray, n_frames: int, source: str | None = None, *,
+                 predicted: bool) -> DecodedTexture:
     """A ``TXTR`` section -> :class:`DecodedTexture` (the video's container is checked here, its
-    pictures decoded lazily)."""
+    pictures decoded lazily); ``predicted``: the header's
+    :data:`~pano4d.codec.container.FLAG_UV_PREDICTED` (how the UV layout is coded)."""
     if len(payload) < TXTR_HEAD.size:
         raise InputError("corrupt TXTR section (too short)", source)
     cid, size, bits, ulen = TXTR_HEAD.unpack_from(payload)
@@ -197,12 +297,12 @@ def read_texture(payload: bytes, faces: np.ndarray, n_frames: int, source: str |
         raise InputError(f"corrupt TXTR section (atlas side {size}, UV bits {bits})", source)
     if ulen > len(payload) - TXTR_HEAD.size:
         raise InputError(f"corrupt TXTR section (UV layout claims {ulen} bytes)", source)
-    uv_q = unpack_uv(payload[TXTR_HEAD.size : TXTR_HEAD.size + ulen], faces, source)
+    uv_q = unpack_uv(payload[TXTR_HEAD.size : TXTR_HEAD.size + ulen], faces, source, predicted=predicted)
     uv = dequantize_uv(uv_q, bits)
     tex = DecodedTexture(uv, int(size), CODEC_NAMES[cid], payload[TXTR_HEAD.size + ulen :], n_frames, source)
     check_video(tex.video, n_frames, tex.size, source)  # the container, cheaply: no picture decoded
     return tex
 
 
-__all__ = ["CODECS", "DecodedTexture", "FLAG_TEXTURE", "TextureReport", "add_texture", "pack_uv", "read_texture", "texture_info",
-           "unpack_uv"]
+__all__ = ["CODECS", "DecodedTexture", "FLAG_TEXTURE", "FLAG_UV_PREDICTED", "TextureReport", "add_texture", "pack_uv",
+           "read_texture", "texture_info", "unpack_uv", "uv_predictors"]

@@ -31,6 +31,7 @@ const LIMITS = { frames: 1e6, vertices: 5e7, faces: 1e8, code_size: 1024, hidden
 const MAX_VALUES = 2e9;
 const MAX_Q_CODE = 24;
 const FLAG_TEXTURE = 1;  // pano4d.codec.container.FLAG_TEXTURE
+const FLAG_UV_PREDICTED = 2;  // pano4d.codec.container.FLAG_UV_PREDICTED
 
 /** A stream the decoder refuses: one line saying what is wrong (the Python decoder's words). */
 export class P4DError extends Error {
@@ -80,8 +81,11 @@ export function readContainer(data) {
   if (!(h.q_code >= 1 && h.q_code <= MAX_Q_CODE && h.q_weight >= 2 && h.q_weight <= 16 && h.q_linear >= 2
         && h.q_linear <= 16)) fail(`corrupt header: quantisation bits (${h.q_code}, ${h.q_weight}, ${h.q_linear})`);
   if (!(h.fps > 0 && h.fps < 10000)) fail(`corrupt header: fps = ${h.fps}`);
-  // flag 1: a TXTR section (texture: UV layout + atlas video, pano4d.codec.texture, readTexture)
-  if (h.flags & ~FLAG_TEXTURE) fail(`unknown header flags 0x${h.flags.toString(16)} (newer pano4d?)`);
+  // flag 1: a TXTR section (texture: UV layout + atlas video, pano4d.codec.texture, readTexture);
+  // flag 2: its UV layout's new UVs are predicted (parallelogram), not differences
+  if (h.flags & ~(FLAG_TEXTURE | FLAG_UV_PREDICTED)) {
+    fail(`unknown header flags 0x${h.flags.toString(16)} (newer pano4d?)`);
+  }
   if (h.vertices * h.frames > Math.floor(MAX_VALUES / 3)) fail("corrupt header: frames x vertices too large");
   let pos = 8 + hlen + 4;
   const sections = new Map();
@@ -101,6 +105,9 @@ export function readContainer(data) {
   if (version < 3 && sections.has("COLR")) fail("a version 2 file cannot hold a COLR section");
   if (Boolean(h.flags & FLAG_TEXTURE) !== sections.has("TXTR")) {
     fail("corrupt stream (the texture flag and the TXTR section disagree)");
+  }
+  if ((h.flags & FLAG_UV_PREDICTED) && !(h.flags & FLAG_TEXTURE)) {
+    fail("corrupt stream (a UV-prediction flag without a texture)");
   }
   return { header: h, sections };
 }
@@ -573,8 +580,9 @@ const TXTR_CODECS = { 1: "H.264", 2: "HEVC", 3: "AV1", 4: "VP9" };
 const TXTR_TYPES = { 1: "video/mp4", 2: "video/mp4", 3: "video/webm", 4: "video/webm" };
 
 /** The TXTR section (pano4d.codec.texture.read_texture): {codec, type, size, uv: Float32Array
- * (F * 3 * 2, per corner of ``faces``, v = 0 at the image's bottom), video: Uint8Array (the file)}. */
-export async function readTexture(blob, faces) {
+ * (F * 3 * 2, per corner of ``faces``, v = 0 at the image's bottom), video: Uint8Array (the file)};
+ * ``predicted``: the header's FLAG_UV_PREDICTED (how the new UVs are coded). */
+export async function readTexture(blob, faces, predicted) {
   if (blob.length < TXTR_HEAD) fail("corrupt TXTR section (too short)");
   const dv = new DataView(blob.buffer, blob.byteOffset, blob.byteLength);
   const cid = dv.getUint8(0), size = dv.getUint16(1, true), bits = dv.getUint8(3), ulen = dv.getUint32(4, true);
@@ -595,18 +603,11 @@ export async function readTexture(blob, faces) {
   const raw = await lzmaUnpack(ub, raw8, "TXTR UV");
   const nUv = rest / 4;
   // per corner the rank of its UV among its vertex's (order of first appearance: one above the
-  // vertex's highest so far brings the next new UV), then the new UVs' differences modulo 2^16 in
-  // two byte planes (high bytes of u then v, low bytes likewise) -- pano4d.codec.texture.pack_uv
+  // vertex's highest so far brings the next new UV) -- pano4d.codec.texture.pack_uv
   const seen = new Map();  // vertex -> [UV index of rank 0, 1, ...]
-  const q = 2 ** bits - 1, uv = new Float32Array(2 * nc), p = nc;
-  let u = 0, v = 0, next = 0;
-  const us = new Uint16Array(2 * nUv);
-  for (let j = 0; j < nUv; j++) {
-    u = (u + ((raw[p + j] << 8) | raw[p + 2 * nUv + j])) & 0xffff;
-    v = (v + ((raw[p + nUv + j] << 8) | raw[p + 3 * nUv + j])) & 0xffff;
-    us[2 * j] = u;
-    us[2 * j + 1] = v;
-  }
+  const cuv = new Int32Array(nc);  // each corner's UV index
+  const firstCorner = new Int32Array(nUv);
+  let next = 0;
   for (let i = 0; i < nc; i++) {
     const w = raw[i], vert = faces[i];
     let list = seen.get(vert);
@@ -614,13 +615,71 @@ export async function readTexture(blob, faces) {
     if (w > list.length) fail("corrupt TXTR section (a corner takes a UV its vertex does not have yet)");
     if (w === list.length) {
       if (next >= nUv) fail("corrupt TXTR section (UV counts do not add up)");
+      firstCorner[next] = i;
       list.push(next++);
     }
-    const j = list[w];
-    uv[2 * i] = us[2 * j] / q;
-    uv[2 * i + 1] = us[2 * j + 1] / q;
+    cuv[i] = list[w];
   }
   if (next !== nUv) fail("corrupt TXTR section (UV counts do not add up)");
+  // then the new UVs in two byte planes each (high bytes of u then v, low bytes likewise): with
+  // the flag, zigzag residuals of pano4d.codec.texture.uv_predictors' prediction, else
+  // differences from the previous new UV; both modulo 2^16
+  const p = nc, us = new Int32Array(2 * nUv);
+  const word = (j, c) => (raw[p + c * nUv + j] << 8) | raw[p + (2 + c) * nUv + j];
+  if (predicted) {
+    const edges = new Map();  // UV edge (lo * nUv + hi) -> [face, third UV, ...] in face order
+    for (let g = 0; g < nc / 3; g++) {
+      for (let k = 0; k < 3; k++) {
+        const x = cuv[3 * g + k], y = cuv[3 * g + (k + 1) % 3], t = cuv[3 * g + (k + 2) % 3];
+        const key = x < y ? x * nUv + y : y * nUv + x;
+        let l = edges.get(key);
+        if (l === undefined) edges.set(key, (l = []));
+        l.push(g, t);
+      }
+    }
+    for (let j = 0; j < nUv; j++) {
+      const i = firstCorner[j], f = (i / 3) | 0, k = i % 3;
+      const a = cuv[3 * f + (k + 1) % 3], b = cuv[3 * f + (k + 2) % 3];
+      let pu = 0, pv = 0;
+      if (a < j && b < j) {
+        let c = -1;
+        const l = edges.get(a < b ? a * nUv + b : b * nUv + a);
+        for (let e = 0; e < l.length; e += 2) {
+          if (l[e] !== f && l[e + 1] < j) { c = l[e + 1]; break; }
+        }
+        if (c >= 0) {
+          pu = us[2 * a] + us[2 * b] - us[2 * c];
+          pv = us[2 * a + 1] + us[2 * b + 1] - us[2 * c + 1];
+        } else {
+          pu = (us[2 * a] + us[2 * b]) >> 1;
+          pv = (us[2 * a + 1] + us[2 * b + 1]) >> 1;
+        }
+      } else if (a < j || b < j) {
+        const o = a < j ? a : b;
+        pu = us[2 * o];
+        pv = us[2 * o + 1];
+      } else if (j > 0) {
+        pu = us[2 * j - 2];
+        pv = us[2 * j - 1];
+      }
+      const zu = word(j, 0), zv = word(j, 1);
+      us[2 * j] = (pu + ((zu >>> 1) ^ -(zu & 1))) & 0xffff;
+      us[2 * j + 1] = (pv + ((zv >>> 1) ^ -(zv & 1))) & 0xffff;
+    }
+  } else {
+    let u = 0, v = 0;
+    for (let j = 0; j < nUv; j++) {
+      u = (u + word(j, 0)) & 0xffff;
+      v = (v + word(j, 1)) & 0xffff;
+      us[2 * j] = u;
+      us[2 * j + 1] = v;
+    }
+  }
+  const q = 2 ** bits - 1, uv = new Float32Array(2 * nc);
+  for (let i = 0; i < nc; i++) {
+    uv[2 * i] = us[2 * cuv[i]] / q;
+    uv[2 * i + 1] = us[2 * cuv[i] + 1] / q;
+  }
   return { codec: TXTR_CODECS[cid], type: TXTR_TYPES[cid], size, uv, video: blob.subarray(TXTR_HEAD + ulen) };
 }
 
@@ -780,7 +839,8 @@ async function decodeOne(data, options) {
     colorVerify = ct.verify;
     clock("colour");
   }
-  const texture = sections.has("TXTR") ? await readTexture(sections.get("TXTR"), faces) : null;
+  const texture = sections.has("TXTR") ? await readTexture(sections.get("TXTR"), faces,
+    Boolean(h.flags & FLAG_UV_PREDICTED)) : null;
   if (texture) clock("texture_layout");
   const positions = geo.frame;
   const verify = () => { geo.verify(); colorVerify(); };
