@@ -241,8 +241,13 @@ def run_before(rev: str, folder: Path, fps: float, work: Path):
         timing.write_text(json.dumps({"seconds": time.perf_counter() - t}))
     z = np.load(out, allow_pickle=False)
     sec = json.loads(timing.read_text())["seconds"] if timing.exists() else None
-    return Before(f"before ({rev})", z["vertices"].astype(np.float64), z["faces"].astype(np.int64),
-                  z["reference_vertices"].astype(np.int64) if "reference_vertices" in z else None, sec)
+    return Before(f"before ({rev})", z["vertices"].astype(np.float64), z["faces"].astype(np.int64), kept_of(z), sec)
+
+
+def kept_of(z) -> np.ndarray | None:
+    """A tracked ``.npz``'s ``reference_vertices`` (the reference scan's vertices kept), or ``None``
+    for one written before the reference's needles were collapsed (all of them)."""
+    return z["reference_vertices"].astype(np.int64) if "reference_vertices" in z else None
 
 
 @dataclasses.dataclass
@@ -269,8 +274,7 @@ def cached_before(folder: Path, name: str) -> Before | None:
     m = json.loads(j.read_text())
     row = m["methods"]["pano4d track"]
     return Before(f"before ({m['measured']['commit']}, cached)", z["vertices"].astype(np.float64),
-                  z["faces"].astype(np.int64),
-                  z["reference_vertices"].astype(np.int64) if "reference_vertices" in z else None,
+                  z["faces"].astype(np.int64), kept_of(z),
                   row.get("s_per_frame", 0.0) * m["frames"] if "s_per_frame" in row else None, row)
 
 

@@ -80,7 +80,7 @@ def motion_figures(data: Path, name: str) -> tuple[dict, dict]:
     gt = load_ground_truth(data / name)
     seq = load_sequence(data / name, check_units=False)
     surfaces = [Surface(m.vertices, m.faces, m.name, validate=False) for m in seq]
-    T = B.true_trajectories(gt, ref, kept=z["reference_vertices"] if "reference_vertices" in z else None)
+    T = B.true_trajectories(gt, ref, kept=B.kept_of(z))
     err = nrm = 0.0
     for n in range(len(T)):
         normals = trimesh.Trimesh(T[n], F, process=False).vertex_normals

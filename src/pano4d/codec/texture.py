@@ -15,9 +15,10 @@ the ranks alone (:func:`uv_predictors`): where the new UV's two face neighbours 
 another face on their edge has its third corner known, the parallelogram ``a + b - c`` (a
 chart is a near-isometric flattening: its triangles tile like the mesh's); with the two known
 only, their midpoint; with one, that one; else the previous new UV. Residuals are zigzag
-coded modulo 2^16. Measured on the wave's atlas (37.1k faces, 26.8k UVs): 56 KiB against
-70.5 KiB for differences from the previous new UV (files without the flag, still read), and
-81 KiB for the UVs grouped by vertex.
+coded modulo 2^16. Measured on a wave atlas (37.1k faces, 26.8k UVs): 54,003 bytes against
+70,528 for differences from the previous new UV (files without the flag, still read); on an
+earlier one (31.6k faces, 22k UVs) the differences took 57 KiB and the UVs grouped by vertex
+81 KiB.
 """
 
 from __future__ import annotations
@@ -89,12 +90,12 @@ def uv_predictors(corner_uv: np.ndarray, n_uv: int) -> np.ndarray:
     return out
 
 
-def _predict(uv: np.ndarray, pred: np.ndarray, j: np.ndarray | slice) -> np.ndarray:
-    """The predictions of new UVs ``j`` (``uv (n_uv, 2) int64`` decoded so far, ``pred`` from
-    :func:`uv_predictors`): ``(len(j), 2) int64``, not wrapped."""
-    a, b, c = pred[j, 0], pred[j, 1], pred[j, 2]
-    jj = np.arange(len(pred))[j]
-    prev = np.where(jj[:, None] > 0, uv[np.maximum(jj - 1, 0)], 0)
+def _predict(uv: np.ndarray, pred: np.ndarray) -> np.ndarray:
+    """Every new UV's prediction from the others (``uv (n_uv, 2) int64``, ``pred`` from
+    :func:`uv_predictors`): ``(n_uv, 2) int64``, not wrapped (the encoder's; the decoder makes
+    them one at a time in :func:`unpack_uv`)."""
+    a, b, c = pred.T
+    prev = np.concatenate([np.zeros((1, 2), np.int64), uv])[: len(uv)]  # the previous new UV, (0, 0) first
     one = np.where((a >= 0)[:, None], uv[np.maximum(a, 0)], prev)
     mid = (uv[np.maximum(a, 0)] + uv[np.maximum(b, 0)]) >> 1
     para = uv[np.maximum(a, 0)] + uv[np.maximum(b, 0)] - uv[np.maximum(c, 0)]
@@ -148,7 +149,7 @@ def pack_uv(faces: np.ndarray, uv_q: np.ndarray, predicted: bool = True) -> byte
     uv = q[np.sort(first)]  # the new UVs in corner order
     if predicted:
         ids, n_uv = _corner_uv_ids(vert, which)
-        d = _zigzag(uv - _predict(uv, uv_predictors(ids, n_uv), slice(None)))
+        d = _zigzag(uv - _predict(uv, uv_predictors(ids, n_uv)))
     else:
         d = np.diff(uv, axis=0, prepend=np.zeros((1, 2), np.int64)) & 0xFFFF
     d = d.astype(np.uint16)

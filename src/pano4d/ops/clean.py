@@ -6,10 +6,11 @@ shape flips when either end moves a hair. As the reference, such a mesh passes t
 tracked frame, where they show as specks in shading and count as crumpled: on the six
 motions of ``bench/track.py`` 3.7-4.2 % of the references' triangles had a quality under 0.1,
 and they were 48-67 % of the worst frame's crumpled triangles (``bench/track_worst.py``).
-Collapsing the reference's edges shorter than a tenth of its median edge, each onto one of
-its two ends, removed 5-7 % of the vertices there and most of the needles, and measured on
-those tracked frames without tracking again cut the mean crumpled share 2-4x (kick 0.23 ->
-0.06 %).
+Collapsing the reference's edges shorter than a tenth of both its median edge and the longest
+edge of their two triangles, each onto one of its two ends, removes 6-7 % of the vertices
+there and leaves 0.8-0.9 % of the triangles under quality 0.1; tracked again, the worst
+frame's crumpled share fell on all six motions (0.16-0.47 % -> 0.09-0.42 %, ``docs/track.md``
+Results).
 
 Written here because the libraries at hand do not offer it: trimesh has no edge collapse, and
 ``fast_simplification`` (quadric decimation) moves the vertices it keeps and aims at a vertex
@@ -21,7 +22,8 @@ from __future__ import annotations
 
 import numpy as np
 
-#: an edge shorter than this times the mesh's median edge length is collapsed
+#: an edge shorter than this times the mesh's median edge length and the longest edge of its
+#: triangles is collapsed
 COLLAPSE_RATIO = 0.1
 #: a triangle around the collapse whose normal would turn by more than 60 degrees (cosine
 #: under this) blocks it: no collapse folds the surface
@@ -30,7 +32,8 @@ MIN_NORMAL_COS = 0.5
 
 def collapse_short_edges(vertices: np.ndarray, faces: np.ndarray, ratio: float = COLLAPSE_RATIO,
                          min_cos: float = MIN_NORMAL_COS) -> tuple[np.ndarray, np.ndarray]:
-    """Collapse the edges shorter than ``ratio`` times the median edge onto one of their ends.
+    """Collapse the needle edges (shorter than ``ratio`` times both the median edge and the longest
+    edge of their two triangles) onto one of their ends.
 
     Shortest edges first; an edge is collapsed only where the mesh stays a manifold of the same
     topology (an interior edge of exactly two triangles whose ends share exactly two neighbours,
@@ -45,7 +48,9 @@ def collapse_short_edges(vertices: np.ndarray, faces: np.ndarray, ratio: float =
     faces
         ``(F, 3)`` triangles.
     ratio
-        Edges shorter than ``ratio`` times the median edge length are collapsed (``0``: none).
+        Edges shorter than ``ratio`` times the smaller of the median edge length and the longest
+        edge of their triangles are collapsed (``0``: none): a dense region of well-shaped small
+        triangles keeps its detail.
     min_cos
         Least cosine between a surrounding triangle's normal before and after a collapse.
 
@@ -66,10 +71,11 @@ def collapse_short_edges(vertices: np.ndarray, faces: np.ndarray, ratio: float =
     # the longest edge of the triangles on each edge: a needle's short edge is a small part of it
     longest = np.zeros(len(edges))
     np.maximum.at(longest, inverse.ravel(), np.tile(length[inverse.ravel()].reshape(3, -1).max(axis=0), 3))
-    tiny = 1e-3 * float(np.median(length)) ** 2  # twice a triangle's area under which its normal means nothing
+    median = float(np.median(length))
+    tiny = 1e-3 * median**2  # twice a triangle's area under which its normal means nothing
     boundary = np.zeros(len(v), bool)
     boundary[edges[count != 2].ravel()] = True  # open (and non-manifold) edges' ends stay
-    cand = np.flatnonzero((length < ratio * np.minimum(longest, np.median(length))) & (count == 2) & ~boundary[edges].any(axis=1))
+    cand = np.flatnonzero((length < ratio * np.minimum(longest, median)) & (count == 2) & ~boundary[edges].any(axis=1))
     if not len(cand):
         return np.arange(len(v), dtype=np.int64), f
     cand = cand[np.argsort(length[cand], kind="stable")]

@@ -68,7 +68,8 @@ class FrameSettings:
         A point farther than this from the frame's surface before projection has no
         counterpart there (a merged or missing region): low confidence.
     reference_collapse
-        The reference's edges shorter than this times its median edge are collapsed before
+        The reference's edges shorter than this times both its median edge and the longest
+        edge of their triangles are collapsed before
         anything is matched to it (:func:`pano4d.ops.clean.collapse_short_edges`: needle
         triangles of a marching-cubes or Poisson scan, whose shape flips when a vertex moves
         a hair, removed; every kept vertex stays the scan's). ``0``: the reference as read.

@@ -652,9 +652,7 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     if isinstance(surfaces, SurfaceFiles):
         surfaces = surfaces.copy()  # this call's pins only
         surfaces.pin(reference)  # every stage comes back to it, with its caches
-    else:
-        surfaces = list(surfaces)  # the reference is replaced below, not the caller's list
-    scan = surfaces[reference]
+    scan = surfaces[reference]  # limit_size gave a copy: the caller's list keeps its frame
     kept = _collapse_reference(surfaces, reference, st.frame.reference_collapse)
     # the reference frame's points on the scan's own faces, for whoever reads the file (the
     # scan itself is not held: only the frames a stage needs are)
