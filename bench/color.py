@@ -71,7 +71,7 @@ def _color_overhead(run: dict) -> dict:
     enc = run["encode"].get("color") or {}
     tex = run["encode"].get("texture") or {}  # the atlas re-fill and the video's rate control
     col = (s.get("color", 0.0) + s.get("color_evaluate", 0.0) + float(enc.get("seconds", {}).get("total", 0.0))
-           + float(tex.get("seconds", 0.0)))
+           + float(tex.get("seconds", 0.0)) + s.get("track_color", 0.0))  # the colour alignment of the tracking
     rest = s["total"] - col
     return {"color_seconds": col, "rest_seconds": rest, "share_added": col / rest}
 
@@ -326,6 +326,35 @@ def jpeg_draco(scans: list, qualities: list[int], samples: int = 100_000) -> lis
     return out
 
 
+def tracking_accuracy(run_dir: Path, scans_dir: Path) -> dict:
+    """The run's tracked vertices against the ground truth (``bench/track.py``'s measures:
+    mean, 95th percentile and worst frame's mean error in cm, jitter in mm, worst frame's
+    crumpled share), with the colour alignment (``anim.npz``) and without it (the tracker's
+    own result, ``work/anim_tracked.npz``), one segment."""
+    sys.path.insert(0, str(ROOT / "bench"))
+    from track import true_trajectories
+
+    from pano4d.eval.visible import CrumpleMeter
+    from pano4d.synth import load_ground_truth
+    from pano4d.track import load_tracked
+
+    gt = load_ground_truth(scans_dir)
+    out = {}
+    for name, path in (("tracked", run_dir / "work" / "anim_tracked.npz"), ("color_aligned", run_dir / "anim.npz")):
+        if not path.exists():
+            continue
+        tr = load_tracked(path)
+        truth = true_trajectories(gt, tr.reference, kept=tr.scan_vertices())
+        x = tr.vertices.astype(np.float64)
+        e = np.linalg.norm(x - truth, axis=2)
+        meter = CrumpleMeter(x[tr.reference], tr.faces)
+        out[name] = {"mean_cm": 100 * float(e.mean()), "p95_cm": 100 * float(np.percentile(e, 95)),
+                     "worst_frame_cm": 100 * float(e.mean(1).max()),
+                     "jitter_mm": 1000 * float(np.linalg.norm(np.diff(x - truth, 2, axis=0), axis=2).mean()),
+                     "crumpled_worst": float(max(meter(x[n]).share for n in range(len(x))))}
+    return out
+
+
 def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: float, curves: bool,
                  bpvf: float = 3.0, texture_kbps: float | None = None, fit_weights: list[float] | None = None,
                  luma_weights: list[float] | None = None) -> dict:
@@ -355,6 +384,11 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
     print(f"{motion} ({color}): {row['bpvf']:.2f} bpvf ({row['geometry_bpvf']:.2f} + {row['color_bpvf']:.2f}), "
           f"Y {row['y_psnr_mean']:.2f} dB (worst {row['y_psnr_min']:.2f}), {row['mbit_per_s']:.2f} Mbit/s, colour adds "
           f"{100 * row['overhead']['share_added']:.0f} %", flush=True)
+    if (folder / "scans" / "groundtruth.npz").exists():
+        row["tracking"] = tracking_accuracy(run_dir, folder / "scans")
+        for k, m in row["tracking"].items():
+            print(f"  {k}: mean {m['mean_cm']:.3f} cm, p95 {m['p95_cm']:.2f}, worst frame {m['worst_frame_cm']:.2f}, "
+                  f"jitter {m['jitter_mm']:.2f} mm, crumpled {100 * m['crumpled_worst']:.2f} %", flush=True)
     row["rendered"] = rendered(run_dir, scans)
     print(f"  rendered views: Y {row['rendered']['y_psnr_mean']:.2f} dB (worst frame {row['rendered']['y_psnr_min']:.2f})",
           flush=True)
@@ -426,6 +460,24 @@ def _md(res: dict) -> str:
                      f"{r['u_psnr_mean']:.1f} / {r['v_psnr_mean']:.1f} | {rd} | {dr} | "
                      f"{100 * r['overhead']['share_added']:.0f} % |")
     lines.append("")
+    tracked = [r for r in res["motions"] if r.get("tracking")]
+    if tracked:
+        lines += ["## Tracking on coloured scans: the tracker alone, and with the colour alignment", "",
+                  "Tracked vertices against the ground truth (`bench/track.py`'s measures): mean, 95th percentile and "
+                  "worst frame's mean error (cm), jitter (mm), worst frame's crumpled triangles. The tracker's own "
+                  "result is the run's `work/anim_tracked.npz`; the colour alignment (`pano4d.track.photometric`) "
+                  "gives `anim.npz`.", "",
+                  "| motion | tracker: mean / p95 / worst frame cm | jitter mm | crumpled | colour-aligned: mean / p95 / "
+                  "worst frame cm | jitter mm | crumpled |", "|---|---|---|---|---|---|---|"]
+        for r in tracked:
+            cells = []
+            for k in ("tracked", "color_aligned"):
+                m = r["tracking"].get(k)
+                cells += (["—"] * 3 if m is None else
+                          [f"{m['mean_cm']:.3f} / {m['p95_cm']:.2f} / {m['worst_frame_cm']:.2f}", f"{m['jitter_mm']:.2f}",
+                           f"{100 * m['crumpled_worst']:.2f} %"])
+            lines.append(f"| {r['motion']} | " + " | ".join(cells) + " |")
+        lines.append("")
     for r in res["motions"]:
         if "rate_curve" in r:
             lines += [f"## Rate-PSNR, {r['motion']} ({r['color']})", "", "| coder | colour bpvf | Y-PSNR mean / worst dB |",

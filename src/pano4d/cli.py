@@ -370,6 +370,13 @@ def track_cmd(
     else:
         segs = [Segment(0, track(meshes, m, reference=reference, settings=settings, names=[p.name for p in files],
                                  work=wdir, progress=True, refine=False, fps=fps))]
+    if refine and settings.photometric.enabled and all(s.color_kind is not None for s in meshes):
+        # coloured scans: the tracked points slid onto the reference's colours
+        from pano4d.track.photometric import refine_segments
+
+        skip = [sg.start + n for sg in segs for n, fl in enumerate(sg.tracked.stats.get("flags") or [])
+                if "decimated" in fl]
+        segs = refine_segments(segs, files, settings.photometric, progress=True, skip=skip)
     save_segments(out, segs)
     for k, sg in enumerate(segs if len(segs) > 1 else []):
         t = sg.tracked

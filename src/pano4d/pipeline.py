@@ -256,8 +256,13 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     seconds["track"] = time.perf_counter() - t
     many = len(segs) > 1
 
-    t = time.perf_counter()
     use_color, color_note = _color_check(surfaces, names) if color else (False, None)
+    if use_color and track_settings.photometric.enabled:
+        t = time.perf_counter()
+        segs = _photometric_stage(src, names, segs, out, stages, progress, track_settings)
+        seconds["track_color"] = time.perf_counter() - t
+
+    t = time.perf_counter()
     streams, encs, seg_colors = [], [], []
     for k, sg in enumerate(segs):
         tag = f".seg{k}" if many else ""
@@ -320,6 +325,33 @@ def _track_stage(surfaces, names, out: Path, reference, up, fps, client, model, 
                           work=out / "work" / "track", progress=progress, fps=fps, client=client)
     save_segments(out / "anim.npz", segs)
     return load_segments(out / "anim.npz")  # what the file holds (float32), as the codec will read it
+
+
+def _photometric_stage(src: Path, names, segs, out: Path, stages: _Stages, progress: bool, settings):
+    """The tracked points slid along each scan onto the reference's colours
+    (:mod:`pano4d.track.photometric`), ``anim.npz`` written again; resumed when the tracking
+    and the settings are unchanged (the tracker's own result is kept in
+    ``out/work/anim_tracked.npz`` for comparisons)."""
+    import json
+    import shutil
+
+    from pano4d._atomic import atomic_path
+    from pano4d.track import load_segments, save_segments
+    from pano4d.track.photometric import refine_segments
+
+    plain, refined = out / "work" / "anim_tracked.npz", out / "work" / "anim_color.npz"
+    arrays = [a for sg in segs for a in (sg.tracked.vertices, sg.tracked.frame_face, sg.tracked.frame_bary)]
+    key = _digest_arrays(*arrays) + json.dumps(settings.photometric.__dict__, sort_keys=True, default=list)
+    if not stages.fresh("track_color", key, plain, refined):
+        shutil.copyfile(out / "anim.npz", plain)
+        skip = [sg.start + n for sg in segs for n, fl in enumerate(sg.tracked.stats.get("flags") or [])
+                if "decimated" in fl]
+        save_segments(refined, refine_segments(segs, [src / x for x in names], settings.photometric, progress,
+                                               skip=skip))
+        stages.done("track_color", key)
+    with atomic_path(out / "anim.npz") as tmp:
+        shutil.copyfile(refined, tmp)
+    return load_segments(out / "anim.npz")
 
 
 def _locate(segs, n: int) -> tuple[int, int]:

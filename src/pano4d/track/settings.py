@@ -178,6 +178,48 @@ class SegmentSettings:
 
 
 @dataclass(frozen=True)
+class PhotometricSettings:
+    """Settings of :func:`pano4d.track.photometric.refine_with_colors` (its module docstring):
+    the colour-guided slide of coloured sequences' tracked points along their scans.
+
+    Attributes
+    ----------
+    enabled
+        Refine coloured sequences (``pano4d run`` / ``pano4d track`` on coloured input).
+    scales_m
+        Smoothing scales of the colour field, coarse to fine, metres (``0``: the scan's own).
+    iterations
+        Gauss-Newton steps per scale.
+    node_spacing_m
+        The correction is a blend of nodes this far apart on the reference
+        (:func:`pano4d.track.photometric.correction_basis`): smooth below it, so no triangle can fold.
+    smoothness
+        ``alpha``: the nodes' correction's smoothness over their graph.
+    temporal
+        ``beta``: its pull towards the neighbouring frame's correction.
+    damping
+        A step's own penalty (trust region), relative to ``s``.
+    max_step_m
+        Largest move of one step, metres.
+    robust
+        Colour residual (sRGB, [0, 1] scale) at which a vertex's weight halves.
+    min_confidence
+        Vertices below this tracking confidence (or flagged outliers) take no colour term.
+    """
+
+    enabled: bool = True
+    scales_m: tuple[float, ...] = (0.008, 0.004, 0.0)
+    iterations: int = 2
+    node_spacing_m: float = 0.02
+    smoothness: float = 1.0
+    temporal: float = 0.5
+    damping: float = 0.1
+    max_step_m: float = 0.004
+    robust: float = 0.05
+    min_confidence: float = 0.5
+
+
+@dataclass(frozen=True)
 class TrackSettings:
     """How :func:`pano4d.track.track` turns uncorrelated frames into one moving mesh.
 
@@ -193,12 +235,16 @@ class TrackSettings:
     segments
         :class:`SegmentSettings`: where the sequence is split, each segment with its own
         reference (:func:`pano4d.track.track_segments`).
+    photometric
+        :class:`PhotometricSettings`: on coloured input, the tracked points slid along each
+        scan onto the reference's colours (:mod:`pano4d.track.photometric`).
     """
 
     frame: FrameSettings = field(default_factory=FrameSettings)
     refine: RefineSettings = field(default_factory=RefineSettings)
     register: RegisterSettings = field(default_factory=RegisterSettings)
     segments: SegmentSettings = field(default_factory=SegmentSettings)
+    photometric: PhotometricSettings = field(default_factory=PhotometricSettings)
 
     def to_json(self) -> dict:
         return asdict(self)

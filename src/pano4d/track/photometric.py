@@ -1,0 +1,422 @@
+"""Colour-guided refinement of a tracked sequence: each tracked vertex slides along its
+frame's surface until the scan's colour there is the reference's colour at that vertex.
+
+The tracker's maps and registration fix where a vertex lies *across* the surface (it hugs
+the scan), but along the surface they drift: on the 48-frame coloured kick of
+``bench/color.py`` the tracked vertices were 6.2 mm from their true points on average,
+nearly all of it tangential. A capture with colour says where each point is: the albedo is
+fixed to the body. Per frame, the tangential displacement field ``u`` of the tracked
+vertices minimises
+
+``sum_v w_v |c_t(x_v + u_v) - g_t * a_v|^2 + alpha * s * sum_edges |D_i - D_j|^2
++ beta * s * sum_v |D_v - D'_v|^2``
+
+- ``c_t`` is the frame's colour field (its vertex colours, or its texture at its vertices,
+  interpolated over its triangles) smoothed on its surface at a coarse-to-fine
+  sequence of scales (:attr:`PhotometricSettings.scales_m`: heat diffusion on the scan's
+  robust Laplacian), linearised at the current points (Gauss-Newton, one 2-D tangent step
+  per vertex, each step re-projected onto the scan);
+- ``a_v`` the reference scan's colour at the vertex (smoothed the same way), ``g_t`` the
+  frame's per-channel exposure / white-balance gain (the median ratio);
+- ``w_v`` a robust (Cauchy) weight of the colour residual, zero where the tracking flags the
+  vertex (low confidence, outlier): a merged contact or a hole shows another surface's
+  colour;
+- ``D = x - x_tracked`` the correction, kept smooth over the tracked mesh (``alpha``: a
+  region slides as a whole, so a uniform patch of skin follows its textured neighbours) and
+  close to the neighbouring frame's correction ``D'`` (``beta``: no new jitter);
+- ``s`` the median of the colour term's curvature, so the weights mean the same at every
+  scale and on any pattern.
+
+Frames are refined outward from the reference (whose vertices *are* its scan's), each
+starting from its already-refined neighbour's correction. Without colour there is nothing to
+align: :func:`refine_with_colors` is only called on coloured input.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, replace
+from pathlib import Path
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as sla
+
+from pano4d.eval.visible import CrumpleMeter
+from pano4d.io.mesh import Mesh, load_mesh
+from pano4d.ops.closest import ClosestPoint, barycentric_to_points
+from pano4d.ops.color import vertex_colors
+from pano4d.surface import Surface
+from pano4d.track.register import finish
+from pano4d.track.segments import Segment
+from pano4d.track.settings import PhotometricSettings
+from pano4d.track.tracker import Tracked
+
+#: A point's stiffness across its scan, relative to the colour term's median curvature.
+NORMAL_STIFFNESS = 100.0
+
+
+def smoothed_colors(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray, scales: Sequence[float]
+                    ) -> list[np.ndarray]:
+    """A mesh's vertex colours diffused over its surface at several scales.
+
+    Parameters
+    ----------
+    vertices, faces
+        ``(V, 3)`` metres, ``(F, 3)``.
+    colors
+        ``(V, C)`` values.
+    scales
+        Diffusion lengths ``sigma``, metres: ``(M + sigma^2 L) c' = M c`` with the robust
+        Laplacian ``L`` and lumped mass ``M`` (``robust_laplacian``: scans need not be
+        manifold); ``0`` returns the colours unchanged.
+
+    Returns
+    -------
+    One ``(V, C) float64`` per scale.
+    """
+    import robust_laplacian
+
+    c = np.asarray(colors, np.float64)
+    out: list[np.ndarray] = []
+    lap = None
+    for sigma in scales:
+        if sigma <= 0:
+            out.append(c.copy())
+            continue
+        if lap is None:
+            lap = robust_laplacian.mesh_laplacian(np.asarray(vertices, np.float64), np.asarray(faces, np.int64))
+        L, M = lap
+        out.append(sla.splu((M + sigma**2 * L).tocsc()).solve(M @ c))
+    return out
+
+
+def vertex_gradients(vertices: np.ndarray, faces: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """Per-vertex surface gradient of a piecewise-linear field: each triangle's gradient,
+    averaged over a vertex's triangles by area.
+
+    Parameters
+    ----------
+    vertices, faces
+        ``(V, 3)`` metres, ``(F, 3)``.
+    values
+        ``(V, C)`` the field at the vertices.
+
+    Returns
+    -------
+    ``(V, C, 3) float64``: per channel, the gradient (units of ``values`` per metre), tangent
+    to the surface; zero at vertices of degenerate triangles only.
+    """
+    p = np.asarray(vertices, np.float64)
+    f = np.asarray(faces, np.int64)
+    n = np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]])
+    a2 = np.linalg.norm(n, axis=1)
+    good = a2 > 1e-14
+    a2s = np.where(good, a2, 1.0)
+    nu = n / a2s[:, None]
+    val = np.asarray(values, np.float64)
+    grad = np.zeros((len(f), val.shape[1], 3))
+    for i, j, k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
+        # the gradient of corner i's hat function: the opposite edge turned in the plane
+        g = np.cross(nu, p[f[:, k]] - p[f[:, j]]) / a2s[:, None]
+        grad += val[f[:, i]][:, :, None] * g[:, None, :]
+    grad[~good] = 0.0
+    out = np.zeros((len(p), val.shape[1], 3))
+    wsum = np.zeros(len(p))
+    for i in range(3):
+        np.add.at(out, f[:, i], grad * a2[:, None, None])
+        np.add.at(wsum, f[:, i], a2)
+    return out / np.maximum(wsum, 1e-30)[:, None, None]
+
+
+def correction_basis(vertices: np.ndarray, faces: np.ndarray, spacing: float) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+    """The smooth basis a correction lives in: a deformation graph's nodes on the reference
+    (:func:`pano4d.track.deform.build_graph`), each vertex a blend of its nearest nodes.
+
+    Parameters
+    ----------
+    vertices, faces
+        ``(V, 3)`` the reference, metres, and ``(F, 3)`` its triangles.
+    spacing
+        Distance between nodes, metres.
+
+    Returns
+    -------
+    weights : ``(V, K)`` sparse
+        Each vertex's node weights (rows sum to 1).
+    laplacian : ``(K, K)`` sparse
+        The node graph's Laplacian (neighbouring cells).
+    """
+    from pano4d.track.deform import build_graph
+
+    g = build_graph(vertices, faces, spacing=spacing)
+    v, m = g.skin.shape
+    weights = sp.csr_matrix((g.weights.ravel(), (np.repeat(np.arange(v), m), g.skin.ravel())),
+                            shape=(v, g.n_nodes))
+    k = g.n_nodes
+    e = np.asarray(g.edges, np.int64).reshape(-1, 2)
+    adj = sp.csr_matrix((np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(k, k))
+    adj.data[:] = 1.0
+    laplacian = (sp.diags(np.asarray(adj.sum(axis=1)).ravel()) - adj).tocsr()
+    return weights, laplacian
+
+
+def align_frame(scan: Mesh, face: np.ndarray, bary: np.ndarray, reference_colors: Sequence[np.ndarray],
+                basis: tuple[sp.csr_matrix, sp.csr_matrix], usable: np.ndarray, previous: np.ndarray | None = None,
+                settings: PhotometricSettings | None = None
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """One frame of :func:`refine_with_colors`: the tracked points slid along the scan until
+    its colour matches the reference's (module docstring).
+
+    Parameters
+    ----------
+    scan
+        The frame, with colour (vertex colours or a texture).
+    face, bary
+        ``(V,)``, ``(V, 3)`` the tracked vertices' points on it (``Tracked.frame_face`` / ``frame_bary``).
+    reference_colors
+        Per scale of ``settings.scales_m``, ``(V, 3)`` the reference's colour at each tracked
+        vertex, smoothed at that scale.
+    basis
+        :func:`correction_basis` on the reference: ``(V, K)`` node weights, ``(K, K)`` node Laplacian.
+    usable
+        ``(V,) bool`` vertices whose colour may be compared.
+    previous
+        ``(K, 3)`` the neighbouring frame's node correction (metres), or ``None``.
+    settings
+        :class:`PhotometricSettings`.
+
+    Returns
+    -------
+    face : ``(V,) int64``
+    bary : ``(V, 3) float64``
+        The refined points on the scan.
+    correction : ``(V, 3) float64``
+        Refined minus tracked point, metres.
+    nodes : ``(K, 3) float64``
+        The node correction (the next frame's ``previous``).
+    """
+    opt = settings or PhotometricSettings()
+    weights, node_lap = basis
+    sv = np.asarray(scan.vertices, np.float64)
+    sf = np.asarray(scan.faces, np.int64)
+    v, k = weights.shape
+    face = np.asarray(face, np.int64)
+    bary = np.asarray(bary, np.float64)
+    start = barycentric_to_points(sv, sf, face, bary)
+    cp = ClosestPoint(sv, sf)
+    prev = np.zeros((k, 3)) if previous is None else np.asarray(previous, np.float64)
+    nodes = prev.copy()
+    x = start
+    if np.any(nodes):
+        face, bary, x, _ = cp.query(start + weights @ nodes)
+    fn = np.cross(sv[sf[:, 1]] - sv[sf[:, 0]], sv[sf[:, 2]] - sv[sf[:, 0]])
+    fn /= np.maximum(np.linalg.norm(fn, axis=1, keepdims=True), 1e-30)
+    w3 = sp.kron(weights, sp.eye(3), format="csr")  # (3V, 3K)
+    lap3 = sp.kron(node_lap, sp.eye(3), format="csr")
+    per_node = v / k  # node terms weigh as much as the vertices a node carries
+    br = np.repeat(np.arange(3 * v).reshape(v, 3), 3, axis=1).ravel()
+    bc = np.tile(np.arange(3 * v).reshape(v, 3), (1, 3)).ravel()
+    scan_colors = vertex_colors(scan)[:, :3]
+    if usable.sum() >= 3:
+        for level, c_s in enumerate(smoothed_colors(sv, sf, scan_colors, opt.scales_m)):
+            grad = vertex_gradients(sv, sf, c_s)
+            a = reference_colors[level]
+            for _ in range(opt.iterations):
+                c = np.einsum("vi,vic->vc", bary, c_s[sf[face]])
+                jac = np.einsum("vi,vicd->vcd", bary, grad[sf[face]])  # (V, C, 3)
+                gain = np.median(c[usable] / np.maximum(a[usable], 0.02), axis=0)
+                r = c - gain * a
+                w = usable / (1.0 + (np.linalg.norm(r, axis=1) / opt.robust) ** 2)
+                jtj = np.einsum("vcd,vce->vde", jac, jac) * w[:, None, None]
+                s = float(np.median(np.trace(jtj[usable], axis1=1, axis2=2))) + 1e-12
+                n = fn[face]
+                # the colour's curvature, and a stiff normal: the points slide, the scan holds them
+                hv = jtj + s * NORMAL_STIFFNESS * np.einsum("vd,ve->vde", n, n)
+                h = sp.csr_matrix((hv.ravel(), (br, bc)), shape=(3 * v, 3 * v))
+                reg = per_node * s
+                a_mat = (w3.T @ h @ w3 + reg * opt.smoothness * lap3
+                         + reg * (opt.damping + opt.temporal) * sp.eye(3 * k)).tocsr()
+                rhs = (-(w3.T @ (np.einsum("vcd,vc->vd", jac, r) * w[:, None]).ravel())
+                       - reg * opt.smoothness * (lap3 @ nodes.ravel()) - reg * opt.temporal * (nodes - prev).ravel())
+                # conjugate gradients, Jacobi-preconditioned: symmetric positive definite and
+                # well conditioned (the damping); SuperLU's direct solve was 5-10x slower here
+                diag = a_mat.diagonal()
+                step, _ = sla.cg(a_mat, rhs, rtol=1e-4, maxiter=300, M=sp.diags(1.0 / diag))
+                step = step.reshape(k, 3)
+                norm = np.linalg.norm(step, axis=1, keepdims=True)
+                nodes += step * np.minimum(1.0, opt.max_step_m / np.maximum(norm, 1e-12))
+                face, bary, x, _ = cp.query(start + weights @ nodes)
+    return face, bary, x - start, nodes
+
+
+#: The fold guard: passes, and the scale of a new fold's nodes' correction per pass.
+GUARD_PASSES = 4
+GUARD_SCALE = 0.5
+
+
+def _keep_folds_out(meter: CrumpleMeter, basis: tuple[sp.csr_matrix, sp.csr_matrix], scan: Mesh, tracked: Tracked,
+                    t: int, face: np.ndarray, bary: np.ndarray, correction: np.ndarray, nodes: np.ndarray
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float]:
+    """Where the correction crumples triangles the tracking had not (a region the tracking
+    lost by more than the colour can pull back, so only part of it follows), scale back the
+    correction of the nodes those vertices blend, fully, and half of it on their neighbours,
+    until no new crumpled triangle is left (3 passes); the correction stays a smooth blend.
+    Returns the points, the correction, the nodes' correction as kept and the share of nodes
+    scaled back."""
+    weights, node_lap = basis
+    base = tracked.vertices[t].astype(np.float64)
+    was = meter(base).crumpled
+    adj = node_lap.copy()
+    adj.setdiag(0)
+    adj.eliminate_zeros()
+    factor = np.ones(weights.shape[1])
+    sv, sf = np.asarray(scan.vertices, np.float64), np.asarray(scan.faces, np.int64)
+    start = None
+    cp = None
+    for _ in range(GUARD_PASSES):
+        new = meter(base + correction).crumpled & ~was
+        if not new.any():
+            break
+        bad = np.zeros(len(base))
+        bad[meter.faces[new].ravel()] = 1.0
+        core = (weights.T @ bad) > 0
+        near = (adj @ core.astype(np.float64)) != 0
+        factor[near] *= GUARD_SCALE ** 0.5
+        factor[core] *= GUARD_SCALE ** 0.5  # the core twice: it is near itself
+        if start is None:
+            start = barycentric_to_points(sv, sf, tracked.frame_face[t], tracked.frame_bary[t])
+            cp = ClosestPoint(sv, sf)
+        face, bary, x, _ = cp.query(start + weights @ (factor[:, None] * nodes))
+        correction = x - start
+    return face, bary, correction, factor[:, None] * nodes, float((factor < 1.0).mean())
+
+
+def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | Mesh] | Callable[[int], Mesh],
+                       settings: PhotometricSettings | None = None, progress: bool = False,
+                       skip: Sequence[int] = ()) -> Tracked:
+    """The tracked sequence with every vertex slid along its frame's surface onto the point
+    whose colour is the reference's there (module docstring).
+
+    Parameters
+    ----------
+    tracked
+        ``N`` frames of ``V`` vertices (:func:`pano4d.track.track`).
+    frames
+        The ``N`` input frames with colour, in order: paths (read one at a time: memory does
+        not grow with the sequence), meshes, or a function of the frame index; each with the
+        vertices and faces it was tracked with.
+    settings
+        :class:`PhotometricSettings`.
+    progress
+        A progress bar.
+    skip
+        Frames left as tracked.
+
+    Returns
+    -------
+    Tracked
+        A copy: ``vertices`` moved by each point's correction, ``frame_face`` /
+        ``frame_bary`` the refined points, ``confidence`` and ``stats["visible"]`` computed
+        again; ``stats["photometric"]`` the mean and largest correction per frame (mm), the
+        share of nodes the fold guard scaled back, and the settings. The reference frame is
+        unchanged.
+
+    Raises
+    ------
+    ValueError
+        A frame without colour, or with other faces than the tracked one.
+    """
+    from tqdm import tqdm
+
+    opt = settings or PhotometricSettings()
+    n = tracked.n_frames
+    if callable(frames):
+        get = frames
+    else:
+        if len(frames) != n:
+            raise ValueError(f"{len(frames)} frames for a tracked sequence of {n}")
+        items = list(frames)
+
+        def get(i: int) -> Mesh:
+            return items[i] if isinstance(items[i], Mesh) else load_mesh(Path(items[i]), check_units=False)
+
+    ref = tracked.reference
+    ref_scan = get(ref)
+    if ref_scan.color_kind is None:
+        raise ValueError(f"{ref_scan.name or f'frame {ref}'}: no colour")
+    kept = tracked.scan_vertices()
+    ref_colors = [c[kept] for c in smoothed_colors(ref_scan.vertices, ref_scan.faces, vertex_colors(ref_scan)[:, :3],
+                                                   opt.scales_m)]
+    basis = correction_basis(tracked.vertices[ref], tracked.faces, opt.node_spacing_m)
+    out = replace(tracked, vertices=tracked.vertices.copy(), frame_face=tracked.frame_face.copy(),
+                  frame_bary=tracked.frame_bary.copy(), confidence=tracked.confidence.copy(),
+                  stats=dict(tracked.stats))
+    visible = [dict(x) for x in (tracked.stats.get("visible") or [{} for _ in range(n)])]
+    meter = CrumpleMeter(tracked.vertices[ref], tracked.faces)
+    corrections: dict[int, np.ndarray] = {ref: np.zeros((basis[0].shape[1], 3))}
+    moved, largest, scaled_back = [0.0] * n, [0.0] * n, [0.0] * n
+    skipped = {int(x) for x in skip}
+    order = [(t, t - 1) for t in range(ref + 1, n)] + [(t, t + 1) for t in range(ref - 1, -1, -1)]
+    for t, nb in tqdm(order, desc="colour alignment", unit="frame", disable=not progress):
+        if t in skipped:
+            continue
+        scan = get(t)
+        if scan.color_kind is None:
+            raise ValueError(f"{scan.name or f'frame {t}'}: no colour")
+        if tracked.frame_face[t].max(initial=-1) >= scan.n_faces:
+            raise ValueError(f"{scan.name or f'frame {t}'}: {scan.n_faces} faces, not the frame that was tracked")
+        usable = (tracked.confidence[t] >= opt.min_confidence) & ~tracked.outlier[t]
+        f, b, d, nodes = align_frame(scan, tracked.frame_face[t], tracked.frame_bary[t], ref_colors, basis, usable,
+                                     corrections.get(nb), opt)
+        f, b, d, nodes, back = _keep_folds_out(meter, basis, scan, tracked, t, f, b, d, nodes)
+        corrections[t] = nodes
+        older = nb - 1 if nb < t else nb + 1
+        if older != ref:
+            corrections.pop(older, None)  # only the neighbour is needed: memory stays flat
+        x = tracked.vertices[t].astype(np.float64) + d
+        # the frame's confidence and visible-failure figures again, as the tracker computes them
+        fit = finish(x, tracked.faces, Surface(scan.vertices, scan.faces, scan.name, validate=False), meter)
+        out.vertices[t] = x.astype(out.vertices.dtype)
+        out.frame_face[t], out.frame_bary[t] = f, b.astype(out.frame_bary.dtype)
+        out.confidence[t] = fit.confidence * np.where(tracked.outlier[t], 0.75, 1.0)
+        visible[t] = fit.stats
+        dist = np.linalg.norm(d, axis=1)
+        moved[t], largest[t], scaled_back[t] = float(dist.mean() * 1e3), float(dist.max() * 1e3), back
+    out.stats["visible"] = visible
+    out.stats["photometric"] = {"mean_mm": moved, "max_mm": largest, "nodes_scaled_back": scaled_back,
+                                "settings": asdict(opt)}
+    return out
+
+
+def refine_segments(segments: Sequence[Segment], frames: Sequence[str | os.PathLike[str]],
+                    settings: PhotometricSettings | None = None, progress: bool = False,
+                    skip: Sequence[int] = ()) -> list[Segment]:
+    """:func:`refine_with_colors` on every segment of a tracked sequence.
+
+    Parameters
+    ----------
+    segments
+        :func:`pano4d.track.track_segments`' result.
+    frames
+        The whole sequence's frame files, in order (coloured).
+    settings
+        :class:`PhotometricSettings`.
+    progress
+        A progress bar.
+    skip
+        Frames of the sequence left as tracked (e.g. simplified before tracking: their
+        surface points are not on the file's triangles).
+
+    Returns
+    -------
+    The segments, each refined.
+    """
+    files = list(frames)
+    out = []
+    for sg in segments:
+        a, b = sg.start, sg.stop
+        own = [k - a for k in skip if a <= k < b]
+        out.append(Segment(a, refine_with_colors(sg.tracked, files[a:b], settings, progress, skip=own)))
+    return out

@@ -1,0 +1,122 @@
+"""Colour-guided refinement of tracked points (pano4d.track.photometric), on small spheres
+whose colour is fixed to the surface."""
+
+import numpy as np
+import pytest
+import trimesh
+
+from pano4d.eval.visible import crumpling
+from pano4d.io.mesh import Mesh
+from pano4d.ops.closest import ClosestPoint
+from pano4d.track import PhotometricSettings, Tracked, refine_with_colors
+from pano4d.track.photometric import smoothed_colors, vertex_gradients
+
+
+def _albedo(p: np.ndarray) -> np.ndarray:
+    """Soft 3 cm checks and a 5 cm stripe in three channels, fixed to the body (metres)."""
+    q = np.sin(np.pi * p / 0.03).prod(1)
+    chk = 0.5 + 0.5 * np.tanh(q / 0.3)
+    stripe = 0.5 + 0.5 * np.sin(2 * np.pi * p[:, 2] / 0.05)
+    return np.stack([0.2 + 0.6 * chk, 0.3 + 0.4 * stripe, 0.5 + 0.3 * chk * stripe], 1).astype(np.float32)
+
+
+def _rot(deg: float) -> np.ndarray:
+    a = np.radians(deg)
+    return np.array([[np.cos(a), -np.sin(a), 0.0], [np.sin(a), np.cos(a), 0.0], [0.0, 0.0, 1.0]])
+
+
+def _case(turns_deg=(0.0, 1.0, 2.0, 3.0), colors=_albedo):
+    """A sphere (r = 0.1 m) turning about z by ``turns_deg`` (frame 0 the reference), each
+    frame another tessellation with its colours turned with it, tracked as if it had not
+    turned (the tracker's drift along the surface: 5.2 mm at the equator at 3 degrees)."""
+    ref = trimesh.creation.icosphere(4, radius=0.1)
+    rv, rf = np.asarray(ref.vertices), np.asarray(ref.faces)
+    meshes, truth, faces, barys = [], [], [], []
+    for n, turn in enumerate(turns_deg):
+        if n == 0:
+            fv, ff = rv, rf
+        else:
+            tilt = trimesh.transformations.rotation_matrix(0.3 * n, [1, 0, 0])[:3, :3]
+            fv = np.asarray(ref.vertices) @ tilt.T  # another triangulation of the same sphere
+            fv = fv / np.linalg.norm(fv, axis=1, keepdims=True) * 0.1
+            ff = rf
+        R = _rot(turn)
+        meshes.append(Mesh(fv, ff, f"frame_{n}", colors=colors(fv @ R)))  # the material at R^T x is now at x
+        truth.append(rv @ R.T)  # where each reference point truly is
+        f, b, _, _ = ClosestPoint(fv, ff).query(rv)
+        faces.append(f)
+        barys.append(b)
+    n, v = len(turns_deg), len(rv)
+    tr = Tracked(faces=rf, vertices=np.repeat(rv[None], n, 0).astype(np.float32), reference=0,
+                 frame_face=np.stack(faces), frame_bary=np.stack(barys).astype(np.float32),
+                 confidence=np.ones((n, v), np.float32), outlier=np.zeros((n, v), bool),
+                 frames=[m.name for m in meshes])
+    return tr, meshes, np.stack(truth)
+
+
+def test_gradient_of_a_linear_field_is_exact():
+    m = trimesh.creation.icosphere(3, radius=0.1)
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    g = vertex_gradients(v, f, v[:, :1] * 2.0)  # 2 x: gradient (2, 0, 0) minus its normal part
+    n = v / np.linalg.norm(v, axis=1, keepdims=True)
+    want = np.array([2.0, 0, 0]) - 2.0 * n[:, :1] * n
+    assert np.abs(g[:, 0] - want).max() < 0.15  # averaged face gradients on a curved mesh
+    assert np.abs(np.einsum("vd,vd->v", g[:, 0], n)).max() < 0.1  # tangent
+
+
+def test_smoothing_keeps_a_constant_and_damps_detail():
+    m = trimesh.creation.icosphere(4, radius=0.1)
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    c = _albedo(v).astype(np.float64)
+    sharp, soft = smoothed_colors(v, f, np.c_[c, np.ones(len(v))], [0.0, 0.01])
+    assert np.allclose(sharp[:, :3], c)
+    assert np.allclose(soft[:, 3], 1.0, atol=1e-6)
+    assert soft[:, 0].std() < 0.8 * c[:, 0].std()
+
+
+def test_a_turned_sphere_is_slid_back_onto_its_colours():
+    tr, frames, truth = _case()
+    out = refine_with_colors(tr, frames)
+    before = np.linalg.norm(tr.vertices - truth, axis=2).mean(1)
+    after = np.linalg.norm(out.vertices - truth, axis=2).mean(1)
+    assert before[-1] > 3.5e-3
+    assert (after[1:] < 0.7 * before[1:]).all(), (before, after)  # the neighbour prior holds some back
+    assert after[-1] < 0.6 * before[-1]
+    # on the surface, no fold, the reference frame untouched, the figures recorded
+    assert np.abs(np.linalg.norm(out.vertices, axis=2) - 0.1).max() < 1e-3
+    assert max(crumpling(tr.vertices[0], tr.faces, x).share for x in out.vertices) == 0.0
+    np.testing.assert_array_equal(out.vertices[0], tr.vertices[0])
+    moved = np.linalg.norm(out.vertices[-1] - tr.vertices[-1], axis=1).mean()
+    assert out.stats["photometric"]["mean_mm"][-1] == pytest.approx(1e3 * moved, rel=0.05)
+    assert out.stats["visible"][-1]["crumpled"] == 0.0
+    # the points it returns are the vertices' own on the frame
+    last = frames[-1]
+    p = np.einsum("vk,vkd->vd", out.frame_bary[-1], last.vertices[last.faces[out.frame_face[-1]]])
+    assert np.linalg.norm(p - out.vertices[-1], axis=1).max() < 1e-3
+    # deterministic
+    again = refine_with_colors(tr, frames)
+    np.testing.assert_array_equal(again.vertices, out.vertices)
+
+
+def test_no_colour_detail_no_slide_and_flagged_points_follow_their_neighbours():
+    tr, frames, _ = _case(colors=lambda p: np.full((len(p), 3), 0.5, np.float32))
+    out = refine_with_colors(tr, frames)
+    assert np.linalg.norm(out.vertices - tr.vertices, axis=2).max() < 1e-4
+    tr, frames, truth = _case()
+    low = tr.vertices[0, :, 2] > 0.05  # a cap of points without a colour term (a merged contact)
+    tr.confidence[1:, low] = 0.0
+    out = refine_with_colors(tr, frames)
+    before = np.linalg.norm(tr.vertices[-1] - truth[-1], axis=1)
+    after = np.linalg.norm(out.vertices[-1] - truth[-1], axis=1)
+    assert after[~low].mean() < 0.6 * before[~low].mean()
+    assert after[low].mean() < 0.8 * before[low].mean()  # carried by their neighbours' slide
+
+
+def test_a_frame_without_colour_is_refused():
+    tr, frames, _ = _case((0.0, 1.0))
+    grey = Mesh(frames[1].vertices, frames[1].faces, "frame_1")
+    with pytest.raises(ValueError, match="frame_1: no colour"):
+        refine_with_colors(tr, [frames[0], grey])
+    quick = PhotometricSettings(scales_m=(0.004,), iterations=1)
+    assert refine_with_colors(tr, frames, quick).n_frames == 2
+    np.testing.assert_array_equal(refine_with_colors(tr, frames, skip=[1]).vertices, tr.vertices)
