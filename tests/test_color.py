@@ -4,6 +4,7 @@ transfer on a case with known colours."""
 
 from __future__ import annotations
 
+import json
 import warnings
 
 import numpy as np
@@ -554,6 +555,15 @@ def test_a_run_carries_colour_to_the_stream_the_report_and_the_exports(colored_r
     scan0 = (out / "viewer_scans" / "frame_0000.js").read_text()
     assert '"colors"' in scan0
     assert "colour" in (out / "report.html").read_text()
+    # the tracked points were slid onto the reference's colours (pano4d.track.photometric):
+    # the tracker's own result is kept beside, the refined one is what was coded
+    from pano4d.track import load_tracked
+
+    plain, aligned = load_tracked(out / "work" / "anim_tracked.npz"), load_tracked(out / "anim.npz")
+    assert info["settings"]["track"] and "track_color" in json.loads((out / "run.json").read_text())["seconds"]
+    moved = np.linalg.norm(aligned.vertices - plain.vertices, axis=2)
+    assert moved[aligned.reference].max() == 0.0 and 0.0 < moved.mean() < 0.01
+    assert len(aligned.stats["photometric"]["mean_mm"]) == aligned.n_frames
 
 
 def test_cli_info_decompress_and_export_with_colour(colored_run, tmp_path):

@@ -370,8 +370,10 @@ def track_cmd(
     else:
         segs = [Segment(0, track(meshes, m, reference=reference, settings=settings, names=[p.name for p in files],
                                  work=wdir, progress=True, refine=False, fps=fps))]
-    if refine and settings.photometric.enabled and all(s.color_kind is not None for s in meshes):
-        # coloured scans: the tracked points slid onto the reference's colours
+    from pano4d.pipeline import _aligns_colors
+
+    if refine and _aligns_colors(meshes, settings.photometric):
+        # scans with vertex colours: the tracked points slid onto the reference's colours
         from pano4d.track.photometric import refine_segments
 
         skip = [sg.start + n for sg in segs for n, fl in enumerate(sg.tracked.stats.get("flags") or [])

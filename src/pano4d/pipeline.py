@@ -257,7 +257,7 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     many = len(segs) > 1
 
     use_color, color_note = _color_check(surfaces, names) if color else (False, None)
-    if use_color and track_settings.photometric.enabled:
+    if use_color and _aligns_colors(surfaces, track_settings.photometric):
         t = time.perf_counter()
         segs = _photometric_stage(src, names, segs, out, stages, progress, track_settings)
         seconds["track_color"] = time.perf_counter() - t
@@ -325,6 +325,13 @@ def _track_stage(surfaces, names, out: Path, reference, up, fps, client, model, 
                           work=out / "work" / "track", progress=progress, fps=fps, client=client)
     save_segments(out / "anim.npz", segs)
     return load_segments(out / "anim.npz")  # what the file holds (float32), as the codec will read it
+
+
+def _aligns_colors(surfaces, settings) -> bool:
+    """Whether the colour alignment runs on these (coloured) frames
+    (:class:`~pano4d.track.PhotometricSettings`: ``enabled``, and ``textured`` for textures)."""
+    kinds = {s.color_kind for s in surfaces}
+    return bool(settings.enabled) and None not in kinds and (settings.textured or "texture" not in kinds)
 
 
 def _photometric_stage(src: Path, names, segs, out: Path, stages: _Stages, progress: bool, settings):

@@ -185,7 +185,13 @@ class PhotometricSettings:
     Attributes
     ----------
     enabled
-        Refine coloured sequences (``pano4d run`` / ``pano4d track`` on coloured input).
+        Refine sequences with vertex colours (``pano4d run`` / ``pano4d track``).
+    textured
+        Refine textured sequences too. Off by default: the texture is sampled at the scan's
+        vertices, which aliases its finer detail. On the 20-frame textured wave of
+        ``bench/color.py`` it brought the mean error from 0.244 to 0.194 cm and the worst
+        frame's from 0.45 to 0.27 cm, but the jitter from 1.33 to 2.80 mm (goal 2), and it added
+        18 points to the colour's share of the run's time.
     scales_m
         Smoothing scales of the colour field, coarse to fine, metres (``0``: the scan's own).
     iterations
@@ -208,6 +214,7 @@ class PhotometricSettings:
     """
 
     enabled: bool = True
+    textured: bool = False
     scales_m: tuple[float, ...] = (0.008, 0.004, 0.0)
     iterations: int = 2
     node_spacing_m: float = 0.02
