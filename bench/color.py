@@ -476,7 +476,8 @@ def _md(res: dict) -> str:
                 cells += (["—"] * 3 if m is None else
                           [f"{m['mean_cm']:.3f} / {m['p95_cm']:.2f} / {m['worst_frame_cm']:.2f}", f"{m['jitter_mm']:.2f}",
                            f"{100 * m['crumpled_worst']:.2f} %"])
-            lines.append(f"| {r['motion']} | " + " | ".join(cells) + " |")
+            note = f" ({r['tracking_note']})" if r.get("tracking_note") else ""
+            lines.append(f"| {r['motion']}{note} | " + " | ".join(cells) + " |")
         lines.append("")
     for r in res["motions"]:
         if "rate_curve" in r:
@@ -553,7 +554,7 @@ def _goals(res: dict) -> dict:
     g = {}
     if vc:
         g["vertex colour: Y-PSNR >= 38 dB with the whole stream <= 2 bpvf"] = ", ".join(
-            f"{r['motion']} ({r['frames']} frames) {r['y_psnr_mean']:.1f} dB (worst frame {r['y_psnr_min']:.1f}) at {r['bpvf']:.2f} bpvf" for r in vc)
+            f"{r['motion']} ({r['frames']} frames) {r['y_psnr_mean']:.2f} dB (worst frame {r['y_psnr_min']:.2f}) at {r['bpvf']:.2f} bpvf" for r in vc)
         g[">= 10x fewer bytes than Draco with colour at equal Y-PSNR"] = ", ".join(
             f"{r['motion']} ({r['frames']} frames) {r['draco_over_ours']:.1f}x" for r in vc)
     if tx:

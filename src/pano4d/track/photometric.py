@@ -3,33 +3,40 @@ frame's surface until the scan's colour there is the reference's colour at that 
 
 The tracker's maps and registration fix where a vertex lies *across* the surface (it hugs
 the scan), but along the surface they drift: on the 48-frame coloured kick of
-``bench/color.py`` the tracked vertices were 6.2 mm from their true points on average,
+``bench/color.py`` the tracked vertices were 6.3 mm from their true points on average,
 nearly all of it tangential. A capture with colour says where each point is: the albedo is
-fixed to the body. Per frame, the tangential displacement field ``u`` of the tracked
-vertices minimises
+fixed to the body. Per frame, the correction ``D = W N`` (``W (V, K)`` the skinning weights of
+a deformation graph's nodes on the reference, :func:`correction_basis`; ``N (K, 3)`` the
+nodes' correction) minimises
 
-``sum_v w_v |c_t(x_v + u_v) - g_t * a_v|^2 + alpha * s * sum_edges |D_i - D_j|^2
-+ beta * s * sum_v |D_v - D'_v|^2``
+``sum_v w_v |c_t(x_v) - g_t * a_v|^2 + k s sum_v (n_v . d_v)^2
++ alpha s' sum_node-edges |N_i - N_j|^2 + beta s' |N - N'|^2``, ``x = project(x_tracked + W N)``
 
 - ``c_t`` is the frame's colour field (its vertex colours, or its texture at its vertices,
-  interpolated over its triangles) smoothed on its surface at a coarse-to-fine
-  sequence of scales (:attr:`PhotometricSettings.scales_m`: heat diffusion on the scan's
-  robust Laplacian), linearised at the current points (Gauss-Newton, one 2-D tangent step
-  per vertex, each step re-projected onto the scan);
+  interpolated over its triangles) diffused on its surface at a coarse-to-fine sequence of
+  scales (:attr:`PhotometricSettings.scales_m`, the scan's robust Laplacian), linearised at
+  the current points (Gauss-Newton, :attr:`PhotometricSettings.iterations` steps per scale,
+  each projected back onto the scan);
 - ``a_v`` the reference scan's colour at the vertex (smoothed the same way), ``g_t`` the
   frame's per-channel exposure / white-balance gain (the median ratio);
 - ``w_v`` a robust (Cauchy) weight of the colour residual, zero where the tracking flags the
   vertex (low confidence, outlier): a merged contact or a hole shows another surface's
   colour;
-- ``D = x - x_tracked`` the correction, kept smooth over the tracked mesh (``alpha``: a
-  region slides as a whole, so a uniform patch of skin follows its textured neighbours) and
-  close to the neighbouring frame's correction ``D'`` (``beta``: no new jitter);
-- ``s`` the median of the colour term's curvature, so the weights mean the same at every
-  scale and on any pattern.
+- ``k`` (:data:`NORMAL_STIFFNESS`) holds each step ``d_v`` in the scan's tangent plane;
+- ``alpha`` keeps the nodes' correction smooth (a region slides as a whole, so a uniform patch
+  of skin follows its textured neighbours), ``beta`` close to the neighbouring frame's ``N'``
+  (no new jitter);
+- ``s`` is the median of the colour term's curvature, ``s'`` that times the vertices per
+  node, so the weights mean the same at every scale, on any pattern and node spacing.
+
+A correction free per vertex crumpled 2.8 % of the kick's triangles in its worst frame: the
+node blend cannot fold below its spacing. Where it still crumples a triangle the tracking
+had not (a region the tracking lost by more than the colour can pull back, of which only
+part follows), the fold guard scales back the nodes there (:func:`_keep_folds_out`).
 
 Frames are refined outward from the reference (whose vertices *are* its scan's), each
-starting from its already-refined neighbour's correction. Without colour there is nothing to
-align: :func:`refine_with_colors` is only called on coloured input.
+starting from its already-refined neighbour's node correction. Without colour there is
+nothing to align: :func:`refine_with_colors` is only called on coloured input.
 """
 
 from __future__ import annotations
