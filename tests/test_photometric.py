@@ -120,3 +120,15 @@ def test_a_frame_without_colour_is_refused():
     quick = PhotometricSettings(scales_m=(0.004,), iterations=1)
     assert refine_with_colors(tr, frames, quick).n_frames == 2
     np.testing.assert_array_equal(refine_with_colors(tr, frames, skip=[1]).vertices, tr.vertices)
+
+
+def test_which_frames_are_aligned():
+    from pano4d.track.photometric import aligns_colors
+
+    on = PhotometricSettings()
+    assert aligns_colors(["vertex", "vertex"], on)
+    assert not aligns_colors(["vertex", None], on)  # a frame without colour: none is aligned
+    assert not aligns_colors(["texture", "texture"], on)  # textures only when asked
+    assert aligns_colors(["texture"], PhotometricSettings(textured=True))
+    assert not aligns_colors(["vertex"], PhotometricSettings(enabled=False))
+    assert not aligns_colors([], on)

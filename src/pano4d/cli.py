@@ -342,6 +342,7 @@ def track_cmd(
     from pano4d.match import Matcher
     from pano4d.surface import SurfaceFiles
     from pano4d.track import Segment, save_segments, track, track_segments
+    from pano4d.track.photometric import aligns_colors, refine_segments
 
     if out.suffix != ".npz":
         raise InputError("output must end in .npz", out)
@@ -370,15 +371,9 @@ def track_cmd(
     else:
         segs = [Segment(0, track(meshes, m, reference=reference, settings=settings, names=[p.name for p in files],
                                  work=wdir, progress=True, refine=False, fps=fps))]
-    from pano4d.pipeline import _aligns_colors
-
-    if refine and _aligns_colors(meshes, settings.photometric):
+    if refine and aligns_colors([s.color_kind for s in meshes], settings.photometric):
         # scans with vertex colours: the tracked points slid onto the reference's colours
-        from pano4d.track.photometric import refine_segments
-
-        skip = [sg.start + n for sg in segs for n, fl in enumerate(sg.tracked.stats.get("flags") or [])
-                if "decimated" in fl]
-        segs = refine_segments(segs, files, settings.photometric, progress=True, skip=skip)
+        segs = refine_segments(segs, files, settings.photometric, progress=True)
     save_segments(out, segs)
     for k, sg in enumerate(segs if len(segs) > 1 else []):
         t = sg.tracked

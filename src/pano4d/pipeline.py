@@ -233,6 +233,7 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     from pano4d._atomic import atomic_path
     from pano4d.errors import InputError
     from pano4d.track import TrackSettings
+    from pano4d.track.photometric import aligns_colors
 
     t_all = time.perf_counter()
     texture = TextureSettings() if texture is None else texture if texture.size > 0 else None
@@ -257,7 +258,7 @@ def run_sequence(scans: str | os.PathLike[str], out: str | os.PathLike[str], bpv
     many = len(segs) > 1
 
     use_color, color_note = _color_check(surfaces, names) if color else (False, None)
-    if use_color and _aligns_colors(surfaces, track_settings.photometric):
+    if use_color and aligns_colors([s.color_kind for s in surfaces], track_settings.photometric):
         t = time.perf_counter()
         segs = _photometric_stage(src, names, segs, out, stages, progress, track_settings)
         seconds["track_color"] = time.perf_counter() - t
@@ -327,13 +328,6 @@ def _track_stage(surfaces, names, out: Path, reference, up, fps, client, model, 
     return load_segments(out / "anim.npz")  # what the file holds (float32), as the codec will read it
 
 
-def _aligns_colors(surfaces, settings) -> bool:
-    """Whether the colour alignment runs on these (coloured) frames
-    (:class:`~pano4d.track.PhotometricSettings`: ``enabled``, and ``textured`` for textures)."""
-    kinds = {s.color_kind for s in surfaces}
-    return bool(settings.enabled) and None not in kinds and (settings.textured or "texture" not in kinds)
-
-
 def _photometric_stage(src: Path, names, segs, out: Path, stages: _Stages, progress: bool, settings):
     """The tracked points slid along each scan onto the reference's colours
     (:mod:`pano4d.track.photometric`), ``anim.npz`` written again; resumed when the tracking
@@ -350,11 +344,9 @@ def _photometric_stage(src: Path, names, segs, out: Path, stages: _Stages, progr
     arrays = [a for sg in segs for a in (sg.tracked.vertices, sg.tracked.frame_face, sg.tracked.frame_bary)]
     key = _digest_arrays(*arrays) + json.dumps(settings.photometric.__dict__, sort_keys=True, default=list)
     if not stages.fresh("track_color", key, plain, refined):
-        shutil.copyfile(out / "anim.npz", plain)
-        skip = [sg.start + n for sg in segs for n, fl in enumerate(sg.tracked.stats.get("flags") or [])
-                if "decimated" in fl]
-        save_segments(refined, refine_segments(segs, [src / x for x in names], settings.photometric, progress,
-                                               skip=skip))
+        with atomic_path(plain) as tmp:
+            shutil.copyfile(out / "anim.npz", tmp)
+        save_segments(refined, refine_segments(segs, [src / x for x in names], settings.photometric, progress))
         stages.done("track_color", key)
     with atomic_path(out / "anim.npz") as tmp:
         shutil.copyfile(refined, tmp)

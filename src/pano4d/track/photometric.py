@@ -413,8 +413,9 @@ def refine_segments(segments: Sequence[Segment], frames: Sequence[str | os.PathL
     progress
         A progress bar.
     skip
-        Frames of the sequence left as tracked (e.g. simplified before tracking: their
-        surface points are not on the file's triangles).
+        Frames of the sequence left as tracked, besides those the tracking flags
+        ``decimated`` (simplified before tracking: their surface points are not on the
+        file's triangles).
 
     Returns
     -------
@@ -424,6 +425,15 @@ def refine_segments(segments: Sequence[Segment], frames: Sequence[str | os.PathL
     out = []
     for sg in segments:
         a, b = sg.start, sg.stop
-        own = [k - a for k in skip if a <= k < b]
-        out.append(Segment(a, refine_with_colors(sg.tracked, files[a:b], settings, progress, skip=own)))
+        flags = sg.tracked.stats.get("flags") or []
+        own = {k - a for k in skip if a <= k < b} | {n for n, fl in enumerate(flags) if "decimated" in fl}
+        out.append(Segment(a, refine_with_colors(sg.tracked, files[a:b], settings, progress, skip=sorted(own))))
     return out
+
+
+def aligns_colors(kinds: Sequence[str | None], settings: PhotometricSettings) -> bool:
+    """Whether :func:`refine_segments` runs on frames of these colour kinds (``Mesh.color_kind``
+    / ``Surface.color_kind`` per frame): every frame coloured, ``settings.enabled``, and for
+    textures ``settings.textured``."""
+    got = set(kinds)
+    return bool(settings.enabled) and bool(got) and None not in got and (settings.textured or "texture" not in got)
