@@ -115,6 +115,35 @@ def fill_unseen(colors: np.ndarray, seen: np.ndarray, points: np.ndarray | None 
     return c
 
 
+def frame_reader(frames: Sequence[str | os.PathLike[str] | Mesh] | Callable[[int], Mesh], n: int
+                 ) -> Callable[[int], Mesh]:
+    """Frame ``i`` of a tracked sequence's input, read when asked (one at a time: memory
+    does not grow with the sequence).
+
+    Parameters
+    ----------
+    frames
+        ``n`` paths or meshes in order, or a function of the frame index (returned as it is).
+    n
+        The tracked sequence's frame count.
+
+    Raises
+    ------
+    ValueError
+        ``frames`` is a sequence of another length.
+    """
+    if callable(frames):
+        return frames
+    if len(frames) != n:
+        raise ValueError(f"{len(frames)} frames for a tracked sequence of {n}")
+    items = list(frames)
+
+    def get(i: int) -> Mesh:
+        return items[i] if isinstance(items[i], Mesh) else load_mesh(Path(items[i]), check_units=False)
+
+    return get
+
+
 def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | Mesh] | Callable[[int], Mesh],
                     min_confidence: float = MIN_CONFIDENCE, max_distance: float = MAX_DISTANCE_M,
                     progress: bool = False, skip: Sequence[int] = (), at: np.ndarray | None = None,
@@ -167,14 +196,7 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
     from tqdm import tqdm
 
     N, V = tracked.n_frames, tracked.n_vertices
-    get: Callable[[int], Mesh]
-    if callable(frames):
-        get = frames
-    else:
-        if len(frames) != N:
-            raise ValueError(f"{len(frames)} frames for a tracked sequence of {N}")
-        items = list(frames)
-        get = lambda n: items[n] if isinstance(items[n], Mesh) else load_mesh(Path(items[n]), check_units=False)  # noqa: E731
+    get = frame_reader(frames, N)
     colors = np.zeros((N, V, 3), np.float32)
     ok = np.zeros((N, V), bool)
     kinds = set()

@@ -44,17 +44,17 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, replace
-from pathlib import Path
 
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 
 from pano4d.eval.visible import CrumpleMeter
-from pano4d.io.mesh import Mesh, load_mesh
+from pano4d.io.mesh import Mesh
 from pano4d.ops.closest import ClosestPoint, barycentric_to_points
 from pano4d.ops.color import vertex_colors
 from pano4d.surface import Surface
+from pano4d.track.color import frame_reader
 from pano4d.track.register import finish
 from pano4d.track.segments import Segment
 from pano4d.track.settings import PhotometricSettings
@@ -171,7 +171,7 @@ def correction_basis(vertices: np.ndarray, faces: np.ndarray, spacing: float) ->
 
 def align_frame(scan: Mesh, face: np.ndarray, bary: np.ndarray, reference_colors: Sequence[np.ndarray],
                 basis: tuple[sp.csr_matrix, sp.csr_matrix], usable: np.ndarray, previous: np.ndarray | None = None,
-                settings: PhotometricSettings | None = None
+                settings: PhotometricSettings | None = None, closest: ClosestPoint | None = None
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """One frame of :func:`refine_with_colors`: the tracked points slid along the scan until
     its colour matches the reference's (module docstring).
@@ -193,6 +193,8 @@ def align_frame(scan: Mesh, face: np.ndarray, bary: np.ndarray, reference_colors
         ``(K, 3)`` the neighbouring frame's node correction (metres), or ``None``.
     settings
         :class:`PhotometricSettings`.
+    closest
+        The scan's :class:`~pano4d.ops.closest.ClosestPoint` index, when the caller has one.
 
     Returns
     -------
@@ -212,7 +214,7 @@ def align_frame(scan: Mesh, face: np.ndarray, bary: np.ndarray, reference_colors
     face = np.asarray(face, np.int64)
     bary = np.asarray(bary, np.float64)
     start = barycentric_to_points(sv, sf, face, bary)
-    cp = ClosestPoint(sv, sf)
+    cp = closest if closest is not None else ClosestPoint(sv, sf)
     prev = np.zeros((k, 3)) if previous is None else np.asarray(previous, np.float64)
     nodes = prev.copy()
     x = start
@@ -263,25 +265,19 @@ GUARD_PASSES = 4
 GUARD_SCALE = 0.5
 
 
-def _keep_folds_out(meter: CrumpleMeter, basis: tuple[sp.csr_matrix, sp.csr_matrix], scan: Mesh, tracked: Tracked,
-                    t: int, face: np.ndarray, bary: np.ndarray, correction: np.ndarray, nodes: np.ndarray
-                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float]:
+def _keep_folds_out(meter: CrumpleMeter, weights: sp.csr_matrix, adjacency: sp.csr_matrix, closest: ClosestPoint,
+                    base: np.ndarray, start: np.ndarray, face: np.ndarray, bary: np.ndarray, correction: np.ndarray,
+                    nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float]:
     """Where the correction crumples triangles the tracking had not (a region the tracking
     lost by more than the colour can pull back, so only part of it follows), scale back the
-    correction of the nodes those vertices blend, fully, and half of it on their neighbours,
-    until no new crumpled triangle is left (3 passes); the correction stays a smooth blend.
-    Returns the points, the correction, the nodes' correction as kept and the share of nodes
-    scaled back."""
-    weights, node_lap = basis
-    base = tracked.vertices[t].astype(np.float64)
+    correction of the nodes those vertices blend and of their neighbours on the node graph
+    (``adjacency``) by ``GUARD_SCALE ** 0.5`` each pass, twice for a node that is both, until no
+    new crumpled triangle is left (:data:`GUARD_PASSES`); the correction stays a smooth blend.
+    ``base`` is the tracked frame (``(V, 3)``), ``start`` its points on the scan, which
+    ``closest`` indexes. Returns the points, the correction, the nodes' correction as kept and
+    the share of nodes scaled back."""
     was = meter(base).crumpled
-    adj = node_lap.copy()
-    adj.setdiag(0)
-    adj.eliminate_zeros()
     factor = np.ones(weights.shape[1])
-    sv, sf = np.asarray(scan.vertices, np.float64), np.asarray(scan.faces, np.int64)
-    start = None
-    cp = None
     for _ in range(GUARD_PASSES):
         new = meter(base + correction).crumpled & ~was
         if not new.any():
@@ -289,13 +285,10 @@ def _keep_folds_out(meter: CrumpleMeter, basis: tuple[sp.csr_matrix, sp.csr_matr
         bad = np.zeros(len(base))
         bad[meter.faces[new].ravel()] = 1.0
         core = (weights.T @ bad) > 0
-        near = (adj @ core.astype(np.float64)) != 0
+        near = (adjacency @ core.astype(np.float64)) != 0
         factor[near] *= GUARD_SCALE ** 0.5
-        factor[core] *= GUARD_SCALE ** 0.5  # the core twice: it is near itself
-        if start is None:
-            start = barycentric_to_points(sv, sf, tracked.frame_face[t], tracked.frame_bary[t])
-            cp = ClosestPoint(sv, sf)
-        face, bary, x, _ = cp.query(start + weights @ (factor[:, None] * nodes))
+        factor[core] *= GUARD_SCALE ** 0.5  # a core node next to another core node: scaled twice
+        face, bary, x, _ = closest.query(start + weights @ (factor[:, None] * nodes))
         correction = x - start
     return face, bary, correction, factor[:, None] * nodes, float((factor < 1.0).mean())
 
@@ -339,15 +332,7 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
 
     opt = settings or PhotometricSettings()
     n = tracked.n_frames
-    if callable(frames):
-        get = frames
-    else:
-        if len(frames) != n:
-            raise ValueError(f"{len(frames)} frames for a tracked sequence of {n}")
-        items = list(frames)
-
-        def get(i: int) -> Mesh:
-            return items[i] if isinstance(items[i], Mesh) else load_mesh(Path(items[i]), check_units=False)
+    get = frame_reader(frames, n)
 
     ref = tracked.reference
     ref_scan = get(ref)
@@ -357,6 +342,9 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
     ref_colors = [c[kept] for c in smoothed_colors(ref_scan.vertices, ref_scan.faces, vertex_colors(ref_scan)[:, :3],
                                                    opt.scales_m)]
     basis = correction_basis(tracked.vertices[ref], tracked.faces, opt.node_spacing_m)
+    adjacency = basis[1].copy()  # the node graph's neighbours, for the fold guard
+    adjacency.setdiag(0)
+    adjacency.eliminate_zeros()
     out = replace(tracked, vertices=tracked.vertices.copy(), frame_face=tracked.frame_face.copy(),
                   frame_bary=tracked.frame_bary.copy(), confidence=tracked.confidence.copy(),
                   stats=dict(tracked.stats))
@@ -375,9 +363,12 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
         if tracked.frame_face[t].max(initial=-1) >= scan.n_faces:
             raise ValueError(f"{scan.name or f'frame {t}'}: {scan.n_faces} faces, not the frame that was tracked")
         usable = (tracked.confidence[t] >= opt.min_confidence) & ~tracked.outlier[t]
+        cp = ClosestPoint(scan.vertices, scan.faces)
         f, b, d, nodes = align_frame(scan, tracked.frame_face[t], tracked.frame_bary[t], ref_colors, basis, usable,
-                                     corrections.get(nb), opt)
-        f, b, d, nodes, back = _keep_folds_out(meter, basis, scan, tracked, t, f, b, d, nodes)
+                                     corrections.get(nb), opt, closest=cp)
+        start = barycentric_to_points(scan.vertices, scan.faces, tracked.frame_face[t], tracked.frame_bary[t])
+        f, b, d, nodes, back = _keep_folds_out(meter, basis[0], adjacency, cp, tracked.vertices[t].astype(np.float64),
+                                               start, f, b, d, nodes)
         corrections[t] = nodes
         older = nb - 1 if nb < t else nb + 1
         if older != ref:
