@@ -240,3 +240,27 @@ def test_collapse_short_edges_leaves_good_meshes_and_boundaries_alone():
     v[b] = v[a] + 0.01 * (v[b] - v[a])
     kept, f2 = collapse_short_edges(v, f)
     assert a in kept and b in kept
+
+
+def test_nearest_rotations_are_the_procrustes_solution():
+    """Horn's quaternion kernel against the SVD's ``V U^T`` with the reflection fixed: random,
+    rank-2 (a flat ring) and reflecting covariances; a known rotation is recovered exactly."""
+    from scipy.spatial.transform import Rotation
+
+    from pano4d.ops.rigid import nearest_rotations
+
+    rng = np.random.default_rng(3)
+    S = rng.normal(size=(3000, 3, 3))
+    S[:1000, 2, :] *= 1e-7  # rest edges in a plane
+    S[1000:2000, :, 0] *= -1  # det < 0: the best proper rotation is not the polar factor
+    U, _, Vt = np.linalg.svd(S)
+    d = np.sign(np.linalg.det(np.einsum("kba,kcb->kac", Vt, U)))
+    Vt[:, 2] *= d[:, None]
+    expected = np.einsum("kba,kcb->kac", Vt, U)
+    R = nearest_rotations(S)
+    assert np.allclose(R, expected, atol=1e-9)
+    assert np.allclose(np.linalg.det(R), 1.0)
+    truth = Rotation.random(50, random_state=4).as_matrix()
+    e0 = rng.normal(size=(50, 6, 3))
+    cov = np.einsum("kea,keb->kab", e0, np.einsum("kab,keb->kea", truth, e0))  # sum e0 (R e0)^T
+    assert np.allclose(nearest_rotations(cov), truth, atol=1e-10)

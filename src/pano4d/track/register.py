@@ -548,16 +548,17 @@ class Registration:
         return (R, t), self.graph.apply(R, t), info
 
 
-def finish(x: np.ndarray, faces: np.ndarray, scan: Surface, meter, far: float = 0.01) -> FrameFit:
+def finish(x: np.ndarray, faces: np.ndarray, scan: Surface, meter, far: float = 0.01, crumpling=None) -> FrameFit:
     """Surface points, confidence and visible-failure figures of one tracked frame.
 
     The confidence of a vertex is ``exp(-(d / far)^2)`` for its distance ``d`` to the scan,
-    times 0.25 where one of its triangles is crumpled (:class:`~pano4d.eval.visible.CrumpleMeter`).
+    times 0.25 where one of its triangles is crumpled (:class:`~pano4d.eval.visible.CrumpleMeter`;
+    ``crumpling``: ``meter(x)`` where the caller has it already).
     """
     from pano4d.eval.visible import coverage
 
     f, b, _, d = scan.closest.query(x)
-    c = meter(x)
+    c = meter(x) if crumpling is None else crumpling
     crumpled = c.vertex_flags(faces, len(x))
     conf = (np.exp(-(d / far) ** 2) * np.where(crumpled, 0.25, 1.0)).astype(np.float32)
     cov = coverage(x, faces, scan.vertices, scan.faces)
