@@ -46,6 +46,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from pano4d.ops.normals import mesh_normals
+from pano4d.ops.rigid import nearest_rotations
 from pano4d.surface import Surface
 from pano4d.track.deform import DeformationGraph, PointTerm, gauss_newton_step
 
@@ -391,10 +392,8 @@ def cover_detail(x: np.ndarray, faces: np.ndarray, edges: np.ndarray, scan: Surf
         for _ in range(2):  # local (rotations) / global (positions) rounds
             e1 = out[ee[:, 0]] - out[ee[:, 1]]
             cov = np.einsum("ea,eb->eab", er, e1).reshape(ne, 9)
-            U, _, Wt = np.linalg.svd(np.asarray(inc @ cov).reshape(-1, 3, 3))
-            Wt[np.linalg.det(np.einsum("vab,vbc->vac", U, Wt)) < 0, 2] *= -1  # a rotation, not a reflection
             R = np.tile(np.eye(3), (V, 1, 1))
-            R[idx] = np.einsum("vab,vbc->vca", U, Wt)  # (U W^T)^T: maps rest edges onto current ones
+            R[idx] = nearest_rotations(np.asarray(inc @ cov).reshape(-1, 3, 3))  # maps rest edges onto current ones
             rij = 0.5 * (np.einsum("eab,eb->ea", R[ee[:, 0]], er) + np.einsum("eab,eb->ea", R[ee[:, 1]], er))
             rhs = np.vstack([sv[ok], st.cover_fit_weight * ps[okf], w * rij]) - fixed_part
             out[idx] = lu.solve(np.asarray(Ap.T @ rhs))
