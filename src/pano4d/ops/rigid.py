@@ -30,7 +30,7 @@ def nearest_rotations(cov: np.ndarray) -> np.ndarray:
 # A compiled kernel of our own: NumPy's batched SVD (LAPACK once per 3 x 3 matrix) took 0.16 s
 # for the 34k triangles of a tracked frame, most of the crumpling measure's time, which the
 # tracker and the colour alignment take several times per frame; this loop gives the same
-# rotations (1e-13 apart on random and rank-2 matrices) in a sixth of the time.
+# rotations (1e-13 apart on random, rank-2 and reflecting matrices) in a sixth of the time.
 @nb.njit(cache=True, parallel=True)
 def _horn_rotations(cov: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover - compiled
     for k in nb.prange(cov.shape[0]):

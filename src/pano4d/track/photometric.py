@@ -134,8 +134,8 @@ def vertex_gradients(vertices: np.ndarray, faces: np.ndarray, values: np.ndarray
         g = np.cross(nu, p[f[:, k]] - p[f[:, j]]) / a2s[:, None]
         grad += val[f[:, i]][:, :, None] * g[:, None, :]
     grad[~good] = 0.0
-    # the area-weighted sums over each vertex's triangles, as one sparse product (np.add.at was
-    # a third of this function's time)
+    # the area-weighted sums over each vertex's triangles, as one sparse product (np.add.at took
+    # half of this function's time)
     corners = sp.csr_matrix((np.ones(3 * len(f)), (f.ravel(), np.repeat(np.arange(len(f)), 3))), shape=(len(p), len(f)))
     out = np.asarray(corners @ (grad * a2[:, None, None]).reshape(len(f), -1)).reshape(len(p), val.shape[1], 3)
     wsum = corners @ a2
