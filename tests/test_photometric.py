@@ -132,3 +132,47 @@ def test_which_frames_are_aligned():
     assert aligns_colors(["texture"], PhotometricSettings(textured=True))
     assert not aligns_colors(["vertex"], PhotometricSettings(enabled=False))
     assert not aligns_colors([], on)
+
+
+def test_the_fold_guard_scales_back_a_correction_that_crumples():
+    """A node's correction that folds the triangles around it (5 cm along a flat sheet whose
+    nodes are 2 cm apart) is scaled back until no new fold is left, the nodes far from it
+    keep theirs, and the crumpling it returns is the final frame's."""
+    from pano4d.eval.visible import CrumpleMeter
+    from pano4d.track.photometric import _keep_folds_out, correction_basis
+
+    g = np.linspace(0.0, 0.2, 41)
+    xx, yy = np.meshgrid(g, g)
+    v = np.c_[xx.ravel(), yy.ravel(), np.zeros(xx.size)]
+    i = np.arange(40)[:, None] * 41 + np.arange(40)[None, :]
+    f = np.concatenate([np.stack([i, i + 1, i + 42], -1).reshape(-1, 3), np.stack([i, i + 42, i + 41], -1).reshape(-1, 3)])
+    weights, lap = correction_basis(v, f, 0.02)
+    adjacency = lap.copy()
+    adjacency.setdiag(0)
+    adjacency.eliminate_zeros()
+    scan = trimesh.Trimesh(v, f, process=False).subdivide()  # the same sheet, another tessellation
+    cp = ClosestPoint(np.asarray(scan.vertices), np.asarray(scan.faces))
+    start = cp.query(v)[2]
+    centre = int(np.argmin(np.linalg.norm(v - [0.05, 0.05, 0.0], axis=1)))
+    nodes = np.zeros((weights.shape[1], 3))
+    hit = int(weights[centre].indices[np.argmax(weights[centre].data)])  # the node the centre follows most
+    nodes[hit] = [0.05, 0.0, 0.0]
+    # nodes all of whose vertices are over 10 cm from the fold: a gentle slide there
+    dist = np.linalg.norm(v - v[centre], axis=1)
+    reach = np.full(weights.shape[1], np.inf)
+    np.minimum.at(reach, weights.tocoo().col, dist[weights.tocoo().row])
+    far = np.flatnonzero(reach > 0.10)
+    assert len(far) > 20
+    nodes[far] = [0.0, 0.002, 0.0]
+    x = cp.query(start + weights @ nodes)[2]
+    meter = CrumpleMeter(v, f)
+    assert meter(x).share > 0.002  # the correction as asked folds the sheet
+    face, bary, corr, kept, back, last = _keep_folds_out(meter, weights, adjacency, cp, v.copy(), start, None, None,
+                                                         x - start, nodes)
+    assert np.linalg.norm(kept[hit]) < 0.5 * 0.05 and 0.0 < back < 1.0 - len(far) / weights.shape[1]
+    np.testing.assert_allclose(kept[far], nodes[far])
+    final = meter(v + corr)
+    assert final.share == 0.0  # no new fold left within its passes ...
+    assert last is not None  # ... so what it measured last is the frame it returns
+    np.testing.assert_array_equal(last.crumpled, final.crumpled)
+    np.testing.assert_allclose(last.area_ratio, final.area_ratio)
