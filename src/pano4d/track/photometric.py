@@ -235,8 +235,10 @@ def align_frame(scan: Mesh, face: np.ndarray, bary: np.ndarray, reference_colors
     bc = np.tile(np.arange(3 * v).reshape(v, 3), (1, 3)).ravel()
     scan_colors = vertex_colors(scan)[:, :3]
     if usable.sum() >= 3:
-        for level, c_s in enumerate(smoothed_colors(sv, sf, scan_colors, opt.scales_m)):
-            grad = vertex_gradients(sv, sf, c_s)
+        fields = smoothed_colors(sv, sf, scan_colors, opt.scales_m)
+        # every scale's gradients in one pass over the scan's triangles (the channels are independent)
+        grads = np.split(vertex_gradients(sv, sf, np.concatenate(fields, axis=1)), len(fields), axis=1)
+        for level, (c_s, grad) in enumerate(zip(fields, grads)):
             a = reference_colors[level]
             for _ in range(opt.iterations):
                 c = np.einsum("vi,vic->vc", bary, c_s[sf[face]])

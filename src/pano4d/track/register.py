@@ -41,6 +41,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import asdict, dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -49,6 +50,9 @@ from pano4d.ops.normals import mesh_normals
 from pano4d.ops.rigid import nearest_rotations
 from pano4d.surface import Surface
 from pano4d.track.deform import DeformationGraph, PointTerm, gauss_newton_step
+
+if TYPE_CHECKING:
+    from pano4d.eval.visible import Crumpling
 
 
 @dataclass(frozen=True)
@@ -547,7 +551,8 @@ class Registration:
         return (R, t), self.graph.apply(R, t), info
 
 
-def finish(x: np.ndarray, faces: np.ndarray, scan: Surface, meter, far: float = 0.01, crumpling=None) -> FrameFit:
+def finish(x: np.ndarray, faces: np.ndarray, scan: Surface, meter, far: float = 0.01,
+           crumpling: Crumpling | None = None) -> FrameFit:
     """Surface points, confidence and visible-failure figures of one tracked frame.
 
     The confidence of a vertex is ``exp(-(d / far)^2)`` for its distance ``d`` to the scan,
