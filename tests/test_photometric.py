@@ -9,7 +9,7 @@ from pano4d.eval.visible import crumpling
 from pano4d.io.mesh import Mesh
 from pano4d.ops.closest import ClosestPoint
 from pano4d.track import PhotometricSettings, Tracked, refine_with_colors
-from pano4d.track.photometric import smoothed_colors, vertex_gradients
+from pano4d.track.photometric import local_linear_weights, smoothed_colors, temporal_kernel, vertex_gradients
 
 
 def _albedo(p: np.ndarray) -> np.ndarray:
@@ -25,15 +25,16 @@ def _rot(deg: float) -> np.ndarray:
     return np.array([[np.cos(a), -np.sin(a), 0.0], [np.sin(a), np.cos(a), 0.0], [0.0, 0.0, 1.0]])
 
 
-def _case(turns_deg=(0.0, 1.0, 2.0, 3.0), colors=_albedo):
-    """A sphere (r = 0.1 m) turning about z by ``turns_deg`` (frame 0 the reference), each
-    frame another tessellation with its colours turned with it, tracked as if it had not
-    turned (the tracker's drift along the surface: 5.2 mm at the equator at 3 degrees)."""
+def _case(turns_deg=(0.0, 1.0, 2.0, 3.0), colors=_albedo, reference=0):
+    """A sphere (r = 0.1 m) turning about z by ``turns_deg`` (frame ``reference`` the
+    reference, turned by 0), each frame another tessellation with its colours turned with it,
+    tracked as if it had not turned (the tracker's drift along the surface: 5.2 mm at the
+    equator at 3 degrees)."""
     ref = trimesh.creation.icosphere(4, radius=0.1)
     rv, rf = np.asarray(ref.vertices), np.asarray(ref.faces)
     meshes, truth, faces, barys = [], [], [], []
     for n, turn in enumerate(turns_deg):
-        if n == 0:
+        if n == reference:
             fv, ff = rv, rf
         else:
             tilt = trimesh.transformations.rotation_matrix(0.3 * n, [1, 0, 0])[:3, :3]
@@ -47,7 +48,7 @@ def _case(turns_deg=(0.0, 1.0, 2.0, 3.0), colors=_albedo):
         faces.append(f)
         barys.append(b)
     n, v = len(turns_deg), len(rv)
-    tr = Tracked(faces=rf, vertices=np.repeat(rv[None], n, 0).astype(np.float32), reference=0,
+    tr = Tracked(faces=rf, vertices=np.repeat(rv[None], n, 0).astype(np.float32), reference=reference,
                  frame_face=np.stack(faces), frame_bary=np.stack(barys).astype(np.float32),
                  confidence=np.ones((n, v), np.float32), outlier=np.zeros((n, v), bool),
                  frames=[m.name for m in meshes])
@@ -120,6 +121,53 @@ def test_a_frame_without_colour_is_refused():
     quick = PhotometricSettings(scales_m=(0.004,), iterations=1)
     assert refine_with_colors(tr, frames, quick).n_frames == 2
     np.testing.assert_array_equal(refine_with_colors(tr, frames, skip=[1]).vertices, tr.vertices)
+
+
+def test_the_temporal_kernel():
+    k = temporal_kernel(0.025, 30.0)  # 0.75 frames: out to 2 frames either side
+    assert len(k) == 5 and k[2] == 1.0
+    np.testing.assert_allclose(k, k[::-1])
+    assert k[1] == pytest.approx(np.exp(-0.5 / 0.75**2))
+    assert len(temporal_kernel(0.025, 10.0)) == 1  # a quarter of a frame: off
+    assert len(temporal_kernel(0.0, 30.0)) == 1
+    assert len(temporal_kernel(0.04, 60.0)) == 11  # 2.4 frames: 5 either side
+
+
+def test_local_linear_weights():
+    c = local_linear_weights(np.array([-2.0, -1, 0, 1, 2]), np.array([0.1, 0.5, 1, 0.5, 0.1]))
+    np.testing.assert_allclose(c, np.array([0.1, 0.5, 1, 0.5, 0.1]) / 2.2)  # a whole window: the weighted mean
+    c = local_linear_weights(np.array([-2.0, -1, 0]), np.array([0.1, 0.5, 1]))  # cut at the end
+    assert c.sum() == pytest.approx(1.0)
+    assert c @ (3.0 + 2.0 * np.array([-2.0, -1, 0])) == pytest.approx(3.0)  # a line's value, not pulled back
+    np.testing.assert_allclose(local_linear_weights(np.array([0.0]), np.array([1.0])), [1.0])
+
+
+def test_each_frames_correction_is_smoothed_over_its_neighbours_up_to_the_reference():
+    turns = (-4.0, -1.0, -0.5, 0.0, 1.5, 2.0, 4.0)  # uneven: a line does not fit the corrections
+    tr, frames, _ = _case(turns, reference=3)
+    skip = [5]
+    off = refine_with_colors(tr, frames, PhotometricSettings(smoothing_s=0.0), skip=skip)
+    on = refine_with_colors(tr, frames, PhotometricSettings(smoothing_s=0.04), skip=skip)  # 1.2 frames at 30 fps
+    kernel = temporal_kernel(0.04, tr.fps)
+    r = len(kernel) // 2
+    step = off.vertices.astype(np.float64) - tr.vertices  # each frame's own correction; zero at the reference
+    for t in range(len(turns)):
+        if t in (3, 5):  # the reference and the skipped frame are left as they are
+            np.testing.assert_array_equal(on.vertices[t], tr.vertices[t])
+            continue
+        side = range(3, 7) if t > 3 else range(0, 4)  # a window ends at the reference
+        near = [(k, w) for k, w in zip(range(-r, r + 1), kernel) if t + k in side and t + k not in skip]
+        u, w = np.array([k for k, _ in near], float), np.array([w for _, w in near])
+        # a line fitted to the corrections by weighted least squares, at the frame itself
+        design = np.c_[np.ones_like(u), u] * np.sqrt(w)[:, None]
+        rows = np.stack([step[t + k].ravel() for k, _ in near]) * np.sqrt(w)[:, None]
+        mean = np.linalg.lstsq(design, rows, rcond=None)[0][0].reshape(-1, 3)
+        f = frames[t]
+        start = np.einsum("vk,vkd->vd", tr.frame_bary[t], f.vertices[f.faces[tr.frame_face[t]]])
+        face, bary, p, _ = ClosestPoint(f.vertices, f.faces).query(start + mean)
+        np.testing.assert_allclose(on.vertices[t], tr.vertices[t] + (p - start), atol=1e-6)
+        np.testing.assert_array_equal(on.frame_face[t], face)
+    assert np.abs(on.vertices - off.vertices).max() > 1e-4  # it did average
 
 
 def test_which_frames_are_aligned():

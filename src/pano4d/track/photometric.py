@@ -43,7 +43,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, replace
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 import scipy.sparse as sp
@@ -305,6 +305,68 @@ def _keep_folds_out(meter: CrumpleMeter, weights: sp.csr_matrix, adjacency: sp.c
     return face, bary, correction, factor[:, None] * nodes, float((factor < 1.0).mean()), now
 
 
+def temporal_kernel(sigma_s: float, fps: float) -> np.ndarray:
+    """``(2r + 1,)`` weights of a Gaussian of ``sigma_s`` seconds over frames ``fps`` apart,
+    out to twice its width (``r = ceil(2 sigma)`` frames), not normalised (a window cut by the
+    sequence's end or the reference is normalised over what it holds); ``(1,)`` for ``sigma_s``
+    ``<= 0`` or a width under a quarter of a frame."""
+    sigma = float(sigma_s) * float(fps)
+    if not sigma > 0.25:
+        return np.ones(1)
+    k = np.arange(-int(np.ceil(2 * sigma)), int(np.ceil(2 * sigma)) + 1)
+    return np.exp(-0.5 * (k / sigma) ** 2)
+
+
+def local_linear_weights(offsets: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """``(m,)`` coefficients ``c`` with ``sum_j c_j y_j`` the value at offset 0 of the line fitted
+    to values ``y_j`` at ``offsets (m,)`` by least squares weighted by ``weights (m,)``: the
+    weighted mean ``w / sum(w)`` where the offsets balance (a whole window), and no bias on a
+    linear trend where they do not (a window cut by the sequence's end or the reference); the
+    weighted mean where a line is not determined (one offset)."""
+    u, w = np.asarray(offsets, np.float64), np.asarray(weights, np.float64)
+    sw, su, suu = w.sum(), (w * u).sum(), (w * u * u).sum()
+    det = sw * suu - su * su
+    if det <= 1e-9 * sw * sw:
+        return w / sw
+    return w * (suu - su * u) / det
+
+
+@dataclass
+class _Aligned:
+    """One frame aligned by :func:`_align`, waiting for its neighbours' corrections."""
+
+    t: int
+    face: np.ndarray  #: (V,) the refined surface points' triangles
+    bary: np.ndarray  #: (V, 3) and barycentric coordinates
+    step: np.ndarray  #: (V, 3) metres: their move from the tracked points
+    nodes: np.ndarray  #: (K, 3) the node correction (the next frame's start)
+    scaled_back: float  #: share of nodes the fold guard scaled back
+    crumpling: Crumpling | None  #: the guard's measure of the frame as aligned
+    start: np.ndarray  #: (V, 3) the tracked points on the scan
+    x0: np.ndarray  #: (V, 3) float64 the tracked vertices
+    surface: Surface  #: the frame's scan
+    closest: ClosestPoint  #: its closest-point index
+
+
+def _align(tracked: Tracked, scan: Mesh, t: int, ref_colors: list[np.ndarray], basis, adjacency, meter: CrumpleMeter,
+           previous: np.ndarray | None, opt: PhotometricSettings) -> _Aligned:
+    """Frame ``t`` aligned to the reference's colours from the neighbour's node correction
+    ``previous`` (``(K, 3)`` or ``None``), the fold guard applied."""
+    if scan.color_kind is None:
+        raise ValueError(f"{scan.name or f'frame {t}'}: no colour")
+    if tracked.frame_face[t].max(initial=-1) >= scan.n_faces:
+        raise ValueError(f"{scan.name or f'frame {t}'}: {scan.n_faces} faces, not the frame that was tracked")
+    usable = (tracked.confidence[t] >= opt.min_confidence) & ~tracked.outlier[t]
+    surface = Surface(scan.vertices, scan.faces, scan.name, validate=False)
+    cp = surface.closest  # one index of the scan for the steps, the guard, the smoothing and the figures
+    f, b, d, nodes = align_frame(scan, tracked.frame_face[t], tracked.frame_bary[t], ref_colors, basis, usable,
+                                 previous, opt, closest=cp)
+    start = barycentric_to_points(scan.vertices, scan.faces, tracked.frame_face[t], tracked.frame_bary[t])
+    x0 = tracked.vertices[t].astype(np.float64)
+    f, b, d, nodes, back, crumpling = _keep_folds_out(meter, basis[0], adjacency, cp, x0, start, f, b, d, nodes)
+    return _Aligned(t, f, b, d, nodes, back, crumpling, start, x0, surface, cp)
+
+
 def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | Mesh] | Callable[[int], Mesh],
                        settings: PhotometricSettings | None = None, progress: bool = False,
                        skip: Sequence[int] = ()) -> Tracked:
@@ -365,40 +427,59 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
     corrections: dict[int, np.ndarray] = {ref: np.zeros((basis[0].shape[1], 3))}
     moved, largest, scaled_back = [0.0] * n, [0.0] * n, [0.0] * n
     skipped = {int(x) for x in skip}
-    order = [(t, t - 1) for t in range(ref + 1, n)] + [(t, t + 1) for t in range(ref - 1, -1, -1)]
+    kernel = temporal_kernel(opt.smoothing_s, tracked.fps)
+    r = len(kernel) // 2
+
+    def settle(a: _Aligned, steps: dict[int, np.ndarray]) -> None:
+        """Frame ``a.t``'s correction averaged with its neighbours' (``steps``: frame -> its
+        ``(V, 3)`` correction, the reference's zero), its surface points, confidence and
+        figures; written into ``out``."""
+        f, b, d, crumpling = a.face, a.bary, a.step, a.crumpling
+        if r:
+            near = [(k, wk) for k, wk in zip(range(-r, r + 1), kernel) if a.t + k in steps]
+            c = local_linear_weights(np.array([k for k, _ in near], np.float64), np.array([w for _, w in near]))
+            mean = sum(ck * steps[a.t + k] for ck, (k, _) in zip(c, near))
+            f, b, p, _ = a.closest.query(a.start + mean)
+            d, crumpling = p - a.start, None
+        x = a.x0 + d
+        # the frame's confidence and visible-failure figures again, as the tracker computes them
+        fit = finish(x, tracked.faces, a.surface, meter, crumpling=crumpling)
+        out.vertices[a.t] = x.astype(out.vertices.dtype)
+        out.frame_face[a.t], out.frame_bary[a.t] = f, b.astype(out.frame_bary.dtype)
+        out.confidence[a.t] = fit.confidence * np.where(tracked.outlier[a.t], 0.75, 1.0)
+        visible[a.t] = fit.stats
+        dist = np.linalg.norm(d, axis=1)
+        moved[a.t], largest[a.t], scaled_back[a.t] = float(dist.mean() * 1e3), float(dist.max() * 1e3), a.scaled_back
+
+    # two runs outward from the reference; a frame is settled once the frames within the
+    # kernel's reach after it in its run are aligned, so that only those are held (memory
+    # stays flat); a window ends at the reference (whose correction is zero) and skips
+    # skipped frames
+    runs = [range(ref + 1, n), range(ref - 1, -1, -1)]
+    bar = tqdm(total=sum(len(run) for run in runs), desc="colour alignment", unit="frame", disable=not progress)
     # small vectors and sparse products alternate with the closest-point queries: OpenBLAS's
     # spinning pool only slows them down (docs/design-notes.md, single-blas)
-    with numpy_blas_single_thread():
-        for t, nb in tqdm(order, desc="colour alignment", unit="frame", disable=not progress):
-            if t in skipped:
-                continue
-            scan = get(t)
-            if scan.color_kind is None:
-                raise ValueError(f"{scan.name or f'frame {t}'}: no colour")
-            if tracked.frame_face[t].max(initial=-1) >= scan.n_faces:
-                raise ValueError(f"{scan.name or f'frame {t}'}: {scan.n_faces} faces, not the frame that was tracked")
-            usable = (tracked.confidence[t] >= opt.min_confidence) & ~tracked.outlier[t]
-            surface = Surface(scan.vertices, scan.faces, scan.name, validate=False)
-            cp = surface.closest  # one index of the scan for the steps, the guard and the figures
-            f, b, d, nodes = align_frame(scan, tracked.frame_face[t], tracked.frame_bary[t], ref_colors, basis,
-                                         usable, corrections.get(nb), opt, closest=cp)
-            start = barycentric_to_points(scan.vertices, scan.faces, tracked.frame_face[t], tracked.frame_bary[t])
-            f, b, d, nodes, back, crumpling = _keep_folds_out(meter, basis[0], adjacency, cp,
-                                                              tracked.vertices[t].astype(np.float64), start, f, b, d,
-                                                              nodes)
-            corrections[t] = nodes
-            older = nb - 1 if nb < t else nb + 1
-            if older != ref:
-                corrections.pop(older, None)  # only the neighbour is needed: memory stays flat
-            x = tracked.vertices[t].astype(np.float64) + d
-            # the frame's confidence and visible-failure figures again, as the tracker computes them
-            fit = finish(x, tracked.faces, surface, meter, crumpling=crumpling)
-            out.vertices[t] = x.astype(out.vertices.dtype)
-            out.frame_face[t], out.frame_bary[t] = f, b.astype(out.frame_bary.dtype)
-            out.confidence[t] = fit.confidence * np.where(tracked.outlier[t], 0.75, 1.0)
-            visible[t] = fit.stats
-            dist = np.linalg.norm(d, axis=1)
-            moved[t], largest[t], scaled_back[t] = float(dist.mean() * 1e3), float(dist.max() * 1e3), back
+    with numpy_blas_single_thread(), bar:
+        for run in runs:
+            steps: dict[int, np.ndarray] = {ref: np.zeros((tracked.n_vertices, 3))}
+            pending: list[_Aligned] = []
+            for t in run:
+                nb = t - 1 if t > ref else t + 1
+                if t not in skipped:
+                    a = _align(tracked, get(t), t, ref_colors, basis, adjacency, meter, corrections.get(nb), opt)
+                    corrections[t] = a.nodes
+                    older = nb - 1 if nb < t else nb + 1
+                    if older != ref:
+                        corrections.pop(older, None)  # only the neighbour is needed: memory stays flat
+                    steps[t] = a.step
+                    pending.append(a)
+                while pending and abs(t - pending[0].t) >= r:
+                    settle(pending.pop(0), steps)
+                for k in [k for k in steps if abs(k - t) > 2 * r]:
+                    del steps[k]
+                bar.update()
+            for a in pending:
+                settle(a, steps)
     out.stats["visible"] = visible
     out.stats["photometric"] = {"mean_mm": moved, "max_mm": largest, "nodes_scaled_back": scaled_back,
                                 "settings": asdict(opt)}

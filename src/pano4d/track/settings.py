@@ -202,7 +202,8 @@ class PhotometricSettings:
     smoothness
         ``alpha``: the nodes' correction's smoothness over their graph.
     temporal
-        ``beta``: its pull towards the neighbouring frame's correction.
+        ``beta``: its pull towards the neighbouring frame's correction (0.5 before
+        ``smoothing_s`` took over the jitter).
     damping
         A step's own penalty (trust region), relative to ``s``.
     max_step_m
@@ -211,6 +212,18 @@ class PhotometricSettings:
         Colour residual (sRGB, [0, 1] scale) at which a vertex's weight halves.
     min_confidence
         Vertices below this tracking confidence (or flagged outliers) take no colour term.
+    smoothing_s
+        Standard deviation, seconds, of the Gaussian over neighbouring frames with which each
+        frame's correction is smoothed once they are aligned: a line fitted to the window's
+        corrections by weighted least squares, taken at the frame (the weighted mean on a whole
+        window; a window that the sequence's end or the reference cuts keeps a trend). Windows
+        end at the reference, whose correction is zero; ``0``, or under a quarter of a frame
+        (the default at 10 fps), turns it off. Each frame's own solve follows its colour's
+        noise, while the drift it corrects is slow. On the 48-frame boxing and kick of
+        ``bench/color.py`` (dev replays of the runs' tracked results) the default, 0.75
+        frames at 30 fps, brought the jitter from 1.89 and 1.78 mm to 1.40 and 1.35 mm at the
+        same mean error, and let ``temporal`` drop from 0.5 to 0.05 (mean 0.282 -> 0.266 and
+        0.359 -> 0.335 cm at the same jitter).
     """
 
     enabled: bool = True
@@ -219,11 +232,12 @@ class PhotometricSettings:
     iterations: int = 2
     node_spacing_m: float = 0.02
     smoothness: float = 1.0
-    temporal: float = 0.5
+    temporal: float = 0.05
     damping: float = 0.1
     max_step_m: float = 0.004
     robust: float = 0.05
     min_confidence: float = 0.5
+    smoothing_s: float = 0.025
 
 
 @dataclass(frozen=True)
