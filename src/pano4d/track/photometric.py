@@ -24,8 +24,8 @@ nodes' correction) minimises
   colour;
 - ``k`` (:data:`NORMAL_STIFFNESS`) holds each step ``d_v`` in the scan's tangent plane;
 - ``alpha`` keeps the nodes' correction smooth (a region slides as a whole, so a uniform patch
-  of skin follows its textured neighbours), ``beta`` close to the neighbouring frame's ``N'``
-  (no new jitter);
+  of skin follows its textured neighbours), ``beta`` (light) close to the neighbouring
+  frame's ``N'`` (the smoothing in time below holds the jitter);
 - ``s`` is the median of the colour term's curvature, ``s'`` that times the vertices per
   node, so the weights mean the same at every scale, on any pattern and node spacing.
 
@@ -35,7 +35,11 @@ had not (a region the tracking lost by more than the colour can pull back, of wh
 part follows), the fold guard scales back the nodes there (:func:`_keep_folds_out`).
 
 Frames are refined outward from the reference (whose vertices *are* its scan's), each
-starting from its already-refined neighbour's node correction. Without colour there is
+starting from its already-refined neighbour's node correction. Once the frames around one are
+aligned, its correction is smoothed over theirs in time (:attr:`PhotometricSettings.smoothing_s`:
+a Gaussian-weighted line through the window's corrections, :func:`local_linear_weights`, taken
+at the frame and projected back onto its scan): a frame's own solve follows its colour's
+noise, the drift it corrects is slow. Without colour there is
 nothing to align: :func:`refine_with_colors` is only called on coloured input.
 """
 
@@ -431,7 +435,7 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
     r = len(kernel) // 2
 
     def settle(a: _Aligned, steps: dict[int, np.ndarray]) -> None:
-        """Frame ``a.t``'s correction averaged with its neighbours' (``steps``: frame -> its
+        """Frame ``a.t``'s correction smoothed over its neighbours' (``steps``: frame -> its
         ``(V, 3)`` correction, the reference's zero), its surface points, confidence and
         figures; written into ``out``."""
         f, b, d, crumpling = a.face, a.bary, a.step, a.crumpling
