@@ -187,11 +187,13 @@ class PhotometricSettings:
     enabled
         Refine sequences with vertex colours (``pano4d run`` / ``pano4d track``).
     textured
-        Refine textured sequences too. Off by default: the texture is sampled at the scan's
-        vertices, which aliases its finer detail. On the 20-frame textured wave of
-        ``bench/color.py`` it brought the mean error from 0.244 to 0.194 cm and the worst
-        frame's from 0.45 to 0.27 cm, but the jitter from 1.33 to 2.80 mm (goal 2), and it added
-        18 points to the colour's share of the run's time.
+        Refine textured sequences too. Off by default for its time: on the 20-frame textured
+        wave of ``bench/color.py`` it added 18 points to the colour's share of the run's time
+        (41 % against the goal's 30 %). It brought the mean error from 0.244 to 0.194 cm and
+        the worst frame's from 0.45 to 0.27 cm, but the jitter from 1.33 to 2.80 mm (goal 2);
+        with ``smoothing_s`` and the lighter ``temporal`` (a dev replay of the same tracked
+        result): 0.178 / 0.41 / 0.277 cm mean / p95 / worst frame, jitter 1.73 mm. The texture
+        is sampled at the scan's vertices, which aliases its finer detail.
     scales_m
         Smoothing scales of the colour field, coarse to fine, metres (``0``: the scan's own).
     iterations
