@@ -77,6 +77,9 @@ MOTIONS = {
     "dance": ("dance", 13, 0, 0.0, 40, 30.0),
     "jumping_jacks_holes": ("jumping_jacks", 14, 3, 0.0, 40, 30.0),
     "spin_kick": ("spin_kick", 15, 0, 0.0, 40, 25.0),
+    # the colour benchmark's dance subject, found there (2026-12-24): the torso twists slowly
+    # and the maps under-turn it (docs/track.md, step 6); added after that finding
+    "dance_twist": ("dance", 11, 0, 0.0, 48, 30.0),
 }
 
 

@@ -1,5 +1,5 @@
 """Colour-guided refinement of tracked points (pano4d.track.photometric), on small spheres
-whose colour is fixed to the surface."""
+whose colour is fixed to the surface, and its shape-guided twin on a lobed sphere."""
 
 import numpy as np
 import pytest
@@ -9,7 +9,13 @@ from pano4d.eval.visible import crumpling
 from pano4d.io.mesh import Mesh
 from pano4d.ops.closest import ClosestPoint
 from pano4d.track import PhotometricSettings, Tracked, refine_with_colors
-from pano4d.track.photometric import local_linear_weights, smoothed_colors, temporal_kernel, vertex_gradients
+from pano4d.track.photometric import (
+    local_linear_weights,
+    shape_signal,
+    smoothed_colors,
+    temporal_kernel,
+    vertex_gradients,
+)
 
 
 def _albedo(p: np.ndarray) -> np.ndarray:
@@ -224,3 +230,59 @@ def test_the_fold_guard_scales_back_a_correction_that_crumples():
     assert last is not None  # ... so what it measured last is the frame it returns
     np.testing.assert_array_equal(last.crumpled, final.crumpled)
     np.testing.assert_allclose(last.area_ratio, final.area_ratio)
+
+
+def test_the_shape_signal_is_the_mean_curvature_whatever_the_winding():
+    m = trimesh.creation.icosphere(4, radius=0.1)
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    h = shape_signal(v, f)
+    assert h.shape == (len(v), 1)
+    want = 0.5 + 0.5 * np.tanh(10.0 / 20.0)  # H = 1 / r
+    assert np.abs(h - want).max() < 0.01
+    np.testing.assert_allclose(shape_signal(v, f[:, ::-1]), h, atol=1e-9)  # wound inwards
+    R = trimesh.transformations.rotation_matrix(0.7, [1, 2, 3])[:3, :3]
+    np.testing.assert_allclose(shape_signal(v @ R.T + 0.3, f), h, atol=1e-6)
+
+
+def _lobed(directions: np.ndarray) -> np.ndarray:
+    """Points of a sphere (r = 0.1 m) with three lobes around its equator, at unit ``directions``
+    of its own material frame."""
+    phi = np.arctan2(directions[:, 1], directions[:, 0])
+    r = 0.1 * (1.0 + 0.15 * np.cos(3 * phi) * (1.0 - directions[:, 2] ** 2))
+    return directions * r[:, None]
+
+
+def test_a_turned_grey_shape_is_slid_back_onto_its_curvature():
+    ico = trimesh.creation.icosphere(4, radius=1.0)
+    d0, rf = np.asarray(ico.vertices), np.asarray(ico.faces)
+    rv = _lobed(d0)
+    meshes, truth, faces, barys = [], [], [], []
+    turns = (0.0, 2.0, 4.0, 6.0)
+    for n, turn in enumerate(turns):
+        R = _rot(turn)
+        tilt = trimesh.transformations.rotation_matrix(0.3 * n, [1, 0, 0])[:3, :3]
+        d = d0 @ tilt.T if n else d0  # another triangulation of the same shape
+        fv = _lobed(d @ R) @ R.T if n else rv  # the material at R^T x is now at x
+        meshes.append(Mesh(fv, rf, f"frame_{n}"))  # grey
+        truth.append(rv @ R.T)
+        f, b, _, _ = ClosestPoint(fv, rf).query(rv)  # tracked as if it had not turned
+        faces.append(f)
+        barys.append(b)
+    v = len(rv)
+    tr = Tracked(faces=rf, vertices=np.repeat(rv[None], len(turns), 0).astype(np.float32), reference=0,
+                 frame_face=np.stack(faces), frame_bary=np.stack(barys).astype(np.float32),
+                 confidence=np.ones((len(turns), v), np.float32), outlier=np.zeros((len(turns), v), bool),
+                 frames=[m.name for m in meshes])
+    with pytest.raises(ValueError, match="no colour"):
+        refine_with_colors(tr, meshes)
+    out = refine_with_colors(tr, meshes, signal="shape")
+    truth = np.stack(truth)
+    before = np.linalg.norm(tr.vertices - truth, axis=2).mean(1)
+    after = np.linalg.norm(out.vertices - truth, axis=2).mean(1)
+    assert before[-1] > 5e-3
+    assert (after[1:] < 0.5 * before[1:]).all(), (before, after)
+    assert max(crumpling(rv, rf, x).share for x in out.vertices) == 0.0
+    np.testing.assert_array_equal(out.vertices[0], tr.vertices[0])
+    assert len(out.stats["shape_alignment"]["mean_mm"]) == len(turns) and "photometric" not in out.stats
+    with pytest.raises(ValueError, match="signal must be one of"):
+        refine_with_colors(tr, meshes, signal="depth")

@@ -68,6 +68,66 @@ from pano4d.track.tracker import Tracked
 #: A point's stiffness across its scan, relative to the colour term's median curvature.
 NORMAL_STIFFNESS = 100.0
 
+#: The shape signal (:func:`shape_signal`): the mean curvature, 1/m, that it maps to
+#: ``tanh(1)`` of its half-range (a 5 cm radius of curvature in one direction and a flat other
+#: one, a forearm's); the torso's sides and front differ by about this much.
+SHAPE_CURVATURE = 20.0
+#: Diffusion length, metres, that takes a scan's meshing noise (marching cubes' stair-steps,
+#: slivers) off its mean curvature before the alignment's own scales.
+SHAPE_DENOISE_M = 0.005
+
+#: What the alignment compares: the scans' colours, or their shape (:func:`shape_signal`).
+SIGNALS = ("color", "shape")
+
+
+def shape_signal(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """A mesh's mean curvature as a field the alignment can slide on, as it slides on colour.
+
+    ``H = (L x / m) . n / 2`` with the robust Laplacian ``L``, lumped mass ``m`` and
+    area-weighted vertex normals ``n`` (``robust_laplacian``: scans need not be manifold),
+    signed so that the mesh's total mean curvature is positive (outward: a scan wound
+    inwards gives the same field), diffused over ``SHAPE_DENOISE_M`` and mapped to
+    ``0.5 + 0.5 tanh(H / SHAPE_CURVATURE)``. Mean curvature depends on the surface's shape,
+    not on its meshing or on a rigid motion, and it differs around a body's torso (flat
+    front and back, curved sides) where the maps have least to hold on to.
+
+    Parameters
+    ----------
+    vertices, faces
+        ``(V, 3)`` metres, ``(F, 3)``.
+
+    Returns
+    -------
+    ``(V, 1) float64`` in ``(0, 1)``; 0.5 at vertices no triangle uses.
+    """
+    import robust_laplacian
+
+    v = np.asarray(vertices, np.float64)
+    f = np.asarray(faces, np.int64)
+    L, M = robust_laplacian.mesh_laplacian(v, f)
+    m = M.diagonal()
+    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])  # twice the area, outward for CCW
+    n = np.zeros_like(v)
+    for j in range(3):
+        np.add.at(n, f[:, j], fn)
+    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+    h = 0.5 * np.einsum("vd,vd->v", (L @ v) / np.maximum(m, 1e-30)[:, None], n)
+    h[m <= 0] = 0.0
+    if float(np.dot(h, m)) < 0:  # wound inwards
+        h = -h
+    h = smoothed_colors(v, f, h[:, None], [SHAPE_DENOISE_M])[0][:, 0]
+    return 0.5 + 0.5 * np.tanh(h / SHAPE_CURVATURE)[:, None]
+
+
+def surface_signal(mesh: Mesh | Surface, signal: str = "color") -> np.ndarray:
+    """``(V, C)`` what the alignment compares on a mesh: its colour (``(V, 3)``, sRGB in
+    [0, 1]: vertex colours, or the texture at the vertices) or :func:`shape_signal` (``(V, 1)``)."""
+    if signal == "shape":
+        return shape_signal(mesh.vertices, mesh.faces)
+    if signal != "color":
+        raise ValueError(f"signal must be one of {', '.join(SIGNALS)}, not {signal!r}")
+    return vertex_colors(mesh)[:, :3]
+
 
 def smoothed_colors(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray, scales: Sequence[float]
                     ) -> list[np.ndarray]:
@@ -180,8 +240,8 @@ def correction_basis(vertices: np.ndarray, faces: np.ndarray, spacing: float) ->
 
 def align_frame(scan: Mesh, face: np.ndarray, bary: np.ndarray, reference_colors: Sequence[np.ndarray],
                 basis: tuple[sp.csr_matrix, sp.csr_matrix], usable: np.ndarray, previous: np.ndarray | None = None,
-                settings: PhotometricSettings | None = None, closest: ClosestPoint | None = None
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+                settings: PhotometricSettings | None = None, closest: ClosestPoint | None = None,
+                signal: str = "color") -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """One frame of :func:`refine_with_colors`: the tracked points slid along the scan until
     its colour matches the reference's (module docstring).
 
@@ -204,6 +264,9 @@ def align_frame(scan: Mesh, face: np.ndarray, bary: np.ndarray, reference_colors
         :class:`PhotometricSettings`.
     closest
         The scan's :class:`~pano4d.ops.closest.ClosestPoint` index, when the caller has one.
+    signal
+        ``"color"``: the scan's colour (``reference_colors`` the reference's, ``(V, 3)``), under
+        a per-frame gain; ``"shape"``: its :func:`shape_signal` (``(V, 1)``), without one.
 
     Returns
     -------
@@ -237,7 +300,7 @@ def align_frame(scan: Mesh, face: np.ndarray, bary: np.ndarray, reference_colors
     per_node = v / k  # node terms weigh as much as the vertices a node carries
     br = np.repeat(np.arange(3 * v).reshape(v, 3), 3, axis=1).ravel()
     bc = np.tile(np.arange(3 * v).reshape(v, 3), (1, 3)).ravel()
-    scan_colors = vertex_colors(scan)[:, :3]
+    scan_colors = surface_signal(scan, signal)
     if usable.sum() >= 3:
         fields = smoothed_colors(sv, sf, scan_colors, opt.scales_m)
         # every scale's gradients in one pass over the scan's triangles (the channels are independent)
@@ -247,7 +310,8 @@ def align_frame(scan: Mesh, face: np.ndarray, bary: np.ndarray, reference_colors
             for _ in range(opt.iterations):
                 c = np.einsum("vi,vic->vc", bary, c_s[sf[face]])
                 jac = np.einsum("vi,vicd->vcd", bary, grad[sf[face]])  # (V, C, 3)
-                gain = np.median(c[usable] / np.maximum(a[usable], 0.02), axis=0)
+                # the frame's exposure / white balance; a shape has none
+                gain = np.median(c[usable] / np.maximum(a[usable], 0.02), axis=0) if signal == "color" else 1.0
                 r = c - gain * a
                 w = usable / (1.0 + (np.linalg.norm(r, axis=1) / opt.robust) ** 2)
                 jtj = np.einsum("vcd,vce->vde", jac, jac) * w[:, None, None]
@@ -353,10 +417,10 @@ class _Aligned:
 
 
 def _align(tracked: Tracked, scan: Mesh, t: int, ref_colors: list[np.ndarray], basis, adjacency, meter: CrumpleMeter,
-           previous: np.ndarray | None, opt: PhotometricSettings) -> _Aligned:
-    """Frame ``t`` aligned to the reference's colours from the neighbour's node correction
-    ``previous`` (``(K, 3)`` or ``None``), the fold guard applied."""
-    if scan.color_kind is None:
+           previous: np.ndarray | None, opt: PhotometricSettings, signal: str = "color") -> _Aligned:
+    """Frame ``t`` aligned to the reference's colours (or shape) from the neighbour's node
+    correction ``previous`` (``(K, 3)`` or ``None``), the fold guard applied."""
+    if signal == "color" and scan.color_kind is None:
         raise ValueError(f"{scan.name or f'frame {t}'}: no colour")
     if tracked.frame_face[t].max(initial=-1) >= scan.n_faces:
         raise ValueError(f"{scan.name or f'frame {t}'}: {scan.n_faces} faces, not the frame that was tracked")
@@ -364,7 +428,7 @@ def _align(tracked: Tracked, scan: Mesh, t: int, ref_colors: list[np.ndarray], b
     surface = Surface(scan.vertices, scan.faces, scan.name, validate=False)
     cp = surface.closest  # one index of the scan for the steps, the guard, the smoothing and the figures
     f, b, d, nodes = align_frame(scan, tracked.frame_face[t], tracked.frame_bary[t], ref_colors, basis, usable,
-                                 previous, opt, closest=cp)
+                                 previous, opt, closest=cp, signal=signal)
     start = barycentric_to_points(scan.vertices, scan.faces, tracked.frame_face[t], tracked.frame_bary[t])
     x0 = tracked.vertices[t].astype(np.float64)
     f, b, d, nodes, back, crumpling = _keep_folds_out(meter, basis[0], adjacency, cp, x0, start, f, b, d, nodes)
@@ -373,38 +437,43 @@ def _align(tracked: Tracked, scan: Mesh, t: int, ref_colors: list[np.ndarray], b
 
 def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | Mesh] | Callable[[int], Mesh],
                        settings: PhotometricSettings | None = None, progress: bool = False,
-                       skip: Sequence[int] = ()) -> Tracked:
+                       skip: Sequence[int] = (), signal: str = "color") -> Tracked:
     """The tracked sequence with every vertex slid along its frame's surface onto the point
-    whose colour is the reference's there (module docstring).
+    whose colour (or shape, ``signal="shape"``) is the reference's there (module docstring).
 
     Parameters
     ----------
     tracked
         ``N`` frames of ``V`` vertices (:func:`pano4d.track.track`).
     frames
-        The ``N`` input frames with colour, in order: paths (read one at a time: memory does
-        not grow with the sequence), meshes, or a function of the frame index; each with the
-        vertices and faces it was tracked with.
+        The ``N`` input frames (with colour for ``signal="color"``), in order: paths (read one
+        at a time: memory does not grow with the sequence), meshes, or a function of the frame
+        index; each with the vertices and faces it was tracked with. The reference frame may
+        also be given as the tracked reference itself (its ``V`` vertices, the scan with its
+        needle edges collapsed, as :func:`pano4d.track.track` holds it).
     settings
         :class:`PhotometricSettings`.
     progress
         A progress bar.
     skip
         Frames left as tracked.
+    signal
+        ``"color"``: slide onto the reference's colours (under a per-frame exposure gain);
+        ``"shape"``: onto its mean curvature (:func:`shape_signal`; any input, grey included).
 
     Returns
     -------
     Tracked
         A copy: ``vertices`` moved by each point's correction, ``frame_face`` /
         ``frame_bary`` the refined points, ``confidence`` and ``stats["visible"]`` computed
-        again; ``stats["photometric"]`` the mean and largest correction per frame (mm), the
-        share of nodes the fold guard scaled back, and the settings. The reference frame is
-        unchanged.
+        again; ``stats["photometric"]`` (``stats["shape_alignment"]`` for the shape) the
+        mean and largest correction per frame (mm), the share of nodes the fold guard scaled
+        back, and the settings. The reference frame is unchanged.
 
     Raises
     ------
     ValueError
-        A frame without colour, or with other faces than the tracked one.
+        A frame without colour (``signal="color"``), or with other faces than the tracked one.
     """
     from tqdm import tqdm
 
@@ -414,10 +483,11 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
 
     ref = tracked.reference
     ref_scan = get(ref)
-    if ref_scan.color_kind is None:
+    if signal == "color" and ref_scan.color_kind is None:
         raise ValueError(f"{ref_scan.name or f'frame {ref}'}: no colour")
-    kept = tracked.scan_vertices()
-    ref_colors = [c[kept] for c in smoothed_colors(ref_scan.vertices, ref_scan.faces, vertex_colors(ref_scan)[:, :3],
+    # the scan's kept vertices, unless it is the tracked reference already
+    kept = tracked.scan_vertices() if len(ref_scan.vertices) != tracked.n_vertices else slice(None)
+    ref_colors = [c[kept] for c in smoothed_colors(ref_scan.vertices, ref_scan.faces, surface_signal(ref_scan, signal),
                                                    opt.scales_m)]
     basis = correction_basis(tracked.vertices[ref], tracked.faces, opt.node_spacing_m)
     adjacency = basis[1].copy()  # the node graph's neighbours, for the fold guard
@@ -460,7 +530,8 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
     # stays flat); a window ends at the reference (whose correction is zero) and skips
     # skipped frames
     runs = [range(ref + 1, n), range(ref - 1, -1, -1)]
-    bar = tqdm(total=sum(len(run) for run in runs), desc="colour alignment", unit="frame", disable=not progress)
+    bar = tqdm(total=sum(len(run) for run in runs), desc="colour alignment" if signal == "color" else "shape alignment",
+               unit="frame", disable=not progress)
     # small vectors and sparse products alternate with the closest-point queries: OpenBLAS's
     # spinning pool only slows them down (docs/design-notes.md, single-blas)
     with numpy_blas_single_thread(), bar:
@@ -470,7 +541,8 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
             for t in run:
                 nb = t - 1 if t > ref else t + 1
                 if t not in skipped:
-                    a = _align(tracked, get(t), t, ref_colors, basis, adjacency, meter, corrections.get(nb), opt)
+                    a = _align(tracked, get(t), t, ref_colors, basis, adjacency, meter, corrections.get(nb), opt,
+                               signal)
                     corrections[t] = a.nodes
                     older = nb - 1 if nb < t else nb + 1
                     if older != ref:
@@ -485,7 +557,7 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
             for a in pending:
                 settle(a, steps)
     out.stats["visible"] = visible
-    out.stats["photometric"] = {"mean_mm": moved, "max_mm": largest, "nodes_scaled_back": scaled_back,
+    out.stats["photometric" if signal == "color" else "shape_alignment"] = {"mean_mm": moved, "max_mm": largest, "nodes_scaled_back": scaled_back,
                                 "settings": asdict(opt)}
     return out
 

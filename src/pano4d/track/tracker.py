@@ -705,12 +705,22 @@ def track(frames: Sequence[Surface | Mesh | tuple[np.ndarray, np.ndarray]], matc
     conf[reference], outlier[reference] = ident.confidence, False
     stats = {"reference": int(reference), "frames": maps.stats, "visible": visible,
              "flags": [c.flags for c in checks], "flag_details": [c.details for c in checks],
-             "seconds": {"reference": t_ref, "frames": t_frames, "refine": t_refine, "register": t_register,
-                         "total": time.perf_counter() - t_start},
+             "seconds": {"reference": t_ref, "frames": t_frames, "refine": t_refine, "register": t_register},
              "refine": refine_stats, "settings": st.to_json()}
-    return Tracked(np.asarray(ctx.surface.faces, np.int64), P.astype(np.float32), int(reference), face,
-                   bary.astype(np.float32), conf.astype(np.float32), outlier, list(nm), topo, stats, raw,
-                   maps.matched, fps, kept)
+    out = Tracked(np.asarray(ctx.surface.faces, np.int64), P.astype(np.float32), int(reference), face,
+                  bary.astype(np.float32), conf.astype(np.float32), outlier, list(nm), topo, stats, raw,
+                  maps.matched, fps, kept)
+    t3 = time.perf_counter()
+    if refine and N >= 2 and st.shape.enabled:
+        from pano4d.track.photometric import refine_with_colors
+
+        # the points slid along each scan onto the reference's shape: what the registration's
+        # point-to-plane closest points leave free (docs/track.md, step 6)
+        out = refine_with_colors(out, lambda n: surfaces[n], st.shape, progress, skip=sorted(foreign),
+                                 signal="shape")
+    out.stats["seconds"]["shape"] = time.perf_counter() - t3
+    out.stats["seconds"]["total"] = time.perf_counter() - t_start
+    return out
 
 
 def _collapse_reference(surfaces, reference: int, ratio: float) -> np.ndarray | None:
