@@ -39,8 +39,13 @@ starting from its already-refined neighbour's node correction. Once the frames a
 aligned, its correction is smoothed over theirs in time (:attr:`PhotometricSettings.smoothing_s`:
 a Gaussian-weighted line through the window's corrections, :func:`local_linear_weights`, taken
 at the frame and projected back onto its scan): a frame's own solve follows its colour's
-noise, the drift it corrects is slow. Without colour there is
-nothing to align: :func:`refine_with_colors` is only called on coloured input.
+noise, the drift it corrects is slow.
+
+The same solver aligns on shape (``signal="shape"``, the tracker's last stage on every input,
+:attr:`pano4d.track.TrackSettings.shape`): ``c_t`` is then the scan's mean curvature
+(:func:`shape_signal`), fixed to the body as its albedo is and independent of the scan's
+meshing, without an exposure gain; on coloured input the colour alignment follows from the
+shape-aligned result (``docs/track.md``, step 6).
 """
 
 from __future__ import annotations
