@@ -63,6 +63,7 @@ from pano4d.io.mesh import Mesh
 from pano4d.ops.closest import ClosestPoint, barycentric_to_points
 from pano4d.ops.color import vertex_colors
 from pano4d.ops.device import numpy_blas_single_thread
+from pano4d.ops.normals import mesh_normals
 from pano4d.surface import Surface
 from pano4d.track.color import frame_reader
 from pano4d.track.register import finish
@@ -85,7 +86,7 @@ SHAPE_DENOISE_M = 0.005
 SIGNALS = ("color", "shape")
 
 
-def shape_signal(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+def shape_signal(vertices: np.ndarray, faces: np.ndarray, laplacian: tuple | None = None) -> np.ndarray:
     """A mesh's mean curvature as a field the alignment can slide on, as it slides on colour.
 
     ``H = (L x / m) . n / 2`` with the robust Laplacian ``L``, lumped mass ``m`` and
@@ -100,6 +101,8 @@ def shape_signal(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     ----------
     vertices, faces
         ``(V, 3)`` metres, ``(F, 3)``.
+    laplacian
+        The mesh's ``robust_laplacian.mesh_laplacian`` ``(L, M)``, when the caller has it.
 
     Returns
     -------
@@ -109,33 +112,40 @@ def shape_signal(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
 
     v = np.asarray(vertices, np.float64)
     f = np.asarray(faces, np.int64)
-    L, M = robust_laplacian.mesh_laplacian(v, f)
+    lap = laplacian if laplacian is not None else robust_laplacian.mesh_laplacian(v, f)
+    L, M = lap
     m = M.diagonal()
-    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])  # twice the area, outward for CCW
-    n = np.zeros_like(v)
-    for j in range(3):
-        np.add.at(n, f[:, j], fn)
-    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+    n = mesh_normals(v, f)[1]  # area-weighted, outward for counter-clockwise triangles
     h = 0.5 * np.einsum("vd,vd->v", (L @ v) / np.maximum(m, 1e-30)[:, None], n)
     h[m <= 0] = 0.0
     if float(np.dot(h, m)) < 0:  # wound inwards
         h = -h
-    h = smoothed_colors(v, f, h[:, None], [SHAPE_DENOISE_M])[0][:, 0]
+    h = smoothed_colors(v, f, h[:, None], [SHAPE_DENOISE_M], lap)[0][:, 0]
     return 0.5 + 0.5 * np.tanh(h / SHAPE_CURVATURE)[:, None]
 
 
-def surface_signal(mesh: Mesh | Surface, signal: str = "color") -> np.ndarray:
+def _laplacian(vertices: np.ndarray, faces: np.ndarray, signal: str, scales: Sequence[float]) -> tuple | None:
+    """The mesh's robust ``(L, M)`` where its signal or one of the scales needs it, else ``None``."""
+    if signal != "shape" and not any(s > 0 for s in scales):
+        return None
+    import robust_laplacian
+
+    return robust_laplacian.mesh_laplacian(np.asarray(vertices, np.float64), np.asarray(faces, np.int64))
+
+
+def surface_signal(mesh: Mesh | Surface, signal: str = "color", laplacian: tuple | None = None) -> np.ndarray:
     """``(V, C)`` what the alignment compares on a mesh: its colour (``(V, 3)``, sRGB in
-    [0, 1]: vertex colours, or the texture at the vertices) or :func:`shape_signal` (``(V, 1)``)."""
+    [0, 1]: vertex colours, or the texture at the vertices) or :func:`shape_signal` (``(V, 1)``;
+    ``laplacian``: the mesh's ``(L, M)``, when the caller has it)."""
     if signal == "shape":
-        return shape_signal(mesh.vertices, mesh.faces)
+        return shape_signal(mesh.vertices, mesh.faces, laplacian)
     if signal != "color":
         raise ValueError(f"signal must be one of {', '.join(SIGNALS)}, not {signal!r}")
     return vertex_colors(mesh)[:, :3]
 
 
-def smoothed_colors(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray, scales: Sequence[float]
-                    ) -> list[np.ndarray]:
+def smoothed_colors(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray, scales: Sequence[float],
+                    laplacian: tuple | None = None) -> list[np.ndarray]:
     """A mesh's vertex colours diffused over its surface at several scales.
 
     Parameters
@@ -148,6 +158,8 @@ def smoothed_colors(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray,
         Diffusion lengths ``sigma``, metres: ``(M + sigma^2 L) c' = M c`` with the robust
         Laplacian ``L`` and lumped mass ``M`` (``robust_laplacian``: scans need not be
         manifold); ``0`` returns the colours unchanged.
+    laplacian
+        The mesh's ``robust_laplacian.mesh_laplacian`` ``(L, M)``, when the caller has it.
 
     Returns
     -------
@@ -157,7 +169,7 @@ def smoothed_colors(vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray,
 
     c = np.asarray(colors, np.float64)
     out: list[np.ndarray] = []
-    lap = None
+    lap = laplacian
     for sigma in scales:
         if sigma <= 0:
             out.append(c.copy())
@@ -297,17 +309,16 @@ def align_frame(scan: Mesh, face: np.ndarray, bary: np.ndarray, reference_colors
     x = start
     if np.any(nodes):
         face, bary, x, _ = cp.query(start + weights @ nodes)
-    fn = np.cross(sv[sf[:, 1]] - sv[sf[:, 0]], sv[sf[:, 2]] - sv[sf[:, 0]])
-    fn /= np.maximum(np.linalg.norm(fn, axis=1, keepdims=True), 1e-30)
+    fn = mesh_normals(sv, sf)[0]
     w3 = sp.kron(weights, sp.eye(3), format="csr")  # (3V, 3K)
     w3t = w3.T.tocsr()  # products with a CSR transpose: a third faster than with the CSC view
     lap3 = sp.kron(node_lap, sp.eye(3), format="csr")
     per_node = v / k  # node terms weigh as much as the vertices a node carries
     br = np.repeat(np.arange(3 * v).reshape(v, 3), 3, axis=1).ravel()
     bc = np.tile(np.arange(3 * v).reshape(v, 3), (1, 3)).ravel()
-    scan_colors = surface_signal(scan, signal)
     if usable.sum() >= 3:
-        fields = smoothed_colors(sv, sf, scan_colors, opt.scales_m)
+        lap = _laplacian(sv, sf, signal, opt.scales_m)  # one for the scan's signal and its scales
+        fields = smoothed_colors(sv, sf, surface_signal(scan, signal, lap), opt.scales_m, lap)
         # every scale's gradients in one pass over the scan's triangles (the channels are independent)
         grads = np.split(vertex_gradients(sv, sf, np.concatenate(fields, axis=1)), len(fields), axis=1)
         for level, (c_s, grad) in enumerate(zip(fields, grads)):
@@ -492,8 +503,9 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
         raise ValueError(f"{ref_scan.name or f'frame {ref}'}: no colour")
     # the scan's kept vertices, unless it is the tracked reference already
     kept = tracked.scan_vertices() if len(ref_scan.vertices) != tracked.n_vertices else slice(None)
-    ref_colors = [c[kept] for c in smoothed_colors(ref_scan.vertices, ref_scan.faces, surface_signal(ref_scan, signal),
-                                                   opt.scales_m)]
+    lap = _laplacian(ref_scan.vertices, ref_scan.faces, signal, opt.scales_m)
+    ref_colors = [c[kept] for c in smoothed_colors(ref_scan.vertices, ref_scan.faces,
+                                                   surface_signal(ref_scan, signal, lap), opt.scales_m, lap)]
     basis = correction_basis(tracked.vertices[ref], tracked.faces, opt.node_spacing_m)
     adjacency = basis[1].copy()  # the node graph's neighbours, for the fold guard
     adjacency.setdiag(0)
@@ -562,8 +574,8 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
             for a in pending:
                 settle(a, steps)
     out.stats["visible"] = visible
-    out.stats["photometric" if signal == "color" else "shape_alignment"] = {"mean_mm": moved, "max_mm": largest, "nodes_scaled_back": scaled_back,
-                                "settings": asdict(opt)}
+    out.stats["photometric" if signal == "color" else "shape_alignment"] = {
+        "mean_mm": moved, "max_mm": largest, "nodes_scaled_back": scaled_back, "settings": asdict(opt)}
     return out
 
 
