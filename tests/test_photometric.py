@@ -1,6 +1,8 @@
 """Colour-guided refinement of tracked points (pano4d.track.photometric), on small spheres
 whose colour is fixed to the surface, and its shape-guided twin on a lobed sphere."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import trimesh
@@ -16,6 +18,7 @@ from pano4d.track.photometric import (
     temporal_kernel,
     vertex_gradients,
 )
+from pano4d.track.settings import shape_settings
 
 
 def _albedo(p: np.ndarray) -> np.ndarray:
@@ -284,5 +287,11 @@ def test_a_turned_grey_shape_is_slid_back_onto_its_curvature():
     assert max(crumpling(rv, rf, x).share for x in out.vertices) == 0.0
     np.testing.assert_array_equal(out.vertices[0], tr.vertices[0])
     assert len(out.stats["shape_alignment"]["mean_mm"]) == len(turns) and "photometric" not in out.stats
+    # the maps' outlier flags: the shape alignment reads the tracked points' confidence only,
+    # the colour's setting (skip_outliers) leaves every flagged vertex as tracked
+    flagged = replace(tr, outlier=np.ones_like(tr.outlier))
+    np.testing.assert_allclose(refine_with_colors(flagged, meshes, signal="shape").vertices, out.vertices, atol=1e-9)
+    skipped = refine_with_colors(flagged, meshes, replace(shape_settings(), skip_outliers=True), signal="shape")
+    np.testing.assert_allclose(skipped.vertices, tr.vertices, atol=1e-6)  # float32 vertices
     with pytest.raises(ValueError, match="signal must be one of"):
         refine_with_colors(tr, meshes, signal="depth")

@@ -20,7 +20,7 @@ nodes' correction) minimises
 - ``a_v`` the reference scan's colour at the vertex (smoothed the same way), ``g_t`` the
   frame's per-channel exposure / white-balance gain (the median ratio);
 - ``w_v`` a robust (Cauchy) weight of the colour residual, zero where the tracking flags the
-  vertex (low confidence, outlier): a merged contact or a hole shows another surface's
+  vertex (low confidence; for colour also the maps' outliers): a merged contact or a hole shows another surface's
   colour;
 - ``k`` (:data:`NORMAL_STIFFNESS`) holds each step ``d_v`` in the scan's tangent plane;
 - ``alpha`` keeps the nodes' correction smooth (a region slides as a whole, so a uniform patch
@@ -68,7 +68,7 @@ from pano4d.surface import Surface
 from pano4d.track.color import frame_reader
 from pano4d.track.register import finish
 from pano4d.track.segments import Segment
-from pano4d.track.settings import PhotometricSettings
+from pano4d.track.settings import PhotometricSettings, shape_settings
 from pano4d.track.tracker import Tracked
 
 #: A point's stiffness across its scan, relative to the colour term's median curvature.
@@ -440,7 +440,9 @@ def _align(tracked: Tracked, scan: Mesh, t: int, ref_colors: list[np.ndarray], b
         raise ValueError(f"{scan.name or f'frame {t}'}: no colour")
     if tracked.frame_face[t].max(initial=-1) >= scan.n_faces:
         raise ValueError(f"{scan.name or f'frame {t}'}: {scan.n_faces} faces, not the frame that was tracked")
-    usable = (tracked.confidence[t] >= opt.min_confidence) & ~tracked.outlier[t]
+    usable = tracked.confidence[t] >= opt.min_confidence
+    if opt.skip_outliers:
+        usable &= ~tracked.outlier[t]
     surface = Surface(scan.vertices, scan.faces, scan.name, validate=False)
     cp = surface.closest  # one index of the scan for the steps, the guard, the smoothing and the figures
     f, b, d, nodes = align_frame(scan, tracked.frame_face[t], tracked.frame_bary[t], ref_colors, basis, usable,
@@ -468,7 +470,8 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
         also be given as the tracked reference itself (its ``V`` vertices, the scan with its
         needle edges collapsed, as :func:`pano4d.track.track` holds it).
     settings
-        :class:`PhotometricSettings`.
+        :class:`PhotometricSettings` (``None``: its defaults for colour,
+        :func:`~pano4d.track.settings.shape_settings` for the shape).
     progress
         A progress bar.
     skip
@@ -493,7 +496,7 @@ def refine_with_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str]
     """
     from tqdm import tqdm
 
-    opt = settings or PhotometricSettings()
+    opt = settings or (shape_settings() if signal == "shape" else PhotometricSettings())
     n = tracked.n_frames
     get = frame_reader(frames, n)
 

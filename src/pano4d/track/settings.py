@@ -213,7 +213,12 @@ class PhotometricSettings:
     robust
         Colour residual (sRGB, [0, 1] scale) at which a vertex's weight halves.
     min_confidence
-        Vertices below this tracking confidence (or flagged outliers) take no colour term.
+        Vertices below this tracking confidence take no colour term.
+    skip_outliers
+        Vertices the tracking flags as outliers of the reference's maps take none either (a
+        merged contact or a hole shows another surface's colour). The shape alignment does not
+        skip them: the flags describe the per-frame maps, which the registration had already
+        set aside there, while the tracked point's confidence describes where it lies.
     smoothing_s
         Standard deviation, seconds, of the Gaussian over neighbouring frames with which each
         frame's correction is smoothed once they are aligned: a line fitted to the window's
@@ -240,6 +245,25 @@ class PhotometricSettings:
     robust: float = 0.05
     min_confidence: float = 0.5
     smoothing_s: float = 0.025
+    skip_outliers: bool = True
+
+
+def shape_settings() -> PhotometricSettings:
+    """The defaults of :attr:`TrackSettings.shape`: the colour alignment's solver with a coarser
+    first scale, denser nodes, a longer smoothing in time, and the maps' outliers kept.
+
+    On the shape-less tracked results of ``bench/track.py``'s spin kick, kick and twisting
+    dance (dev replays, 2026-12-24) against the colour's defaults, mean / p95 / worst frame cm
+    and jitter mm went 0.664 / 2.72 / 1.03 / 3.31 -> 0.649 / 2.64 / 0.99 / 2.91, 0.482 / 1.97 /
+    1.12 / 1.93 -> 0.462 / 1.77 / 0.99 / 1.77 and 0.527 / 2.46 / 1.50 / 1.77 -> 0.470 / 2.06 /
+    1.27 / 1.61 (``docs/track.md``, step 6). Each change alone: the 2 cm scale helped the
+    twisting dance (0.53 -> 0.51 cm) and nothing else; the 1.5 cm nodes helped all three but
+    raised the jitter by 0.1-0.2 mm, which the 0.05 s smoothing more than took back (0.08 s was
+    worse on both kicks); keeping the outliers helped a little everywhere (kick's worst frame
+    1.12 -> 1.06 cm). 1.2 cm nodes crumpled more (0.30 -> 0.43 % on the dance).
+    """
+    return PhotometricSettings(scales_m=(0.02, 0.008, 0.004, 0.0), node_spacing_m=0.015, smoothing_s=0.05,
+                               skip_outliers=False)
 
 
 @dataclass(frozen=True)
@@ -265,7 +289,8 @@ class TrackSettings:
         :class:`PhotometricSettings` of the shape alignment, the last stage of
         :func:`pano4d.track.track` on every input: the tracked points slid along each scan
         onto the reference's mean curvature (``refine_with_colors(..., signal="shape")``;
-        ``enabled`` turns it on, ``textured`` is not read). On the 48-frame grey-tracked
+        ``enabled`` turns it on, ``textured`` is not read; defaults :func:`shape_settings`).
+        With the colour's defaults, on the 48-frame grey-tracked
         boxing, kick and dance of ``bench/color.py`` (dev replays of the tracker's results,
         2026-12-24) it brought the mean error from 0.501 / 0.632 / 1.117 cm to 0.327 / 0.404 /
         0.690 cm at the same jitter and crumpling, for 1.4-1.7 s per frame.
@@ -276,7 +301,7 @@ class TrackSettings:
     register: RegisterSettings = field(default_factory=RegisterSettings)
     segments: SegmentSettings = field(default_factory=SegmentSettings)
     photometric: PhotometricSettings = field(default_factory=PhotometricSettings)
-    shape: PhotometricSettings = field(default_factory=PhotometricSettings)
+    shape: PhotometricSettings = field(default_factory=shape_settings)
 
     def to_json(self) -> dict:
         return asdict(self)
