@@ -250,19 +250,24 @@ class PhotometricSettings:
 
 def shape_settings() -> PhotometricSettings:
     """The defaults of :attr:`TrackSettings.shape`: the colour alignment's solver with a coarser
-    first scale, denser nodes, a longer smoothing in time, and the maps' outliers kept.
+    first scale (2 cm), denser nodes (1.5 cm), a longer smoothing in time (35 ms) and the maps'
+    outliers kept.
 
-    On the shape-less tracked results of ``bench/track.py``'s spin kick, kick and twisting
-    dance (dev replays, 2026-12-24) against the colour's defaults, mean / p95 / worst frame cm
-    and jitter mm went 0.664 / 2.72 / 1.03 / 3.31 -> 0.649 / 2.64 / 0.99 / 2.91, 0.482 / 1.97 /
-    1.12 / 1.93 -> 0.462 / 1.77 / 0.99 / 1.77 and 0.527 / 2.46 / 1.50 / 1.77 -> 0.470 / 2.06 /
-    1.27 / 1.61 (``docs/track.md``, step 6). Each change alone: the 2 cm scale helped the
-    twisting dance (0.53 -> 0.51 cm) and nothing else; the 1.5 cm nodes helped all three but
-    raised the jitter by 0.1-0.2 mm, which the 0.05 s smoothing more than took back (0.08 s was
-    worse on both kicks); keeping the outliers helped a little everywhere (kick's worst frame
-    1.12 -> 1.06 cm). 1.2 cm nodes crumpled more (0.30 -> 0.43 % on the dance).
+    Dev replays on the shape-less tracked results of ``bench/track.py``'s motions, 2026-12-24,
+    against the colour's defaults (mean / p95 / worst frame cm, jitter mm): spin kick 0.664 /
+    2.72 / 1.03 / 3.31 -> 0.647 / 2.64 / 1.00 / 3.03; kick 0.482 / 1.97 / 1.12 / 1.93 -> 0.461 /
+    1.77 / 0.99 / 1.81; the dance 0.259 / 0.71 / 0.51 / 1.50 -> 0.252 / 0.65 / 0.45 / 1.45, its
+    worst frame's crumpled triangles 0.09 -> 0.11 %; the jumping jacks with holes 0.294 / 0.85 /
+    0.50 / 3.0 -> 0.303 / 0.81 / 0.54 / 3.12 (``docs/track.md``, step 6). One change at a time:
+    the 2 cm scale helped the twisting dance (0.53 -> 0.51 cm) and nothing else; the 1.5 cm
+    nodes helped the kicks and the dances but raised the jitter by 0.1-0.2 mm and the dance's
+    crumpling; 1.2 cm nodes crumpled more (0.30 -> 0.43 % on the twisting dance). A longer
+    smoothing took the jitter back on the kicks and the twisting dance (50 ms: spin kick 3.54 ->
+    2.91 mm, 80 ms worse on both kicks) but cost the jumping jacks' fast arms (25 / 35 / 50 ms:
+    mean 0.297 / 0.303 / 0.313 cm, jitter 3.06 / 3.12 / 3.24 mm): 35 ms between them. Keeping the
+    outliers helped a little everywhere (kick's worst frame 1.12 -> 1.06 cm).
     """
-    return PhotometricSettings(scales_m=(0.02, 0.008, 0.004, 0.0), node_spacing_m=0.015, smoothing_s=0.05,
+    return PhotometricSettings(scales_m=(0.02, 0.008, 0.004, 0.0), node_spacing_m=0.015, smoothing_s=0.035,
                                skip_outliers=False)
 
 
