@@ -20,8 +20,8 @@ nodes' correction) minimises
 - ``a_v`` the reference scan's colour at the vertex (smoothed the same way), ``g_t`` the
   frame's per-channel exposure / white-balance gain (the median ratio);
 - ``w_v`` a robust (Cauchy) weight of the colour residual, zero where the tracking flags the
-  vertex (low confidence; for colour also the maps' outliers): a merged contact or a hole shows another surface's
-  colour;
+  vertex (low confidence; for colour also the maps' outliers): a merged contact or a hole
+  shows another surface's colour;
 - ``k`` (:data:`NORMAL_STIFFNESS`) holds each step ``d_v`` in the scan's tangent plane;
 - ``alpha`` keeps the nodes' correction smooth (a region slides as a whole, so a uniform patch
   of skin follows its textured neighbours), ``beta`` (light) close to the neighbouring
