@@ -115,6 +115,24 @@ def test_uv_predictors_take_only_uvs_decoded_before():
     assert (pred[:, 2] >= 0).mean() > 0.5  # most UVs have a parallelogram
 
 
+def _dirty_heap(seed: int) -> None:
+    """Leave the C heap's free blocks full of garbage, as a long process does (x264's macroblock
+    tree once read such memory: tests pass in a fresh process and fail late in a suite)."""
+    import ctypes
+
+    libc = ctypes.CDLL(None)
+    libc.malloc.restype = ctypes.c_void_p
+    libc.malloc.argtypes = [ctypes.c_size_t]
+    libc.free.argtypes = [ctypes.c_void_p]
+    rng = np.random.default_rng(seed)
+    sizes = rng.integers(16, 200_000, 2000)
+    blocks = [libc.malloc(int(n)) for n in sizes]
+    for p, n, v in zip(blocks, sizes, rng.integers(1, 255, len(blocks)), strict=True):
+        ctypes.memset(p, int(v), int(n))
+    for p in blocks:
+        libc.free(p)
+
+
 def _frames(n=6, size=64):
     """Smoothly moving colour frames (a texture whose lighting changes)."""
     y, x = np.mgrid[0:size, 0:size] / size
@@ -155,8 +173,10 @@ def test_video_round_trip_is_deterministic_and_meets_its_rate(codec):
 
     fr = _frames()
     a, rep = encode_video(lambda: iter(fr), len(fr), 64, 30.0, codec, quality=None)
-    b, _ = encode_video(lambda: iter(fr), len(fr), 64, 30.0, codec, quality=None)
-    assert a == b  # deterministic
+    for seed in range(3):
+        _dirty_heap(seed)  # an encoder that reads memory it never wrote gives other bytes now
+        b, _ = encode_video(lambda: iter(fr), len(fr), 64, 30.0, codec, quality=None)
+        assert a == b  # deterministic
     got = list(decode_video(a, len(fr), 64))
     assert len(got) == len(fr) and got[0].shape == (64, 64, 3)
     assert min(yuv_psnr(g.reshape(-1, 3) / 255.0, t.reshape(-1, 3) / 255.0)["y"] for g, t in zip(got, fr, strict=True)) > 30

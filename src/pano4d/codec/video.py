@@ -35,7 +35,11 @@ DEFAULT_CODEC = "libsvtav1"
 #: Fixed encoder settings: single thread count so the bytes are the same on every machine
 #: with the same FFmpeg build (deterministic), a slow-enough preset.
 _OPTIONS: dict[str, dict[str, str]] = {
-    "libx264": {"preset": "medium", "threads": "2", "x264-params": "log-level=error"},
+    # no macroblock tree: with it x264 (core 165, PyAV 18.1.1's wheel) reads memory it never
+    # wrote, so two encodes of the same frames differ once the heap holds old data (sides 64,
+    # 80-112, 160, 192 px after a heap filled with garbage: 2-8 distinct files in 6-8 encodes;
+    # with mbtree=0, or with rc-lookahead=0 or bframes=0, one). It failed the project's CI.
+    "libx264": {"preset": "medium", "threads": "2", "x264-params": "log-level=error:mbtree=0"},
     "libx265": {"preset": "medium", "x265-params": "log-level=error:pools=2:frame-threads=1"},
     # no temporal filtering: with it one frame in a mini-GOP came out 2-3 dB below the rest
     # (wave atlas, 20 frames: worst frame 33.9 -> 35.6 dB at 5 % more rate, equal mean)
