@@ -199,3 +199,26 @@ def test_batch_killed_and_resumed(scans, run_args, reference_run, tmp_path):
     assert "2 sequences run" in r.stdout, r.stdout
     _same_outputs(out / scans.name, reference_run)
     assert json.loads((out / second.name / "run.json").read_text())["figures"]["frames"] == 2
+
+
+def test_broadcast_is_tried_again_while_a_dead_worker_is_still_listed(monkeypatch):
+    """The race CI met: the scheduler's replicate raises ``KeyError`` naming a worker that was
+    just killed; the broadcast waits and tries again, and gives up (raising) after its tries."""
+    from pano4d.track import tracker
+
+    monkeypatch.setattr(tracker.time, "sleep", lambda s: None)
+
+    class Client:
+        def __init__(self, fails):
+            self.fails, self.calls = fails, []
+
+        def scatter(self, value, broadcast, hash):
+            self.calls.append((broadcast, hash))
+            if len(self.calls) <= self.fails:
+                raise KeyError("tcp://127.0.0.1:41567")
+            return f"future of {value}"
+
+    c = Client(2)
+    assert tracker._broadcast(c, "ctx") == "future of ctx" and c.calls == [(True, False)] * 3
+    with pytest.raises(KeyError, match="41567"):
+        tracker._broadcast(Client(9), "ctx", tries=3)

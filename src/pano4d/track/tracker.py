@@ -461,7 +461,7 @@ def _match_frames(ctx: ReferenceContext, surfaces: list[Surface], store: FrameSt
     else:
         from distributed import as_completed
 
-        shared = client.scatter(ctx, broadcast=True, hash=False)
+        shared = _broadcast(client, ctx)
 
         def arrays(n: int):
             nb = store.neighbours[n] if use_nb else -1
@@ -492,6 +492,22 @@ def _match_frames(ctx: ReferenceContext, surfaces: list[Surface], store: FrameSt
             top_up()
     if bar is not None:
         bar.close()
+
+
+def _broadcast(client, value, tries: int = 5, wait_s: float = 1.0):
+    """``client.scatter(value, broadcast=True)``, tried again while a worker that has just died
+    is still on the scheduler's list: the scheduler's ``replicate`` then raises a ``KeyError``
+    naming the dead worker's address (seen in CI with a worker killed mid-run), or the comm
+    to it closes (``CommClosedError``, an ``OSError``). The scheduler drops the worker within
+    its heartbeat, so a later try lands."""
+    for k in range(tries):
+        try:
+            return client.scatter(value, broadcast=True, hash=False)
+        except (KeyError, OSError):
+            if k == tries - 1:
+                raise
+            time.sleep(wait_s * (k + 1))
+    raise AssertionError("unreachable")
 
 
 @dataclass
