@@ -340,9 +340,12 @@ def tracking_accuracy(run_dir: Path, scans_dir: Path) -> dict:
 
     gt = load_ground_truth(scans_dir)
     out = {}
-    for name, path in (("tracked", run_dir / "work" / "anim_tracked.npz"), ("color_aligned", run_dir / "anim.npz")):
-        if not path.exists():
-            continue
+    plain = run_dir / "work" / "anim_tracked.npz"
+    # without the colour alignment (the default on textures) the run keeps no copy: its
+    # anim.npz is the tracker's own result
+    runs = (("tracked", plain), ("color_aligned", run_dir / "anim.npz")) if plain.exists() else \
+        (("tracked", run_dir / "anim.npz"),)
+    for name, path in runs:
         tr = load_tracked(path)
         truth = true_trajectories(gt, tr.reference, kept=tr.scan_vertices())
         x = tr.vertices.astype(np.float64)

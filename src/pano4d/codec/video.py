@@ -39,6 +39,8 @@ _OPTIONS: dict[str, dict[str, str]] = {
     # wrote, so two encodes of the same frames differ once the heap holds old data (sides 64,
     # 80-112, 160, 192 px after a heap filled with garbage: 2-8 distinct files in 6-8 encodes;
     # with mbtree=0, or with rc-lookahead=0 or bframes=0, one). It failed the project's CI.
+    # The cost: 1598 against 1284 kbit/s at 35.5 dB on the wave atlas (20 frames, 1024^2; a dev
+    # run of bench/texture_codec.py's measure with each setting), 1.24x; AV1 stays the default.
     "libx264": {"preset": "medium", "threads": "2", "x264-params": "log-level=error:mbtree=0"},
     "libx265": {"preset": "medium", "x265-params": "log-level=error:pools=2:frame-threads=1"},
     # no temporal filtering: with it one frame in a mini-GOP came out 2-3 dB below the rest
