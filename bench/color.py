@@ -196,7 +196,37 @@ def rate_curve(run_dir: Path, scans: list, rates: list[float]) -> list[dict]:
                         "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))})
             print(f"  colour ({sampling}) at {r} bpvf: {out[-1]['color_bpvf']:.3f} bpvf, Y {out[-1]['y_psnr_mean']:.2f} dB",
                   flush=True)
+    out.append(subdivided_ceiling(run_dir, scans))
     return out
+
+
+def subdivided_ceiling(run_dir: Path, scans: list, every: int = 4) -> dict:
+    """The fitted colour's ceiling with 4x the colour points: one colour per vertex of the
+    decoded mesh subdivided once (its vertices and edge midpoints), fitted to each scan's area
+    as the run fits its own vertices (:func:`pano4d.ops.color.fit_vertex_colors`), uncoded;
+    Y-PSNR at the scans' vertices on every ``every``-th frame. What carrying colour on finer
+    points than the vertices could reach (the stream does not do this)."""
+    import trimesh
+
+    from pano4d._atomic import load_npz
+    from pano4d.ops.closest import ClosestPoint
+    from pano4d.ops.color import FIT_SAMPLES_PER_VERTEX, fit_vertex_colors, surface_colors, surface_samples
+    from pano4d.pipeline import DECODED_COLOR_DISTANCE_M
+
+    dec = load_npz(run_dir / "decoded.npz")
+    ys, frames, points = [], list(range(0, len(scans), every)), 0
+    for n in frames:
+        s = scans[n]
+        v, f = trimesh.remesh.subdivide(dec["vertices"][n], dec["faces"])
+        pts, cols = surface_samples(s, FIT_SAMPLES_PER_VERTEX * s.n_vertices, seed=n)
+        face, bary, _, _ = ClosestPoint(np.asarray(s.vertices, np.float64), np.asarray(s.faces)).query(v)
+        c = fit_vertex_colors(v, f, pts, cols, surface_colors(s, face, bary), max_distance=DECODED_COLOR_DISTANCE_M)
+        ys.append(_psnr_at_scans(v[None], f, c[None], [s])[0])
+        points = len(v)
+    print(f"  colour uncoded, fitted on the mesh subdivided once: Y {np.mean(ys):.2f} dB", flush=True)
+    return {"sampling": f"fitted on the decoded mesh subdivided once ({points} points, one frame in {every})",
+            "target_color_bpvf": None, "color_bpvf": None, "uncoded": True, "frames": frames,
+            "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))}
 
 
 def fit_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: float, every: int = 4) -> list[dict]:
