@@ -209,6 +209,7 @@ def subdivided_ceiling(run_dir: Path, scans: list, every: int = 4) -> dict:
     import trimesh
 
     from pano4d._atomic import load_npz
+    from pano4d.eval.color import color_fidelity
     from pano4d.ops.closest import ClosestPoint
     from pano4d.ops.color import FIT_SAMPLES_PER_VERTEX, fit_vertex_colors, surface_colors, surface_samples
     from pano4d.pipeline import DECODED_COLOR_DISTANCE_M
@@ -221,7 +222,7 @@ def subdivided_ceiling(run_dir: Path, scans: list, every: int = 4) -> dict:
         pts, cols = surface_samples(s, FIT_SAMPLES_PER_VERTEX * s.n_vertices, seed=n)
         face, bary, _, _ = ClosestPoint(np.asarray(s.vertices, np.float64), np.asarray(s.faces)).query(v)
         c = fit_vertex_colors(v, f, pts, cols, surface_colors(s, face, bary), max_distance=DECODED_COLOR_DISTANCE_M)
-        ys.append(_psnr_at_scans(v[None], f, c[None], [s])[0])
+        ys.append(color_fidelity(v, f, c, s, seed=n)["y"])
         points = len(v)
     print(f"  colour uncoded, fitted on the mesh subdivided once: Y {np.mean(ys):.2f} dB", flush=True)
     return {"sampling": f"fitted on the decoded mesh subdivided once ({points} points, one frame in {every})",
