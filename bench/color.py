@@ -169,11 +169,11 @@ def _colors_at_decoded(run_dir: Path, scans: list, fit: bool = True, prior_weigh
                            fit_prior_weight=FIT_PRIOR_WEIGHT if prior_weight is None else prior_weight).colors
 
 
-def rate_curve(run_dir: Path, scans: list, rates: list[float]) -> list[dict]:
+def rate_curve(run_dir: Path, scans: list, rates: list[float], color_bpvf: float) -> list[dict]:
     """The run's colour coded again at several colour rates onto the run's geometry sections,
     measured on the run's decoded geometry; first, the colour uncoded (the ceiling the coder
     approaches), fitted (what the run codes) and point-sampled (before), and the point-sampled
-    colour coded at the same rates."""
+    colour coded at the same rates; last, :func:`subdivided_rows` at the run's ``color_bpvf``."""
     from pano4d._atomic import load_npz
     from pano4d.codec import EncodeOptions, add_colors, decode
 
@@ -196,38 +196,65 @@ def rate_curve(run_dir: Path, scans: list, rates: list[float]) -> list[dict]:
                         "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))})
             print(f"  colour ({sampling}) at {r} bpvf: {out[-1]['color_bpvf']:.3f} bpvf, Y {out[-1]['y_psnr_mean']:.2f} dB",
                   flush=True)
-    out.append(subdivided_ceiling(run_dir, scans))
+    out += subdivided_rows(run_dir, scans, color_bpvf)
     return out
 
 
-def subdivided_ceiling(run_dir: Path, scans: list, every: int = 4) -> dict:
-    """The fitted colour's ceiling with 4x the colour points: one colour per vertex of the
-    decoded mesh subdivided once (its vertices and edge midpoints), fitted to each scan's area
-    as the run fits its own vertices (:func:`pano4d.ops.color.fit_vertex_colors`), uncoded;
-    Y-PSNR at the scans' vertices on every ``every``-th frame. What carrying colour on finer
-    points than the vertices could reach (the stream does not do this)."""
-    import trimesh
-
+def subdivided_rows(run_dir: Path, scans: list, rate: float) -> list[dict]:
+    """Colour on 4x the points: one colour per vertex of the decoded mesh subdivided once (its
+    vertices and edge midpoints, :mod:`pano4d.ops.subdivide`), fitted to each scan's area as the
+    run fits its own vertices (:func:`pano4d.track.color.transfer_colors` with ``subdivide``,
+    unseen points filled from the neighbouring frames as the run's are); Y-PSNR at the scans'
+    vertices on the subdivided mesh. Three rows: (i) uncoded, fitted frame by frame; (ii)
+    uncoded, each midpoint's residual against the mean of its edge's ends replaced by its
+    mean over the frames (what one static detail layer on top of the vertices' trajectories
+    could carry); (iii) all ``V + E`` trajectories coded by the colour autoencoder at ``rate``
+    bits per *coarse* vertex and frame (the same bytes as the run's colour). The stream does not
+    do this; the rows say whether it should."""
     from pano4d._atomic import load_npz
+    from pano4d.codec import EncodeOptions, add_colors, decode, encode
     from pano4d.eval.color import color_fidelity
-    from pano4d.ops.closest import ClosestPoint
-    from pano4d.ops.color import FIT_SAMPLES_PER_VERTEX, fit_vertex_colors, surface_colors, surface_samples
+    from pano4d.io.animation import Animation
+    from pano4d.ops.color import rgb_to_ycbcr, ycbcr_to_rgb
+    from pano4d.ops.subdivide import mesh_edges, subdivide_faces, subdivide_values
     from pano4d.pipeline import DECODED_COLOR_DISTANCE_M
+    from pano4d.track import load_tracked
+    from pano4d.track.color import transfer_colors
 
     dec = load_npz(run_dir / "decoded.npz")
-    ys, frames, points = [], list(range(0, len(scans), every)), 0
-    for n in frames:
-        s = scans[n]
-        v, f = trimesh.remesh.subdivide(dec["vertices"][n], dec["faces"])
-        pts, cols = surface_samples(s, FIT_SAMPLES_PER_VERTEX * s.n_vertices, seed=n)
-        face, bary, _, _ = ClosestPoint(np.asarray(s.vertices, np.float64), np.asarray(s.faces)).query(v)
-        c = fit_vertex_colors(v, f, pts, cols, surface_colors(s, face, bary), max_distance=DECODED_COLOR_DISTANCE_M)
-        ys.append(color_fidelity(v, f, c, s, seed=n)["y"])
-        points = len(v)
-    print(f"  colour uncoded, fitted on the mesh subdivided once: Y {np.mean(ys):.2f} dB", flush=True)
-    return {"sampling": f"fitted on the decoded mesh subdivided once ({points} points, one frame in {every})",
-            "target_color_bpvf": None, "color_bpvf": None, "uncoded": True, "frames": frames,
-            "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))}
+    dv, faces = dec["vertices"], dec["faces"]
+    n_frames, v = dv.shape[:2]
+    edges, face_edges = mesh_edges(faces)
+    sub_v, sub_f = subdivide_values(dv, edges), subdivide_faces(faces, v, face_edges)
+    tr = load_tracked(run_dir / "anim.npz")
+    seen = load_npz(run_dir / "work" / "colors.npz")["seen"]
+    col = transfer_colors(tr, scans, at=dv, seen=seen, max_distance=DECODED_COLOR_DISTANCE_M, fit=True,
+                          subdivide=True).colors
+
+    def measure(c: np.ndarray) -> dict:
+        ys = [color_fidelity(sub_v[n], sub_f, c[n], scans[n], seed=n)["y"] for n in range(n_frames)]
+        return {"y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))}
+
+    label = f"fitted on the decoded mesh subdivided once ({v + len(edges)} points)"
+    rows = [{"sampling": label + ", per frame", "target_color_bpvf": None, "color_bpvf": None, "uncoded": True,
+             **measure(col)}]
+    ycc = rgb_to_ycbcr(col)
+    mean_ends = 0.5 * (ycc[:, edges[:, 0]] + ycc[:, edges[:, 1]])
+    static = ycc.copy()
+    static[:, v:] = mean_ends + (ycc[:, v:] - mean_ends).mean(axis=0, keepdims=True)
+    rows.append({"sampling": label + ", midpoints' residual fixed over the frames", "target_color_bpvf": None,
+                 "color_bpvf": None, "uncoded": True, **measure(np.clip(ycbcr_to_rgb(static), 0, 1))})
+    # a stream of the subdivided mesh (its geometry barely trained: only its connectivity and
+    # vertex order serve here), then its colour at the run's bytes
+    geo, _ = encode(Animation(sub_f, sub_v.astype(np.float32), 30.0),
+                    EncodeOptions(code_size=4, iterations=100, finetune_iterations=10, device="cpu"))
+    stream, rep = add_colors(geo, col, EncodeOptions(bpvf=rate * v / (v + len(edges)), device="cpu"))
+    rows.append({"sampling": label + ", all trajectories coded", "target_color_bpvf": rate,
+                 "color_bpvf": 8.0 * rep.n_bytes / (v * n_frames), **measure(decode(stream).colors)})
+    for r in rows:
+        rate_txt = "" if r["color_bpvf"] is None else f"{r['color_bpvf']:.3f} bpvf, "
+        print(f"  colour {r['sampling']}: {rate_txt}Y {r['y_psnr_mean']:.2f} dB", flush=True)
+    return rows
 
 
 def fit_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: float, every: int = 4) -> list[dict]:
@@ -449,7 +476,7 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
         if cache.exists():
             row.update(json.loads(cache.read_text()))
         else:
-            cur = {"rate_curve": rate_curve(run_dir, scans, [0.4, 0.8, 1.6, 3.2]),
+            cur = {"rate_curve": rate_curve(run_dir, scans, [0.4, 0.8, 1.6, 3.2], color_bpvf),
                    "pca": pca_curve(run_dir, scans, [3, 6, 12])}
             cache.write_text(json.dumps(cur))
             row.update(cur)

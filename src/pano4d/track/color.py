@@ -148,7 +148,7 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
                     min_confidence: float = MIN_CONFIDENCE, max_distance: float = MAX_DISTANCE_M,
                     progress: bool = False, skip: Sequence[int] = (), at: np.ndarray | None = None,
                     seen: np.ndarray | None = None, fit: bool = False,
-                    fit_prior_weight: float = FIT_PRIOR_WEIGHT) -> TrackedColors:
+                    fit_prior_weight: float = FIT_PRIOR_WEIGHT, subdivide: bool = False) -> TrackedColors:
     """The scans' colours carried by the tracked vertices (module docstring).
 
     Parameters
@@ -183,10 +183,16 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
     fit_prior_weight
         The fit's pull towards the point-sampled colour
         (:data:`~pano4d.ops.color.FIT_PRIOR_WEIGHT`).
+    subdivide
+        With ``at``: colour the mesh subdivided once instead (:mod:`pano4d.ops.subdivide`: the
+        ``V`` vertices, then the ``E`` edge midpoints), four times the points, what the stream's
+        colour detail carries (:func:`pano4d.codec.add_colors`). A midpoint counts as seen where
+        both its ends do and its own surface point is near.
 
     Returns
     -------
     TrackedColors
+        ``(N, V, 3)`` colours (``(N, V + E, 3)`` with ``subdivide``).
 
     Raises
     ------
@@ -197,6 +203,21 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
 
     N, V = tracked.n_frames, tracked.n_vertices
     get = frame_reader(frames, N)
+    faces, conf, outlier = tracked.faces, tracked.confidence, tracked.outlier
+    if subdivide:
+        from pano4d.ops.subdivide import mesh_edges, subdivide_faces, subdivide_values
+
+        if at is None:
+            raise ValueError("subdivide needs at= (the positions to subdivide)")
+        edges, face_edges = mesh_edges(tracked.faces)
+        faces = subdivide_faces(tracked.faces, V, face_edges)
+        at = subdivide_values(np.asarray(at), edges)
+        conf = np.concatenate([conf, np.minimum(conf[:, edges[:, 0]], conf[:, edges[:, 1]])], axis=1)
+        outlier = np.concatenate([outlier, outlier[:, edges[:, 0]] | outlier[:, edges[:, 1]]], axis=1)
+        if seen is not None:
+            seen = np.asarray(seen, bool)
+            seen = np.concatenate([seen, seen[:, edges[:, 0]] & seen[:, edges[:, 1]]], axis=1)
+        V += len(edges)
     colors = np.zeros((N, V, 3), np.float32)
     ok = np.zeros((N, V), bool)
     kinds = set()
@@ -220,9 +241,9 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
         colors[n] = surface_colors(m, f, b)
         if fit:
             pts, cols = surface_samples(m, FIT_SAMPLES_PER_VERTEX * m.n_vertices, seed=n)
-            colors[n] = fit_vertex_colors(tracked.vertices[n] if at is None else at[n], tracked.faces, pts, cols,
+            colors[n] = fit_vertex_colors(tracked.vertices[n] if at is None else at[n], faces, pts, cols,
                                           colors[n], prior_weight=fit_prior_weight, max_distance=max_distance)
-        ok[n] = (tracked.confidence[n] >= min_confidence) & ~tracked.outlier[n] & (dist <= max_distance)
+        ok[n] = (conf[n] >= min_confidence) & ~outlier[n] & (dist <= max_distance)
     if seen is not None:
         ok &= np.asarray(seen, bool)
     filled = fill_unseen(colors, ok, tracked.vertices if at is None else at)
