@@ -173,7 +173,7 @@ def rate_curve(run_dir: Path, scans: list, rates: list[float], color_bpvf: float
     """The run's colour coded again at several colour rates onto the run's geometry sections,
     measured on the run's decoded geometry; first, the colour uncoded (the ceiling the coder
     approaches), fitted (what the run codes) and point-sampled (before), and the point-sampled
-    colour coded at the same rates; last, :func:`subdivided_rows` at the run's ``color_bpvf``."""
+    colour coded at the same rates; last, :func:`static_row` and :func:`subdivided_rows` (at the run's ``color_bpvf``)."""
     from pano4d._atomic import load_npz
     from pano4d.codec import EncodeOptions, add_colors, decode
 
@@ -196,6 +196,7 @@ def rate_curve(run_dir: Path, scans: list, rates: list[float], color_bpvf: float
                         "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))})
             print(f"  colour ({sampling}) at {r} bpvf: {out[-1]['color_bpvf']:.3f} bpvf, Y {out[-1]['y_psnr_mean']:.2f} dB",
                   flush=True)
+    out.append(static_row(run_dir, scans))
     out += subdivided_rows(run_dir, scans, color_bpvf)
     return out
 
@@ -255,6 +256,32 @@ def subdivided_rows(run_dir: Path, scans: list, rate: float) -> list[dict]:
         rate_txt = "" if r["color_bpvf"] is None else f"{r['color_bpvf']:.3f} bpvf, "
         print(f"  colour {r['sampling']}: {rate_txt}Y {r['y_psnr_mean']:.2f} dB", flush=True)
     return rows
+
+
+def static_row(run_dir: Path, scans: list) -> dict:
+    """How much of the run's fitted colour changes from frame to frame at a decoded vertex:
+    each vertex's Y'CbCr fixed over the frames (its mean, the luma under each frame's mean
+    luma gain: the camera's flicker), uncoded, against the scans; and the spread of the fitted
+    luma over the frames at a vertex (its standard deviation, RMS over the vertices; 8-bit units). A body's albedo is fixed to its surface,
+    so what changes is where on the body each vertex's point lies (the tracking's drift, and
+    the geometry's coding error, whose decoded vertices the colour is fitted at)."""
+    from pano4d._atomic import load_npz
+    from pano4d.ops.color import rgb_to_ycbcr, ycbcr_to_rgb
+
+    dec = load_npz(run_dir / "decoded.npz")
+    col = _colors_at_decoded(run_dir, scans)
+    ycc = rgb_to_ycbcr(col)
+    gain = ycc[..., 0].mean(axis=1) / ycc[..., 0].mean()  # (N,)
+    fixed = ycc.copy()
+    fixed[..., 0] = (ycc[..., 0] / gain[:, None]).mean(axis=0)[None] * gain[:, None]
+    fixed[..., 1:] = ycc[..., 1:].mean(axis=0)[None]
+    ys = _psnr_at_scans(dec["vertices"], dec["faces"], np.clip(ycbcr_to_rgb(fixed), 0, 1), scans)
+    spread = float(255 * np.sqrt((ycc[..., 0] / gain[:, None]).var(axis=0).mean()))  # RMS over the vertices
+    print(f"  colour fixed over the frames per vertex (x the frame's gain): Y {np.mean(ys):.2f} dB; the fitted luma "
+          f"moves {spread:.2f} / 255 at a vertex over the frames", flush=True)
+    return {"sampling": "fitted, each vertex's colour fixed over the frames (x the frame's luma gain)",
+            "target_color_bpvf": None, "color_bpvf": None, "uncoded": True, "luma_spread_8bit": spread,
+            "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))}
 
 
 def fit_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: float, every: int = 4) -> list[dict]:
@@ -547,7 +574,10 @@ def _md(res: dict) -> str:
             for c in r["rate_curve"]:
                 how = c.get("sampling", "point-sampled")
                 if c.get("uncoded"):
-                    lines.append(f"| uncoded colour, {how} (the ceiling) | — | "
+                    what = " (the ceiling)" if how in ("fitted", "point-sampled") else ""
+                    if "luma_spread_8bit" in c:
+                        what = f" (the fitted luma moves {c['luma_spread_8bit']:.1f} / 255 RMS at a vertex over the frames)"
+                    lines.append(f"| uncoded colour, {how}{what} | — | "
                                  f"{c['y_psnr_mean']:.2f} / {c['y_psnr_min']:.2f} |")
                     continue
                 lines.append(f"| pano4d colour AE, {how} (target {c['target_color_bpvf']}) | {c['color_bpvf']:.3f} | "

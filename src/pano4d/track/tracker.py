@@ -500,14 +500,12 @@ def _broadcast(client, value, tries: int = 5, wait_s: float = 1.0):
     naming the dead worker's address (seen in CI with a worker killed mid-run), or the comm
     to it closes (``CommClosedError``, an ``OSError``). The scheduler drops the worker within
     its heartbeat, so a later try lands."""
-    for k in range(tries):
+    for k in range(tries - 1):
         try:
             return client.scatter(value, broadcast=True, hash=False)
         except (KeyError, OSError):
-            if k == tries - 1:
-                raise
             time.sleep(wait_s * (k + 1))
-    raise AssertionError("unreachable")
+    return client.scatter(value, broadcast=True, hash=False)  # the last try raises what it meets
 
 
 @dataclass
