@@ -169,11 +169,13 @@ def _colors_at_decoded(run_dir: Path, scans: list, fit: bool = True, prior_weigh
                            fit_prior_weight=FIT_PRIOR_WEIGHT if prior_weight is None else prior_weight).colors
 
 
-def rate_curve(run_dir: Path, scans: list, rates: list[float], color_bpvf: float) -> list[dict]:
+def rate_curve(run_dir: Path, scans: list, rates: list[float], color_bpvf: float,
+               scans_dir: Path | None = None) -> list[dict]:
     """The run's colour coded again at several colour rates onto the run's geometry sections,
     measured on the run's decoded geometry; first, the colour uncoded (the ceiling the coder
     approaches), fitted (what the run codes) and point-sampled (before), and the point-sampled
-    colour coded at the same rates; last, :func:`static_row` and :func:`subdivided_rows` (at the run's ``color_bpvf``)."""
+    colour coded at the same rates; last, :func:`static_row`, :func:`subdivided_rows` (at the
+    run's ``color_bpvf``) and, with the ground truth in ``scans_dir``, :func:`truth_rows`."""
     from pano4d._atomic import load_npz
     from pano4d.codec import EncodeOptions, add_colors, decode
 
@@ -198,6 +200,8 @@ def rate_curve(run_dir: Path, scans: list, rates: list[float], color_bpvf: float
                   flush=True)
     out.append(static_row(run_dir, scans))
     out += subdivided_rows(run_dir, scans, color_bpvf)
+    if scans_dir is not None and (scans_dir / "groundtruth.npz").exists():
+        out += truth_rows(run_dir, scans, scans_dir, color_bpvf)
     return out
 
 
@@ -282,6 +286,52 @@ def static_row(run_dir: Path, scans: list) -> dict:
     return {"sampling": "fitted, each vertex's colour fixed over the frames (x the frame's luma gain)",
             "target_color_bpvf": None, "color_bpvf": None, "uncoded": True, "luma_spread_8bit": spread,
             "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))}
+
+
+def truth_rows(run_dir: Path, scans: list, scans_dir: Path, rate: float) -> list[dict]:
+    """The colour with no drift: fitted as the run fits it, but at the ground truth's points of
+    the reference's vertices in every frame (where the tracked vertices should be) instead of
+    the decoded ones; uncoded, fixed over the frames as :func:`static_row` fixes it, and coded at
+    ``rate`` onto the run's geometry sections. Measured at the scans' vertices on that true mesh.
+    What perfect tracking (and a geometry coded without error) would give the colour."""
+    sys.path.insert(0, str(ROOT / "bench"))
+    from track import true_trajectories
+
+    from pano4d._atomic import load_npz
+    from pano4d.codec import EncodeOptions, add_colors, decode
+    from pano4d.ops.color import rgb_to_ycbcr, ycbcr_to_rgb
+    from pano4d.pipeline import DECODED_COLOR_DISTANCE_M
+    from pano4d.synth import load_ground_truth
+    from pano4d.track import load_tracked
+    from pano4d.track.color import transfer_colors
+
+    tr = load_tracked(run_dir / "anim.npz")
+    truth = true_trajectories(load_ground_truth(scans_dir), tr.reference, kept=tr.scan_vertices()).astype(np.float32)
+    seen = load_npz(run_dir / "work" / "colors.npz")["seen"]
+    col = transfer_colors(tr, scans, at=truth, seen=seen, max_distance=DECODED_COLOR_DISTANCE_M, fit=True).colors
+
+    def measure(c: np.ndarray) -> dict:
+        ys = _psnr_at_scans(truth, tr.faces, c, scans)
+        return {"y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))}
+
+    ycc = rgb_to_ycbcr(col)
+    gain = ycc[..., 0].mean(axis=1) / ycc[..., 0].mean()
+    fixed = ycc.copy()
+    fixed[..., 0] = (ycc[..., 0] / gain[:, None]).mean(axis=0)[None] * gain[:, None]
+    fixed[..., 1:] = ycc[..., 1:].mean(axis=0)[None]
+    spread = float(255 * np.sqrt((ycc[..., 0] / gain[:, None]).var(axis=0).mean()))
+    stream, rep = add_colors((run_dir / "sequence.p4d").read_bytes(), col, EncodeOptions(bpvf=rate, device="cpu"))
+    label = "fitted at the ground truth's points (no drift)"
+    rows = [{"sampling": label, "target_color_bpvf": None, "color_bpvf": None, "uncoded": True, **measure(col)},
+            {"sampling": label + ", each vertex's colour fixed over the frames (x the frame's luma gain)",
+             "target_color_bpvf": None, "color_bpvf": None, "uncoded": True, "luma_spread_8bit": spread,
+             **measure(np.clip(ycbcr_to_rgb(fixed), 0, 1))},
+            {"sampling": label, "target_color_bpvf": rate, "color_bpvf": 8.0 * rep.n_bytes / (col.shape[0] * col.shape[1]),
+             **measure(decode(stream).colors)}]
+    for r in rows:
+        rate_txt = "" if r["color_bpvf"] is None else f"{r['color_bpvf']:.3f} bpvf, "
+        print(f"  colour {r['sampling']}: {rate_txt}Y {r['y_psnr_mean']:.2f} dB", flush=True)
+    return rows
 
 
 def fit_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: float, every: int = 4) -> list[dict]:
@@ -503,7 +553,7 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
         if cache.exists():
             row.update(json.loads(cache.read_text()))
         else:
-            cur = {"rate_curve": rate_curve(run_dir, scans, [0.4, 0.8, 1.6, 3.2], color_bpvf),
+            cur = {"rate_curve": rate_curve(run_dir, scans, [0.4, 0.8, 1.6, 3.2], color_bpvf, folder / "scans"),
                    "pca": pca_curve(run_dir, scans, [3, 6, 12])}
             cache.write_text(json.dumps(cur))
             row.update(cur)
