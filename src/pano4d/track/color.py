@@ -185,9 +185,9 @@ def transfer_colors(tracked: Tracked, frames: Sequence[str | os.PathLike[str] | 
         (:data:`~pano4d.ops.color.FIT_PRIOR_WEIGHT`).
     subdivide
         With ``at``: colour the mesh subdivided once instead (:mod:`pano4d.ops.subdivide`: the
-        ``V`` vertices, then the ``E`` edge midpoints), four times the points, what the stream's
-        colour detail carries (:func:`pano4d.codec.add_colors`). A midpoint counts as seen where
-        both its ends do and its own surface point is near.
+        ``V`` vertices, then the ``E`` edge midpoints), four times the points (``bench/color.py``
+        measures what that would give; the stream carries one colour per vertex). A midpoint
+        counts as seen where both its ends do and its own surface point is near.
 
     Returns
     -------
