@@ -182,8 +182,10 @@ def rate_curve(run_dir: Path, scans: list, rates: list[float], color_bpvf: float
     base = (run_dir / "sequence.p4d").read_bytes()
     dec = load_npz(run_dir / "decoded.npz")
     out = []
+    fitted = None
     for fit in (True, False):
         col = _colors_at_decoded(run_dir, scans, fit=fit)
+        fitted = col if fit else fitted
         vf = col.shape[0] * col.shape[1]
         sampling = "fitted" if fit else "point-sampled"
         ys = _psnr_at_scans(dec["vertices"], dec["faces"], col, scans)
@@ -198,11 +200,33 @@ def rate_curve(run_dir: Path, scans: list, rates: list[float], color_bpvf: float
                         "y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))})
             print(f"  colour ({sampling}) at {r} bpvf: {out[-1]['color_bpvf']:.3f} bpvf, Y {out[-1]['y_psnr_mean']:.2f} dB",
                   flush=True)
-    out.append(static_row(run_dir, scans))
+    out.append(static_row(run_dir, scans, fitted))
     out += subdivided_rows(run_dir, scans, color_bpvf)
     if scans_dir is not None and (scans_dir / "groundtruth.npz").exists():
         out += truth_rows(run_dir, scans, scans_dir, color_bpvf)
     return out
+
+
+def _fixed_over_frames(col: np.ndarray) -> tuple[np.ndarray, float]:
+    """``(N, V, 3)`` colours with each vertex's Y'CbCr fixed over the frames (its mean; the luma
+    under each frame's mean luma gain, the camera's flicker), as sRGB in [0, 1]; and the spread
+    of the luma over the frames at a vertex (its standard deviation, RMS over the vertices;
+    8-bit units)."""
+    from pano4d.ops.color import rgb_to_ycbcr, ycbcr_to_rgb
+
+    ycc = rgb_to_ycbcr(col)
+    gain = ycc[..., 0].mean(axis=1) / ycc[..., 0].mean()  # (N,)
+    fixed = ycc.copy()
+    fixed[..., 0] = (ycc[..., 0] / gain[:, None]).mean(axis=0)[None] * gain[:, None]
+    fixed[..., 1:] = ycc[..., 1:].mean(axis=0)[None]
+    spread = float(255 * np.sqrt((ycc[..., 0] / gain[:, None]).var(axis=0).mean()))
+    return np.clip(ycbcr_to_rgb(fixed), 0, 1), spread
+
+
+def _print_rows(rows: list[dict]) -> None:
+    for r in rows:
+        rate_txt = "" if r["color_bpvf"] is None else f"{r['color_bpvf']:.3f} bpvf, "
+        print(f"  colour {r['sampling']}: {rate_txt}Y {r['y_psnr_mean']:.2f} dB", flush=True)
 
 
 def subdivided_rows(run_dir: Path, scans: list, rate: float) -> list[dict]:
@@ -256,31 +280,22 @@ def subdivided_rows(run_dir: Path, scans: list, rate: float) -> list[dict]:
     stream, rep = add_colors(geo, col, EncodeOptions(bpvf=rate * v / (v + len(edges)), device="cpu"))
     rows.append({"sampling": label + ", all trajectories coded", "target_color_bpvf": rate,
                  "color_bpvf": 8.0 * rep.n_bytes / (v * n_frames), **measure(decode(stream).colors)})
-    for r in rows:
-        rate_txt = "" if r["color_bpvf"] is None else f"{r['color_bpvf']:.3f} bpvf, "
-        print(f"  colour {r['sampling']}: {rate_txt}Y {r['y_psnr_mean']:.2f} dB", flush=True)
+    _print_rows(rows)
     return rows
 
 
-def static_row(run_dir: Path, scans: list) -> dict:
-    """How much of the run's fitted colour changes from frame to frame at a decoded vertex:
-    each vertex's Y'CbCr fixed over the frames (its mean, the luma under each frame's mean
-    luma gain: the camera's flicker), uncoded, against the scans; and the spread of the fitted
-    luma over the frames at a vertex (its standard deviation, RMS over the vertices; 8-bit units). A body's albedo is fixed to its surface,
-    so what changes is where on the body each vertex's point lies (the tracking's drift, and
-    the geometry's coding error, whose decoded vertices the colour is fitted at)."""
+def static_row(run_dir: Path, scans: list, col: np.ndarray) -> dict:
+    """How much of the run's fitted colour (``col (N, V, 3)``, :func:`_colors_at_decoded`)
+    changes from frame to frame at a decoded vertex: that colour fixed over the frames
+    (:func:`_fixed_over_frames`), uncoded, against the scans, and the luma's spread over the
+    frames at a vertex. A body's albedo is fixed to its surface, so what changes is where on
+    the body each vertex's point lies, and how each scan samples the albedo there
+    (:func:`truth_rows` tells the two apart)."""
     from pano4d._atomic import load_npz
-    from pano4d.ops.color import rgb_to_ycbcr, ycbcr_to_rgb
 
     dec = load_npz(run_dir / "decoded.npz")
-    col = _colors_at_decoded(run_dir, scans)
-    ycc = rgb_to_ycbcr(col)
-    gain = ycc[..., 0].mean(axis=1) / ycc[..., 0].mean()  # (N,)
-    fixed = ycc.copy()
-    fixed[..., 0] = (ycc[..., 0] / gain[:, None]).mean(axis=0)[None] * gain[:, None]
-    fixed[..., 1:] = ycc[..., 1:].mean(axis=0)[None]
-    ys = _psnr_at_scans(dec["vertices"], dec["faces"], np.clip(ycbcr_to_rgb(fixed), 0, 1), scans)
-    spread = float(255 * np.sqrt((ycc[..., 0] / gain[:, None]).var(axis=0).mean()))  # RMS over the vertices
+    fixed, spread = _fixed_over_frames(col)
+    ys = _psnr_at_scans(dec["vertices"], dec["faces"], fixed, scans)
     print(f"  colour fixed over the frames per vertex (x the frame's gain): Y {np.mean(ys):.2f} dB; the fitted luma "
           f"moves {spread:.2f} / 255 at a vertex over the frames", flush=True)
     return {"sampling": "fitted, each vertex's colour fixed over the frames (x the frame's luma gain)",
@@ -291,7 +306,7 @@ def static_row(run_dir: Path, scans: list) -> dict:
 def truth_rows(run_dir: Path, scans: list, scans_dir: Path, rate: float) -> list[dict]:
     """The colour with no drift: fitted as the run fits it, but at the ground truth's points of
     the reference's vertices in every frame (where the tracked vertices should be) instead of
-    the decoded ones; uncoded, fixed over the frames as :func:`static_row` fixes it, and coded at
+    the decoded ones; uncoded, fixed over the frames (:func:`_fixed_over_frames`), and coded at
     ``rate`` onto the run's geometry sections. Measured at the scans' vertices on that true mesh.
     What perfect tracking (and a geometry coded without error) would give the colour."""
     sys.path.insert(0, str(ROOT / "bench"))
@@ -299,7 +314,6 @@ def truth_rows(run_dir: Path, scans: list, scans_dir: Path, rate: float) -> list
 
     from pano4d._atomic import load_npz
     from pano4d.codec import EncodeOptions, add_colors, decode
-    from pano4d.ops.color import rgb_to_ycbcr, ycbcr_to_rgb
     from pano4d.pipeline import DECODED_COLOR_DISTANCE_M
     from pano4d.synth import load_ground_truth
     from pano4d.track import load_tracked
@@ -314,23 +328,16 @@ def truth_rows(run_dir: Path, scans: list, scans_dir: Path, rate: float) -> list
         ys = _psnr_at_scans(truth, tr.faces, c, scans)
         return {"y_psnr_mean": float(np.mean(ys)), "y_psnr_min": float(np.min(ys))}
 
-    ycc = rgb_to_ycbcr(col)
-    gain = ycc[..., 0].mean(axis=1) / ycc[..., 0].mean()
-    fixed = ycc.copy()
-    fixed[..., 0] = (ycc[..., 0] / gain[:, None]).mean(axis=0)[None] * gain[:, None]
-    fixed[..., 1:] = ycc[..., 1:].mean(axis=0)[None]
-    spread = float(255 * np.sqrt((ycc[..., 0] / gain[:, None]).var(axis=0).mean()))
+    fixed, spread = _fixed_over_frames(col)
     stream, rep = add_colors((run_dir / "sequence.p4d").read_bytes(), col, EncodeOptions(bpvf=rate, device="cpu"))
     label = "fitted at the ground truth's points (no drift)"
     rows = [{"sampling": label, "target_color_bpvf": None, "color_bpvf": None, "uncoded": True, **measure(col)},
             {"sampling": label + ", each vertex's colour fixed over the frames (x the frame's luma gain)",
              "target_color_bpvf": None, "color_bpvf": None, "uncoded": True, "luma_spread_8bit": spread,
-             **measure(np.clip(ycbcr_to_rgb(fixed), 0, 1))},
+             **measure(fixed)},
             {"sampling": label, "target_color_bpvf": rate, "color_bpvf": 8.0 * rep.n_bytes / (col.shape[0] * col.shape[1]),
              **measure(decode(stream).colors)}]
-    for r in rows:
-        rate_txt = "" if r["color_bpvf"] is None else f"{r['color_bpvf']:.3f} bpvf, "
-        print(f"  colour {r['sampling']}: {rate_txt}Y {r['y_psnr_mean']:.2f} dB", flush=True)
+    _print_rows(rows)
     return rows
 
 
