@@ -257,6 +257,45 @@ def test_transfer_carries_known_colours_and_fills_a_hole_from_the_neighbours():
     assert got.filled_share == pytest.approx(patch.sum() / (5 * len(ref.vertices)))
 
 
+def test_transfer_onto_the_subdivided_mesh():
+    """transfer_colors(subdivide=True): every vertex and edge midpoint of the mesh at ``at``
+    takes the frame's colour at its closest scan point; a midpoint is unseen where one of its
+    ends is (its colour then comes from the neighbouring frames)."""
+    from pano4d.io.mesh import Mesh
+    from pano4d.ops.subdivide import mesh_edges, subdivide_values
+    from pano4d.track.color import transfer_colors
+
+    def field(p):
+        return np.clip(0.5 + 0.4 * np.stack([np.sin(9 * p[:, 0]), np.cos(7 * p[:, 1]), np.sin(8 * p[:, 2])], 1), 0, 1)
+
+    ref = trimesh.creation.icosphere(3, radius=0.3)
+    rv = np.asarray(ref.vertices)
+    offsets = [np.array([0.04 * n, 0.0, 0.0]) for n in range(4)]
+    frames, meshes = [], []
+    for n, o in enumerate(offsets):
+        fr = trimesh.creation.icosphere(4, radius=0.3)
+        fr.apply_transform(trimesh.transformations.rotation_matrix(0.4 * n, [0, 0, 1]))
+        fr.apply_translation(o)
+        frames.append(fr)
+        v = np.asarray(fr.vertices)
+        meshes.append(Mesh(v, np.asarray(fr.faces), f"f{n}", colors=field(v - o).astype(np.float32)))
+    tr = _tracked_on(frames, ref, offsets)
+    patch = rv[:, 0] > 0.2
+    tr.confidence[2, patch] = 0.1
+    edges, _ = mesh_edges(np.asarray(ref.faces))
+    got = transfer_colors(tr, meshes, at=tr.vertices, subdivide=True)
+    assert got.colors.shape == (4, len(rv) + len(edges), 3) and got.seen.shape == got.colors.shape[:2]
+    for n in (0, 1, 3):
+        truth = field(subdivide_values(rv, edges))
+        assert np.abs(got.colors[n] - truth).max() < 0.03, n
+    mid_patch = patch[edges[:, 0]] | patch[edges[:, 1]]
+    assert not got.seen[2, len(rv):][mid_patch].any() and got.seen[2, len(rv):][~mid_patch].all()
+    np.testing.assert_allclose(got.colors[2, len(rv):][mid_patch],
+                               0.5 * (got.colors[1, len(rv):][mid_patch] + got.colors[3, len(rv):][mid_patch]), atol=1e-6)
+    with pytest.raises(ValueError, match="at="):
+        transfer_colors(tr, meshes, subdivide=True)
+
+
 def test_transfer_reads_paths_one_at_a_time_and_refuses_grey_frames(tmp_path):
     from pano4d.track.color import transfer_colors
 
