@@ -66,6 +66,9 @@ SETTINGS = {
     "local from 40, steps 4 / 16": dataclasses.replace(BASE, local_from=40, step=4, fine_step=16),
     "local from 30, steps 4 / 16": dataclasses.replace(BASE, local_from=30, step=4, fine_step=16),
     "2,000 samples": dataclasses.replace(BASE, samples=2000),
+    "samples growing with k: 30 per function": dataclasses.replace(BASE, samples_per_function=30),
+    "samples growing with k: 20 per function": dataclasses.replace(BASE, samples_per_function=20),
+    "samples growing with k: 12 per function": dataclasses.replace(BASE, samples_per_function=12),
 }
 
 
@@ -136,8 +139,12 @@ def write_md(res: dict, path: Path) -> None:
           "map: coarser schedules tied with the default on every row here (the same mean error in 0.3-0.7x the "
           "time), but in `bench/track.py` they lost the spin kick's last two frames (the scan 86-177 mm from the "
           "tracked surface, against 22.5 mm; `docs/track.md`), so it keeps the default; for the reference map "
-          "coarser steps lost on the turning spin kick here. The evaluation "
-          "rows are `bench/track.py`'s sequences.", ""]
+          "coarser steps lost on the turning spin kick here. Samples growing with k (`samples_per_function`: "
+          "the low frequencies fitted and searched on a prefix of the sample) take 0.6-0.85x the time but lose "
+          "on the tuning takes: the run's reference map goes from 1.68 to 3.02 cm at every rate tried, the "
+          "yoga's neighbour map from 0.64 to 0.81 cm at 30 per function, the march's reference map to 1.75 cm "
+          "at 20 (a low-frequency fit on fewer rows follows the seed's errors), so neither map uses them. The "
+          "evaluation rows are `bench/track.py`'s sequences.", ""]
     for name, m in res["motions"].items():
         spec = MOTIONS[name]
         md += [f"## {name} ({spec[4]}: {spec[0]}, seed {spec[1]}, {m['frames']} frames at {spec[3]:g} fps, "

@@ -357,6 +357,60 @@ def test_zoomout_schedule_and_settings():
         ZoomOutSettings(jump_candidates=-1)
 
 
+def test_zoomout_rows_grow_with_the_basis():
+    from pano4d.match import ZoomOutSettings
+    from pano4d.match.zoomout import _rows_per_iteration, zoomout_schedule
+
+    ks = zoomout_schedule(20, 160, 2, 80, 8)
+    assert _rows_per_iteration(ks, 3000, ZoomOutSettings(), None, 20) == [3000] * len(ks)  # the default: all rows
+    st = ZoomOutSettings(samples_per_function=20, min_samples=500)
+    rows = _rows_per_iteration(ks, 3000, st, None, 20)
+    assert rows[:3] == [500, 500, 500] and rows[ks.index(40)] == 800 and rows[ks.index(144)] == 2880
+    assert rows[-1] == 3000 and all(a <= b for a, b in zip(rows, rows[1:]))
+    # the first fit reaches as far as it takes to hold 2 k0 weighted seed rows
+    w = np.zeros(3000)
+    w[::50] = 1.0  # rows 0, 50, ..., so the 40th weighted row is 1950
+    assert _rows_per_iteration(ks, 3000, st, w, 20)[:2] == [1951, 1951]
+    assert _rows_per_iteration(ks, 3000, st, np.zeros(3000), 20)[0] == 3000
+    with pytest.raises(ValueError):
+        ZoomOutSettings(samples_per_function=0)
+
+
+def test_zoomout_with_growing_rows_keeps_a_map(posed, body_model):
+    """On a posed body seeded with local noise, fitting the low frequencies on fewer rows
+    gives a map as good as the full rows' (and the exact map stays exact)."""
+    from pano4d.match.zoomout import ZoomOutSettings, laplacian_basis, zoomout
+
+    src, tgt, f = posed[0], posed[1], np.asarray(body_model.faces)
+    sb, tb = laplacian_basis(src, f, 40, 2000), laplacian_basis(tgt, f, 40, 2000)
+    from scipy.spatial import cKDTree
+
+    V = len(src)
+    nbrs = cKDTree(tgt).query(tgt, k=60)[1]
+    seed = nbrs[np.arange(V), np.random.default_rng(5).integers(0, 60, V)].astype(np.int64)
+    base = ZoomOutSettings(k=40, resolution=2000, k0=10, fine_from=30, fine_step=5, samples=1500)
+    grow = dataclasses.replace(base, samples_per_function=15, min_samples=200)
+    errs = {}
+    for name, st in (("all", base), ("grow", grow)):
+        T = zoomout(sb, tb, seed, src, st, tgt_points=tgt)
+        errs[name] = np.linalg.norm(tgt[T] - tgt, axis=1)
+    assert np.median(errs["grow"]) < 0.03 and errs["grow"].mean() < 1.1 * errs["all"].mean() + 1e-3
+
+
+def test_zoomout_with_growing_rows_keeps_an_exact_map(blob):
+    from pano4d.match.zoomout import ZoomOutSettings, laplacian_basis, zoomout
+
+    v, f = blob
+    perm = np.random.default_rng(0).permutation(len(v))
+    inv = np.argsort(perm)
+    vt, ft = v[perm], inv[f]
+    st = ZoomOutSettings(k=30, k0=6, step=2, samples=400, fine_from=16, fine_step=4, samples_per_function=8,
+                         min_samples=60)
+    T = zoomout(laplacian_basis(v, f, 30), laplacian_basis(vt, ft, 30), inv, v, st, tgt_points=vt,
+                exact_final_limit=0)
+    assert np.mean(T == inv) > 0.95
+
+
 def test_cli_match_zoomout(tmp_path, tiny_model, blob):
     from typer.testing import CliRunner
 

@@ -98,6 +98,16 @@ class ZoomOutSettings:
         small steps in the low frequencies beat larger ones: ``bench/zoomout_settings.py``).
     samples
         Source vertices used in the iterations.
+    samples_per_function
+        With ``k`` functions, the iteration fits and searches on only the first
+        ``max(min_samples, samples_per_function * k)`` of those ``samples`` (a prefix of a
+        farthest-point order, so still spread over the body); ``None``: all of them at every
+        ``k``. The searches at low ``k`` then cost a fraction (0.6-0.85x the time per map),
+        but the low-frequency fits on fewer rows follow the seed's errors: on the tracker's
+        tuning takes a whole frame's map went wrong at every rate tried
+        (``docs/benchmarks/track_zoomout.md``), so it is off by default.
+    min_samples
+        The floor of that prefix.
     local_from
         From this many functions on, local searches (:func:`zoomout`; ``None``: full
         searches throughout). Only where the final step is local too (reduced bases,
@@ -119,6 +129,8 @@ class ZoomOutSettings:
     fine_from: int | None = 80
     fine_step: int | None = 8
     samples: int = 3000
+    samples_per_function: int | None = None
+    min_samples: int = 500
     local_from: int | None = None
     jump_candidates: int = 0
     exact_final: bool | None = None
@@ -127,8 +139,10 @@ class ZoomOutSettings:
         if self.k < 2 or self.k0 < 1:
             raise ValueError(f"invalid ZoomOut settings {self}")
         zoomout_schedule(self.k0, self.k, self.step, self.fine_from, self.fine_step)  # checks the steps
-        if self.samples < 1 or self.jump_candidates < 0:
+        if self.samples < 1 or self.jump_candidates < 0 or self.min_samples < 1:
             raise ValueError("ZoomOut samples must be positive and jump candidates non-negative")
+        if self.samples_per_function is not None and self.samples_per_function < 1:
+            raise ValueError("ZoomOut samples per function must be positive")
         if self.resolution is not None and self.resolution < 100:
             raise ValueError("ZoomOut resolution must be at least 100 vertices")
 
@@ -230,12 +244,12 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
     # float32 torch copies of the sampled rows: the per-iteration products run in torch
     ps_s, pt_ts = _tensor(ps[sample], dev), _tensor(pt[ts], dev)
     def step(k: int, C: np.ndarray, T: np.ndarray) -> np.ndarray:
-        """The map back from ``C`` on the samples: each source row Phi_s[i] against the target
-        rows pulled through the adjoint, Phi_t C^T, as in ZoomOut (far better than Phi_s C
-        against Phi_t, since the least-squares C is not orthogonal: ``docs/design-notes.md``,
-        adjoint-step)."""
+        """The map back from ``C`` on the first ``len(T)`` samples: each source row Phi_s[i]
+        against the target rows pulled through the adjoint, Phi_t C^T, as in ZoomOut (far
+        better than Phi_s C against Phi_t, since the least-squares C is not orthogonal:
+        ``docs/design-notes.md``, adjoint-step)."""
         nonlocal near_ts
-        q, emb_ts = ps_s[:, :k], pt_ts[:, :k] @ _tensor(C.T, dev)
+        q, emb_ts = ps_s[:len(T), :k], pt_ts[:, :k] @ _tensor(C.T, dev)
         if tgt_pos is not None and local_from is not None and k >= local_from:
             if near_ts is None:
                 near_ts = _neighbours(tgt_pos[ts], tgt_pos[ts])
@@ -249,11 +263,14 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
 
     # NumPy's fits on one BLAS thread: its pool and torch's otherwise fight for the cores
     # (docs/design-notes.md, single-blas)
+    rows = _rows_per_iteration(ks, len(sample), st, w, k0)
     with numpy_blas_single_thread():
         for i, k in enumerate(ks):
-            C = _fit(ps[sample, :k], pt[T, :k], w if i == 0 else None)
+            n = rows[i]
+            C = _fit(ps[sample[:n], :k], pt[T[:n], :k], w[:n] if i == 0 and w is not None else None)
             if i < len(ks) - 1 or not exact:  # the exact final step needs only the last C
-                T = step(k, C, T)
+                m = rows[i + 1] if i < len(ks) - 1 else len(sample)  # the rows the next fit reads
+                T = np.concatenate([step(k, C, T[:m]), T[m:]])
         k = ks[-1]
         if exact:  # every source vertex against every target vertex
             return _nn(ps[:, :k], pt[:, :k] @ C.T, dev).astype(np.int64)
@@ -264,6 +281,23 @@ def zoomout(src_basis: SpectralBasis, tgt_basis: SpectralBasis, init_map: np.nda
         cand = _neighbours(tgt_pos, tgt_pos[T])  # around each sample vertex's target
         _, near = cKDTree(src_points[sample]).query(src_points, workers=-1)
         return _local_nn(ps[:, :k], emb_t, cand[near])
+
+
+def _rows_per_iteration(ks: list[int], n_sample: int, st: ZoomOutSettings, weights: np.ndarray | None,
+                        k0: int) -> list[int]:
+    """How many of the sample's rows (a prefix) each iteration of schedule ``ks`` fits on:
+    all of them unless ``st.samples_per_function`` is set, then ``samples_per_function * k``
+    (at least ``st.min_samples``), all rows at the last ``k``, never fewer than the previous
+    iteration's, and in the first fit enough rows to hold ``2 k0`` seed rows of positive
+    ``weights (S,)``."""
+    if st.samples_per_function is None:
+        return [n_sample] * len(ks)
+    rows = [min(n_sample, max(st.min_samples, st.samples_per_function * k)) for k in ks]
+    rows[-1] = n_sample
+    if weights is not None:
+        positive = np.flatnonzero(weights > 0)
+        rows[0] = max(rows[0], int(positive[2 * k0 - 1]) + 1 if len(positive) >= 2 * k0 else n_sample)
+    return list(np.maximum.accumulate(rows))
 
 
 def _spread_sample(reduced: np.ndarray | None, coords: np.ndarray, n: int) -> np.ndarray:
