@@ -76,6 +76,16 @@ def _color_overhead(run: dict) -> dict:
     return {"color_seconds": col, "rest_seconds": rest, "share_added": col / rest}
 
 
+def _tracked_seconds(run: dict, prev: dict) -> dict:
+    """``run`` (its coding rerun, its tracking resumed) with the tracking's seconds of ``prev``,
+    the run that tracked."""
+    s, p = dict(run["seconds"]), prev["seconds"]
+    for k in ("track", "track_color"):
+        s["total"] += p.get(k, 0.0) - s.get(k, 0.0)
+        s[k] = p.get(k, 0.0)
+    return {**run, "seconds": s}
+
+
 def _fidelity_at_scans(dec_v: np.ndarray, faces: np.ndarray, colors: np.ndarray, scans: list) -> list[dict]:
     """Per frame, :func:`pano4d.eval.color.color_fidelity` (Y, U, V PSNR) of ``colors`` on the decoded frames."""
     from pano4d.eval.color import color_fidelity
@@ -502,14 +512,24 @@ def tracking_accuracy(run_dir: Path, scans_dir: Path) -> dict:
 
 def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: float, curves: bool,
                  bpvf: float = 3.0, texture_kbps: float | None = None, fit_weights: list[float] | None = None,
-                 luma_weights: list[float] | None = None) -> dict:
+                 luma_weights: list[float] | None = None, recode: bool = False) -> dict:
     from pano4d.pipeline import TextureSettings, run_sequence
 
     folder = work / f"{motion}_{color}_{frames}f_{bpvf:g}bpvf"  # one per clip and geometry rate (runs resume)
     _synth(folder / "scans", motion, frames, color)
     run_dir = folder / "run"
     t = time.perf_counter()
-    if (run_dir / "run.json").exists():
+    prev = None
+    if recode and (run_dir / "run.json").exists():
+        # the stages after the tracking run again; the tracking resumes from its work files, so its
+        # seconds (for the colour's share of the run time) are those of the run that tracked
+        prev_path = run_dir / "run.tracked.json"
+        if not prev_path.exists():
+            os.replace(run_dir / "run.json", prev_path)
+        prev = json.loads(prev_path.read_text())
+        (run_dir / "run.json").unlink(missing_ok=True)
+    ran = not (run_dir / "run.json").exists()
+    if not ran:
         run = json.loads((run_dir / "run.json").read_text())
     else:
         run = run_sequence(folder / "scans", run_dir, bpvf=bpvf, fps=30.0, progress=True, color_bpvf=color_bpvf,
@@ -524,8 +544,14 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
            "u_psnr_mean": f["color_u_psnr_mean"], "v_psnr_mean": f["color_v_psnr_mean"],
            "worst_color_frame": f["worst_color_frame"], "filled_share": f["color_filled_share"],
            "hausdorff_mm_max": f["hausdorff_mm_max"], "mean_mm": f["mean_mm"], "kg": f["kg"],
-           "target_bpvf": bpvf, "overhead": _color_overhead(run),
+           "target_bpvf": bpvf, "overhead": _color_overhead(run if prev is None else _tracked_seconds(run, prev)),
            "run_seconds": time.perf_counter() - t}
+    if ran:
+        from pano4d.codec.encode import COLOR_ITERATIONS
+
+        row["run_color_iterations"] = COLOR_ITERATIONS  # a run.json kept from before may have trained 1,500
+    if prev is not None:
+        row["overhead_note"] = "coding rerun (--recode); tracking seconds from the run that tracked"
     print(f"{motion} ({color}): {row['bpvf']:.2f} bpvf ({row['geometry_bpvf']:.2f} + {row['color_bpvf']:.2f}), "
           f"Y {row['y_psnr_mean']:.2f} dB (worst {row['y_psnr_min']:.2f}), {row['mbit_per_s']:.2f} Mbit/s, colour adds "
           f"{100 * row['overhead']['share_added']:.0f} %", flush=True)
@@ -557,11 +583,14 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
                                if row["texture"] else "per-vertex colour sampled from each frame's texture")
     if curves:
         cache = folder / "curves_fit.json"  # curves.json: before the fitted colour
-        if cache.exists():
+        if cache.exists():  # kept: the curves take 10-15 minutes (delete the file to measure them again)
             row.update(json.loads(cache.read_text()))
+            row.setdefault("color_iterations", 1500)  # caches from before COLOR_ITERATIONS
         else:
+            from pano4d.codec.encode import COLOR_ITERATIONS
+
             cur = {"rate_curve": rate_curve(run_dir, scans, [0.4, 0.8, 1.6, 3.2], color_bpvf, folder / "scans"),
-                   "pca": pca_curve(run_dir, scans, [3, 6, 12])}
+                   "pca": pca_curve(run_dir, scans, [3, 6, 12]), "color_iterations": COLOR_ITERATIONS}
             cache.write_text(json.dumps(cur))
             row.update(cur)
     if fit_weights:
@@ -574,11 +603,14 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
 
 
 def _cached_sweep(cache: Path, weights: list[float], rate: float, rows, **extra) -> dict:
-    """``{"weights", "rate", **extra, "rows": rows()}``, kept in ``cache`` and recomputed when
-    the weights or the rate differ from the cached ones."""
+    """``{"weights", "rate", "color_iterations", **extra, "rows": rows()}``, kept in ``cache`` and
+    recomputed when the weights, the rate or the colour's training iterations differ from the
+    cached ones."""
+    from pano4d.codec.encode import COLOR_ITERATIONS
+
     sw = json.loads(cache.read_text()) if cache.exists() else {}
-    if sw.get("weights") != weights or sw.get("rate") != rate:
-        sw = {"weights": weights, "rate": rate, **extra, "rows": rows()}
+    if sw.get("weights") != weights or sw.get("rate") != rate or sw.get("color_iterations", 1500) != COLOR_ITERATIONS:
+        sw = {"weights": weights, "rate": rate, "color_iterations": COLOR_ITERATIONS, **extra, "rows": rows()}
         cache.write_text(json.dumps(sw))
     return sw
 
@@ -626,8 +658,13 @@ def _md(res: dict) -> str:
         lines.append("")
     for r in res["motions"]:
         if "rate_curve" in r:
-            lines += [f"## Rate-PSNR, {r['motion']} ({r['color']})", "", "| coder | colour bpvf | Y-PSNR mean / worst dB |",
-                      "|---|---|---|"]
+            its = r.get("color_iterations", 1500)
+            lines += [f"## Rate-PSNR, {r['motion']} ({r['color']})", "",
+                      f"The colour autoencoder's rows trained {its:,} iterations"
+                      + ("." if its == r.get("run_color_iterations", its) else
+                         f" (measured before the default became {r['run_color_iterations']:,}: the run's row above "
+                         "used that; delete the motion's `curves_fit.json` to measure the curve again)."), "",
+                      "| coder | colour bpvf | Y-PSNR mean / worst dB |", "|---|---|---|"]
             for c in r["rate_curve"]:
                 how = c.get("sampling", "point-sampled")
                 if c.get("uncoded"):
@@ -728,6 +765,8 @@ def main() -> int:
     ap.add_argument("--bpvf", type=float, default=1.2, help="the geometry's rate: clips of 10-16 frames cannot be "
                     "coded at 1.2 bpvf (the connectivity alone costs 1.2 at 16 frames): give them 3")
     ap.add_argument("--no-curves", action="store_true")
+    ap.add_argument("--recode", action="store_true", help="vertex-colour motions with a finished run: run its stages "
+                    "after the tracking again (the tracking resumes; its seconds come from the run that tracked)")
     ap.add_argument("--fit-weights", default="", help="motions with curves also get a sweep of the colour fit's prior "
                     "weight at --color-bpvf (e.g. -1,0.05,0.3,1,2,4; -1: point-sampled)")
     ap.add_argument("--luma-weights", default="1,4", help="every vertex-colour motion also gets its colour coded "
@@ -745,7 +784,8 @@ def main() -> int:
         curves = not a.no_curves and m in a.curves.split(",")
         res["motions"].append(bench_motion(a.work, m, nf, "vertex", a.color_bpvf, curves, a.bpvf,
                                            fit_weights=[float(w) for w in a.fit_weights.split(",") if w] if curves else None,
-                                           luma_weights=[float(w) for w in a.luma_weights.split(",") if w]))
+                                           luma_weights=[float(w) for w in a.luma_weights.split(",") if w],
+                                           recode=a.recode))
     for m in [x for x in a.textured.split(",") if x]:
         res["motions"].append(bench_motion(a.work, m, a.texture_frames, "texture", a.color_bpvf, False, a.texture_bpvf,
                                            a.texture_kbps))

@@ -469,6 +469,31 @@ def test_colour_weighs_luma_above_chroma(colored_anim, coded):
     assert got[None]["y"] > got[(1.0, 1.0, 1.0)]["y"] + 0.3, got
 
 
+def test_colour_trains_longer_than_the_geometry_by_default(colored_anim, monkeypatch):
+    """``iterations=None``: the geometry trains :data:`GEOMETRY_ITERATIONS` steps, the colour
+    :data:`COLOR_ITERATIONS` (more: it gains from them); a number given is used for both."""
+    import pano4d.codec.autoencoder as ae
+    from pano4d.codec import EncodeOptions, encode
+    from pano4d.codec.encode import COLOR_ITERATIONS, GEOMETRY_ITERATIONS
+
+    anim, cols = colored_anim
+    asked: list[int] = []
+    train = ae.train_autoencoder
+
+    def short(x, k, hidden, iterations, *a, **kw):  # records the steps asked for, trains a few
+        asked.append(iterations)
+        return train(x, k, hidden, 20, *a, **kw)
+
+    monkeypatch.setattr(ae, "train_autoencoder", short)
+    opts = EncodeOptions(code_size=4, finetune_iterations=5, device="cpu")
+    _, rep = encode(anim, opts, colors=cols)
+    assert COLOR_ITERATIONS > GEOMETRY_ITERATIONS and asked == [GEOMETRY_ITERATIONS, COLOR_ITERATIONS]
+    assert opts.iterations is None and rep.color is not None  # the caller's options are left alone
+    asked.clear()
+    encode(anim, EncodeOptions(code_size=4, iterations=77, finetune_iterations=5, device="cpu"), colors=cols)
+    assert asked == [77, 77]
+
+
 def test_version_2_files_still_read_and_cannot_hold_colour(coded):
     import struct
     import zlib

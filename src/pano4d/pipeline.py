@@ -496,6 +496,7 @@ def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progre
 
     from pano4d._atomic import atomic_path
     from pano4d.codec import EncodeOptions, add_colors, decode, encode
+    from pano4d.codec.encode import COLOR_ITERATIONS, GEOMETRY_ITERATIONS
 
     opts = EncodeOptions(bpvf=bpvf, seed=seed, device=device, progress=progress)
     if iterations is not None:
@@ -503,6 +504,7 @@ def _compress_stage(anim, out: Path, stages: _Stages, bpvf, seed, device, progre
     key = _digest_arrays(anim.faces, anim.vertices, *(() if colors is None else (colors.colors, colors.seen))) + json.dumps(
         {k: v for k, v in vars(opts).items() if k != "progress"}, sort_keys=True, default=str) + (
         "" if colors is None else f"color_bpvf={color_bpvf},at-decoded,fit") + (
+        "" if opts.iterations is not None else f",iterations={GEOMETRY_ITERATIONS}/{COLOR_ITERATIONS}") + (
         "" if colors is None or colors.kind != "texture" or texture is None else f",texture={texture}")
     # one segment: the run's stream itself; several: each segment's, packed after (_pack_stage)
     stream_path = out / "sequence.p4d" if not tag else out / "work" / f"sequence{tag}.p4d"

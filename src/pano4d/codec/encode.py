@@ -34,6 +34,15 @@ from pano4d.ops.color import rgb_to_ycbcr
 #: U/V -0.1-0.5 dB, YUV 6:1:1 +0.1 dB; 2 gains nothing, 8 no more than 4.
 LUMA_WEIGHT: tuple[float, float, float] = (4.0, 1.0, 1.0)
 
+#: Training iterations when :attr:`EncodeOptions.iterations` is ``None``: the geometry's
+#: (:func:`encode`) and the colour's (:func:`add_colors`). The colour's autoencoder gains from
+#: twice the steps: on the held-out kick, dance and boxing at 0.8 colour bpvf, 3,000 against
+#: 1,500 iterations gave Y +0.14, +0.07 and +0.10 dB for about 7 s more per sequence; 6,000
+#: +0.23 / +0.12 dB at 2.5x the colour's training time, a larger batch or learning rate less
+#: (``docs/color.md``, "Training the colour longer").
+GEOMETRY_ITERATIONS = 1500
+COLOR_ITERATIONS = 3000
+
 
 @dataclass
 class EncodeOptions:
@@ -52,7 +61,8 @@ class EncodeOptions:
         Quantisation bits of codes, of the nonlinear decoder weights and of the linear
         (PCA-initialised) decoder path (``q_code`` is searched under rate control).
     iterations, finetune_iterations, batch, lr
-        Training schedule (the paper: batch 200, ~6,000 iterations).
+        Training schedule (the paper: batch 200, ~6,000 iterations); ``iterations=None``:
+        :data:`GEOMETRY_ITERATIONS` for the geometry, :data:`COLOR_ITERATIONS` for the colour.
     seed, device
         Determinism and ``"auto"`` / ``"cpu"`` / ``"cuda"``.
     min_code_size
@@ -70,7 +80,7 @@ class EncodeOptions:
     q_code: int = 10
     q_weight: int = 8
     q_linear: int = 14
-    iterations: int = 1500
+    iterations: int | None = None
     finetune_iterations: int = 300
     batch: int = 512
     lr: float = 2e-3
@@ -136,7 +146,8 @@ def encode(anim: Animation, options: EncodeOptions | None = None, colors: np.nda
         ``sections`` holds every section's bytes (``COLR`` the colour's); ``color`` the
         colour's own report.
     """
-    opt = options or EncodeOptions()
+    given = options or EncodeOptions()
+    opt = dataclasses.replace(given, iterations=given.iterations or GEOMETRY_ITERATIONS)
     anim = validate_animation(anim.faces, anim.vertices) if not isinstance(anim, Animation) else anim
     v, n = anim.n_vertices, anim.n_frames
     times: dict[str, float] = {}
@@ -159,7 +170,7 @@ def encode(anim: Animation, options: EncodeOptions | None = None, colors: np.nda
     report.seconds = {**times, **report.seconds}
     report.seconds["total"] = sum(x for k_, x in report.seconds.items() if k_ != "total")
     if colors is not None:
-        copt = color_options or dataclasses.replace(opt, bpvf=1.0 if opt.bpvf is not None else None)
+        copt = color_options or dataclasses.replace(given, bpvf=1.0 if opt.bpvf is not None else None)
         stream, report.color = add_colors(stream, colors, copt, _pred=(pred, order))
         report.n_bytes = len(stream)
         report.bpvf = 8 * len(stream) / (v * n)
@@ -186,7 +197,8 @@ def add_colors(stream: bytes, colors: np.ndarray, options: EncodeOptions | None 
         with ``at=``), so the colour a player shows sits where the player puts it.
     options
         The colour's settings; ``bpvf`` is the colour's own rate (bits per vertex per frame
-        spent on colour); rate control never gives it fewer than 3 code entries.
+        spent on colour); rate control never gives it fewer than 3 code entries;
+        ``iterations=None``: :data:`COLOR_ITERATIONS`.
 
     Returns
     -------
@@ -198,6 +210,7 @@ def add_colors(stream: bytes, colors: np.ndarray, options: EncodeOptions | None 
     from pano4d.codec.container import read_container
 
     opt = dataclasses.replace(options or EncodeOptions(bpvf=1.0))
+    opt.iterations = opt.iterations or COLOR_ITERATIONS
     opt.min_code_size = max(3, opt.min_code_size)
     if opt.channel_weight is None:
         opt.channel_weight = LUMA_WEIGHT
