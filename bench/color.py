@@ -406,6 +406,31 @@ def luma_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: fl
     return out
 
 
+def iterations_sweep(run_dir: Path, scans: list, iterations: list[int], rate: float) -> list[dict]:
+    """The run's fitted colour coded again at ``rate`` with ``iterations`` training steps of the
+    colour's autoencoder (the default is :data:`pano4d.codec.encode.COLOR_ITERATIONS`): Y mean /
+    worst and U / V dB at the scans' vertices, and the colour's coding seconds."""
+    from pano4d._atomic import load_npz
+    from pano4d.codec import EncodeOptions, add_colors, decode
+
+    dec = load_npz(run_dir / "decoded.npz")
+    base = (run_dir / "sequence.p4d").read_bytes()
+    col = _colors_at_decoded(run_dir, scans)
+    out = []
+    for it in iterations:
+        t = time.perf_counter()
+        stream, rep = add_colors(base, col, EncodeOptions(bpvf=rate, device="cpu", iterations=int(it)))
+        sec = time.perf_counter() - t
+        f = _fidelity_at_scans(dec["vertices"], dec["faces"], decode(stream).colors, scans)
+        y, u, v = (np.array([q[c] for q in f]) for c in "yuv")
+        out.append({"iterations": int(it), "color_bpvf": 8.0 * rep.n_bytes / (col.shape[0] * col.shape[1]),
+                    "y_psnr_mean": float(y.mean()), "y_psnr_min": float(y.min()), "u_psnr_mean": float(u.mean()),
+                    "v_psnr_mean": float(v.mean()), "seconds": sec})
+        print(f"  {it} colour iterations: {out[-1]['color_bpvf']:.3f} bpvf, Y {y.mean():.2f} (worst {y.min():.2f}), "
+              f"U {u.mean():.2f}, V {v.mean():.2f} dB, {sec:.0f} s", flush=True)
+    return out
+
+
 def pca_curve(run_dir: Path, scans: list, components: list[int]) -> list[dict]:
     from pano4d._atomic import load_npz
 
@@ -512,7 +537,8 @@ def tracking_accuracy(run_dir: Path, scans_dir: Path) -> dict:
 
 def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: float, curves: bool,
                  bpvf: float = 3.0, texture_kbps: float | None = None, fit_weights: list[float] | None = None,
-                 luma_weights: list[float] | None = None, recode: bool = False) -> dict:
+                 luma_weights: list[float] | None = None, recode: bool = False,
+                 iterations: list[int] | None = None) -> dict:
     from pano4d.pipeline import TextureSettings, run_sequence
 
     folder = work / f"{motion}_{color}_{frames}f_{bpvf:g}bpvf"  # one per clip and geometry rate (runs resume)
@@ -596,6 +622,9 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
     if fit_weights:
         row["fit_sweep"] = _cached_sweep(folder / "fit_sweep.json", fit_weights, color_bpvf,
                                          lambda: fit_weight_sweep(run_dir, scans, fit_weights, color_bpvf), every=4)
+    if iterations and color == "vertex":
+        row["iterations_sweep"] = _cached_sweep(folder / "iterations_sweep.json", iterations, color_bpvf,
+                                                lambda: iterations_sweep(run_dir, scans, iterations, color_bpvf))
     if luma_weights and color == "vertex":
         row["luma_sweep"] = _cached_sweep(folder / "luma_sweep.json", luma_weights, color_bpvf,
                                           lambda: luma_weight_sweep(run_dir, scans, luma_weights, color_bpvf))
@@ -711,6 +740,19 @@ def _md(res: dict) -> str:
                              f"{w['y_psnr_min']:.2f} | {w['u_psnr_mean']:.2f} / {w['v_psnr_mean']:.2f} | "
                              f"{w['yuv611_psnr_mean']:.2f} |")
         lines.append("")
+    its = [r for r in res["motions"] if r.get("iterations_sweep")]
+    if its:
+        lines += [f"## Training iterations of the colour's autoencoder, colour coded at {its[0]['iterations_sweep']['rate']} "
+                  "bpvf", "", "The run's fitted colour coded again with each number of training steps "
+                  "(`EncodeOptions.iterations`; the colour's default, `COLOR_ITERATIONS`, is what the rows above ran "
+                  "where they say so; the geometry keeps `GEOMETRY_ITERATIONS`). Seconds: the colour's coding alone.", "",
+                  "| motion | iterations | colour bpvf | Y mean / worst dB | U / V dB | s |", "|---|---|---|---|---|---|"]
+        for r in its:
+            for w in r["iterations_sweep"]["rows"]:
+                lines.append(f"| {r['motion']} | {w['iterations']:,} | {w['color_bpvf']:.3f} | {w['y_psnr_mean']:.2f} / "
+                             f"{w['y_psnr_min']:.2f} | {w['u_psnr_mean']:.2f} / {w['v_psnr_mean']:.2f} | "
+                             f"{w['seconds']:.0f} |")
+        lines.append("")
     for r in res["motions"]:
         if "jpeg_draco" in r:
             lines += [f"## Textured: {r['motion']}", "", f"Stream: {r['bpvf']:.2f} bpvf, {r['mbit_per_s']:.2f} Mbit/s, "
@@ -771,6 +813,8 @@ def main() -> int:
                     "weight at --color-bpvf (e.g. -1,0.05,0.3,1,2,4; -1: point-sampled)")
     ap.add_argument("--luma-weights", default="1,4", help="every vertex-colour motion also gets its colour coded "
                     "again at --color-bpvf with these luma weights (Y' against Cb, Cr: 1 is equal; '' for none)")
+    ap.add_argument("--color-iterations", default="1500,3000,6000", help="every vertex-colour motion also gets its "
+                    "colour coded again at --color-bpvf with these training iterations ('' for none)")
     ap.add_argument("--work", type=Path, default=ROOT / "bench" / "work" / "color")
     ap.add_argument("--out", type=Path, default=OUT)
     a = ap.parse_args()
@@ -785,7 +829,8 @@ def main() -> int:
         res["motions"].append(bench_motion(a.work, m, nf, "vertex", a.color_bpvf, curves, a.bpvf,
                                            fit_weights=[float(w) for w in a.fit_weights.split(",") if w] if curves else None,
                                            luma_weights=[float(w) for w in a.luma_weights.split(",") if w],
-                                           recode=a.recode))
+                                           recode=a.recode,
+                                           iterations=[int(x) for x in a.color_iterations.split(",") if x]))
     for m in [x for x in a.textured.split(",") if x]:
         res["motions"].append(bench_motion(a.work, m, a.texture_frames, "texture", a.color_bpvf, False, a.texture_bpvf,
                                            a.texture_kbps))
