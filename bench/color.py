@@ -545,15 +545,15 @@ def bench_motion(work: Path, motion: str, frames: int, color: str, color_bpvf: f
     _synth(folder / "scans", motion, frames, color)
     run_dir = folder / "run"
     t = time.perf_counter()
-    prev = None
+    # --recode: the stages after the tracking run again, the tracking resumes from its work files,
+    # so its seconds (for the colour's share of the run time) are those of the run that tracked,
+    # kept as run.tracked.json (read for as long as it lies beside the recoded run.json)
+    prev_path = run_dir / "run.tracked.json"
     if recode and (run_dir / "run.json").exists():
-        # the stages after the tracking run again; the tracking resumes from its work files, so its
-        # seconds (for the colour's share of the run time) are those of the run that tracked
-        prev_path = run_dir / "run.tracked.json"
         if not prev_path.exists():
             os.replace(run_dir / "run.json", prev_path)
-        prev = json.loads(prev_path.read_text())
         (run_dir / "run.json").unlink(missing_ok=True)
+    prev = json.loads(prev_path.read_text()) if prev_path.exists() else None
     ran = not (run_dir / "run.json").exists()
     if not ran:
         run = json.loads((run_dir / "run.json").read_text())
