@@ -37,9 +37,9 @@ LUMA_WEIGHT: tuple[float, float, float] = (4.0, 1.0, 1.0)
 #: Training iterations when :attr:`EncodeOptions.iterations` is ``None``: the geometry's
 #: (:func:`encode`) and the colour's (:func:`add_colors`). The colour's autoencoder gains from
 #: twice the steps: on the held-out kick, dance and boxing at 0.8 colour bpvf, 3,000 against
-#: 1,500 iterations gave Y +0.14, +0.07 and +0.10 dB for about 7 s more per sequence; 6,000
-#: +0.23 / +0.12 dB at 2.5x the colour's training time, a larger batch or learning rate less
-#: (``docs/color.md``, "Training the colour longer").
+#: 1,500 iterations gave Y +0.14, +0.07 and +0.10 dB for 7-11 s more coding per 48-frame
+#: sequence; 6,000 +0.12-0.23 dB for 2-3.5x the colour's coding time; a larger batch or
+#: learning rate gained less (``docs/color.md``, "Training the colour longer").
 GEOMETRY_ITERATIONS = 1500
 COLOR_ITERATIONS = 3000
 
