@@ -30,6 +30,9 @@ Usage::
     python bench/color.py        # dance (with the rate-PSNR curve), boxing, kick (48 frames), wave textured (20)
     python bench/color.py --motions dance --textured "" --frames 16 --bpvf 3
     python bench/color.py --motions "" --merge   # the textured motion alone, the other rows kept
+    python bench/color.py --motions boxing --textured "" --curves boxing --merge --recode
+        # boxing's coding again after a codec change (the tracking resumes; its seconds, for the
+        # colour's share of the run's time, come from the run that tracked: run/run.tracked.json)
 """
 
 from __future__ import annotations
