@@ -385,26 +385,38 @@ def fit_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: flo
     return out
 
 
-def luma_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: float) -> list[dict]:
-    """The run's fitted colour coded again at ``rate`` with the training's luma weight ``w``
-    (branch weights ``(w, 1, 1)`` on Y', Cb, Cr; the run's own is
-    :data:`pano4d.codec.encode.LUMA_WEIGHT`): Y, U, V and the 6:1:1 YUV PSNR (MPEG's weighting of
-    luma over chroma) at the scans' vertices."""
+def _coded_again(run_dir: Path, scans: list, rate: float, options: list[dict]):
+    """The run's fitted colour coded again at ``rate`` once per entry of ``options`` (extra
+    :class:`~pano4d.codec.EncodeOptions` fields): yields ``(row, y, u, v)``, the row holding the
+    colour bpvf, Y mean / worst, U and V means and the coding seconds, ``y, u, v (N,)`` the
+    per-frame PSNRs at the scans' vertices."""
     from pano4d._atomic import load_npz
     from pano4d.codec import EncodeOptions, add_colors, decode
 
     dec = load_npz(run_dir / "decoded.npz")
     base = (run_dir / "sequence.p4d").read_bytes()
     col = _colors_at_decoded(run_dir, scans)
-    out = []
-    for w in weights:
-        stream, rep = add_colors(base, col, EncodeOptions(bpvf=rate, device="cpu", channel_weight=(w, 1.0, 1.0)))
+    for extra in options:
+        t = time.perf_counter()
+        stream, rep = add_colors(base, col, EncodeOptions(bpvf=rate, device="cpu", **extra))
+        sec = time.perf_counter() - t
         f = _fidelity_at_scans(dec["vertices"], dec["faces"], decode(stream).colors, scans)
         y, u, v = (np.array([q[c] for q in f]) for c in "yuv")
-        out.append({"luma_weight": w, "color_bpvf": 8.0 * rep.n_bytes / (col.shape[0] * col.shape[1]),
-                    "y_psnr_mean": float(y.mean()), "y_psnr_min": float(y.min()), "u_psnr_mean": float(u.mean()),
-                    "v_psnr_mean": float(v.mean()), "yuv611_psnr_mean": float(((6 * y + u + v) / 8).mean())})
-        print(f"  luma weight {w:g}: {out[-1]['color_bpvf']:.3f} bpvf, Y {y.mean():.2f} (worst {y.min():.2f}), "
+        yield ({"color_bpvf": 8.0 * rep.n_bytes / (col.shape[0] * col.shape[1]), "y_psnr_mean": float(y.mean()),
+                "y_psnr_min": float(y.min()), "u_psnr_mean": float(u.mean()), "v_psnr_mean": float(v.mean()),
+                "seconds": sec}, y, u, v)
+
+
+def luma_weight_sweep(run_dir: Path, scans: list, weights: list[float], rate: float) -> list[dict]:
+    """The run's fitted colour coded again at ``rate`` with the training's luma weight ``w``
+    (branch weights ``(w, 1, 1)`` on Y', Cb, Cr; the run's own is
+    :data:`pano4d.codec.encode.LUMA_WEIGHT`): Y, U, V and the 6:1:1 YUV PSNR (MPEG's weighting of
+    luma over chroma) at the scans' vertices."""
+    out = []
+    for w, (row, y, u, v) in zip(weights, _coded_again(run_dir, scans, rate,
+                                                       [{"channel_weight": (w, 1.0, 1.0)} for w in weights])):
+        out.append({"luma_weight": w, **row, "yuv611_psnr_mean": float(((6 * y + u + v) / 8).mean())})
+        print(f"  luma weight {w:g}: {row['color_bpvf']:.3f} bpvf, Y {y.mean():.2f} (worst {y.min():.2f}), "
               f"U {u.mean():.2f}, V {v.mean():.2f} dB", flush=True)
     return out
 
@@ -413,24 +425,12 @@ def iterations_sweep(run_dir: Path, scans: list, iterations: list[int], rate: fl
     """The run's fitted colour coded again at ``rate`` with ``iterations`` training steps of the
     colour's autoencoder (the default is :data:`pano4d.codec.encode.COLOR_ITERATIONS`): Y mean /
     worst and U / V dB at the scans' vertices, and the colour's coding seconds."""
-    from pano4d._atomic import load_npz
-    from pano4d.codec import EncodeOptions, add_colors, decode
-
-    dec = load_npz(run_dir / "decoded.npz")
-    base = (run_dir / "sequence.p4d").read_bytes()
-    col = _colors_at_decoded(run_dir, scans)
     out = []
-    for it in iterations:
-        t = time.perf_counter()
-        stream, rep = add_colors(base, col, EncodeOptions(bpvf=rate, device="cpu", iterations=int(it)))
-        sec = time.perf_counter() - t
-        f = _fidelity_at_scans(dec["vertices"], dec["faces"], decode(stream).colors, scans)
-        y, u, v = (np.array([q[c] for q in f]) for c in "yuv")
-        out.append({"iterations": int(it), "color_bpvf": 8.0 * rep.n_bytes / (col.shape[0] * col.shape[1]),
-                    "y_psnr_mean": float(y.mean()), "y_psnr_min": float(y.min()), "u_psnr_mean": float(u.mean()),
-                    "v_psnr_mean": float(v.mean()), "seconds": sec})
-        print(f"  {it} colour iterations: {out[-1]['color_bpvf']:.3f} bpvf, Y {y.mean():.2f} (worst {y.min():.2f}), "
-              f"U {u.mean():.2f}, V {v.mean():.2f} dB, {sec:.0f} s", flush=True)
+    for it, (row, y, u, v) in zip(iterations, _coded_again(run_dir, scans, rate,
+                                                           [{"iterations": int(it)} for it in iterations])):
+        out.append({"iterations": int(it), **row})
+        print(f"  {it} colour iterations: {row['color_bpvf']:.3f} bpvf, Y {y.mean():.2f} (worst {y.min():.2f}), "
+              f"U {u.mean():.2f}, V {v.mean():.2f} dB, {row['seconds']:.0f} s", flush=True)
     return out
 
 
@@ -730,32 +730,18 @@ def _md(res: dict) -> str:
                                  f"{w['color_bpvf']:.3f} ({w['code_size']}) | {w['coded']['y_psnr_mean']:.2f} / "
                                  f"{w['coded']['y_psnr_min']:.2f} | {w['coded']['rendered_y_both']:.2f} |")
                 lines.append("")
-    sweeps = [r for r in res["motions"] if r.get("luma_sweep")]
-    if sweeps:
-        lines += [f"## Luma weight of the colour's training, colour coded at {sweeps[0]['luma_sweep']['rate']} bpvf", "",
-                  "The run's fitted colour coded again with branch weights (w, 1, 1) on Y', Cb, Cr "
-                  "(`EncodeOptions.channel_weight`; the default, `LUMA_WEIGHT`, is what the rows above ran). "
-                  "YUV 6:1:1: MPEG's weighted PSNR.", "",
-                  "| motion | luma weight | colour bpvf | Y mean / worst dB | U / V dB | YUV 6:1:1 dB |", "|---|---|---|---|---|---|"]
-        for r in sweeps:
-            for w in r["luma_sweep"]["rows"]:
-                lines.append(f"| {r['motion']} | {w['luma_weight']:g} | {w['color_bpvf']:.3f} | {w['y_psnr_mean']:.2f} / "
-                             f"{w['y_psnr_min']:.2f} | {w['u_psnr_mean']:.2f} / {w['v_psnr_mean']:.2f} | "
-                             f"{w['yuv611_psnr_mean']:.2f} |")
-        lines.append("")
-    its = [r for r in res["motions"] if r.get("iterations_sweep")]
-    if its:
-        lines += [f"## Training iterations of the colour's autoencoder, colour coded at {its[0]['iterations_sweep']['rate']} "
-                  "bpvf", "", "The run's fitted colour coded again with each number of training steps "
-                  "(`EncodeOptions.iterations`; the colour's default, `COLOR_ITERATIONS`, is what the rows above ran "
-                  "where they say so; the geometry keeps `GEOMETRY_ITERATIONS`). Seconds: the colour's coding alone.", "",
-                  "| motion | iterations | colour bpvf | Y mean / worst dB | U / V dB | s |", "|---|---|---|---|---|---|"]
-        for r in its:
-            for w in r["iterations_sweep"]["rows"]:
-                lines.append(f"| {r['motion']} | {w['iterations']:,} | {w['color_bpvf']:.3f} | {w['y_psnr_mean']:.2f} / "
-                             f"{w['y_psnr_min']:.2f} | {w['u_psnr_mean']:.2f} / {w['v_psnr_mean']:.2f} | "
-                             f"{w['seconds']:.0f} |")
-        lines.append("")
+    lines += _sweep_table(
+        res, "luma_sweep", "Luma weight of the colour's training",
+        "The run's fitted colour coded again with branch weights (w, 1, 1) on Y', Cb, Cr "
+        "(`EncodeOptions.channel_weight`; the default, `LUMA_WEIGHT`, is what the rows above ran). "
+        "YUV 6:1:1: MPEG's weighted PSNR.", "luma weight", "YUV 6:1:1 dB",
+        lambda w: (f"{w['luma_weight']:g}", f"{w['yuv611_psnr_mean']:.2f}"))
+    lines += _sweep_table(
+        res, "iterations_sweep", "Training iterations of the colour's autoencoder",
+        "The run's fitted colour coded again with each number of training steps "
+        "(`EncodeOptions.iterations`; the colour's default, `COLOR_ITERATIONS`, is what the rows above ran "
+        "where they say so; the geometry keeps `GEOMETRY_ITERATIONS`). Seconds: the colour's coding alone.",
+        "iterations", "s", lambda w: (f"{w['iterations']:,}", f"{w['seconds']:.0f}"))
     for r in res["motions"]:
         if "jpeg_draco" in r:
             lines += [f"## Textured: {r['motion']}", "", f"Stream: {r['bpvf']:.2f} bpvf, {r['mbit_per_s']:.2f} Mbit/s, "
@@ -776,6 +762,22 @@ def _md(res: dict) -> str:
     if g:
         lines += ["## Goals", ""] + [f"- {k}: {v}" for k, v in g.items()] + [""]
     return "\n".join(lines)
+
+
+def _sweep_table(res: dict, key: str, title: str, intro: str, what: str, last: str, cells) -> list[str]:
+    """The Markdown section of the sweep ``key`` over every motion that has one: one row per
+    variant, ``cells(row) -> (variant, last column)`` around the bpvf, Y, U and V columns."""
+    runs = [r for r in res["motions"] if r.get(key)]
+    if not runs:
+        return []
+    lines = [f"## {title}, colour coded at {runs[0][key]['rate']} bpvf", "", intro, "",
+             f"| motion | {what} | colour bpvf | Y mean / worst dB | U / V dB | {last} |", "|---|---|---|---|---|---|"]
+    for r in runs:
+        for w in r[key]["rows"]:
+            name, end = cells(w)
+            lines.append(f"| {r['motion']} | {name} | {w['color_bpvf']:.3f} | {w['y_psnr_mean']:.2f} / "
+                         f"{w['y_psnr_min']:.2f} | {w['u_psnr_mean']:.2f} / {w['v_psnr_mean']:.2f} | {end} |")
+    return lines + [""]
 
 
 def _goals(res: dict) -> dict:
